@@ -1,0 +1,95 @@
+#include "assets/Scenarios.h"
+
+#include <sstream>
+
+#include "assets/detail/Builtin.h"
+#include "core/Errors.h"
+
+namespace unbolt::assets {
+
+namespace detail {
+
+std::shared_ptr<Scene> makeScene(const std::string& name, std::vector<Part> parts, double clearance) {
+    auto scene = std::make_shared<Scene>();
+    scene->name = name;
+    scene->units = "mm";
+    scene->parts = std::move(parts);
+    scene->rotationAllowed = false;
+    scene->penetrationTolerance = 0.1 * clearance;
+    return scene;
+}
+
+std::pair<double, double> zRange(const std::vector<Polytope>& pieces) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pieces)
+        for (const auto& f : p.faces)
+            for (const auto& v : f) {
+                lo = std::min(lo, v.z());
+                hi = std::max(hi, v.z());
+            }
+    return {lo, hi};
+}
+
+}  // namespace detail
+
+const std::vector<ScenarioInfo>& builtinScenarios() {
+    static const std::vector<ScenarioInfo> list = {
+        {"socket", "hex socket (OD 16, hex 10 + 2c across flats, 25 long) lifted off a hex bolt head (10 AF, 7 high) "
+                   "on a 40x40x5 plate: 7 mm along the axis, c per flat, the hex locks rotation",
+         0.1, 1.0, detail::makeSocket},
+        {"eye-bolt", "eye bolt (shank 8 x 40, eye 30 outer, wire 6) pulled out of a 40x40x30 block through a bore "
+                     "8 + 2c: 30 mm bore",
+         0.1, 1.5, detail::makeEyeBolt},
+        {"u-bolt", "U-bolt (legs 8 x 50, 40 apart) around a pipe, legs through two 8 + 2c holes of a 60x30x10 plate: "
+                   "two parallel 10 mm bores, the pipe inside the U forbids sideways escape",
+         0.15, 1.0, detail::makeUBolt},
+        {"motor-flange", "motor flange (60 x 8, spigot 30 x 5) lifted off a base plate with a 20 x 40 shaft, four "
+                         "6 x 20 studs on a 44 pitch circle and a spigot recess: five parallel passages plus the spigot",
+         0.1, 1.0, detail::makeMotorFlange},
+        {"gear-reducer", "spur gear (20 teeth, module 2, face 12, bore 12 + 2c, 4 mm keyway) slid off a keyed 12 mm "
+                         "shaft while in mesh with a fixed gear (0.2 backlash), in an open-top housing",
+         0.05, 0.5, detail::makeGearReducer},
+        {"t-bolt", "T-bolt (head 20 x 10 x 6, shank 8 x 25) slid 50 mm along the undercut channel of a T-slot rail "
+                   "to its open end (the other end is capped)",
+         0.15, 1.0, detail::makeTBolt},
+        {"ring-bolt", "ring bolt (shank 10 x 35, collar 18 x 4, ring 40) out of a 30 mm plate: counterbore "
+                      "18 + 3c, then bore 10 + 2c",
+         0.1, 1.0, detail::makeRingBolt},
+        {"cross-pin", "pin 5 x 40 through the cross-bore (5 + 2c) of a 20/14 tube with a fused inner rod: 20 mm of "
+                      "cross-bore, open both ways",
+         0.05, 0.5, detail::makeCrossPin},
+    };
+    return list;
+}
+
+Scenario makeScenario(const std::string& name, std::optional<double> clearance) {
+    for (const auto& info : builtinScenarios()) {
+        if (info.name != name) continue;
+        const double c = clearance.value_or(info.defaultClearance);
+        if (!(c > 0.0)) {
+            std::ostringstream os;
+            os << "clearance " << c << " mm is not positive";
+            throw InputError("scenario " + name, os.str(), "pass a clearance in (0, " + std::to_string(info.maxClearance) + "] mm");
+        }
+        if (c > info.maxClearance) {
+            std::ostringstream os;
+            os << "clearance " << c << " mm exceeds this scenario's limit of " << info.maxClearance
+               << " mm (larger gaps break the part's geometry)";
+            throw InputError("scenario " + name, os.str(), "pass a clearance in (0, " + std::to_string(info.maxClearance) + "] mm");
+        }
+        Scenario s = info.make(c);
+        s.clearance = c;
+        return s;
+    }
+    std::string known;
+    for (const auto& info : builtinScenarios()) known += (known.empty() ? "" : ", ") + info.name;
+    throw InputError("scenario " + name, "unknown built-in scenario", "known scenarios: " + known);
+}
+
+double pathLength(const std::vector<Eigen::Vector3d>& path) {
+    double len = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
+    return len;
+}
+
+}  // namespace unbolt::assets

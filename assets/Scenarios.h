@@ -1,0 +1,47 @@
+#pragma once
+// The eight built-in disassembly scenarios (all in mm, translation-only extractable), by name.
+//
+// Every part is a union of exact convex pieces. Each generator takes the scenario's clearance (the
+// radial gap of its narrowest passage) and returns the scene in assembled pose with a reference
+// extraction path known by construction. Each scene's penetration tolerance is set to clearance / 10:
+// the generic default 1e-3 L would be of the order of these clearances (L ~ 40-100 mm) and would open
+// the very passages under study.
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Scene.h"
+
+namespace unbolt::assets {
+
+struct Scenario {
+    std::shared_ptr<Scene> scene;
+    /// Translations of the moving part, piecewise linear, starting at zero, ending in the
+    /// "disassembled" goal. Every straight segment is collision-free.
+    std::vector<Eigen::Vector3d> referencePath;
+    double clearance = 0.0;  ///< the narrowest passage's radial clearance (mm)
+    /// Length of the narrow passage: how far along the reference path the part stays captive (it
+    /// cannot leave the path sideways by more than about the clearance).
+    double passageLength = 0.0;
+};
+
+struct ScenarioInfo {
+    std::string name, summary;
+    double defaultClearance, maxClearance;  ///< mm; clearance must be in (0, maxClearance]
+    std::function<Scenario(double clearance)> make;
+};
+
+/// socket, eye-bolt, u-bolt, motor-flange, gear-reducer, t-bolt, ring-bolt, cross-pin.
+const std::vector<ScenarioInfo>& builtinScenarios();
+
+/// Finds a scenario by name; unset clearance = its default. Throws InputError for an unknown name
+/// (listing the known ones) or a clearance outside (0, maxClearance] (naming the limit).
+Scenario makeScenario(const std::string& name, std::optional<double> clearance = {});
+
+/// Length of a piecewise linear path.
+double pathLength(const std::vector<Eigen::Vector3d>& path);
+
+}  // namespace unbolt::assets
