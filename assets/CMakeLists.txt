@@ -3,6 +3,15 @@ find_package(PNG REQUIRED)
 add_library(unbolt_assets
     Primitives.cpp
     PegInBore.cpp
+    Scenarios.cpp
+    socket.cpp
+    eye_bolt.cpp
+    u_bolt.cpp
+    motor_flange.cpp
+    gear_reducer.cpp
+    t_bolt.cpp
+    ring_bolt.cpp
+    cross_pin.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)
 target_include_directories(unbolt_assets PUBLIC ${PROJECT_SOURCE_DIR})

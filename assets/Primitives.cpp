@@ -60,6 +60,7 @@ Polygon2 clipHalfPlane(const Polygon2& poly, const Vec2& normal, double offset) 
 }
 
 Polygon2 intersect(const Polygon2& a, const Polygon2& b) {
+    if (a.empty() || b.empty()) return {};
     Polygon2 out = a;
     const std::size_t n = b.size();
     for (std::size_t i = 0; i < n && !out.empty(); ++i) {
@@ -71,24 +72,57 @@ Polygon2 intersect(const Polygon2& a, const Polygon2& b) {
 }
 
 std::vector<Polygon2> subtract(const Polygon2& poly, const Polygon2& cut) {
-    std::vector<Polygon2> result;
-    Polygon2 rest = poly;
+    const Polygon2 overlap = intersect(poly, cut);
+    if (overlap.empty() || area(overlap) <= 1e-12) return {poly};
+    // Each piece lies outside one edge of `cut` and inside the edges before it; the order of the edges
+    // decides the shapes. Try every cyclic start and keep the decomposition whose thinnest piece is
+    // thickest (fewer slivers).
+    std::vector<Polygon2> best;
+    double bestWidth = -1.0;
     const std::size_t n = cut.size();
-    for (std::size_t i = 0; i < n && !rest.empty(); ++i) {
-        const Vec2 e = cut[(i + 1) % n] - cut[i];
-        const Vec2 normal(e.y(), -e.x());
-        const double offset = normal.dot(cut[i]);
-        Polygon2 outside = clipHalfPlane(rest, -normal, -offset);
-        if (!outside.empty() && area(outside) > 1e-12) result.push_back(outside);
-        rest = clipHalfPlane(rest, normal, offset);
+    for (std::size_t start = 0; start < n; ++start) {
+        std::vector<Polygon2> result;
+        Polygon2 rest = poly;
+        for (std::size_t k = 0; k < n && !rest.empty(); ++k) {
+            const std::size_t i = (start + k) % n;
+            const Vec2 e = cut[(i + 1) % n] - cut[i];
+            const Vec2 normal(e.y(), -e.x());
+            const double offset = normal.dot(cut[i]);
+            Polygon2 outside = clipHalfPlane(rest, -normal, -offset);
+            if (!outside.empty() && area(outside) > 1e-12) result.push_back(outside);
+            rest = clipHalfPlane(rest, normal, offset);
+        }
+        double w = std::numeric_limits<double>::infinity();
+        for (const auto& r : result) w = std::min(w, width(r));
+        if (w > bestWidth) {
+            bestWidth = w;
+            best = std::move(result);
+        }
     }
-    return result;
+    return best;
 }
 
 double area(const Polygon2& poly) {
     double a = 0.0;
     for (std::size_t i = 0; i < poly.size(); ++i) a += cross2(poly[i], poly[(i + 1) % poly.size()]);
     return 0.5 * a;
+}
+
+Polygon2 convexHull(std::vector<Vec2> pts) {
+    std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    if (pts.size() < 3) return pts;
+    Polygon2 h(2 * pts.size());
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        while (k >= 2 && cross2(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
+        h[k++] = pts[i];
+    }
+    for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && cross2(h[k - 1] - h[k - 2], pts[i - 1] - h[k - 2]) <= 0) --k;
+        h[k++] = pts[i - 1];
+    }
+    h.resize(k - 1);
+    return h;
 }
 
 double width(const Polygon2& poly) {

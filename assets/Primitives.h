@@ -52,6 +52,8 @@ Polygon2 intersect(const Polygon2& a, const Polygon2& b);
 /// poly minus the convex polygon `cut`, as convex polygons (one per edge of `cut` that poly crosses).
 std::vector<Polygon2> subtract(const Polygon2& poly, const Polygon2& cut);
 double area(const Polygon2& poly);
+/// Convex hull of points, counter-clockwise (Andrew's monotone chain).
+Polygon2 convexHull(std::vector<Vec2> points);
 /// Smallest width of a convex polygon over its edge normals.
 double width(const Polygon2& poly);
 

@@ -1,0 +1,43 @@
+// eye-bolt: an eye bolt pulled out of a through-bore.
+#include "assets/detail/Builtin.h"
+
+namespace unbolt::assets::detail {
+
+namespace {
+/// Local ring frame (ring about local z) -> ring in the world xz-plane (axis y), centre at `center`.
+Eigen::Isometry3d ringInXz(const Vec3& center) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    T.translation() = center;
+    return T;
+}
+}  // namespace
+
+Scenario makeEyeBolt(double c) {
+    // Fixed: 40 x 40 x 30 block, through-bore 8 + 2c along z (z from 0 to 30).
+    PartBuilder block("block");
+    block.add(plateWithHoles(rectangle(Vec2(-20, -20), Vec2(20, 20)), {roundHole(Vec2::Zero(), 4.0 + c, 32)}, 0.0,
+                             30.0));
+
+    // Moving: eye (outer 30, wire 6: centreline radius 12) in the xz-plane, its lowest point c above
+    // the block; the 8 mm shank, 40 long, starts 1 mm inside the bottom of the wire.
+    const Polygon2 wire = regularPolygon(12, 3.0, RadiusKind::Circumscribed, 0.0, Vec2(12.0, 0.0));
+    const auto ring = ringSegments(wire, -0.5 * kPi, 1.5 * kPi, 24, false);
+    std::vector<Polytope> placed;
+    for (const auto& p : ring) placed.push_back(p.transformed(ringInXz(Vec3::Zero())));
+    const double lowest = zRange(placed).first;
+    const double ringZ = 30.0 + c - lowest;
+    const double shankTop = ringZ - 12.0 + 1.0;
+    PartBuilder bolt("eye-bolt");
+    bolt.add(cylinder(32, 4.0, RadiusKind::Inscribed, shankTop - 40.0, shankTop));
+    bolt.add(placed, translation(Vec3(0, 0, ringZ)));
+
+    Scenario s;
+    s.scene = makeScene("eye-bolt", {bolt.build(), block.build()}, c);
+    const double shankBottom = shankTop - 40.0;
+    s.passageLength = 30.0 - shankBottom;
+    s.referencePath = {Vec3::Zero(), Vec3(0, 0, s.passageLength + 1.0)};
+    return s;
+}
+
+}  // namespace unbolt::assets::detail

@@ -1,0 +1,229 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include "assets/Scenarios.h"
+#include "core/CollisionChecker.h"
+#include "core/Errors.h"
+#include "core/Mesh.h"
+#include "core/Problem.h"
+
+using namespace unbolt;
+using namespace unbolt::assets;
+
+namespace {
+
+/// One scenario (default clearance) and its problem, built once per name.
+struct Fixture {
+    Scenario scenario;
+    ExtractionProblem problem;
+};
+
+const Fixture& fixture(const std::string& name) {
+    static std::map<std::string, Fixture> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) {
+        Fixture f;
+        f.scenario = makeScenario(name);
+        f.problem = makeProblem(f.scenario.scene);
+        it = cache.emplace(name, std::move(f)).first;
+    }
+    return it->second;
+}
+
+Pose at(const Eigen::Vector3d& t) {
+    Pose p;
+    p.translation = t;
+    return p;
+}
+
+/// First invalid translation along the path checked every `step`, or none.
+std::optional<Eigen::Vector3d> firstCollision(const CollisionChecker& checker, const std::vector<Eigen::Vector3d>& path,
+                                              double step) {
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Eigen::Vector3d d = path[i + 1] - path[i];
+        const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
+        for (int k = 0; k <= n; ++k) {
+            const Eigen::Vector3d t = path[i] + d * (static_cast<double>(k) / n);
+            if (!checker.isValid(at(t))) return t;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string> names() {
+    std::vector<std::string> out;
+    for (const auto& info : builtinScenarios()) out.push_back(info.name);
+    return out;
+}
+
+class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST(Scenarios, RegistryHasTheEightScenarios) {
+    const std::vector<std::string> expected = {"socket",       "eye-bolt", "u-bolt",    "motor-flange",
+                                               "gear-reducer", "t-bolt",   "ring-bolt", "cross-pin"};
+    EXPECT_EQ(names(), expected);
+    for (const auto& info : builtinScenarios()) {
+        EXPECT_GT(info.defaultClearance, 0.0);
+        EXPECT_LE(info.defaultClearance, info.maxClearance);
+        EXPECT_FALSE(info.summary.empty());
+    }
+}
+
+TEST(Scenarios, UnknownNameThrowsListingTheKnownOnes) {
+    try {
+        makeScenario("wing-nut");
+        FAIL() << "no exception";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("wing-nut"), std::string::npos) << what;
+        EXPECT_NE(what.find("unknown"), std::string::npos) << what;
+        for (const auto& n : names()) EXPECT_NE(what.find(n), std::string::npos) << what;
+    }
+}
+
+TEST(Scenarios, BadClearanceThrowsNamingTheLimit) {
+    try {
+        makeScenario("socket", 0.0);
+        FAIL() << "no exception";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("not positive"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(makeScenario("socket", -0.1), InputError);
+    try {
+        makeScenario("cross-pin", 0.8);
+        FAIL() << "no exception";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("limit of 0.5 mm"), std::string::npos) << what;
+    }
+    EXPECT_NO_THROW(makeScenario("cross-pin", 0.5));
+}
+
+TEST(Scenarios, ClearanceParameterWidensThePassage) {
+    const Scenario tight = makeScenario("eye-bolt", 0.1);
+    const Scenario loose = makeScenario("eye-bolt", 0.5);
+    EXPECT_DOUBLE_EQ(loose.clearance, 0.5);
+    CollisionChecker a(tight.scene, *tight.scene->penetrationTolerance);
+    CollisionChecker b(loose.scene, *loose.scene->penetrationTolerance);
+    EXPECT_FALSE(a.isValid(at(Eigen::Vector3d(0.3, 0, 10))));
+    EXPECT_TRUE(b.isValid(at(Eigen::Vector3d(0.3, 0, 10))));
+}
+
+TEST_P(BuiltinScenario, PartsAreClosedAndPiecesConvex) {
+    const Scene& scene = *fixture(GetParam()).scenario.scene;
+    EXPECT_NO_THROW(scene.validate());
+    ASSERT_GE(scene.parts.size(), 2u);
+    for (const auto& part : scene.parts) {
+        EXPECT_EQ(countOpenEdges(part.mesh), 0u) << part.name;
+        EXPECT_GT(part.mesh.signedVolume(), 0.0) << part.name;
+        EXPECT_FALSE(part.decomposed);
+        EXPECT_LE(part.pieces.size(), 400u) << part.name;
+        for (const auto& piece : part.pieces) {
+            Mesh m = piece.toMesh();
+            ASSERT_EQ(countOpenEdges(m), 0u) << part.name;
+            ASSERT_TRUE(isConvex(m, 1e-7)) << part.name;
+        }
+    }
+    EXPECT_GT(scene.thinnestPiece(), 0.2) << "thin pieces slow the motion validator";
+}
+
+TEST_P(BuiltinScenario, StartIsValid) {
+    const Fixture& f = fixture(GetParam());
+    EXPECT_EQ(f.problem.startStatus, StartStatus::Valid)
+        << toString(f.problem.startStatus) << " depth " << f.problem.startDepth;
+}
+
+TEST_P(BuiltinScenario, ReferencePathIsCollisionFreeAndEndsDisassembled) {
+    const Fixture& f = fixture(GetParam());
+    const auto& path = f.scenario.referencePath;
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_EQ(path.front(), Eigen::Vector3d::Zero());
+    const auto hit = firstCollision(*f.problem.checker, path, f.scenario.clearance / 4);
+    EXPECT_FALSE(hit.has_value()) << "collides at " << hit->transpose() << " depth "
+                                  << f.problem.checker->penetrationDepth(at(*hit));
+    ompl::base::State* end = f.problem.si->allocState();
+    f.problem.setState(end, at(path.back()));
+    EXPECT_TRUE(f.problem.pdef->getGoal()->isSatisfied(end));
+    // The start is not in the goal, and neither is the end of the narrow passage.
+    ompl::base::State* s = f.problem.si->allocState();
+    f.problem.setState(s, at(Eigen::Vector3d::Zero()));
+    EXPECT_FALSE(f.problem.pdef->getGoal()->isSatisfied(s));
+    f.problem.si->freeState(s);
+    f.problem.si->freeState(end);
+}
+
+TEST_P(BuiltinScenario, ShiftedSidewaysByTwiceTheClearanceCollides) {
+    const Fixture& f = fixture(GetParam());
+    const auto& path = f.scenario.referencePath;
+    const Eigen::Vector3d d = (path[1] - path[0]).normalized();
+    const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);
+    const double c = f.scenario.clearance;
+    for (const Eigen::Vector3d& side : {u, Eigen::Vector3d(-u), v, Eigen::Vector3d(-v)}) {
+        // Halfway through the narrow passage, shifted sideways: in collision.
+        const Eigen::Vector3d mid = d * (0.5 * f.scenario.passageLength) + 2.0 * c * side;
+        EXPECT_FALSE(f.problem.checker->isValid(at(mid))) << "shift " << side.transpose();
+        // And the whole shifted path is not collision-free.
+        std::vector<Eigen::Vector3d> shifted;
+        for (const auto& p : path) shifted.push_back(p + 2.0 * c * side);
+        EXPECT_TRUE(firstCollision(*f.problem.checker, shifted, c / 4).has_value()) << "shift " << side.transpose();
+    }
+}
+
+/// Fraction of valid translations among `samples` uniform ones in the ball of `radius` about the start.
+double validFraction(const CollisionChecker& checker, double radius, int samples, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int valid = 0;
+    for (int i = 0; i < samples; ++i) {
+        Eigen::Vector3d dir(gauss(rng), gauss(rng), gauss(rng));
+        dir.normalize();
+        valid += checker.isValid(at(dir * radius * std::cbrt(unit(rng)))) ? 1 : 0;
+    }
+    return static_cast<double>(valid) / samples;
+}
+
+/// Radius of the neighbourhood in which the part is still engaged: half the smaller of the narrow
+/// passage's length and the moving part's smallest extent. (A ball of a whole part length reaches the
+/// free space above or beside most of these assemblies: the eye bolt moved sideways by 24 mm stands
+/// beside its block, the cross pin moved 13 mm along y is beside the tube; those states are valid but
+/// unreachable except through the passage. The Report test prints that fraction too.)
+double engagedRadius(const Scenario& s) {
+    return 0.5 * std::min(s.passageLength, s.scene->moving().bounds().size().minCoeff());
+}
+
+TEST_P(BuiltinScenario, FewUniformSamplesNearTheStartAreValid) {
+    const Fixture& f = fixture(GetParam());
+    const double radius = engagedRadius(f.scenario);
+    ASSERT_GT(radius, 10.0 * f.scenario.clearance);
+    const double fraction = validFraction(*f.problem.checker, radius, 20000, 20240611u);
+    RecordProperty("valid_fraction", std::to_string(fraction));
+    EXPECT_LT(fraction, 0.01) << fraction << " valid within " << radius << " mm";
+}
+
+TEST_P(BuiltinScenario, Report) {
+    const Fixture& f = fixture(GetParam());
+    const Scene& scene = *f.scenario.scene;
+    std::cout << "[report] " << scene.name << ": clearance " << f.scenario.clearance << " mm, L " << scene.scale()
+              << ", thinnest piece " << scene.thinnestPiece() << " mm, reference path "
+              << pathLength(f.scenario.referencePath) << " mm, passage " << f.scenario.passageLength << " mm, pieces";
+    for (const auto& part : scene.parts) std::cout << " " << part.name << "=" << part.pieces.size();
+    const double extent = scene.moving().bounds().largestExtent();
+    std::cout << "; valid fraction within " << engagedRadius(f.scenario) << " mm: "
+              << validFraction(*f.problem.checker, engagedRadius(f.scenario), 20000, 20240611u) << ", within "
+              << extent << " mm (part length): " << validFraction(*f.problem.checker, extent, 5000, 7u) << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = info.param;
+                             for (auto& ch : n)
+                                 if (ch == '-') ch = '_';
+                             return n;
+                         });
