@@ -37,7 +37,7 @@ const std::vector<ScenarioInfo>& builtinScenarios() {
         {"socket", "hex socket (OD 16, hex 10 + 2c across flats, 25 long) lifted off a hex bolt head (10 AF, 7 high) "
                    "on a 40x40x5 plate: 7 mm along the axis, c per flat, the hex locks rotation",
          0.1, 1.0, detail::makeSocket},
-        {"eye-bolt", "eye bolt (shank 8 x 40, eye 30 outer, wire 6) pulled out of a 40x40x30 block through a bore "
+        {"eye-bolt", "eye bolt (shank 8 x 40, collar 20 x 4, eye 30 outer, wire 6) pulled out of a 40x40x30 block through a bore "
                      "8 + 2c: 30 mm bore",
          0.1, 1.5, detail::makeEyeBolt},
         {"u-bolt", "U-bolt (legs 8 x 50, 40 apart) around a pipe, legs through two 8 + 2c holes of a 60x30x10 plate: "

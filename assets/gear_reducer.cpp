@@ -1,4 +1,5 @@
 // gear-reducer: a spur gear slid off a keyed shaft, in mesh with a fixed gear, inside an open-top housing.
+#include <algorithm>
 #include <cmath>
 
 #include "assets/detail/Builtin.h"
@@ -10,17 +11,16 @@ namespace {
 constexpr int kTeeth = 20;
 constexpr double kModule = 2.0;
 constexpr double kPressureAngle = 20.0 * kPi / 180.0;
-constexpr double kBacklash = 0.2;  // circular backlash at the pitch circle, split over both gears
 
 double involute(double a) { return std::tan(a) - a; }
 
 /// One tooth centred on angle `theta`: involute flanks (sampled; the hull of the samples lies inside the
 /// true tooth, so the backlash is at least the nominal one), radial below the base circle, buried
 /// 0.5 mm into the hub.
-Polygon2 tooth(double theta) {
+Polygon2 tooth(double theta, double backlash) {
     const double rp = 0.5 * kModule * kTeeth, rb = rp * std::cos(kPressureAngle);
     const double ra = rp + kModule, rf = rp - 1.25 * kModule;
-    const double s = 0.5 * kPi * kModule - 0.5 * kBacklash;  // tooth thickness at the pitch circle
+    const double s = 0.5 * kPi * kModule - 0.5 * backlash;  // tooth thickness at the pitch circle
     const double psiBase = s / (2.0 * rp) + involute(kPressureAngle);
     std::vector<Vec2> pts;
     auto add = [&](double r, double psi) {
@@ -38,7 +38,8 @@ Polygon2 tooth(double theta) {
 }
 
 /// Hub (root circle minus bore, optionally minus a keyway on +y) and teeth, z from z0 to z1.
-std::vector<Polytope> gear(double toothPhase, const Hole& bore, const Polygon2* keyway, double z0, double z1) {
+std::vector<Polytope> gear(double toothPhase, double backlash, const Hole& bore, const Polygon2* keyway, double z0,
+                           double z1) {
     const double rf = 0.5 * kModule * kTeeth - 1.25 * kModule;
     std::vector<Polytope> out;
     for (const auto& w : decomposePlate(regularPolygon(60, rf, RadiusKind::Circumscribed), {bore})) {
@@ -48,13 +49,17 @@ std::vector<Polytope> gear(double toothPhase, const Hole& bore, const Polygon2* 
             out.push_back(Polytope::prism(w, z0, z1));
         }
     }
-    for (int k = 0; k < kTeeth; ++k) out.push_back(Polytope::prism(tooth(toothPhase + 2.0 * kPi * k / kTeeth), z0, z1));
+    for (int k = 0; k < kTeeth; ++k) out.push_back(Polytope::prism(tooth(toothPhase + 2.0 * kPi * k / kTeeth, backlash), z0, z1));
     return out;
 }
 
 }  // namespace
 
 Scenario makeGearReducer(double c) {
+    // Circular backlash at the pitch circle, split over both gears: 0.2 mm as specified; for key
+    // clearances above 0.05 it grows as 4 c, so the key (normal tooth gap ~ backlash / 2 cos 20 deg =
+    // 1.9 c) stays the narrowest passage.
+    const double backlash = std::max(0.2, 4.0 * c);
     // Shaft 12 with a 4 x 4 key (DIN 6885: 2.5 deep in the shaft) over z 12..42; shaft z 0..45.
     // Hub keyway 4 + 2c wide, 1.8 deep from the bore surface (0.3 radial clearance over the key).
     const double zg0 = 24.0, zg1 = 36.0;
@@ -64,11 +69,11 @@ Scenario makeGearReducer(double c) {
 
     const Polygon2 keyway = rectangle(Vec2(-2.0 - c, 0.0), Vec2(2.0 + c, 7.5 + std::max(0.3, 2.0 * c)));
     PartBuilder moving("gear");
-    moving.add(gear(0.0, roundHole(Vec2::Zero(), 6.0 + c, 32), &keyway, zg0, zg1));
+    moving.add(gear(0.0, backlash, roundHole(Vec2::Zero(), 6.0 + c, 32), &keyway, zg0, zg1));
 
     // Second gear at centre distance 40 on +x, turned half a pitch so its teeth straddle ours.
     PartBuilder gear2("fixed-gear");
-    gear2.add(gear(kPi / kTeeth, roundHole(Vec2::Zero(), 6.0, 32), nullptr, zg0, zg1), translation(Vec3(40, 0, 0)));
+    gear2.add(gear(kPi / kTeeth, backlash, roundHole(Vec2::Zero(), 6.0, 32), nullptr, zg0, zg1), translation(Vec3(40, 0, 0)));
     gear2.add(cylinder(32, 6.0, RadiusKind::Inscribed, 0.0, 45.0), translation(Vec3(40, 0, 0)));
 
     // Open-top housing: floor 100 x 60 x 6, walls 6 thick up to z = 40.

@@ -158,6 +158,42 @@ TEST_P(BuiltinScenario, ReferencePathIsCollisionFreeAndEndsDisassembled) {
     f.problem.si->freeState(end);
 }
 
+TEST_P(BuiltinScenario, NarrowestGapAtTheStartIsTheStatedClearance) {
+    const Fixture& f = fixture(GetParam());
+    const double gap = f.problem.checker->signedDistance(Pose{}, 5.0);
+    EXPECT_NEAR(gap, f.scenario.clearance, 1e-3 * f.scenario.clearance);
+}
+
+TEST_P(BuiltinScenario, HalfTheClearanceSidewaysIsStillFree) {
+    const Fixture& f = fixture(GetParam());
+    const auto& path = f.scenario.referencePath;
+    const Eigen::Vector3d d = (path[1] - path[0]).normalized();
+    const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);
+    for (const Eigen::Vector3d& side : {u, Eigen::Vector3d(-u), v, Eigen::Vector3d(-v), Eigen::Vector3d((u + v).normalized())}) {
+        const Eigen::Vector3d mid = d * (0.5 * f.scenario.passageLength) + 0.5 * f.scenario.clearance * side;
+        EXPECT_TRUE(f.problem.checker->isValid(at(mid))) << "shift " << side.transpose();
+    }
+}
+
+TEST_P(BuiltinScenario, ExtremeClearancesKeepTheGeometrySound) {
+    const ScenarioInfo* info = nullptr;
+    for (const auto& i : builtinScenarios())
+        if (i.name == GetParam()) info = &i;
+    ASSERT_NE(info, nullptr);
+    for (double c : {0.2 * info->defaultClearance, info->maxClearance}) {
+        const Scenario s = makeScenario(info->name, c);
+        const ExtractionProblem p = makeProblem(s.scene);
+        EXPECT_EQ(p.startStatus, StartStatus::Valid) << "clearance " << c;
+        EXPECT_NEAR(p.checker->signedDistance(Pose{}, 5.0), c, 1e-3 * c) << "clearance " << c;
+        // Reference path free (checked every 0.05 mm; at the tight clearance every c), end disassembled.
+        EXPECT_FALSE(firstCollision(*p.checker, s.referencePath, std::min(0.05, c)).has_value()) << "clearance " << c;
+        ompl::base::State* end = p.si->allocState();
+        p.setState(end, at(s.referencePath.back()));
+        EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(end)) << "clearance " << c;
+        p.si->freeState(end);
+    }
+}
+
 TEST_P(BuiltinScenario, ShiftedSidewaysByTwiceTheClearanceCollides) {
     const Fixture& f = fixture(GetParam());
     const auto& path = f.scenario.referencePath;
@@ -227,3 +263,76 @@ INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(names()),
                                  if (ch == '-') ch = '_';
                              return n;
                          });
+
+// ---- scenario-specific semantics ------------------------------------------------------------
+
+namespace {
+std::shared_ptr<Scene> subScene(const Scene& scene, const std::vector<std::string>& partNames) {
+    auto sub = std::make_shared<Scene>();
+    sub->name = scene.name + "-sub";
+    for (const auto& n : partNames)
+        for (const auto& p : scene.parts)
+            if (p.name == n) sub->parts.push_back(p);
+    return sub;
+}
+}  // namespace
+
+TEST(ScenarioSemantics, GearsAreInMeshWithTheirBacklash) {
+    const Scenario s = makeScenario("gear-reducer");
+    auto pair = subScene(*s.scene, {"gear", "fixed-gear"});
+    ASSERT_EQ(pair->parts.size(), 2u);
+    CollisionChecker checker(pair, 0.005);
+    // Normal flank gap ~ backlash / 2 * cos(20 deg) = 0.094 (a little more: the polygonal flanks lie
+    // inside the involutes).
+    const double gap = checker.signedDistance(Pose{}, 5.0);
+    EXPECT_GT(gap, 0.08);
+    EXPECT_LT(gap, 0.15);
+    // Turning is impossible for a translating part, but sliding tangentially by more than the backlash
+    // share jams the teeth, and so does pushing the gears together.
+    EXPECT_TRUE(checker.isValid(at(Eigen::Vector3d(0, 0.05, 0))));
+    EXPECT_FALSE(checker.isValid(at(Eigen::Vector3d(0, 0.3, 0))));
+    EXPECT_FALSE(checker.isValid(at(Eigen::Vector3d(0, -0.3, 0))));
+    EXPECT_FALSE(checker.isValid(at(Eigen::Vector3d(0.6, 0, 0))));
+    // Sliding along the teeth (the axis) is free.
+    EXPECT_TRUE(checker.isValid(at(Eigen::Vector3d(0, 0, 6))));
+}
+
+TEST(ScenarioSemantics, TBoltLeavesThroughTheOpenEndOnly) {
+    const Scenario s = makeScenario("t-bolt");
+    ExtractionProblem p = makeProblem(s.scene);
+    EXPECT_TRUE(firstCollision(*p.checker, {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -56, 0)}, 0.05).has_value());
+    EXPECT_FALSE(firstCollision(*p.checker, {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -44, 0)}, 0.05).has_value());
+    // Straight up is blocked by the lips, sideways by the channel walls.
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(0, 0, 1))));
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(1, 0, 0))));
+}
+
+TEST(ScenarioSemantics, UBoltCannotEscapeSidewaysPastThePipe) {
+    const Scenario s = makeScenario("u-bolt");
+    ExtractionProblem p = makeProblem(s.scene);
+    const Eigen::Vector3d lifted = s.referencePath[1];  // legs out of the plate, beside the pipe
+    EXPECT_TRUE(p.checker->isValid(at(lifted)));
+    EXPECT_FALSE(p.checker->isValid(at(lifted + Eigen::Vector3d(1, 0, 0))));
+    EXPECT_FALSE(p.checker->isValid(at(lifted + Eigen::Vector3d(-1, 0, 0))));
+    // Downwards the bend sits on the pipe.
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(0, 0, -0.5))));
+}
+
+TEST(ScenarioSemantics, CrossPinIsOpenBothWays) {
+    const Scenario s = makeScenario("cross-pin");
+    ExtractionProblem p = makeProblem(s.scene);
+    const std::vector<Eigen::Vector3d> down = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -31)};
+    EXPECT_FALSE(firstCollision(*p.checker, down, 0.05).has_value());
+    ompl::base::State* end = p.si->allocState();
+    p.setState(end, at(down.back()));
+    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(end));
+    p.si->freeState(end);
+}
+
+TEST(ScenarioSemantics, EyeAndRingStopTheBoltGoingDown) {
+    for (const char* name : {"eye-bolt", "ring-bolt", "socket"}) {
+        const Scenario s = makeScenario(name);
+        CollisionChecker checker(s.scene, *s.scene->penetrationTolerance);
+        EXPECT_FALSE(checker.isValid(at(Eigen::Vector3d(0, 0, -2 * s.clearance)))) << name;
+    }
+}
