@@ -41,6 +41,10 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si)
                          &MabRrt::getCylinderRadiusQuantile, "0.:0.05:1.");
     declareParam<double>("cylinder_radius_floor", this, &MabRrt::setCylinderRadiusFloor,
                          &MabRrt::getCylinderRadiusFloor, "0.:0.01:1.");
+    declareParam<unsigned int>("burn_in_min_samples", this, &MabRrt::setBurnInMinSamples,
+                               &MabRrt::getBurnInMinSamples, "0:1:4096");
+    declareParam<double>("pca_isotropy_ratio", this, &MabRrt::setPcaIsotropyRatio, &MabRrt::getPcaIsotropyRatio,
+                         "1.:0.1:10.");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -130,6 +134,7 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     p.alphaMin = alphaMin_;
     p.alphaMax = alphaMax_;
     p.fiboJitter = fiboJitter_;
+    p.minValidSamples = burnInMinSamples_;
     ScaleSearch search(si_, p);
     ScaleSearchResult result = search.run(root_->state, &ptc);
     motionChecks_ += result.motionChecks;
@@ -140,6 +145,7 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     startTranslation_ = view_.get(root_->state);
     pca_ = std::make_unique<PcaCylinderSampler>(view_.dimension());
     pca_->setRadiusQuantile(radiusQuantile_);
+    pca_->setIsotropyRatio(isotropyRatio_);
     pca_->setRadiusFloor(radiusFloor_ * rStar_);  // floor relative to the scale-search r*
     ob::State* tmp = si_->allocState();
     for (const auto& point : scaleResult_.validPoints) {

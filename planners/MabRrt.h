@@ -37,6 +37,10 @@ namespace unbolt::planners {
 /// - delta: cylinder extension h_ext = delta r*; the paper gives no value, default 1.
 /// - cylinder_radius_quantile / cylinder_radius_floor: R = that quantile of the valid
 ///   offsets' distances from the axis, at least floor x (r* of the scale search).
+/// - burn_in_min_samples (64; 0 = Alg. 1 exactly): extra batches at r* until that many
+///   valid burn-in samples exist, so the first principal axis is not a 6-sample estimate.
+/// - pca_isotropy_ratio (1.5; 1 = off): near-isotropic valid clouds (a peg resting on a
+///   blind bore's bottom sees a valid half-sphere) use the mean offset's direction.
 /// - r* grows to the cylinder height of a valid PCA sample, clipped to rmax.
 /// - Rewards use translation distances from the start divided by L; a PCA reward's
 ///   distance is floored at rmin (no division by 0).
@@ -57,6 +61,7 @@ public:
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si);
     ~MabRrt() override;
 
+    using ompl::base::Planner::solve;  // keep solve(double seconds) visible
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
     void clear() override;
     void setup() override;
@@ -103,6 +108,10 @@ public:
     double getCylinderRadiusQuantile() const { return radiusQuantile_; }
     void setCylinderRadiusFloor(double v) { radiusFloor_ = v; }          ///< "cylinder_radius_floor", 0.05
     double getCylinderRadiusFloor() const { return radiusFloor_; }
+    void setBurnInMinSamples(unsigned int v) { burnInMinSamples_ = v; }   ///< "burn_in_min_samples", 64
+    unsigned int getBurnInMinSamples() const { return burnInMinSamples_; }
+    void setPcaIsotropyRatio(double v) { isotropyRatio_ = v; }           ///< "pca_isotropy_ratio", 1.5
+    double getPcaIsotropyRatio() const { return isotropyRatio_; }
     void setTrace(bool v) { traceEnabled_ = v; }                              ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -157,6 +166,8 @@ private:
     double sceneScale_{0.0};
     double radiusQuantile_{0.9};
     double radiusFloor_{0.05};
+    unsigned int burnInMinSamples_{64};
+    double isotropyRatio_{1.5};
     bool traceEnabled_{false};
 
     // search state

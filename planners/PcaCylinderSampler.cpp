@@ -54,6 +54,11 @@ void PcaCylinderSampler::recompute() {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(moment_ / static_cast<double>(offsets_.size()));
     eigenvalues_ = solver.eigenvalues();
     Eigen::VectorXd next = solver.eigenvectors().col(dim_ - 1);
+    usedMean_ = false;
+    if (dim_ >= 2 && eigenvalues_[dim_ - 1] < isotropyRatio_ * eigenvalues_[dim_ - 2] && sum_.norm() > 0.0) {
+        next = sum_;  // no principal direction: escape along the mean offset
+        usedMean_ = true;
+    }
     next.normalize();
     if (hasAxis_) {
         if (next.dot(axis_) < 0.0) next = -next;  // keep the sign of the previous axis

@@ -18,6 +18,10 @@ namespace unbolt::planners {
 ///   lateral spread as the "principal" one.
 /// - Sign: the first axis points towards the mean offset (so "positive" is where most
 ///   valid samples are); every recomputation flips the new axis if dot(new, old) < 0.
+/// - Isotropic fallback (not in the paper): when the largest eigenvalue is below
+///   `isotropyRatio` times the second largest, the cloud has no principal direction
+///   (e.g. the valid half-sphere of a peg resting on a blind bore's bottom: its second
+///   moment about the start is isotropic) and the axis is the mean offset's direction.
 /// - Radius R: the `radiusQuantile` quantile of the offsets' distances orthogonal to the
 ///   axis (1.0 = the largest), but at least `radiusFloor` (absolute length).
 class PcaCylinderSampler {
@@ -29,6 +33,11 @@ public:
     void setRadiusQuantile(double q);
     double radiusQuantile() const { return quantile_; }
     void setRadiusFloor(double floor) { floor_ = floor; }
+    /// 1.0 disables the isotropic fallback.
+    void setIsotropyRatio(double ratio) { isotropyRatio_ = ratio; }
+    double isotropyRatio() const { return isotropyRatio_; }
+    /// True if the last recompute() used the mean direction (isotropic fallback).
+    bool usedMeanDirection() const { return usedMean_; }
     double radiusFloor() const { return floor_; }
 
     /// Forgets samples and axis.
@@ -60,6 +69,8 @@ private:
     unsigned int dim_;
     double quantile_{1.0};
     double floor_{0.0};
+    double isotropyRatio_{1.5};
+    bool usedMean_{false};
     std::vector<Eigen::VectorXd> offsets_;
     Eigen::MatrixXd moment_;  // sum of o o^T
     Eigen::VectorXd sum_;     // sum of o

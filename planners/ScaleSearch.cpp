@@ -73,6 +73,14 @@ ScaleSearchResult ScaleSearch::run(const ob::State* start, const ob::PlannerTerm
             result.converged = true;
             result.radius = r;
             result.validPoints.insert(result.validPoints.end(), lastValid.begin(), lastValid.end());
+            while (result.validPoints.size() < params_.minValidSamples && result.extraBatches < params_.maxSteps) {
+                if (ptc != nullptr && (*ptc)()) {
+                    result.interrupted = true;
+                    break;
+                }
+                validityRate(start, r, &result.validPoints, &result.motionChecks);
+                ++result.extraBatches;
+            }
             return result;
         }
         double next = r;

@@ -28,6 +28,10 @@ struct ScaleSearchParams {
     double alphaMin{0.1};
     double alphaMax{0.5};
     double fiboJitter{SphereSampler::kDefaultJitter};
+    /// Not in the paper (0 = exactly Alg. 1): after convergence, draw further batches at r*
+    /// until this many valid samples are gathered (at most maxSteps extra batches). A single
+    /// batch at validity 0.1 leaves ~6 samples, too few for a stable principal axis.
+    unsigned int minValidSamples{0};
 };
 
 /// One grow/shrink step, for the convergence plot.
@@ -45,7 +49,8 @@ struct ScaleSearchResult {
     /// Valid sample translations (absolute, not offsets). As Alg. 1: batches of the shrink
     /// branch and the converged batch; without convergence also the last batch's valid ones.
     std::vector<Eigen::VectorXd> validPoints;
-    std::vector<ScaleSearchStep> history;
+    std::vector<ScaleSearchStep> history;  ///< grow/shrink steps (not the extra batches)
+    std::size_t extraBatches{0};           ///< batches drawn at r* for minValidSamples
     std::size_t motionChecks{0};
 };
 

@@ -1,0 +1,165 @@
+#include "AnalyticProblems.h"
+
+#include <cmath>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace unbolt::planners::test {
+
+namespace ob = ompl::base;
+
+void seed(std::uint_fast32_t value) {
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(value);
+    ompl::msg::setLogLevel(level);
+}
+
+namespace {
+
+// Translation coordinates of an R^N state or of an SE(3) state.
+template <bool kSe3 = false>
+const double* translation(const ob::State* s) {
+    if constexpr (kSe3)
+        return s->as<ob::SE3StateSpace::StateType>()->as<ob::RealVectorStateSpace::StateType>(0)->values;
+    else
+        return s->as<ob::RealVectorStateSpace::StateType>()->values;
+}
+
+// Goal region on one coordinate: satisfied when the coordinate passes a threshold.
+class ThresholdGoal : public ob::GoalRegion {
+public:
+    ThresholdGoal(const ob::SpaceInformationPtr& si, unsigned int coord, double threshold, bool absolute)
+        : ob::GoalRegion(si),
+          coord_(coord),
+          threshold_(threshold),
+          absolute_(absolute),
+          se3_(dynamic_cast<const ob::SE3StateSpace*>(si->getStateSpace().get()) != nullptr) {
+        setThreshold(0.0);
+    }
+    double distanceGoal(const ob::State* st) const override {
+        const double v = (se3_ ? translation<true>(st) : translation<false>(st))[coord_];
+        return std::max(0.0, threshold_ - (absolute_ ? std::abs(v) : v));
+    }
+
+private:
+    unsigned int coord_;
+    double threshold_;
+    bool absolute_;
+    bool se3_;
+};
+
+void finish(const ob::SpaceInformationPtr& si, double resolution) {
+    si->setStateValidityCheckingResolution(resolution);
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+    si->setup();
+}
+
+}  // namespace
+
+bool tunnelFree(const TunnelSpec& spec, double x, double y) {
+    const double ay = std::abs(y);
+    const bool inBar = std::abs(x) <= spec.barLength / 2 && ay >= spec.width / 2 && ay <= spec.width / 2 + spec.barThickness;
+    return !inBar;
+}
+
+AnalyticProblem makeTunnel(const TunnelSpec& spec) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(-spec.bound, spec.bound);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([spec](const ob::State* s) {
+        const double* v = translation(s);
+        return tunnelFree(spec, v[0], v[1]);
+    });
+    // Longest unchecked step 0.1 (bars are 2 thick).
+    finish(si, 0.1 / space->getMaximumExtent());
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    start[0] = 0.0;
+    start[1] = 0.0;
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<ThresholdGoal>(si, 0, spec.barLength / 2 + 2.0, true));
+    return {"tunnel_" + std::to_string(static_cast<int>(spec.width)), si, pdef};
+}
+
+AnalyticProblem makeTunnel(double width) {
+    TunnelSpec spec;
+    spec.width = width;
+    return makeTunnel(spec);
+}
+
+bool boreFree(const BoreSpec& spec, double x, double y, double z) {
+    if (z >= spec.depth) return true;
+    if (z < 0.0) return false;
+    return x * x + y * y <= spec.clearance * spec.clearance;
+}
+
+namespace {
+template <class Space>
+AnalyticProblem boreProblem(const BoreSpec& spec, std::shared_ptr<Space> space, const std::string& name) {
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    constexpr bool kSe3 = std::is_same_v<Space, ob::SE3StateSpace>;
+    si->setStateValidityChecker([spec](const ob::State* s) {
+        const double* v = translation<kSe3>(s);
+        return boreFree(spec, v[0], v[1], v[2]);
+    });
+    // OMPL applies the fraction to each subspace's own extent: use the translation box diagonal.
+    const double diagonal = std::sqrt(8.0 * spec.lateralBound * spec.lateralBound +
+                                      (spec.zHigh - spec.zLow) * (spec.zHigh - spec.zLow));
+    finish(si, spec.stepFraction * spec.clearance / diagonal);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    start = std::vector<double>(space->getDimension(), 0.0);
+    if constexpr (kSe3) start->template as<ob::SE3StateSpace::StateType>()->rotation().setIdentity();
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<ThresholdGoal>(si, 2, spec.depth, false));
+    return {name, si, pdef};
+}
+
+ob::RealVectorBounds boreBounds(const BoreSpec& spec) {
+    ob::RealVectorBounds b(3);
+    b.setLow(0, -spec.lateralBound);
+    b.setHigh(0, spec.lateralBound);
+    b.setLow(1, -spec.lateralBound);
+    b.setHigh(1, spec.lateralBound);
+    b.setLow(2, spec.zLow);
+    b.setHigh(2, spec.zHigh);
+    return b;
+}
+}  // namespace
+
+AnalyticProblem makeBore(const BoreSpec& spec) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(boreBounds(spec));
+    return boreProblem(spec, space, "bore_r3");
+}
+
+AnalyticProblem makeBoreSE3(const BoreSpec& spec) {
+    auto space = std::make_shared<ob::SE3StateSpace>();
+    space->setBounds(boreBounds(spec));
+    return boreProblem(spec, space, "bore_se3");
+}
+
+AnalyticProblem makeFreeBox(unsigned int dimension) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    space->setBounds(-10.0, 10.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    finish(si, 0.01);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    start = std::vector<double>(dimension, 0.0);
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<ThresholdGoal>(si, 0, 9.0, false));
+    return {"free_" + std::to_string(dimension), si, pdef};
+}
+
+}  // namespace unbolt::planners::test

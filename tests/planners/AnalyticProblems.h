@@ -1,0 +1,59 @@
+#pragma once
+
+// Small analytic OMPL problems for the planners/ tests: plain validity checkers, no
+// Bullet, no core. Each builder returns a fully set-up SpaceInformation and
+// ProblemDefinition (start + goal); call unbolt::planners::test::seed() first.
+
+#include <cstdint>
+#include <string>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+namespace unbolt::planners::test {
+
+struct AnalyticProblem {
+    std::string name;
+    ompl::base::SpaceInformationPtr si;
+    ompl::base::ProblemDefinitionPtr pdef;
+};
+
+/// ompl::RNG::setSeed without OMPL's "already started" error message.
+void seed(std::uint_fast32_t value);
+
+/// The paper's 2-D tunnel: a point robot at the origin between two horizontal bars
+/// (|x| <= barLength/2, width/2 <= |y| <= width/2 + barThickness) in [-bound, bound]^2.
+/// Goal: past either end of the bars, |x| >= barLength/2 + 2.
+struct TunnelSpec {
+    double width{5.0};
+    double barLength{60.0};  // longer than the paper-scale r0 = 25 probe, so that probe ends between the bars
+    double barThickness{2.0};
+    double bound{40.0};
+};
+bool tunnelFree(const TunnelSpec& spec, double x, double y);
+AnalyticProblem makeTunnel(const TunnelSpec& spec);
+AnalyticProblem makeTunnel(double width);
+
+/// Analytic peg-in-bore (millimetres): translation of a peg in a blind bore of length
+/// `depth` with radial clearance `clearance`. State = peg displacement from its inserted
+/// pose. Valid iff z >= depth (fully out, free), or 0 <= z < depth and the radial offset
+/// is <= clearance; z < 0 pushes into the block. Goal: z >= depth (peg fully out).
+struct BoreSpec {
+    double clearance{0.05};
+    double depth{30.0};
+    double lateralBound{20.0};
+    double zLow{-10.0};
+    double zHigh{60.0};
+    /// Longest unchecked motion step as a fraction of the clearance.
+    double stepFraction{0.2};
+};
+bool boreFree(const BoreSpec& spec, double x, double y, double z);
+/// Translation-only R^3 version.
+AnalyticProblem makeBore(const BoreSpec& spec = BoreSpec{});
+/// SE(3) version: the same translation validity, rotation free (a point peg).
+AnalyticProblem makeBoreSE3(const BoreSpec& spec = BoreSpec{});
+
+/// Free R^N box [-10, 10]^N, goal = the far corner region x_0 >= 9.
+AnalyticProblem makeFreeBox(unsigned int dimension);
+
+}  // namespace unbolt::planners::test

@@ -1,0 +1,11 @@
+# planners/ tests: OMPL problems defined by plain validity checkers (no Bullet, no core).
+add_library(unbolt_planners_test_problems STATIC AnalyticProblems.cpp)
+target_link_libraries(unbolt_planners_test_problems PUBLIC unbolt::planners)
+target_include_directories(unbolt_planners_test_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+unbolt_add_test(test_planners_translation_view SOURCES TestTranslationView.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_sphere_sampler SOURCES TestSphereSampler.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_scale_search SOURCES TestScaleSearch.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_pca_cylinder SOURCES TestPcaCylinderSampler.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_sw_ucb SOURCES TestSlidingWindowUcb.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_mabrrt SOURCES TestMabRrt.cpp LIBS unbolt_planners_test_problems)

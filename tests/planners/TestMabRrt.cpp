@@ -1,0 +1,340 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "AnalyticProblems.h"
+#include "planners/MabRrt.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace test = unbolt::planners::test;
+using unbolt::planners::MabRrt;
+
+namespace {
+
+struct Quiet : ::testing::Environment {
+    void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+};
+const auto* const kQuiet = ::testing::AddGlobalTestEnvironment(new Quiet);
+
+using Builder = test::AnalyticProblem (*)();
+
+std::shared_ptr<MabRrt> makePlanner(const test::AnalyticProblem& p) {
+    auto planner = std::make_shared<MabRrt>(p.si);
+    planner->setProblemDefinition(p.pdef);
+    planner->setup();
+    return planner;
+}
+
+// Solves, then checks the path: starts at the start, ends in the goal, every motion valid.
+void expectSolves(const test::AnalyticProblem& p, std::uint_fast32_t seed, double budget = 10.0) {
+    SCOPED_TRACE(p.name + " seed " + std::to_string(seed));
+    auto planner = makePlanner(p);
+    const auto status = planner->solve(budget);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(p.pdef->hasExactSolution());
+    auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+    ASSERT_GE(path->getStateCount(), 2u);
+    EXPECT_TRUE(p.si->equalStates(path->getState(0), p.pdef->getStartState(0)));
+    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(path->getStates().back()));
+    for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+        ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1))) << "segment " << i;
+}
+
+std::vector<double> vertexCoordinates(const test::AnalyticProblem& p, const MabRrt& planner) {
+    ob::PlannerData data(p.si);
+    planner.getPlannerData(data);
+    std::vector<double> out;
+    std::vector<double> reals;
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+        p.si->getStateSpace()->copyToReals(reals, data.getVertex(i).getState());
+        out.insert(out.end(), reals.begin(), reals.end());
+    }
+    return out;
+}
+
+// The bore with the goal moved out of reach (z >= 1000): the planner can only time out.
+test::AnalyticProblem unreachableBore() {
+    auto p = test::makeBore();
+    class Never : public ob::GoalRegion {
+    public:
+        using ob::GoalRegion::GoalRegion;
+        double distanceGoal(const ob::State*) const override { return 1.0; }
+    };
+    p.pdef->setGoal(std::make_shared<Never>(p.si));
+    return p;
+}
+
+}  // namespace
+
+TEST(MabRrt, SolvesTheThreeTunnels) {
+    for (double width : {5.0, 10.0, 15.0})
+        for (std::uint_fast32_t seed = 1; seed <= 10; ++seed) {
+            test::seed(seed);
+            expectSolves(test::makeTunnel(width), seed);
+        }
+}
+
+TEST(MabRrt, SolvesTheAnalyticBore) {
+    for (std::uint_fast32_t seed = 1; seed <= 10; ++seed) {
+        test::seed(100 + seed);
+        expectSolves(test::makeBore(), seed);
+    }
+}
+
+TEST(MabRrt, SolvesTheAnalyticBoreInSE3) {
+    for (std::uint_fast32_t seed = 1; seed <= 5; ++seed) {
+        test::seed(200 + seed);
+        auto p = test::makeBoreSE3();
+        expectSolves(p, seed);
+    }
+}
+
+TEST(MabRrt, BoreSearchFindsTheClearanceScaleAndTheBoreAxis) {
+    test::seed(300);
+    auto p = test::makeBore();
+    auto planner = makePlanner(p);
+    ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_DOUBLE_EQ(planner->sceneScaleInUse(), 70.0);  // largest side of [-20,20]^2 x [-10,60]
+    const auto& search = planner->scaleSearchResult();
+    EXPECT_TRUE(search.converged);
+    EXPECT_DOUBLE_EQ(search.history.front().radius, 7.0);  // r0 = 0.1 L
+    EXPECT_LT(search.radius, 0.2);
+    EXPECT_GT(planner->rStar(), search.radius);  // r* grew along the bore
+    EXPECT_GT(planner->axis()[2], 0.99);         // +z: out of the bore
+    // The escape came from the pc-positive arm; pc-negative pushes into the block and never succeeds.
+    EXPECT_GT(planner->armValid()[MabRrt::kPcPositive], 0u);
+    EXPECT_EQ(planner->armValid()[MabRrt::kPcNegative], 0u);
+}
+
+TEST(MabRrt, SameSeedSameTree) {
+    for (Builder build : {+[] { return test::makeBore(); }, +[] { return test::makeTunnel(10.0); }}) {
+        test::seed(42);
+        auto a = build();
+        auto pa = makePlanner(a);
+        pa->solve(10.0);
+        const auto first = vertexCoordinates(a, *pa);
+        test::seed(42);
+        auto b = build();
+        auto pb = makePlanner(b);
+        pb->solve(10.0);
+        const auto second = vertexCoordinates(b, *pb);
+        ASSERT_GT(first.size(), 3u);
+        EXPECT_EQ(first, second);
+        EXPECT_EQ(pa->iterations(), pb->iterations());
+    }
+}
+
+TEST(MabRrt, BurnInSamplesAreChildrenOfTheStart) {
+    test::seed(43);
+    auto p = unreachableBore();
+    auto planner = makePlanner(p);
+    planner->solve(0.05);
+    ob::PlannerData data(p.si);
+    planner->getPlannerData(data);
+    ASSERT_EQ(data.numStartVertices(), 1u);
+    const unsigned int start = data.getStartIndex(0);
+    std::size_t burnIn = 0;
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+        if (data.getVertex(i).getTag() != MabRrt::kTagBurnIn) continue;
+        ++burnIn;
+        EXPECT_TRUE(data.edgeExists(start, i));
+    }
+    EXPECT_EQ(burnIn, planner->scaleSearchResult().validPoints.size());
+    EXPECT_GT(burnIn, 0u);
+}
+
+TEST(MabRrt, ClearThenSolveAgain) {
+    test::seed(44);
+    auto p = test::makeTunnel(5.0);
+    auto planner = makePlanner(p);
+    ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    planner->clear();
+    EXPECT_EQ(planner->treeSize(), 0u);
+    EXPECT_EQ(planner->iterations(), 0u);
+    EXPECT_FALSE(planner->initialised());
+    p.pdef->clearSolutionPaths();
+    ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(planner->initialised());
+    EXPECT_TRUE(p.pdef->hasExactSolution());
+}
+
+TEST(MabRrt, RepeatedSolveContinuesTheTree) {
+    test::seed(45);
+    auto p = unreachableBore();
+    auto planner = makePlanner(p);
+    EXPECT_EQ(planner->solve(0.1), ob::PlannerStatus::TIMEOUT);
+    const std::size_t nodes = planner->treeSize();
+    const std::size_t iters = planner->iterations();
+    const auto steps = planner->scaleSearchResult().history.size();
+    ASSERT_GT(iters, 0u);
+    EXPECT_EQ(planner->solve(0.1), ob::PlannerStatus::TIMEOUT);
+    EXPECT_GT(planner->iterations(), iters);
+    EXPECT_GE(planner->treeSize(), nodes);
+    EXPECT_EQ(planner->scaleSearchResult().history.size(), steps);  // the scale search ran once
+    EXPECT_FALSE(p.pdef->hasSolution());
+}
+
+TEST(MabRrt, TinyBudgetReturnsPromptlyWithoutSolution) {
+    test::seed(46);
+    auto p = test::makeBore();
+    auto planner = makePlanner(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto status = planner->solve(1e-5);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(p.pdef->hasSolution());
+    EXPECT_LT(elapsed, 0.5);
+    // An already-expired condition also returns at once, then a real budget still solves.
+    EXPECT_EQ(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST(MabRrt, TimesOutOnAnUnreachableGoal) {
+    test::seed(47);
+    auto p = unreachableBore();
+    auto planner = makePlanner(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(planner->solve(0.3), ob::PlannerStatus::TIMEOUT);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(elapsed, 1.5);
+    EXPECT_GT(planner->treeSize(), 1u);
+}
+
+TEST(MabRrt, InvalidStartIsReported) {
+    test::seed(48);
+    auto p = test::makeBore();
+    p.pdef->clearStartStates();
+    ob::ScopedState<> inside(p.si->getStateSpace());
+    inside = std::vector<double>{1.0, 0.0, 10.0};  // 1 mm off-axis inside the bore: collides
+    p.pdef->addStartState(inside);
+    auto planner = makePlanner(p);
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::INVALID_START);
+}
+
+TEST(MabRrt, StartAlreadyInTheGoal) {
+    test::seed(49);
+    auto p = test::makeBore();
+    p.pdef->clearStartStates();
+    ob::ScopedState<> out(p.si->getStateSpace());
+    out = std::vector<double>{0.0, 0.0, 40.0};
+    p.pdef->addStartState(out);
+    auto planner = makePlanner(p);
+    EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST(MabRrt, DeclaresThePaperParametersWithTheirDefaults) {
+    auto p = test::makeTunnel(5.0);
+    MabRrt planner(p.si);
+    auto& params = planner.params();
+    auto value = [&](const std::string& name) { return std::stod(params[name].getValue()); };
+    EXPECT_NEAR(value("fibo_jitter"), M_PI / 8, 1e-9);
+    EXPECT_NEAR(value("r0_fraction"), 0.1, 1e-12);
+    EXPECT_NEAR(value("rmin_fraction"), 1e-7, 1e-15);
+    EXPECT_NEAR(value("rmax_fraction"), 2.5, 1e-12);
+    EXPECT_EQ(value("batch_size"), 64);
+    EXPECT_NEAR(value("growth"), std::exp(0.7), 1e-6);
+    EXPECT_NEAR(value("shrink"), std::exp(0.9), 1e-6);
+    EXPECT_EQ(value("max_steps"), 50);
+    EXPECT_NEAR(value("alpha_min"), 0.1, 1e-12);
+    EXPECT_NEAR(value("alpha_max"), 0.5, 1e-12);
+    EXPECT_EQ(value("window"), 256);
+    EXPECT_NEAR(value("beta"), std::sqrt(2.0), 1e-6);
+    EXPECT_NEAR(value("reward_uniform"), 1e8, 1e-3);
+    EXPECT_NEAR(value("reward_pca"), 5.0, 1e-12);
+    for (const char* name : {"delta", "range", "goal_bias", "scene_scale", "cylinder_radius_quantile",
+                             "cylinder_radius_floor", "trace"})
+        EXPECT_TRUE(params.hasParam(name)) << name;
+    EXPECT_TRUE(planner.params().setParam("window", "64"));
+    EXPECT_EQ(planner.getWindow(), 64u);
+}
+
+TEST(MabRrt, TraceRecordsEveryIterationAndWritesCsv) {
+    test::seed(50);
+    auto p = test::makeTunnel(5.0);
+    auto planner = makePlanner(p);
+    planner->setTrace(true);
+    ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto& rows = planner->trace().rows();
+    ASSERT_EQ(rows.size(), planner->iterations());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(rows[i].iteration, i + 1);
+        EXPECT_EQ(rows[i].scores.size(), 3u);
+        EXPECT_EQ(rows[i].axis.size(), 2u);
+        if (!rows[i].valid) {
+            EXPECT_EQ(rows[i].reward, 0.0);
+        }
+        // The chosen arm had the best score (lowest index on ties).
+        for (std::size_t b = 0; b < 3; ++b) EXPECT_LE(rows[i].scores[b], rows[i].scores[static_cast<std::size_t>(rows[i].arm)]);
+    }
+    const std::string path = ::testing::TempDir() + "mabrrt_trace.csv";
+    planner->trace().writeCsv(path);
+    std::ifstream in(path);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header, "iteration,arm,arm_name,valid,reward,score_0,score_1,score_2,r_star,axis_0,axis_1");
+    std::size_t lines = 0;
+    for (std::string line; std::getline(in, line);) ++lines;
+    EXPECT_EQ(lines, rows.size());
+    std::remove(path.c_str());
+    EXPECT_THROW(planner->trace().writeCsv("/nonexistent-dir/x.csv"), std::runtime_error);
+
+    planner->clear();
+    planner->setTrace(false);
+    p.pdef->clearSolutionPaths();
+    planner->solve(10.0);
+    EXPECT_TRUE(planner->trace().empty());
+}
+
+TEST(MabRrt, SceneScaleIsUnitInvariant) {
+    // The bore in millimetres and the same bore in metres: same seed, same decisions.
+    test::BoreSpec mm;
+    test::BoreSpec m = mm;
+    const double k = 1e-3;
+    m.clearance *= k;
+    m.depth *= k;
+    m.lateralBound *= k;
+    m.zLow *= k;
+    m.zHigh *= k;
+    test::seed(51);
+    auto a = test::makeBore(mm);
+    auto pa = makePlanner(a);
+    ASSERT_EQ(pa->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    test::seed(51);
+    auto b = test::makeBore(m);
+    auto pb = makePlanner(b);
+    ASSERT_EQ(pb->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(pb->scaleSearchResult().radius, k * pa->scaleSearchResult().radius, 1e-9 * k);
+    EXPECT_EQ(pa->scaleSearchResult().history.size(), pb->scaleSearchResult().history.size());
+}
+
+TEST(MabRrt, SpaceWithoutTranslationFallsBackToUniformRrt) {
+    test::seed(52);
+    auto space = std::make_shared<ob::SO2StateSpace>();
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
+    start->value = 0.0;
+    goal->value = 3.0;
+    pdef->setStartAndGoalStates(start, goal, 0.05);
+    auto planner = std::make_shared<MabRrt>(si);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    EXPECT_EQ(planner->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->armPulls()[MabRrt::kPcPositive], 0u);
+}
