@@ -43,7 +43,7 @@ public:
           threshold_(threshold),
           absolute_(absolute),
           se3_(dynamic_cast<const ob::SE3StateSpace*>(si->getStateSpace().get()) != nullptr) {
-        setThreshold(0.0);
+        setThreshold(1e-12);  // GoalRegion::isSatisfied tests distance < threshold (strict)
     }
     double distanceGoal(const ob::State* st) const override {
         const double v = (se3_ ? translation<true>(st) : translation<false>(st))[coord_];

@@ -241,21 +241,32 @@ TEST(MabRrt, DeclaresThePaperParametersWithTheirDefaults) {
     MabRrt planner(p.si);
     auto& params = planner.params();
     auto value = [&](const std::string& name) { return std::stod(params[name].getValue()); };
-    EXPECT_NEAR(value("fibo_jitter"), M_PI / 8, 1e-9);
-    EXPECT_NEAR(value("r0_fraction"), 0.1, 1e-12);
-    EXPECT_NEAR(value("rmin_fraction"), 1e-7, 1e-15);
-    EXPECT_NEAR(value("rmax_fraction"), 2.5, 1e-12);
-    EXPECT_EQ(value("batch_size"), 64);
-    EXPECT_NEAR(value("growth"), std::exp(0.7), 1e-6);
-    EXPECT_NEAR(value("shrink"), std::exp(0.9), 1e-6);
-    EXPECT_EQ(value("max_steps"), 50);
-    EXPECT_NEAR(value("alpha_min"), 0.1, 1e-12);
-    EXPECT_NEAR(value("alpha_max"), 0.5, 1e-12);
-    EXPECT_EQ(value("window"), 256);
-    EXPECT_NEAR(value("beta"), std::sqrt(2.0), 1e-6);
-    EXPECT_NEAR(value("reward_uniform"), 1e8, 1e-3);
-    EXPECT_NEAR(value("reward_pca"), 5.0, 1e-12);
-    for (const char* name : {"delta", "range", "goal_bias", "scene_scale", "cylinder_radius_quantile",
+    // OMPL prints parameter values with 6 significant digits: compare relatively.
+    auto near = [&](const std::string& name, double expected) {
+        EXPECT_NEAR(value(name), expected, 1e-5 * std::abs(expected)) << name;
+    };
+    near("fibo_jitter", M_PI / 8);
+    near("r0_fraction", 0.1);
+    near("rmin_fraction", 1e-7);
+    near("rmax_fraction", 2.5);
+    near("batch_size", 64);
+    near("growth", std::exp(0.7));
+    near("shrink", std::exp(0.9));
+    near("max_steps", 50);
+    near("alpha_min", 0.1);
+    near("alpha_max", 0.5);
+    near("window", 256);
+    near("beta", std::sqrt(2.0));
+    near("reward_uniform", 1e8);
+    near("reward_pca", 5.0);
+    near("delta", 1.0);
+    near("burn_in_min_samples", 64);
+    near("pca_isotropy_ratio", 1.5);
+    EXPECT_DOUBLE_EQ(planner.getGrowth(), std::exp(0.7));
+    EXPECT_DOUBLE_EQ(planner.getShrink(), std::exp(0.9));
+    EXPECT_DOUBLE_EQ(planner.getBeta(), std::sqrt(2.0));
+    EXPECT_DOUBLE_EQ(planner.getFiboJitter(), M_PI / 8);
+    for (const char* name : {"range", "goal_bias", "scene_scale", "cylinder_radius_quantile",
                              "cylinder_radius_floor", "trace"})
         EXPECT_TRUE(params.hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("window", "64"));
