@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(unbolt VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(UNBOLT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(UNBOLT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(UNBOLT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(UNBOLT_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ompl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# OMPL's CMake config exports variables, not targets: wrap it once.
+add_library(unbolt_ompl INTERFACE)
+target_include_directories(unbolt_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(unbolt_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
+add_library(unbolt::ompl ALIAS unbolt_ompl)
+
+# Bullet in double precision, plus the extras (HACD) built for it.
+add_library(unbolt_bullet INTERFACE)
+target_link_libraries(unbolt_bullet INTERFACE PkgConfig::BULLET)
+target_compile_definitions(unbolt_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
+add_library(unbolt::bullet ALIAS unbolt_bullet)
+
+add_subdirectory(core)
+add_subdirectory(planners)
+add_subdirectory(assets)
+add_subdirectory(sim)
+add_subdirectory(baselines)
+add_subdirectory(tools)
+
+if(UNBOLT_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+endif()
+if(UNBOLT_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()

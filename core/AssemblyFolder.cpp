@@ -1,0 +1,214 @@
+#include "core/AssemblyFolder.h"
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/AtomicFile.h"
+#include "core/CollisionChecker.h"
+#include "core/Errors.h"
+#include "core/MeshIO.h"
+#include "core/TriangleOverlap.h"
+
+namespace unbolt {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string applyScenarioJson(const std::string& text, const std::string& where, Scene& scene) {
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw InputError(where, std::string("is not valid JSON: ") + e.what(), "fix the syntax");
+    }
+    if (!doc.is_object()) throw InputError(where, "must hold a JSON object", "write {\"units\": \"mm\", ...}");
+    static const std::map<std::string, json::value_t> known = {
+        {"name", json::value_t::string},     {"units", json::value_t::string},
+        {"moving", json::value_t::string},   {"rotation", json::value_t::boolean},
+        {"description", json::value_t::string}, {"penetration_tolerance", json::value_t::number_float}};
+    std::string moving;
+    for (const auto& [key, value] : doc.items()) {
+        auto it = known.find(key);
+        if (it == known.end()) {
+            std::string names;
+            for (const auto& [k, t] : known) names += (names.empty() ? "" : ", ") + k;
+            throw InputError(where, "unknown key \"" + key + "\"", "known keys: " + names);
+        }
+        const bool numberWanted = it->second == json::value_t::number_float;
+        const bool ok = numberWanted ? value.is_number() : value.type() == it->second;
+        if (!ok) {
+            const char* wanted = numberWanted ? "a number" : it->second == json::value_t::boolean ? "true or false" : "a string";
+            throw InputError(where, "key \"" + key + "\" must be " + wanted + ", got " + value.dump());
+        }
+    }
+    if (doc.contains("name")) scene.name = doc["name"].get<std::string>();
+    if (doc.contains("units")) scene.units = doc["units"].get<std::string>();
+    if (doc.contains("rotation")) scene.rotationAllowed = doc["rotation"].get<bool>();
+    if (doc.contains("moving")) moving = doc["moving"].get<std::string>();
+    if (doc.contains("penetration_tolerance")) {
+        const double tol = doc["penetration_tolerance"].get<double>();
+        if (!(tol > 0) || !std::isfinite(tol))
+            throw InputError(where, "penetration_tolerance must be > 0, got " + doc["penetration_tolerance"].dump(),
+                             "use a small positive length in the scene's units, or remove the key");
+        scene.penetrationTolerance = tol;
+    }
+    return moving;
+}
+
+namespace {
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file.string(), "cannot open for reading", "check permissions");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Numbered mesh files of the folder: index -> path. Two files with one index are an error.
+std::map<int, fs::path> numberedMeshes(const fs::path& folder) {
+    std::map<int, fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        if (!entry.is_regular_file()) continue;
+        const std::string stem = entry.path().stem().string();
+        if (stem.empty() || stem.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (!isMeshFileExtension(entry.path().extension().string())) continue;
+        const int index = std::stoi(stem);
+        auto [it, inserted] = files.emplace(index, entry.path());
+        if (!inserted)
+            throw InputError(folder.string(),
+                             "two files for part " + stem + ": " + it->second.filename().string() + " and " +
+                                 entry.path().filename().string(),
+                             "keep one file per part number");
+    }
+    return files;
+}
+
+Part loadPart(const fs::path& file, const LoadOptions& options, const fs::path& cacheDir) {
+    Part part;
+    part.name = file.filename().string();
+    part.source = file.string();
+    const auto objects = loadMeshObjects(file);
+    DecompositionSettings settings = options.decomposition;
+    settings.cacheDir = cacheDir;
+    for (const Mesh& raw : objects) {
+        const double extent = raw.bounds().largestExtent();
+        Mesh object = weldVertices(raw, 1e-9 * std::max(extent, 1e-300));
+        validateClosedMesh(object, part.source);
+        PieceSet set = convexPieces(object, settings, part.source);
+        part.decomposed = part.decomposed || set.decomposed;
+        part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());
+        part.mesh.append(object);
+    }
+    return part;
+}
+
+fs::path usableCacheDir(const fs::path& folder, bool wanted) {
+    if (!wanted) return {};
+    const fs::path dir = folder / ".unbolt-cache";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || ::access(dir.c_str(), W_OK) != 0) return {};
+    return dir;
+}
+
+/// A decomposition must not close a gap: pieces colliding at the start while triangles do not is an error.
+void checkDecomposition(const Scene& scene) {
+    bool anyDecomposed = false;
+    for (const auto& p : scene.parts) anyDecomposed = anyDecomposed || p.decomposed;
+    if (!anyDecomposed) return;
+    const double tol = scene.penetrationTolerance.value_or(1e-3 * scene.scale());
+    CollisionChecker checker(std::make_shared<Scene>(scene), tol);
+    const double pieceDepth = checker.penetrationDepth(Pose{});
+    if (pieceDepth <= tol) return;
+    Mesh fixed;
+    for (std::size_t i = 1; i < scene.parts.size(); ++i) fixed.append(scene.parts[i].mesh);
+    const double triangleDepth = triangleOverlapDepth(scene.moving().mesh, fixed);
+    if (triangleDepth > tol) return;  // the meshes themselves overlap: a penetrating start, reported later
+    std::string names;
+    for (const auto& p : scene.parts)
+        if (p.decomposed) names += (names.empty() ? "" : ", ") + p.source;
+    std::ostringstream what;
+    what << "the convex decomposition closes a gap: its pieces penetrate " << pieceDepth
+         << " at the assembled pose although the triangle meshes do not touch (decomposed: " << names << ")";
+    throw InputError(names, what.str(),
+                     "lower the HACD concavity (--hacd-concavity), or supply the part as convex pieces "
+                     "(one OBJ object per piece)");
+}
+
+}  // namespace
+
+std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& options) {
+    const std::string where = folder.string();
+    std::error_code ec;
+    if (!fs::exists(folder, ec)) throw InputError(where, "assembly folder does not exist", "check the path");
+    if (!fs::is_directory(folder, ec))
+        throw InputError(where, "is not a folder", "pass the folder holding 0.obj and 1.obj");
+    auto scene = std::make_shared<Scene>();
+    scene->name = fs::absolute(folder).lexically_normal().filename().string();
+    if (scene->name.empty()) scene->name = fs::absolute(folder).lexically_normal().parent_path().filename().string();
+    std::string movingName;
+    const fs::path jsonFile = folder / "scenario.json";
+    if (fs::exists(jsonFile, ec)) movingName = applyScenarioJson(readText(jsonFile), jsonFile.string(), *scene);
+
+    std::map<int, fs::path> files = numberedMeshes(folder);
+    if (files.empty())
+        throw InputError(where, "holds no part meshes (expected 0.obj moving, 1.obj fixed, ...)",
+                         "put the parts in assembled pose as 0.<ext>, 1.<ext>, ... (any format assimp reads)");
+    int expected = 0;
+    for (const auto& [index, path] : files) {
+        if (index != expected)
+            throw InputError(where, "part " + std::to_string(expected) + " is missing (found " +
+                                        path.filename().string() + ")",
+                             "number the parts 0, 1, 2, ... without gaps");
+        ++expected;
+    }
+    if (files.size() < 2)
+        throw InputError(where, "has no fixed part (only " + files.begin()->second.filename().string() + ")",
+                         "add 1.obj, the part the moving one is extracted from");
+
+    std::vector<fs::path> order;
+    for (const auto& [index, path] : files) order.push_back(path);
+    if (!movingName.empty()) {
+        auto it = std::find_if(order.begin(), order.end(), [&](const fs::path& p) { return p.filename() == movingName; });
+        if (it == order.end())
+            throw InputError(jsonFile.string(), "\"moving\" names " + movingName + ", which is not a part file here",
+                             "name one of the numbered mesh files");
+        std::rotate(order.begin(), it, it + 1);
+    }
+    const fs::path cacheDir = usableCacheDir(folder, options.cacheNextToMesh);
+    for (const auto& path : order) {
+        spdlog::debug("loading {}", path.string());
+        scene->parts.push_back(loadPart(path, options, cacheDir));
+    }
+    scene->validate();
+    checkDecomposition(*scene);
+    return scene;
+}
+
+void exportAssembly(const Scene& scene, const fs::path& folder) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw InputError(folder.string(), "cannot create folder: " + ec.message());
+    for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+        std::vector<Mesh> objects;
+        for (const auto& piece : scene.parts[i].pieces) objects.push_back(piece.toMesh());
+        writeObj(objects, folder / (std::to_string(i) + ".obj"));
+    }
+    json doc;
+    doc["name"] = scene.name;
+    doc["units"] = scene.units;
+    doc["moving"] = "0.obj";
+    doc["rotation"] = scene.rotationAllowed;
+    if (scene.penetrationTolerance) doc["penetration_tolerance"] = *scene.penetrationTolerance;
+    writeFileAtomic(folder / "scenario.json", doc.dump(2) + "\n");
+}
+
+}  // namespace unbolt

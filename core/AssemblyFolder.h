@@ -1,0 +1,32 @@
+#pragma once
+// The Assemble-Them-All folder layout: 0.<ext> moves, 1.<ext>, 2.<ext>, ... are fixed, all in
+// assembled pose, optional scenario.json.
+#include <filesystem>
+#include <memory>
+
+#include "core/Decomposition.h"
+#include "core/Scene.h"
+
+namespace unbolt {
+
+struct LoadOptions {
+    DecompositionSettings decomposition;
+    /// Cache decompositions in <folder>/.unbolt-cache (falls back to no cache when not writable).
+    bool cacheNextToMesh = true;
+};
+
+/// Loads an assembly folder. Throws InputError (naming the file and what to do) for a missing folder,
+/// a missing or ambiguous part, an unreadable, empty, non-finite or open mesh, a bad scenario.json, or a
+/// decomposition that makes the start collide although the triangle meshes do not.
+std::shared_ptr<Scene> loadAssembly(const std::filesystem::path& folder, const LoadOptions& options = {});
+
+/// Writes a scene in the folder layout: one OBJ per part (each convex piece its own object, so loading
+/// it back gives the same pieces) and scenario.json. Creates the folder.
+void exportAssembly(const Scene& scene, const std::filesystem::path& folder);
+
+/// Parses scenario.json text into `scene` (name, units, moving, rotation, penetration_tolerance,
+/// description). Unknown keys and wrong types throw InputError naming `where`. Returns the "moving" file
+/// name if given (empty otherwise).
+std::string applyScenarioJson(const std::string& text, const std::string& where, Scene& scene);
+
+}  // namespace unbolt

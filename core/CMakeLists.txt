@@ -1,0 +1,22 @@
+# unbolt::core — scene model, mesh I/O, convex pieces, Bullet collision, OMPL problem setup.
+add_library(unbolt_core
+    AssemblyFolder.cpp
+    AtomicFile.cpp
+    CollisionChecker.cpp
+    ConvexPiece.cpp
+    Decomposition.cpp
+    DisassembledGoal.cpp
+    Mesh.cpp
+    MeshIO.cpp
+    MeshQueries.cpp
+    MotionValidator.cpp
+    PathCheck.cpp
+    Problem.cpp
+    Scene.cpp
+    TriangleOverlap.cpp
+)
+add_library(unbolt::core ALIAS unbolt_core)
+target_include_directories(unbolt_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(unbolt_core
+    PUBLIC unbolt::ompl Eigen3::Eigen Threads::Threads
+    PRIVATE unbolt::bullet HACD-float64 assimp::assimp spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -1,0 +1,121 @@
+#include "core/CollisionChecker.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include "core/BulletShapes.h"
+#include "core/Errors.h"
+
+namespace unbolt {
+
+using detail::makeHullShape;
+using detail::toBt;
+
+struct CollisionChecker::Impl {
+    std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
+    std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
+    btDbvt fixedTree;                                        // leaves carry the index into `fixed`
+    Eigen::Vector3d center;
+    btTransform identity = btTransform::getIdentity();
+
+    ~Impl() { fixedTree.clear(); }
+
+    /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow`.
+    /// `visit(movingShape, fixedShape)` returns false to stop early. Returns false if stopped.
+    template <typename Visit>
+    bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
+        thread_local btNodeStack stack;
+        struct Collector : btDbvt::ICollide {
+            std::vector<int>* hits;
+            void Process(const btDbvtNode* leaf) override {
+                hits->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
+            }
+        };
+        thread_local std::vector<int> hits;
+        Collector collector;
+        collector.hits = &hits;
+        const btVector3 margin(grow, grow, grow);
+        for (const auto& shape : moving) {
+            btVector3 lo, hi;
+            shape->getAabb(tf, lo, hi);
+            hits.clear();
+            fixedTree.collideTVNoStackAlloc(fixedTree.m_root, btDbvtVolume::FromMM(lo - margin, hi + margin), stack,
+                                            collector);
+            for (int index : hits)
+                if (!visit(*shape, *fixed[index])) return false;
+        }
+        return true;
+    }
+};
+
+namespace {
+/// Penetration depth of a pair (0 when separated or touching).
+double pairDepth(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb) {
+    btGjkEpaSolver2::sResults result;
+    btVector3 guess = tb.getOrigin() - ta.getOrigin();
+    if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
+    if (btGjkEpaSolver2::Distance(&a, ta, &b, tb, guess, result)) return 0.0;
+    if (btGjkEpaSolver2::Penetration(&a, ta, &b, tb, guess, result, false)) return std::max(0.0, -result.distance);
+    return 0.0;  // EPA failed: the shapes only touch (degenerate contact)
+}
+}  // namespace
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance)
+    : scene_(std::move(scene)), tolerance_(penetrationTolerance), impl_(std::make_unique<Impl>()) {
+    if (!scene_) throw InputError("collision checker", "no scene given");
+    if (!(tolerance_ > 0) || !std::isfinite(tolerance_))
+        throw InputError("penetration tolerance", "must be a positive finite number, got " + std::to_string(tolerance_),
+                         "pass a value > 0 (scene units)");
+    scene_->validate();
+    impl_->center = scene_->rotationCenter();
+    for (const auto& piece : scene_->moving().pieces) impl_->moving.push_back(makeHullShape(piece.points));
+    for (std::size_t i = 1; i < scene_->parts.size(); ++i)
+        for (const auto& piece : scene_->parts[i].pieces) {
+            auto shape = makeHullShape(piece.points);
+            btVector3 lo, hi;
+            shape->getAabb(impl_->identity, lo, hi);
+            const auto index = static_cast<std::intptr_t>(impl_->fixed.size());
+            impl_->fixedTree.insert(btDbvtVolume::FromMM(lo, hi), reinterpret_cast<void*>(index));
+            impl_->fixed.push_back(std::move(shape));
+        }
+    impl_->fixedTree.optimizeTopDown();
+}
+
+CollisionChecker::~CollisionChecker() = default;
+
+bool CollisionChecker::isValid(const Pose& pose) const {
+    queries_.fetch_add(1, std::memory_order_relaxed);
+    const btTransform tf = detail::movingTransform(pose, impl_->center);
+    return impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f) {
+        return pairDepth(m, tf, f, impl_->identity) <= tolerance_;
+    });
+}
+
+double CollisionChecker::penetrationDepth(const Pose& pose) const {
+    queries_.fetch_add(1, std::memory_order_relaxed);
+    const btTransform tf = detail::movingTransform(pose, impl_->center);
+    double deepest = 0.0;
+    impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f) {
+        deepest = std::max(deepest, pairDepth(m, tf, f, impl_->identity));
+        return true;
+    });
+    return deepest;
+}
+
+double CollisionChecker::signedDistance(const Pose& pose, double searchRadius) const {
+    const btTransform tf = detail::movingTransform(pose, impl_->center);
+    double best = searchRadius;
+    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
+        btGjkEpaSolver2::sResults result;
+        btVector3 guess = impl_->identity.getOrigin() - tf.getOrigin();
+        if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
+        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl_->identity, guess, result))
+            best = std::min(best, result.distance);
+        else
+            best = std::min(best, -pairDepth(m, tf, f, impl_->identity));
+        return true;
+    });
+    return best;
+}
+
+}  // namespace unbolt

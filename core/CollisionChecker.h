@@ -1,0 +1,44 @@
+#pragma once
+// Collision queries of the moving part against the fixed parts (Bullet, double precision, margins 0).
+#include <atomic>
+#include <memory>
+
+#include "core/Scene.h"
+
+namespace unbolt {
+
+/// Thread-safe penetration queries. Fixed pieces live in an AABB tree (btDbvt); each query culls
+/// candidate piece pairs by AABB and runs GJK (and EPA on overlap) directly on each candidate pair.
+class CollisionChecker {
+public:
+    /// `penetrationTolerance` (> 0, scene units): pairs penetrating less than this count as touching.
+    CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance);
+    ~CollisionChecker();
+    CollisionChecker(const CollisionChecker&) = delete;
+    CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+    /// True when no piece pair penetrates deeper than the tolerance.
+    bool isValid(const Pose& pose) const;
+    /// Deepest penetration over all piece pairs (0 when every pair is separated or touching).
+    double penetrationDepth(const Pose& pose) const;
+    /// Smallest distance between the moving part and the fixed parts' pieces, negative on penetration
+    /// (minus the deepest depth). Only pairs whose AABBs are within `searchRadius` are examined;
+    /// returns +searchRadius when none are.
+    double signedDistance(const Pose& pose, double searchRadius) const;
+
+    double penetrationTolerance() const { return tolerance_; }
+    const Scene& scene() const { return *scene_; }
+    std::shared_ptr<const Scene> scenePtr() const { return scene_; }
+    /// Number of isValid/penetrationDepth queries answered so far (all threads).
+    std::uint64_t queryCount() const { return queries_.load(std::memory_order_relaxed); }
+
+    struct Impl;
+
+private:
+    std::shared_ptr<const Scene> scene_;
+    double tolerance_;
+    std::unique_ptr<Impl> impl_;
+    mutable std::atomic<std::uint64_t> queries_{0};
+};
+
+}  // namespace unbolt

@@ -1,0 +1,26 @@
+#pragma once
+// A convex piece of a part: the unit of collision checking.
+#include <vector>
+
+#include "core/Mesh.h"
+
+namespace unbolt {
+
+/// A convex polytope given by its vertices, with the hull's triangles for rendering and export.
+struct ConvexPiece {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<std::array<int, 3>> triangles;  ///< optional; empty when only points are known
+
+    /// Builds a piece from a closed convex mesh (its vertices and triangles).
+    static ConvexPiece fromMesh(const Mesh& mesh);
+    /// Builds a piece from points alone; the hull triangles are computed.
+    static ConvexPiece fromPoints(std::vector<Eigen::Vector3d> points);
+
+    Aabb bounds() const;
+    /// Smallest width over the hull's face normals: how thin a wall this piece is.
+    double thickness() const;
+    /// The piece as a mesh (hull triangles).
+    Mesh toMesh() const;
+};
+
+}  // namespace unbolt

@@ -1,0 +1,211 @@
+#include "core/Decomposition.h"
+
+#include <HACD/hacdHACD.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <iomanip>
+#include <sstream>
+
+#include "core/AtomicFile.h"
+#include "core/Errors.h"
+#include "core/MeshQueries.h"
+
+namespace unbolt {
+
+std::string DecompositionSettings::key() const {
+    std::ostringstream out;
+    out << std::setprecision(17) << "hacd3;c=" << concavity << ";h=" << hullTolerance << ";k=" << minClusters << ";v=" << maxVerticesPerPiece;
+    return out.str();
+}
+
+namespace {
+
+std::vector<Eigen::Vector3d> clusterPoints(const Mesh& mesh, const std::vector<int>& triangles) {
+    std::vector<Eigen::Vector3d> pts;
+    for (int t : triangles)
+        for (int k : mesh.triangles[t]) pts.push_back(mesh.vertices[k]);
+    return pts;
+}
+
+/// Largest distance by which the hull leaves the solid, probed at hull face centroids and along hull edges
+/// (pulled slightly into the hull so faces lying on the mesh surface read as inside).
+double hullExcess(const ConvexPiece& hull, const MeshQueries& queries, double pull) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : hull.points) centre += p;
+    centre /= static_cast<double>(hull.points.size());
+    double worst = 0.0;
+    auto probe = [&](Eigen::Vector3d q) {
+        const double d = (centre - q).norm();
+        if (d > pull) q += (centre - q) * (pull / d);
+        if (!queries.inside(q)) worst = std::max(worst, queries.surfaceDistance(q));
+    };
+    for (const auto& t : hull.triangles) {
+        const auto &a = hull.points[t[0]], &b = hull.points[t[1]], &c = hull.points[t[2]];
+        probe((a + b + c) / 3.0);
+        for (double w : {0.25, 0.5, 0.75}) {
+            probe(w * a + (1 - w) * b);
+            probe(w * b + (1 - w) * c);
+            probe(w * c + (1 - w) * a);
+        }
+    }
+    return worst;
+}
+
+/// A cluster whose hull leaves the solid by more than `tolerance` is split in two by the plane through
+/// its centroid normal to its longest principal axis, recursively (depth-limited).
+void refineCluster(const Mesh& mesh, const MeshQueries& queries, const std::vector<int>& triangles, double tolerance,
+                   int depth, std::vector<ConvexPiece>& out) {
+    ConvexPiece hull = ConvexPiece::fromPoints(clusterPoints(mesh, triangles));
+    if (hull.points.size() < 4) return;  // a flat cluster: its neighbours' hulls cover it
+    constexpr int kMaxDepth = 12;
+    if (triangles.size() < 2 || depth >= kMaxDepth || hullExcess(hull, queries, 0.25 * tolerance) <= tolerance) {
+        out.push_back(std::move(hull));
+        return;
+    }
+    std::vector<Eigen::Vector3d> centroids;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int t : triangles) {
+        const auto& tri = mesh.triangles[t];
+        centroids.push_back((mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0);
+        mean += centroids.back();
+    }
+    mean /= static_cast<double>(triangles.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& c : centroids) cov += (c - mean) * (c - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const Eigen::Vector3d axis = eig.eigenvectors().col(2);
+    std::vector<int> lo, hi;
+    for (std::size_t i = 0; i < triangles.size(); ++i) (axis.dot(centroids[i] - mean) < 0 ? lo : hi).push_back(triangles[i]);
+    if (lo.empty() || hi.empty()) {
+        out.push_back(std::move(hull));
+        return;
+    }
+    refineCluster(mesh, queries, lo, tolerance, depth + 1, out);
+    refineCluster(mesh, queries, hi, tolerance, depth + 1, out);
+}
+
+}  // namespace
+
+std::vector<ConvexPiece> hacdDecompose(const Mesh& component, const DecompositionSettings& settings) {
+    std::vector<HACD::Vec3<HACD::Real>> points;
+    std::vector<HACD::Vec3<long>> triangles;
+    points.reserve(component.vertices.size());
+    for (const auto& v : component.vertices) points.emplace_back(v.x(), v.y(), v.z());
+    for (const auto& t : component.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+
+    HACD::HACD hacd;
+    hacd.SetPoints(points.data());
+    hacd.SetNPoints(points.size());
+    hacd.SetTriangles(triangles.data());
+    hacd.SetNTriangles(triangles.size());
+    hacd.SetCompacityWeight(0.1);
+    hacd.SetVolumeWeight(0.0);
+    hacd.SetNClusters(static_cast<std::size_t>(settings.minClusters));
+    hacd.SetNVerticesPerCH(static_cast<std::size_t>(settings.maxVerticesPerPiece));
+    // HACD normalises the mesh to a box of side ScaleFactor; the concavity is measured there.
+    const double scale = 1000.0;
+    hacd.SetScaleFactor(scale);
+    hacd.SetConcavity(settings.concavity * scale);
+    hacd.SetAddExtraDistPoints(true);
+    hacd.SetAddNeighboursDistPoints(false);
+    hacd.SetAddFacesPoints(true);
+    hacd.Compute();
+
+    // Group triangles by HACD cluster, then refine every cluster whose hull bulges out of the solid.
+    std::map<long, std::vector<int>> clusters;
+    const long* partition = hacd.GetPartition();
+    for (std::size_t t = 0; t < component.triangles.size(); ++t) clusters[partition[t]].push_back(static_cast<int>(t));
+    const MeshQueries queries(component);
+    const double tolerance = settings.hullTolerance * component.bounds().largestExtent();
+    std::vector<ConvexPiece> pieces;
+    for (const auto& [id, triangles] : clusters) refineCluster(component, queries, triangles, tolerance, 0, pieces);
+    return pieces;
+}
+
+namespace {
+
+std::filesystem::path cacheFile(const Mesh& component, const DecompositionSettings& settings) {
+    std::ostringstream name;
+    name << std::hex << std::setw(16) << std::setfill('0') << component.hash() << "-" << std::setw(16)
+         << std::hash<std::string>{}(settings.key()) << ".pieces";
+    return settings.cacheDir / name.str();
+}
+
+bool readCache(const std::filesystem::path& file, const std::string& key, std::vector<ConvexPiece>& out) {
+    std::ifstream in(file);
+    std::string header;
+    if (!in || !std::getline(in, header) || header != key) return false;
+    std::size_t count = 0;
+    if (!(in >> count)) return false;
+    std::vector<ConvexPiece> pieces(count);
+    for (auto& piece : pieces) {
+        std::size_t np = 0, nt = 0;
+        if (!(in >> np >> nt) || np > 100000 || nt > 400000) return false;
+        piece.points.resize(np);
+        piece.triangles.resize(nt);
+        for (auto& p : piece.points)
+            if (!(in >> p.x() >> p.y() >> p.z())) return false;
+        for (auto& t : piece.triangles)
+            if (!(in >> t[0] >> t[1] >> t[2]) || t[0] < 0 || t[1] < 0 || t[2] < 0 ||
+                static_cast<std::size_t>(std::max({t[0], t[1], t[2]})) >= np)
+                return false;
+    }
+    out = std::move(pieces);
+    return true;
+}
+
+void writeCache(const std::filesystem::path& file, const std::string& key, const std::vector<ConvexPiece>& pieces) {
+    std::ostringstream out;
+    out << std::setprecision(17) << key << "\n" << pieces.size() << "\n";
+    for (const auto& piece : pieces) {
+        out << piece.points.size() << " " << piece.triangles.size() << "\n";
+        for (const auto& p : piece.points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+        for (const auto& t : piece.triangles) out << t[0] << " " << t[1] << " " << t[2] << "\n";
+    }
+    try {
+        writeFileAtomic(file, out.str());
+    } catch (const InputError&) {
+        // A read-only cache folder only costs time on the next load.
+    }
+}
+
+}  // namespace
+
+PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings, const std::string& where) {
+    PieceSet result;
+    for (const Mesh& component : connectedComponents(object)) {
+        const double extent = component.bounds().largestExtent();
+        if (countOpenEdges(component) != 0)
+            throw InputError(where, "a connected component is not watertight",
+                             "close the mesh before loading it (every edge must join exactly two triangles)");
+        if (isConvex(component, settings.convexityTolerance * extent)) {
+            result.pieces.push_back(ConvexPiece::fromMesh(component));
+            continue;
+        }
+        result.decomposed = true;
+        std::vector<ConvexPiece> pieces;
+        const bool cached = !settings.cacheDir.empty() &&
+                            readCache(cacheFile(component, settings), settings.key(), pieces);
+        if (cached) {
+            result.fromCache = true;
+        } else {
+            pieces = hacdDecompose(component, settings);
+            if (pieces.empty())
+                throw InputError(where, "convex decomposition (HACD) produced no pieces",
+                                 "check the mesh, or supply convex pieces as separate OBJ objects");
+            if (!settings.cacheDir.empty()) {
+                std::error_code ec;
+                std::filesystem::create_directories(settings.cacheDir, ec);
+                writeCache(cacheFile(component, settings), settings.key(), pieces);
+            }
+        }
+        result.pieces.insert(result.pieces.end(), pieces.begin(), pieces.end());
+    }
+    return result;
+}
+
+}  // namespace unbolt

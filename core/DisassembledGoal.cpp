@@ -1,0 +1,105 @@
+#include "core/DisassembledGoal.h"
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include "core/BulletShapes.h"
+
+namespace unbolt {
+
+struct DisassembledGoal::Hulls {
+    std::unique_ptr<btConvexHullShape> moving;
+    std::unique_ptr<btConvexHullShape> fixed;
+    Aabb fixedBox;
+    Eigen::Vector3d center;
+};
+
+namespace {
+std::vector<Eigen::Vector3d> allPoints(const Part& part) {
+    std::vector<Eigen::Vector3d> pts = part.mesh.vertices;
+    for (const auto& piece : part.pieces) pts.insert(pts.end(), piece.points.begin(), piece.points.end());
+    return pts;
+}
+}  // namespace
+
+DisassembledGoal::DisassembledGoal(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene,
+                                   PoseOf poseOf)
+    : ompl::base::GoalSampleableRegion(si), scene_(std::move(scene)), poseOf_(std::move(poseOf)),
+      hulls_(std::make_unique<Hulls>()) {
+    setThreshold(0.0);
+    hulls_->moving = detail::makeHullShape(ConvexPiece::fromPoints(allPoints(scene_->moving())).points);
+    std::vector<Eigen::Vector3d> fixedPoints;
+    for (std::size_t i = 1; i < scene_->parts.size(); ++i) {
+        auto pts = allPoints(scene_->parts[i]);
+        fixedPoints.insert(fixedPoints.end(), pts.begin(), pts.end());
+    }
+    hulls_->fixed = detail::makeHullShape(ConvexPiece::fromPoints(fixedPoints).points);
+    hulls_->fixedBox = scene_->fixedBounds();
+    hulls_->center = scene_->rotationCenter();
+}
+
+DisassembledGoal::~DisassembledGoal() = default;
+
+namespace {
+/// Hull gap (negative = penetration depth) and bounding-box nesting of the posed moving part.
+struct HullTest {
+    double gap = 0.0;
+    bool nested = false;
+};
+}  // namespace
+
+static HullTest evaluateHulls(const DisassembledGoal::Hulls& hulls, const Pose& pose) {
+    HullTest out;
+    const btTransform tf = detail::movingTransform(pose, hulls.center);
+    const btTransform id = btTransform::getIdentity();
+    btGjkEpaSolver2::sResults result;
+    const btVector3 guess = tf.getOrigin() + btVector3(1e-9, 0, 0);
+    if (btGjkEpaSolver2::Distance(hulls.moving.get(), tf, hulls.fixed.get(), id, guess, result))
+        out.gap = result.distance;
+    else if (btGjkEpaSolver2::Penetration(hulls.moving.get(), tf, hulls.fixed.get(), id, guess, result, false))
+        out.gap = std::min(result.distance, 0.0);
+    btVector3 lo, hi;
+    hulls.moving->getAabbSlow(tf, lo, hi);
+    Aabb movingBox;
+    movingBox.add(detail::toEigen(lo));
+    movingBox.add(detail::toEigen(hi));
+    out.nested = movingBox.contains(hulls.fixedBox) || hulls.fixedBox.contains(movingBox);
+    return out;
+}
+
+double DisassembledGoal::distanceGoal(const ompl::base::State* st) const {
+    const HullTest t = evaluateHulls(*hulls_, poseOf_(st));
+    return t.gap > 0 && t.nested ? 0.0 : t.gap;
+}
+
+bool DisassembledGoal::isDisassembled(const Pose& pose) const {
+    // Touching (gap within 1e-9 L) is not disassembled.
+    const HullTest t = evaluateHulls(*hulls_, pose);
+    return t.gap > 1e-9 * scene_->scale() && !t.nested;
+}
+
+bool DisassembledGoal::isSatisfied(const ompl::base::State* st) const { return isDisassembled(poseOf_(st)); }
+
+void DisassembledGoal::sampleGoal(ompl::base::State* st) const {
+    std::lock_guard<std::mutex> lock(samplerMutex_);
+    if (!sampler_) sampler_ = si_->allocStateSampler();
+    ompl::base::State* fallback = si_->allocState();
+    bool haveFallback = false;
+    for (unsigned int i = 0; i < maxAttempts_; ++i) {
+        sampler_->sampleUniform(st);
+        if (!isSatisfied(st)) continue;
+        if (si_->isValid(st)) {
+            si_->freeState(fallback);
+            return;
+        }
+        if (!haveFallback) {
+            si_->copyState(fallback, st);
+            haveFallback = true;
+        }
+    }
+    if (haveFallback) si_->copyState(st, fallback);  // a goal state, though not collision-free
+    si_->freeState(fallback);
+}
+
+unsigned int DisassembledGoal::maxSampleCount() const { return std::numeric_limits<unsigned int>::max(); }
+
+}  // namespace unbolt

@@ -1,0 +1,43 @@
+#pragma once
+// The "disassembled" goal of Assemble-Them-All as an OMPL goal region.
+#include <ompl/base/goals/GoalSampleableRegion.h>
+
+#include <functional>
+#include <memory>
+#include <mutex>
+
+#include "core/Scene.h"
+
+namespace unbolt {
+
+/// Satisfied when the convex hull of the posed moving part does not intersect the convex hull of all
+/// fixed parts, and neither part's bounding box contains the other's. Samples goal states by rejection.
+class DisassembledGoal : public ompl::base::GoalSampleableRegion {
+public:
+    using PoseOf = std::function<Pose(const ompl::base::State*)>;
+    DisassembledGoal(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene, PoseOf poseOf);
+    ~DisassembledGoal() override;
+
+    /// The test on a pose directly.
+    bool isDisassembled(const Pose& pose) const;
+    bool isSatisfied(const ompl::base::State* st) const override;
+    /// Negative hull distance when the hulls overlap (0 when separated but a box contains the other).
+    double distanceGoal(const ompl::base::State* st) const override;
+    void sampleGoal(ompl::base::State* st) const override;
+    unsigned int maxSampleCount() const override;
+
+    /// Rejection attempts per sampleGoal call before settling for an invalid goal state.
+    void setMaxAttempts(unsigned int n) { maxAttempts_ = n; }
+
+    struct Hulls;
+
+private:
+    std::shared_ptr<const Scene> scene_;
+    PoseOf poseOf_;
+    std::unique_ptr<Hulls> hulls_;
+    mutable std::mutex samplerMutex_;
+    mutable ompl::base::StateSamplerPtr sampler_;
+    unsigned int maxAttempts_ = 1000;
+};
+
+}  // namespace unbolt

@@ -1,0 +1,154 @@
+#include "core/Mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+#include "core/Errors.h"
+
+namespace unbolt {
+
+Aabb Mesh::bounds() const {
+    Aabb box;
+    for (const auto& v : vertices) box.add(v);
+    return box;
+}
+
+void Mesh::append(const Mesh& other) {
+    const int offset = static_cast<int>(vertices.size());
+    vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+    for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+}
+
+double Mesh::signedVolume() const {
+    double volume = 0.0;
+    for (const auto& t : triangles)
+        volume += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+    return volume / 6.0;
+}
+
+std::uint64_t Mesh::hash() const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, std::size_t n) {
+        const auto* bytes = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) {
+            h ^= bytes[i];
+            h *= 1099511628211ull;
+        }
+    };
+    for (const auto& v : vertices) mix(v.data(), 3 * sizeof(double));
+    for (const auto& t : triangles) mix(t.data(), 3 * sizeof(int));
+    return h;
+}
+
+Mesh weldVertices(const Mesh& mesh, double tolerance) {
+    // Quantise to a grid of cell `tolerance`; merge vertices falling into the same cell.
+    Mesh out;
+    std::map<std::array<long long, 3>, int> cells;
+    std::vector<int> remap(mesh.vertices.size());
+    const double inv = tolerance > 0 ? 1.0 / tolerance : 0.0;
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const auto& v = mesh.vertices[i];
+        std::array<long long, 3> key{std::llround(v.x() * inv), std::llround(v.y() * inv), std::llround(v.z() * inv)};
+        auto [it, inserted] = cells.emplace(key, static_cast<int>(out.vertices.size()));
+        if (inserted) out.vertices.push_back(v);
+        remap[i] = it->second;
+    }
+    for (const auto& t : mesh.triangles) {
+        std::array<int, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+        if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) out.triangles.push_back(r);
+    }
+    return out;
+}
+
+namespace {
+std::uint64_t edgeKey(int a, int b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+}  // namespace
+
+std::size_t countOpenEdges(const Mesh& mesh) {
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++uses[edgeKey(t[k], t[(k + 1) % 3])];
+    std::size_t open = 0;
+    for (const auto& [key, n] : uses) open += (n != 2);
+    return open;
+}
+
+std::vector<Mesh> connectedComponents(const Mesh& mesh) {
+    // Union-find over vertices joined by triangle edges.
+    std::vector<int> parent(mesh.vertices.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&parent](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    for (const auto& t : mesh.triangles) {
+        parent[find(t[1])] = find(t[0]);
+        parent[find(t[2])] = find(t[0]);
+    }
+    std::unordered_map<int, std::size_t> componentOf;
+    std::vector<Mesh> components;
+    std::vector<std::unordered_map<int, int>> localIndex;
+    for (const auto& t : mesh.triangles) {
+        const int root = find(t[0]);
+        auto [it, inserted] = componentOf.emplace(root, components.size());
+        if (inserted) {
+            components.emplace_back();
+            localIndex.emplace_back();
+        }
+        Mesh& c = components[it->second];
+        auto& index = localIndex[it->second];
+        std::array<int, 3> local{};
+        for (int k = 0; k < 3; ++k) {
+            auto [vi, fresh] = index.emplace(t[k], static_cast<int>(c.vertices.size()));
+            if (fresh) c.vertices.push_back(mesh.vertices[t[k]]);
+            local[k] = vi->second;
+        }
+        c.triangles.push_back(local);
+    }
+    return components;
+}
+
+bool isConvex(const Mesh& mesh, double tolerance) {
+    if (mesh.triangles.size() < 4) return false;
+    const double orientation = mesh.signedVolume() >= 0 ? 1.0 : -1.0;
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3d& a = mesh.vertices[t[0]];
+        Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a) * orientation;
+        const double len = n.norm();
+        if (len < 1e-300) continue;  // degenerate sliver: says nothing about convexity
+        n /= len;
+        for (const auto& v : mesh.vertices)
+            if (n.dot(v - a) > tolerance) return false;
+    }
+    return true;
+}
+
+void validateClosedMesh(const Mesh& mesh, const std::string& where) {
+    if (mesh.vertices.empty() || mesh.triangles.empty())
+        throw InputError(where, "mesh has no triangles", "export the part as a closed triangle mesh");
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+        if (!mesh.vertices[i].allFinite())
+            throw InputError(where, "vertex " + std::to_string(i) + " has a NaN or infinite coordinate",
+                             "repair the mesh in a CAD or mesh tool");
+    const int n = static_cast<int>(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+        for (int k : mesh.triangles[i])
+            if (k < 0 || k >= n)
+                throw InputError(where, "triangle " + std::to_string(i) + " refers to a missing vertex",
+                                 "repair the mesh");
+    const std::size_t open = countOpenEdges(mesh);
+    if (open > 0)
+        throw InputError(where,
+                         "mesh is not watertight (" + std::to_string(open) +
+                             " edges are not shared by exactly two triangles)",
+                         "close the holes (e.g. MeshLab 'Close Holes') and export again");
+}
+
+}  // namespace unbolt

@@ -1,0 +1,56 @@
+#include "core/PathCheck.h"
+
+#include <cmath>
+
+#include "core/DisassembledGoal.h"
+
+namespace unbolt {
+
+std::vector<Pose> posesOf(const ExtractionProblem& problem, const std::vector<ompl::base::State*>& states) {
+    std::vector<Pose> poses;
+    poses.reserve(states.size());
+    for (const auto* s : states) poses.push_back(problem.poseOf(s));
+    return poses;
+}
+
+PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
+    PathCheckResult result;
+    if (path.empty()) {
+        result.valid = false;
+        return result;
+    }
+    if (!(step > 0)) step = 0.25 * problem.motionStep;
+    // Largest distance of a moving point from the rotation centre bounds the displacement of a rotation.
+    double radius = 0.0;
+    const Eigen::Vector3d c = problem.scene->rotationCenter();
+    for (const auto& piece : problem.scene->moving().pieces)
+        for (const auto& p : piece.points) radius = std::max(radius, (p - c).norm());
+    auto check = [&](const Pose& pose, long segment) {
+        const double depth = problem.checker->penetrationDepth(pose);
+        ++result.posesChecked;
+        result.maxDepth = std::max(result.maxDepth, depth);
+        if (depth > problem.tolerance && result.valid) {
+            result.valid = false;
+            result.firstInvalidSegment = segment;
+        }
+    };
+    check(path.front(), 0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
+        for (int k = 1; k <= n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            check(p, static_cast<long>(i));
+        }
+    }
+    const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
+    result.endsInGoal = goal && goal->isDisassembled(path.back());
+    return result;
+}
+
+}  // namespace unbolt

@@ -1,0 +1,24 @@
+#pragma once
+// Independent re-validation of a finished path at fine resolution.
+#include <vector>
+
+#include "core/Problem.h"
+
+namespace unbolt {
+
+struct PathCheckResult {
+    bool valid = true;                  ///< every checked pose within the penetration tolerance
+    long firstInvalidSegment = -1;      ///< index of the first segment with a colliding pose, -1 if none
+    double maxDepth = 0.0;              ///< deepest penetration seen along the path
+    bool endsInGoal = false;            ///< the last pose satisfies the disassembled goal
+    std::size_t posesChecked = 0;
+};
+
+/// Checks every segment at sub-steps of `step` (moving-point displacement; <= 0 means a quarter of the
+/// problem's motion step), with the problem's tolerance.
+PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
+
+/// Poses of an OMPL path's states.
+std::vector<Pose> posesOf(const ExtractionProblem& problem, const std::vector<ompl::base::State*>& states);
+
+}  // namespace unbolt

@@ -1,0 +1,195 @@
+#include "core/Problem.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/DisassembledGoal.h"
+#include "core/Errors.h"
+#include "core/MotionValidator.h"
+
+namespace unbolt {
+
+namespace ob = ompl::base;
+
+const char* toString(StartStatus status) {
+    switch (status) {
+        case StartStatus::Valid:
+            return "valid";
+        case StartStatus::Penetrating:
+            return "penetrating";
+        case StartStatus::AlreadySeparated:
+            return "already-separated";
+    }
+    return "unknown";
+}
+
+Pose poseFromState(const ob::State* state, bool rotation) {
+    Pose pose;
+    if (rotation) {
+        const auto* s = state->as<ob::SE3StateSpace::StateType>();
+        pose.translation = {s->getX(), s->getY(), s->getZ()};
+        const auto& q = s->rotation();
+        pose.rotation = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+    } else {
+        const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+        pose.translation = {s->values[0], s->values[1], s->values[2]};
+    }
+    return pose;
+}
+
+Pose ExtractionProblem::poseOf(const ob::State* state) const { return poseFromState(state, rotation); }
+
+void ExtractionProblem::setState(ob::State* state, const Pose& pose) const {
+    if (rotation) {
+        auto* s = state->as<ob::SE3StateSpace::StateType>();
+        s->setXYZ(pose.translation.x(), pose.translation.y(), pose.translation.z());
+        auto& q = s->rotation();
+        q.x = pose.rotation.x();
+        q.y = pose.rotation.y();
+        q.z = pose.rotation.z();
+        q.w = pose.rotation.w();
+    } else {
+        auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+        for (int i = 0; i < 3; ++i) s->values[i] = pose.translation[i];
+    }
+}
+
+namespace {
+
+/// State validity: inside the bounds and no piece pair penetrating beyond the tolerance.
+class SceneValidityChecker : public ob::StateValidityChecker {
+public:
+    SceneValidityChecker(const ob::SpaceInformationPtr& si, std::shared_ptr<CollisionChecker> checker, bool rotation)
+        : ob::StateValidityChecker(si), checker_(std::move(checker)), rotation_(rotation) {}
+
+    bool isValid(const ob::State* state) const override {
+        return si_->satisfiesBounds(state) && checker_->isValid(poseFromState(state, rotation_));
+    }
+
+private:
+    std::shared_ptr<CollisionChecker> checker_;
+    bool rotation_;
+};
+
+/// Translation bounds of Assemble-Them-All: the moving part can reach half its size beyond any fixed part.
+ob::RealVectorBounds translationBounds(const Scene& scene) {
+    const Aabb fixed = scene.fixedBounds();
+    const Aabb moving = scene.moving().bounds();
+    const Eigen::Vector3d size = moving.size();
+    ob::RealVectorBounds bounds(3);
+    for (int i = 0; i < 3; ++i) {
+        bounds.setLow(i, (fixed.min[i] - moving.max[i]) - 0.5 * size[i]);
+        bounds.setHigh(i, (fixed.max[i] - moving.min[i]) + 0.5 * size[i]);
+    }
+    return bounds;
+}
+
+double movingRadius(const Scene& scene) {
+    const Eigen::Vector3d c = scene.rotationCenter();
+    double r = 0.0;
+    for (const auto& piece : scene.moving().pieces)
+        for (const auto& p : piece.points) r = std::max(r, (p - c).norm());
+    return r;
+}
+
+}  // namespace
+
+ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemOptions& options) {
+    if (!scene) throw InputError("problem", "no scene given");
+    scene->validate();
+    ExtractionProblem problem;
+    problem.scene = scene;
+    problem.rotation = options.rotation;
+    problem.scale = scene->scale();
+    if (!(options.toleranceFraction > 0))
+        throw InputError("tolerance fraction", "must be > 0, got " + std::to_string(options.toleranceFraction));
+
+    double tolerance = options.toleranceFraction * problem.scale;
+    if (scene->penetrationTolerance) tolerance = *scene->penetrationTolerance;
+    if (options.penetrationTolerance) {
+        if (!(*options.penetrationTolerance > 0) || !std::isfinite(*options.penetrationTolerance))
+            throw InputError("--penetration-tolerance",
+                             "must be a positive number, got " + std::to_string(*options.penetrationTolerance),
+                             "pass a value > 0 in scene units, or --adaptive-tolerance");
+        tolerance = *options.penetrationTolerance;
+    }
+    // Measure the start depth with a tiny tolerance first, then apply the rule.
+    {
+        CollisionChecker probe(scene, 1e-12 * problem.scale);
+        problem.startDepth = probe.penetrationDepth(Pose{});
+    }
+    if (options.adaptiveTolerance) tolerance = problem.startDepth + options.toleranceFraction * problem.scale;
+    problem.tolerance = tolerance;
+    problem.checker = std::make_shared<CollisionChecker>(scene, tolerance);
+
+    ob::StateSpacePtr space;
+    if (problem.rotation) {
+        auto se3 = std::make_shared<ob::SE3StateSpace>();
+        se3->setBounds(translationBounds(*scene));
+        space = se3;
+    } else {
+        auto rv = std::make_shared<ob::RealVectorStateSpace>(3);
+        rv->setBounds(translationBounds(*scene));
+        space = rv;
+    }
+    problem.si = std::make_shared<ob::SpaceInformation>(space);
+    problem.si->setStateValidityChecker(
+        std::make_shared<SceneValidityChecker>(problem.si, problem.checker, problem.rotation));
+    // Longest unchecked step: half the thinnest convex piece, so no wall fits between two checks.
+    problem.motionStep = 0.5 * scene->thinnestPiece();
+    const double floorStep = options.minStepFraction * problem.scale;
+    if (!(problem.motionStep >= floorStep)) {
+        spdlog::warn("thinnest convex piece is {:.3g}; motion step floored at {:.3g} ({} L)", 2 * problem.motionStep,
+                     floorStep, options.minStepFraction);
+        problem.motionStep = floorStep;
+    }
+    problem.si->setMotionValidator(
+        std::make_shared<SceneMotionValidator>(problem.si, problem.motionStep, movingRadius(*scene)));
+    problem.si->setStateValidityCheckingResolution(
+        std::min(0.5, problem.motionStep / std::max(1e-300, space->getMaximumExtent())));
+    problem.si->setup();
+
+    problem.pdef = std::make_shared<ob::ProblemDefinition>(problem.si);
+    ob::ScopedState<> start(space);
+    problem.setState(start.get(), Pose{});
+    problem.pdef->addStartState(start);
+    const bool rotation = problem.rotation;
+    auto goal = std::make_shared<DisassembledGoal>(
+        problem.si, scene, [rotation](const ob::State* st) { return poseFromState(st, rotation); });
+    problem.pdef->setGoal(goal);
+
+    if (problem.startDepth > tolerance)
+        problem.startStatus = StartStatus::Penetrating;
+    else if (goal->isDisassembled(Pose{}))
+        problem.startStatus = StartStatus::AlreadySeparated;
+    else
+        problem.startStatus = StartStatus::Valid;
+    return problem;
+}
+
+std::string describe(const ExtractionProblem& problem) {
+    const Scene& scene = *problem.scene;
+    std::ostringstream out;
+    out.precision(6);
+    out << "scene        " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  [" << scene.units << "]\n";
+    for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+        const Part& p = scene.parts[i];
+        const Eigen::Vector3d s = p.bounds().size();
+        out << (i == 0 ? "moving       " : "fixed        ") << p.name << ": " << p.mesh.triangles.size()
+            << " triangles, " << p.pieces.size() << " convex pieces" << (p.decomposed ? " (HACD)" : "")
+            << ", size " << s.x() << " x " << s.y() << " x " << s.z() << "\n";
+    }
+    out << "scale L      " << problem.scale << "\n";
+    out << "state space  " << (problem.rotation ? "SE(3)" : "R^3 (translation)") << "\n";
+    out << "tolerance    " << problem.tolerance << " (penetration)\n";
+    out << "motion step  " << problem.motionStep << " (half the thinnest piece)\n";
+    out << "start        " << toString(problem.startStatus) << ", depth " << problem.startDepth << "\n";
+    return out.str();
+}
+
+}  // namespace unbolt

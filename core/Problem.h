@@ -1,0 +1,62 @@
+#pragma once
+// OMPL problem setup for an extraction: state space, validity, motion validation, start and goal.
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/CollisionChecker.h"
+#include "core/Scene.h"
+
+namespace unbolt {
+
+/// What the start (assembled) state looks like before planning.
+enum class StartStatus { Valid, Penetrating, AlreadySeparated };
+const char* toString(StartStatus status);
+
+struct ProblemOptions {
+    bool rotation = false;  ///< SE(3) instead of translation-only R^3
+    /// Absolute penetration tolerance (scene units, > 0). Unset: the scene's, else 1e-3 L.
+    std::optional<double> penetrationTolerance;
+    /// Assemble-Them-All's adaptive rule: tolerance = start depth + 1e-3 L, so a CAD start that
+    /// slightly overlaps can proceed (knowingly: the depth is reported).
+    bool adaptiveTolerance = false;
+    /// Default tolerance as a fraction of L (Assemble-Them-All's 1e-2 on L = 10 scenes).
+    double toleranceFraction = 1e-3;
+    /// Floor of the motion step as a fraction of L: decompositions can yield near-flat pieces whose
+    /// thickness says nothing about the real wall (the step is max(half the thinnest piece, floor)).
+    double minStepFraction = 1e-4;
+};
+
+/// Everything a planner needs, built from a scene.
+struct ExtractionProblem {
+    std::shared_ptr<const Scene> scene;
+    std::shared_ptr<CollisionChecker> checker;
+    ompl::base::SpaceInformationPtr si;
+    ompl::base::ProblemDefinitionPtr pdef;
+    bool rotation = false;
+    double scale = 1.0;           ///< L
+    double tolerance = 0.0;       ///< penetration tolerance used
+    double motionStep = 0.0;      ///< longest unchecked step (moving-point displacement), <= half thinnest piece
+    StartStatus startStatus = StartStatus::Valid;
+    double startDepth = 0.0;      ///< penetration depth at the start
+
+    /// Pose of an OMPL state of si's space.
+    Pose poseOf(const ompl::base::State* state) const;
+    /// Writes a pose into an OMPL state.
+    void setState(ompl::base::State* state, const Pose& pose) const;
+};
+
+/// Pose of a state of the R^3 (rotation = false) or SE(3) (rotation = true) space.
+Pose poseFromState(const ompl::base::State* state, bool rotation);
+
+/// Builds the OMPL problem. Never throws for planning outcomes: a penetrating or already separated
+/// start is reported in startStatus (and the start is not added when it penetrates beyond tolerance).
+/// Throws InputError for bad options (non-positive tolerance).
+ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemOptions& options = {});
+
+/// Human-readable multi-line summary: parts, pieces, bounds, L, tolerance, start status.
+std::string describe(const ExtractionProblem& problem);
+
+}  // namespace unbolt

@@ -1,0 +1,62 @@
+#include "core/Scene.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/Errors.h"
+
+namespace unbolt {
+
+Aabb Part::bounds() const {
+    Aabb box = mesh.bounds();
+    for (const auto& p : pieces) box.add(p.bounds());
+    return box;
+}
+
+Aabb Scene::fixedBounds() const {
+    Aabb box;
+    for (std::size_t i = 1; i < parts.size(); ++i) box.add(parts[i].bounds());
+    return box;
+}
+
+double Scene::scale() const {
+    Aabb box;
+    for (const auto& p : parts) box.add(p.bounds());
+    return box.largestExtent();
+}
+
+double Scene::thinnestPiece() const {
+    double thinnest = std::numeric_limits<double>::infinity();
+    for (const auto& part : parts)
+        for (const auto& piece : part.pieces) thinnest = std::min(thinnest, piece.thickness());
+    return thinnest;
+}
+
+std::size_t Scene::pieceCount() const {
+    std::size_t n = 0;
+    for (const auto& p : parts) n += p.pieces.size();
+    return n;
+}
+
+void Scene::validate() const {
+    const std::string where = name.empty() ? std::string("scene") : name;
+    if (parts.size() < 2)
+        throw InputError(where, "needs a moving part and at least one fixed part, has " + std::to_string(parts.size()),
+                         "add 1.obj (fixed) next to 0.obj (moving)");
+    for (const auto& part : parts) {
+        if (part.pieces.empty())
+            throw InputError(part.source.empty() ? part.name : part.source, "part has no convex pieces",
+                             "check that the mesh is closed and non-empty");
+        for (const auto& piece : part.pieces)
+            if (piece.points.size() < 4)
+                throw InputError(part.source.empty() ? part.name : part.source,
+                                 "a convex piece has fewer than 4 points", "repair the mesh");
+    }
+    if (!(scale() > 0) || !std::isfinite(scale()))
+        throw InputError(where, "assembly has zero or non-finite size", "check the mesh coordinates");
+    if (penetrationTolerance && !(*penetrationTolerance > 0))
+        throw InputError(where, "penetration tolerance must be > 0, got " + std::to_string(*penetrationTolerance),
+                         "set a positive value or leave it unset");
+}
+
+}  // namespace unbolt

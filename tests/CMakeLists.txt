@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# unbolt_add_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, its tests found by CTest.
+function(unbolt_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE UNBOLT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               UNBOLT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(planners)
+
+add_library(unbolt_test_geometry STATIC core/TestGeometry.cpp)
+target_include_directories(unbolt_test_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(unbolt_test_geometry PUBLIC unbolt::core)
+
+unbolt_add_test(test_core
+    SOURCES core/test_mesh.cpp core/test_collision.cpp core/test_goal_problem.cpp
+            core/test_assembly_folder.cpp core/test_decomposition.cpp
+    LIBS unbolt_test_geometry unbolt::core)

@@ -1,0 +1,26 @@
+#pragma once
+// Small exact meshes for core tests (independent of assets/, so core is tested on its own).
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "core/Scene.h"
+
+namespace unbolt::test {
+
+/// Closed box mesh, CCW outward.
+Mesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+/// A part made of one box piece.
+Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+/// One watertight non-convex shell: a pipe along z with `segments` sides (inner radius is the apothem).
+Mesh pipeMesh(double innerRadius, double outerRadius, double length, int segments);
+/// Regular prism along z, circumscribed radius `radius`, from z0 to z1.
+Mesh prismMesh(double radius, double z0, double z1, int segments);
+/// Scene of two parts.
+std::shared_ptr<Scene> twoPartScene(Part moving, Part fixed, const std::string& name = "test");
+/// A fresh empty folder under the system temp dir.
+std::filesystem::path freshDir(const std::string& name);
+/// Writes text to a file.
+void writeText(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace unbolt::test

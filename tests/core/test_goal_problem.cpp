@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "core/DisassembledGoal.h"
+#include "core/Errors.h"
+#include "core/Problem.h"
+#include "tests/core/TestGeometry.h"
+
+using namespace unbolt;
+using unbolt::test::boxPart;
+using unbolt::test::twoPartScene;
+
+namespace {
+Pose at(double x, double y, double z) {
+    Pose p;
+    p.translation = {x, y, z};
+    return p;
+}
+const DisassembledGoal& goalOf(const ExtractionProblem& p) {
+    return *std::static_pointer_cast<DisassembledGoal>(p.pdef->getGoal());
+}
+// A cube resting in a cup-like fixture (bottom + four walls), so the start is "assembled".
+std::shared_ptr<Scene> cubeInCup() {
+    auto scene = std::make_shared<Scene>();
+    scene->name = "cup";
+    scene->parts.push_back(boxPart("cube", {-1, -1, 0}, {1, 1, 2}));
+    Part cup;
+    cup.name = "cup";
+    cup.source = "test";
+    const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes = {
+        {{-2, -2, -1}, {2, 2, 0}}, {{-2, -2, 0}, {-1.1, 2, 2}}, {{1.1, -2, 0}, {2, 2, 2}},
+        {{-1.1, -2, 0}, {1.1, -1.1, 2}}, {{-1.1, 1.1, 0}, {1.1, 2, 2}}};
+    for (const auto& [lo, hi] : boxes) {
+        Mesh m = test::boxMesh(lo, hi);
+        cup.pieces.push_back(ConvexPiece::fromMesh(m));
+        cup.mesh.append(m);
+    }
+    scene->parts.push_back(std::move(cup));
+    return scene;
+}
+}  // namespace
+
+TEST(DisassembledGoal, SeparatedTouchingAndNestedBoxes) {
+    // Fixed: a thin diagonal rod spanning a big box; its hull is the rod, its bounding box is large.
+    auto scene = std::make_shared<Scene>();
+    scene->parts.push_back(boxPart("m", {0, 0, 0}, {1, 1, 1}));
+    Part rod;
+    rod.name = "rod";
+    std::vector<Eigen::Vector3d> pts;
+    for (double d : {-0.2, 0.2})
+        for (double z : {-2.0, 2.0}) {
+            pts.emplace_back(10 + d, 10 - d, z);
+            pts.emplace_back(20 + d, 20 - d, z);
+        }
+    rod.pieces.push_back(ConvexPiece::fromPoints(pts));
+    rod.mesh = rod.pieces[0].toMesh();
+    scene->parts.push_back(rod);
+    ExtractionProblem p = makeProblem(scene);
+    const auto& goal = goalOf(p);
+    // Far away from the rod and its box: separated.
+    EXPECT_TRUE(goal.isDisassembled(at(-5, -5, 0)));
+    // Inside the rod's bounding box, clear of the rod's hull: the box nesting keeps it "assembled".
+    EXPECT_FALSE(goal.isDisassembled(at(17, 11, -0.5)));
+    // Touching the rod end face exactly: hulls touch, not separated.
+    auto touching = twoPartScene(boxPart("m", {0, 0, 0}, {1, 1, 1}), boxPart("f", {1, 0, 0}, {2, 1, 1}));
+    ExtractionProblem pt = makeProblem(touching);
+    EXPECT_FALSE(goalOf(pt).isDisassembled(at(0, 0, 0)));
+    EXPECT_TRUE(goalOf(pt).isDisassembled(at(-0.01, 0, 0)));
+    EXPECT_FALSE(goalOf(pt).isDisassembled(at(0.5, 0, 0)));  // overlapping
+}
+
+TEST(DisassembledGoal, SampledGoalStatesSatisfyTheGoal) {
+    ompl::RNG::setSeed(42);
+    ExtractionProblem p = makeProblem(cubeInCup());
+    auto goal = std::static_pointer_cast<DisassembledGoal>(p.pdef->getGoal());
+    ompl::base::ScopedState<> s(p.si);
+    for (int i = 0; i < 20; ++i) {
+        goal->sampleGoal(s.get());
+        EXPECT_TRUE(goal->isSatisfied(s.get()));
+        EXPECT_TRUE(p.si->isValid(s.get()));
+    }
+}
+
+TEST(Problem, CubeInCupStartIsValidAndBoundsFollowTheRule) {
+    ExtractionProblem p = makeProblem(cubeInCup());
+    EXPECT_EQ(p.startStatus, StartStatus::Valid);
+    EXPECT_DOUBLE_EQ(p.scale, 4.0);
+    EXPECT_DOUBLE_EQ(p.tolerance, 1e-3 * 4.0);
+    const auto& b = p.si->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
+    // lower z = (min_fixed - max_moving) - 0.5 size = (-1 - 2) - 1 = -4; upper z = (2 - 0) + 1 = 3.
+    EXPECT_DOUBLE_EQ(b.low[2], -4.0);
+    EXPECT_DOUBLE_EQ(b.high[2], 3.0);
+    EXPECT_DOUBLE_EQ(b.low[0], -2 - 1 - 1.0);
+    EXPECT_NE(describe(p).find("start        valid"), std::string::npos);
+}
+
+TEST(Problem, PenetratingStartIsReportedWithItsDepthUnlessTheToleranceAllowsIt) {
+    // (Faces not coplanar: EPA is unreliable on coincident faces.)
+    auto scene = twoPartScene(boxPart("m", {0, 0, 0}, {1, 1, 1}), boxPart("f", {0.9, -1, -1}, {2, 2, 2}));
+    ExtractionProblem strict = makeProblem(scene);
+    EXPECT_EQ(strict.startStatus, StartStatus::Penetrating);
+    EXPECT_NEAR(strict.startDepth, 0.1, 1e-6);
+    ProblemOptions adaptive;
+    adaptive.adaptiveTolerance = true;
+    ExtractionProblem lenient = makeProblem(scene, adaptive);
+    EXPECT_EQ(lenient.startStatus, StartStatus::Valid);
+    EXPECT_NEAR(lenient.tolerance, 0.1 + 1e-3 * lenient.scale, 1e-6);
+    ProblemOptions explicitTol;
+    explicitTol.penetrationTolerance = 0.2;
+    EXPECT_EQ(makeProblem(scene, explicitTol).startStatus, StartStatus::Valid);
+}
+
+TEST(Problem, AlreadySeparatedStartIsReported) {
+    auto scene = twoPartScene(boxPart("m", {0, 0, 0}, {1, 1, 1}), boxPart("f", {3, 0, 0}, {4, 1, 1}));
+    EXPECT_EQ(makeProblem(scene).startStatus, StartStatus::AlreadySeparated);
+}
+
+TEST(Problem, NonPositiveToleranceIsAnInputError) {
+    ProblemOptions o;
+    o.penetrationTolerance = 0.0;
+    try {
+        makeProblem(cubeInCup(), o);
+        FAIL() << "zero tolerance accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--penetration-tolerance"), std::string::npos);
+    }
+    o.penetrationTolerance = -1e-3;
+    EXPECT_THROW(makeProblem(cubeInCup(), o), InputError);
+}
+
+TEST(Problem, Se3SpaceOnRequest) {
+    ProblemOptions o;
+    o.rotation = true;
+    ExtractionProblem p = makeProblem(cubeInCup(), o);
+    EXPECT_EQ(p.si->getStateDimension(), 6u);
+    ompl::base::ScopedState<> s(p.si);
+    Pose pose = at(0, 0, 0.5);
+    pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+    p.setState(s.get(), pose);
+    const Pose back = p.poseOf(s.get());
+    EXPECT_TRUE(back.translation.isApprox(pose.translation));
+    EXPECT_NEAR(back.rotation.angularDistance(pose.rotation), 0.0, 1e-12);
+    // Turning the cube 0.3 rad inside the cup (0.1 clearance) collides.
+    EXPECT_FALSE(p.si->isValid(s.get()));
+}

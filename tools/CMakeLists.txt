@@ -1,0 +1,1 @@
+# unbolt::tools

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package unbolt needs to build, test, benchmark and plot.
+# Run as root on Debian 12. Idempotent: packages already present are left as they are.
+set -euo pipefail
+
+if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps.sh: must run as root (apt-get needs it); try: sudo $0" >&2
+    exit 2
+fi
+
+packages=(
+    build-essential cmake pkg-config git
+    libompl-dev ompl-demos
+    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    libbullet-dev libbullet-extras-dev
+    libeigen3-dev
+    libassimp-dev
+    libosmesa6-dev
+    libspdlog-dev libfmt-dev
+    nlohmann-json3-dev
+    libpng-dev
+    libgtest-dev libgmock-dev googletest
+    libbenchmark-dev
+    clang libclang-rt-14-dev
+    python3 python3-matplotlib
+    sqlite3
+)
+
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${packages[@]}"
+echo "install-deps.sh: all ${#packages[@]} packages present"
