@@ -61,7 +61,9 @@ TEST(Robustness2D, EnvironmentsHaveFreeReferencePaths) {
         for (std::size_t i = 0; i + 1 < env.referencePath.size(); ++i)
             EXPECT_TRUE(env.segmentFree(env.referencePath[i], env.referencePath[i + 1])) << env.title;
         // The start is enclosed: the straight line to the goal is blocked unless the path is one segment.
-        if (env.referencePath.size() > 2) EXPECT_FALSE(env.segmentFree(env.start, env.goal)) << env.title;
+        if (env.referencePath.size() > 2) {
+            EXPECT_FALSE(env.segmentFree(env.start, env.goal)) << env.title;
+        }
         Problem2D p = makeProblem2D(env);
         EXPECT_TRUE(p.si->isValid(stateAt(p, 0, 0).get()));
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -147,6 +148,16 @@ TEST_P(BuiltinScenario, ReferencePathIsCollisionFreeAndEndsDisassembled) {
     const auto hit = firstCollision(*f.problem.checker, path, f.scenario.clearance / 4);
     EXPECT_FALSE(hit.has_value()) << "collides at " << hit->transpose() << " depth "
                                   << f.problem.checker->penetrationDepth(at(*hit));
+    // OMPL's motion validator (core's, steps of at most half the thinnest piece) agrees segment by segment.
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        ompl::base::State* a = f.problem.si->allocState();
+        ompl::base::State* b = f.problem.si->allocState();
+        f.problem.setState(a, at(path[i]));
+        f.problem.setState(b, at(path[i + 1]));
+        EXPECT_TRUE(f.problem.si->checkMotion(a, b)) << "segment " << i;
+        f.problem.si->freeState(a);
+        f.problem.si->freeState(b);
+    }
     ompl::base::State* end = f.problem.si->allocState();
     f.problem.setState(end, at(path.back()));
     EXPECT_TRUE(f.problem.pdef->getGoal()->isSatisfied(end));
@@ -249,7 +260,11 @@ TEST_P(BuiltinScenario, Report) {
     std::cout << "[report] " << scene.name << ": clearance " << f.scenario.clearance << " mm, L " << scene.scale()
               << ", thinnest piece " << scene.thinnestPiece() << " mm, reference path "
               << pathLength(f.scenario.referencePath) << " mm, passage " << f.scenario.passageLength << " mm, pieces";
-    for (const auto& part : scene.parts) std::cout << " " << part.name << "=" << part.pieces.size();
+    for (const auto& part : scene.parts) {
+        double thinnest = std::numeric_limits<double>::infinity();
+        for (const auto& piece : part.pieces) thinnest = std::min(thinnest, piece.thickness());
+        std::cout << " " << part.name << "=" << part.pieces.size() << " (thinnest " << thinnest << ")";
+    }
     const double extent = scene.moving().bounds().largestExtent();
     std::cout << "; valid fraction within " << engagedRadius(f.scenario) << " mm: "
               << validFraction(*f.problem.checker, engagedRadius(f.scenario), 20000, 20240611u) << ", within "
