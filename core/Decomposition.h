@@ -17,7 +17,9 @@ struct DecompositionSettings {
     /// A HACD hull that leaves the solid by more than this (fraction of the component's extent) is split
     /// until it does not: HACD alone fills bores with chords of merged clusters.
     double hullTolerance = 1e-3;
-    double convexityTolerance = 1e-6;  ///< convexity test slack, as a fraction of the component's extent
+    /// Convexity test slack, as a fraction of the component's extent. assimp stores coordinates in single
+    /// precision (relative error ~6e-8), so exact pieces read back from a file need some slack.
+    double convexityTolerance = 1e-5;
     /// Cache folder for decompositions (keyed by mesh hash and settings). Empty: no cache.
     std::filesystem::path cacheDir;
 

@@ -67,8 +67,18 @@ static HullTest evaluateHulls(const DisassembledGoal::Hulls& hulls, const Pose& 
 }
 
 double DisassembledGoal::distanceGoal(const ompl::base::State* st) const {
-    const HullTest t = evaluateHulls(*hulls_, poseOf_(st));
-    return t.gap > 0 && t.nested ? 0.0 : t.gap;
+    // 0 inside the goal; outside it, the hull penetration depth plus a small positive floor (1e-6 L),
+    // so OMPL's `distance <= threshold (0)` test agrees with isDisassembled().
+    const Pose pose = poseOf_(st);
+    if (isDisassembled(pose)) return 0.0;
+    const HullTest t = evaluateHulls(*hulls_, pose);
+    return std::max(0.0, -t.gap) + 1e-6 * scene_->scale();
+}
+
+bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance) const {
+    const double d = distanceGoal(st);
+    if (distance) *distance = d;
+    return d <= 0.0;
 }
 
 bool DisassembledGoal::isDisassembled(const Pose& pose) const {

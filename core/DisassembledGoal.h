@@ -21,7 +21,9 @@ public:
     /// The test on a pose directly.
     bool isDisassembled(const Pose& pose) const;
     bool isSatisfied(const ompl::base::State* st) const override;
-    /// Negative hull distance when the hulls overlap (0 when separated but a box contains the other).
+    /// OMPL's GoalRegion form (planners call this one): same verdict as isDisassembled().
+    bool isSatisfied(const ompl::base::State* st, double* distance) const override;
+    /// 0 in the goal, positive outside it.
     double distanceGoal(const ompl::base::State* st) const override;
     void sampleGoal(ompl::base::State* st) const override;
     unsigned int maxSampleCount() const override;

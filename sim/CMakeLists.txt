@@ -1,1 +1,1 @@
-# unbolt::sim
+# unbolt::sim — Bullet dynamics and physical replay (issue 6).

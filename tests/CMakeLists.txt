@@ -12,6 +12,9 @@ function(unbolt_add_test name)
 endfunction()
 
 add_subdirectory(planners)
+add_subdirectory(assets)
+add_subdirectory(baselines)
+add_subdirectory(tools)
 
 add_library(unbolt_test_geometry STATIC core/TestGeometry.cpp)
 target_include_directories(unbolt_test_geometry PUBLIC ${PROJECT_SOURCE_DIR})
@@ -21,3 +24,7 @@ unbolt_add_test(test_core
     SOURCES core/test_mesh.cpp core/test_collision.cpp core/test_goal_problem.cpp
             core/test_assembly_folder.cpp core/test_decomposition.cpp
     LIBS unbolt_test_geometry unbolt::core)
+
+unbolt_add_test(test_core_peg
+    SOURCES core/test_peg_in_bore.cpp
+    LIBS unbolt::assets unbolt::core)

@@ -1,1 +1,15 @@
-# unbolt::tools
+# tools/: the `unbolt` command line.
+add_library(unbolt_cli STATIC
+    unbolt/Args.cpp
+    unbolt/SceneSource.cpp
+    unbolt/CmdScenarios.cpp
+    unbolt/CmdInfo.cpp
+    unbolt/CmdExport.cpp
+    unbolt/CmdPlan.cpp
+)
+target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core
+                                 PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+
+add_executable(unbolt unbolt/main.cpp)
+target_link_libraries(unbolt PRIVATE unbolt_cli spdlog::spdlog)

@@ -1,0 +1,69 @@
+#include "baselines/PlannerRegistry.h"
+
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "core/Errors.h"
+#include "planners/MabRrt.h"
+
+namespace unbolt {
+
+void PlannerRegistry::add(PlannerEntry entry) { entries_.push_back(std::move(entry)); }
+
+const PlannerEntry* PlannerRegistry::find(const std::string& name) const {
+    for (const auto& e : entries_)
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+std::vector<std::string> PlannerRegistry::names() const {
+    std::vector<std::string> out;
+    for (const auto& e : entries_) out.push_back(e.name);
+    return out;
+}
+
+ompl::base::PlannerPtr PlannerRegistry::create(const std::string& name, const PlannerContext& context) const {
+    const PlannerEntry* entry = find(name);
+    if (!entry) {
+        std::string known;
+        for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+        throw InputError("--planner " + name, "unknown planner", "known planners: " + known);
+    }
+    if (entry->needsScene && !context.problem)
+        throw InputError("--planner " + name, "needs a 3-D assembly (it uses the scene's geometry)",
+                         "plan on --scenario or --assembly");
+    return entry->make(context);
+}
+
+namespace {
+PlannerRegistry makeRegistry() {
+    PlannerRegistry r;
+    r.add({"mabrrt", "scale-invariant MAB-RRT (the paper's planner)", [](const PlannerContext& c) {
+               auto p = std::make_shared<planners::MabRrt>(c.si);
+               p->setSceneScale(c.sceneScale);
+               return ompl::base::PlannerPtr(p);
+           }});
+    r.add({"rrt", "OMPL RRT, uniform sampling", [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<ompl::geometric::RRT>(c.si));
+           }});
+    r.add({"rrtconnect", "OMPL RRT-Connect", [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<ompl::geometric::RRTConnect>(c.si));
+           }});
+    r.add({"kpiece", "OMPL KPIECE1", [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<ompl::geometric::KPIECE1>(c.si));
+           }});
+    r.add({"bitrrt", "OMPL BiTRRT", [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<ompl::geometric::BiTRRT>(c.si));
+           }});
+    return r;
+}
+}  // namespace
+
+const PlannerRegistry& plannerRegistry() {
+    static const PlannerRegistry registry = makeRegistry();
+    return registry;
+}
+
+}  // namespace unbolt

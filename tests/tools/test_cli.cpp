@@ -1,0 +1,137 @@
+// End-to-end tests of the `unbolt` binary: exit codes, messages and outputs.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "assets/Scenarios.h"
+#include "core/PathCheck.h"
+#include "core/Problem.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+    int code = -1;
+    std::string output;  // stdout + stderr
+};
+
+CliRun runUnbolt(const std::string& args) {
+    const std::string cmd = std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt " + args + " 2>&1";
+    CliRun r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf{};
+    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+    const int status = pipe ? ::pclose(pipe) : -1;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+fs::path tmp(const std::string& name) {
+    fs::path d = fs::temp_directory_path() / ("unbolt-cli-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    return d;
+}
+
+nlohmann::json readJson(const fs::path& f) {
+    std::ifstream in(f);
+    return nlohmann::json::parse(in);
+}
+}  // namespace
+
+TEST(Cli, EveryCommandHasHelp) {
+    for (const char* cmd : {"scenarios", "info", "plan", "export"}) {
+        const CliRun r = runUnbolt(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_NE(r.output.find("usage: unbolt"), std::string::npos) << cmd;
+    }
+    EXPECT_EQ(runUnbolt("--help").code, 0);
+    EXPECT_EQ(runUnbolt("").code, 2);
+}
+
+TEST(Cli, ScenariosListsAllEight) {
+    const CliRun r = runUnbolt("scenarios");
+    ASSERT_EQ(r.code, 0);
+    for (const auto& s : unbolt::assets::builtinScenarios()) EXPECT_NE(r.output.find(s.name), std::string::npos);
+}
+
+TEST(Cli, BadArgumentsExitTwoNamingTheArgument) {
+    struct Case {
+        std::string args, mention;
+    };
+    const std::vector<Case> cases = {
+        {"info --scenario no-such-thing", "no-such-thing"},
+        {"info --scenario socket --clearance -1", "clearance"},
+        {"info", "--scenario/--assembly"},
+        {"info --scenario socket --bogus 1", "--bogus"},
+        {"info --assembly /nonexistent/dir", "/nonexistent/dir"},
+        {"info --scenario socket --penetration-tolerance 0", "--penetration-tolerance"},
+        {"plan --scenario socket --out /tmp/x --time-limit abc", "--time-limit"},
+        {"plan --scenario socket --out /tmp/x --planner nope", "nope"},
+        {"plan --scenario socket", "--out"},
+        {"export --scenario socket", "--out"},
+        {"frobnicate", "frobnicate"},
+    };
+    for (const auto& c : cases) {
+        const CliRun r = runUnbolt(c.args);
+        EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.mention), std::string::npos) << c.args << "\n" << r.output;
+    }
+}
+
+TEST(Cli, InfoChecksTheStartOfEveryBuiltin) {
+    for (const auto& s : unbolt::assets::builtinScenarios()) {
+        const CliRun r = runUnbolt("info --scenario " + s.name);
+        EXPECT_EQ(r.code, 0) << r.output;
+        EXPECT_NE(r.output.find("start        valid"), std::string::npos) << r.output;
+    }
+}
+
+TEST(Cli, ExportThenInfoOnTheFolder) {
+    const fs::path out = tmp("export");
+    ASSERT_EQ(runUnbolt("export --scenario cross-pin --out " + out.string()).code, 0);
+    EXPECT_TRUE(fs::exists(out / "0.obj"));
+    EXPECT_TRUE(fs::exists(out / "1.obj"));
+    EXPECT_TRUE(fs::exists(out / "scenario.json"));
+    const CliRun r = runUnbolt("info --assembly " + out.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output.find("(HACD)"), std::string::npos);  // exported pieces load back as they are
+}
+
+TEST(Cli, PlanWritesAValidPathAndTheSeedReproducesIt) {
+    const fs::path a = tmp("plan-a"), b = tmp("plan-b");
+    const std::string common = "plan --scenario cross-pin --planner mabrrt --time-limit 60 --seed 5 --out ";
+    const CliRun ra = runUnbolt(common + a.string());
+    ASSERT_EQ(ra.code, 0) << ra.output;
+    const CliRun rb = runUnbolt(common + b.string());
+    ASSERT_EQ(rb.code, 0) << rb.output;
+    const auto ja = readJson(a / "result.json"), jb = readJson(b / "result.json");
+    EXPECT_TRUE(ja["solved"].get<bool>());
+    EXPECT_EQ(ja["planner"], "mabrrt");
+    EXPECT_EQ(ja["seed"], 5);
+    EXPECT_EQ(ja["path"], jb["path"]);  // same seed, same path
+    EXPECT_EQ(ja["iterations"], jb["iterations"]);
+    // Independent check of the written path with a fresh problem.
+    auto scenario = unbolt::assets::makeScenario("cross-pin");
+    unbolt::ExtractionProblem p = unbolt::makeProblem(scenario.scene);
+    std::vector<unbolt::Pose> path;
+    for (const auto& s : ja["path"]) {
+        unbolt::Pose pose;
+        pose.translation = {s[0].get<double>(), s[1].get<double>(), s[2].get<double>()};
+        path.push_back(pose);
+    }
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_TRUE(path.front().translation.isZero());
+    const auto check = unbolt::checkPath(p, path);
+    EXPECT_TRUE(check.valid);
+    EXPECT_TRUE(check.endsInGoal);
+    std::ifstream csv(a / "path.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "x,y,z");
+}

@@ -1,0 +1,76 @@
+#include "tools/unbolt/Args.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/Errors.h"
+
+namespace unbolt::cli {
+
+Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& valued,
+           const std::set<std::string>& flags) {
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+        const std::string& a = argv[i];
+        if (a == "--help" || a == "-h") {
+            help_ = true;
+            continue;
+        }
+        if (a.rfind("--", 0) != 0) throw InputError(a, "unexpected argument", "options start with --; see --help");
+        std::string name = a.substr(2), value;
+        const auto eq = name.find('=');
+        const bool inlineValue = eq != std::string::npos;
+        if (inlineValue) {
+            value = name.substr(eq + 1);
+            name = name.substr(0, eq);
+        }
+        if (flags.count(name)) {
+            if (inlineValue) throw InputError("--" + name, "takes no value");
+            flagsSet_.insert(name);
+        } else if (valued.count(name)) {
+            if (!inlineValue) {
+                if (i + 1 >= argv.size() || argv[i + 1].rfind("--", 0) == 0)
+                    throw InputError("--" + name, "needs a value", "see --help");
+                value = argv[++i];
+            }
+            if (values_.count(name)) throw InputError("--" + name, "given twice");
+            values_[name] = value;
+        } else {
+            throw InputError("--" + name, "unknown option", "see --help for the options of this command");
+        }
+    }
+}
+
+std::optional<std::string> Args::get(const std::string& name) const {
+    auto it = values_.find(name);
+    if (it == values_.end()) return std::nullopt;
+    return it->second;
+}
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+    return get(name).value_or(fallback);
+}
+
+double Args::number(const std::string& name, double fallback, double lo, double hi) const {
+    auto v = get(name);
+    if (!v) return fallback;
+    char* end = nullptr;
+    const double x = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end != '\0' || !std::isfinite(x))
+        throw InputError("--" + name, "expects a number, got \"" + *v + "\"");
+    if (x < lo || x > hi)
+        throw InputError("--" + name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + *v);
+    return x;
+}
+
+long Args::integer(const std::string& name, long fallback, long lo, long hi) const {
+    auto v = get(name);
+    if (!v) return fallback;
+    char* end = nullptr;
+    const long x = std::strtol(v->c_str(), &end, 10);
+    if (v->empty() || *end != '\0') throw InputError("--" + name, "expects a whole number, got \"" + *v + "\"");
+    if (x < lo || x > hi)
+        throw InputError("--" + name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + *v);
+    return x;
+}
+
+}  // namespace unbolt::cli

@@ -1,0 +1,161 @@
+#include <nlohmann/json.hpp>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "baselines/PlannerRegistry.h"
+#include "core/AtomicFile.h"
+#include "core/Errors.h"
+#include "core/PathCheck.h"
+#include "planners/MabRrt.h"
+#include "tools/unbolt/Commands.h"
+#include "tools/unbolt/SceneSource.h"
+
+namespace unbolt::cli {
+
+namespace {
+
+const char* kPlanHelp =
+    "usage: unbolt plan (--scenario NAME | --assembly DIR) --out DIR [options]\n\n"
+    "Plans the extraction of the moving part, re-validates the path at a quarter of the motion step,\n"
+    "writes DIR/result.json and DIR/path.csv and prints a summary. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
+    "%s"
+    "  --planner NAME               planner (default mabrrt; `unbolt scenarios --planners` lists them)\n"
+    "  --time-limit S               seconds (default 30)\n"
+    "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
+    "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
+    "  --out DIR                    output folder (created)\n";
+
+nlohmann::json poseJson(const Pose& p, bool rotation) {
+    nlohmann::json a = {p.translation.x(), p.translation.y(), p.translation.z()};
+    if (rotation)
+        for (double v : {p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) a.push_back(v);
+    return a;
+}
+
+std::string pathCsv(const std::vector<Pose>& path, bool rotation) {
+    std::ostringstream out;
+    out.precision(17);
+    out << (rotation ? "x,y,z,qx,qy,qz,qw\n" : "x,y,z\n");
+    for (const auto& p : path) {
+        out << p.translation.x() << "," << p.translation.y() << "," << p.translation.z();
+        if (rotation) out << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z() << "," << p.rotation.w();
+        out << "\n";
+    }
+    return out.str();
+}
+
+double lengthOf(const std::vector<Pose>& path) {
+    double l = 0;
+    for (std::size_t i = 1; i < path.size(); ++i) l += (path[i].translation - path[i - 1].translation).norm();
+    return l;
+}
+
+}  // namespace
+
+int runPlan(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = kSceneOptions;
+    valued.insert({"planner", "time-limit", "seed", "out"});
+    std::set<std::string> flags = kSceneFlags;
+    flags.insert("trace");
+    Args args(argv, valued, flags);
+    if (args.help()) {
+        std::printf(kPlanHelp, kSceneHelp);
+        return 0;
+    }
+    const auto outDir = args.get("out");
+    if (!outDir) throw InputError("--out", "missing", "name the folder for result.json and path.csv");
+    const std::string plannerName = args.get("planner", "mabrrt");
+    const double timeLimit = args.number("time-limit", 30.0, 1e-3, 1e7);
+    const long seed = args.integer("seed", 1, 0, 4294967295L);
+    if (!plannerRegistry().find(plannerName)) plannerRegistry().create(plannerName, {});  // throws, naming the known
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+
+    const LoadedScene loaded = loadScene(args);
+    const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+
+    nlohmann::json result;
+    result["planner"] = plannerName;
+    result["scenario"] = loaded.label;
+    result["seed"] = seed;
+    result["state_space"] = problem.rotation ? "SE3" : "R3";
+    result["units"] = loaded.scene->units;
+    result["penetration_tolerance"] = problem.tolerance;
+    result["start_depth"] = problem.startDepth;
+
+    std::vector<Pose> path;
+    std::string status;
+    bool solved = false;
+    double seconds = 0.0;
+    std::size_t iterations = 0;
+    const std::uint64_t checksBefore = problem.checker->queryCount();
+    if (problem.startStatus == StartStatus::Penetrating) {
+        status = "invalid-start";
+    } else if (problem.startStatus == StartStatus::AlreadySeparated) {
+        status = "already-separated";
+        solved = true;
+        path.push_back(Pose{});
+    } else {
+        PlannerContext context{problem.si, problem.scale, &problem};
+        ompl::base::PlannerPtr planner = plannerRegistry().create(plannerName, context);
+        auto* mab = dynamic_cast<planners::MabRrt*>(planner.get());
+        if (mab && args.flag("trace")) mab->setTrace(true);
+        planner->setProblemDefinition(problem.pdef);
+        planner->setup();
+        std::fprintf(stderr, "planning %s with %s for up to %.3g s (seed %ld)...\n", loaded.label.c_str(),
+                     plannerName.c_str(), timeLimit, seed);
+        const auto t0 = std::chrono::steady_clock::now();
+        const ompl::base::PlannerStatus st = planner->solve(timeLimit);
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        status = st.asString();
+        ompl::base::PlannerData data(problem.si);
+        planner->getPlannerData(data);
+        iterations = mab ? mab->iterations() : data.numVertices();
+        if (st == ompl::base::PlannerStatus::EXACT_SOLUTION) {
+            auto geometric = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            path = posesOf(problem, geometric->getStates());
+            solved = true;
+        }
+        if (mab && args.flag("trace")) mab->trace().writeCsv(*outDir + "/trace.csv");
+    }
+    result["iterations"] = iterations;
+    result["time_s"] = seconds;
+    result["collision_checks"] = problem.checker->queryCount() - checksBefore;
+    if (!path.empty()) {
+        const PathCheckResult check = checkPath(problem, path);
+        result["path_check"] = {{"valid", check.valid},
+                                {"max_depth", check.maxDepth},
+                                {"ends_in_goal", check.endsInGoal},
+                                {"poses_checked", check.posesChecked},
+                                {"first_invalid_segment", check.firstInvalidSegment}};
+        if (solved && !(check.valid && check.endsInGoal)) {
+            solved = false;
+            status = "path-failed-revalidation";
+        }
+    }
+    result["solved"] = solved;
+    result["status"] = status;
+    result["path_length"] = lengthOf(path);
+    result["path"] = nlohmann::json::array();
+    for (const auto& p : path) result["path"].push_back(poseJson(p, problem.rotation));
+
+    writeFileAtomic(*outDir + "/result.json", result.dump(2) + "\n");
+    writeFileAtomic(*outDir + "/path.csv", pathCsv(path, problem.rotation));
+    std::printf("%s", describe(problem).c_str());
+    std::printf("planner      %s, seed %ld\n", plannerName.c_str(), seed);
+    std::printf("result       %s (%s) in %.3f s, %zu iterations, %llu collision checks\n", solved ? "SOLVED" : "not solved",
+                status.c_str(), seconds, iterations,
+                static_cast<unsigned long long>(result["collision_checks"].get<std::uint64_t>()));
+    if (!path.empty())
+        std::printf("path         %zu states, length %.6g %s, re-validated: %s\n", path.size(), lengthOf(path),
+                    loaded.scene->units.c_str(),
+                    result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
+    std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
+    return solved ? 0 : 1;
+}
+
+}  // namespace unbolt::cli

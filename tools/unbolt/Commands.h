@@ -1,0 +1,14 @@
+#pragma once
+// The `unbolt` subcommands. Each returns the process exit code: 0 success, 1 failed to solve,
+// 2 bad input (InputError is caught in main and turned into one line on stderr).
+#include <string>
+#include <vector>
+
+namespace unbolt::cli {
+
+int runScenarios(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
+
+}  // namespace unbolt::cli

@@ -1,0 +1,58 @@
+#include "tools/unbolt/SceneSource.h"
+
+#include "assets/Scenarios.h"
+#include "core/AssemblyFolder.h"
+#include "core/Errors.h"
+
+namespace unbolt::cli {
+
+const std::set<std::string> kSceneOptions = {"scenario", "assembly", "clearance", "penetration-tolerance",
+                                             "hacd-concavity"};
+const std::set<std::string> kSceneFlags = {"rotation", "adaptive-tolerance"};
+const char* kSceneHelp =
+    "  --scenario NAME              a built-in scenario (see `unbolt scenarios`)\n"
+    "  --clearance MM               its clearance (default: the scenario's)\n"
+    "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
+    "  --hacd-concavity F           HACD concavity for non-convex meshes, fraction of the part size (0.002)\n"
+    "  --rotation                   plan in SE(3) instead of translation-only R^3\n"
+    "  --penetration-tolerance T    allowed penetration depth, scene units (default: the scene's, else 1e-3 L)\n"
+    "  --adaptive-tolerance         tolerance = start depth + 1e-3 L (for CAD starts that overlap)\n";
+
+LoadedScene loadScene(const Args& args) {
+    const auto scenario = args.get("scenario");
+    const auto assembly = args.get("assembly");
+    if (scenario && assembly)
+        throw InputError("--scenario/--assembly", "give one of them, not both");
+    if (!scenario && !assembly)
+        throw InputError("--scenario/--assembly", "no scene given",
+                         "pass --scenario NAME (see `unbolt scenarios`) or --assembly DIR");
+    LoadedScene out;
+    if (scenario) {
+        std::optional<double> clearance;
+        if (args.has("clearance")) clearance = args.number("clearance", 0.0, -1e300, 1e300);
+        out.scene = assets::makeScenario(*scenario, clearance).scene;
+        out.label = *scenario;
+    } else {
+        if (args.has("clearance"))
+            throw InputError("--clearance", "applies to built-in scenarios only", "drop it, or use --scenario");
+        LoadOptions options;
+        options.decomposition.concavity = args.number("hacd-concavity", options.decomposition.concavity, 1e-9, 1.0);
+        out.scene = loadAssembly(*assembly, options);
+        out.label = *assembly;
+    }
+    return out;
+}
+
+ProblemOptions problemOptions(const Args& args, const Scene& scene) {
+    ProblemOptions o;
+    o.rotation = args.flag("rotation") || scene.rotationAllowed;
+    o.adaptiveTolerance = args.flag("adaptive-tolerance");
+    if (args.has("penetration-tolerance")) {
+        if (o.adaptiveTolerance)
+            throw InputError("--penetration-tolerance", "conflicts with --adaptive-tolerance", "pick one");
+        o.penetrationTolerance = args.number("penetration-tolerance", 0.0, -1e300, 1e300);
+    }
+    return o;
+}
+
+}  // namespace unbolt::cli

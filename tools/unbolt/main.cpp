@@ -1,0 +1,54 @@
+// unbolt: plan how to pull a part out of an assembly through sub-millimetre clearances.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "core/Errors.h"
+#include "tools/unbolt/Commands.h"
+
+namespace {
+const char* kUsage =
+    "usage: unbolt COMMAND [options]   (unbolt COMMAND --help for its options)\n\n"
+    "commands:\n"
+    "  scenarios   list the built-in scenarios (--planners: the planners)\n"
+    "  info        load an assembly, check the start, print the scene summary\n"
+    "  plan        plan an extraction, re-validate it, write result.json and path.csv\n"
+    "  export      write a scenario in the Assemble-Them-All folder layout\n\n"
+    "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n";
+}
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    spdlog::set_level(spdlog::level::warn);
+    spdlog::set_pattern("[%l] %v");
+    for (std::size_t i = 0; i + 1 < args.size(); ++i)
+        if (args[i] == "--log-level") {
+            spdlog::set_level(spdlog::level::from_str(args[i + 1]));
+            args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+            break;
+        }
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::printf("%s", kUsage);
+        return args.empty() ? 2 : 0;
+    }
+    const std::string command = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    try {
+        if (command == "scenarios") return unbolt::cli::runScenarios(rest);
+        if (command == "info") return unbolt::cli::runInfo(rest);
+        if (command == "plan") return unbolt::cli::runPlan(rest);
+        if (command == "export") return unbolt::cli::runExport(rest);
+        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export\n",
+                     command.c_str());
+        return 2;
+    } catch (const unbolt::InputError& e) {
+        std::fprintf(stderr, "unbolt %s: error: %s\n", command.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "unbolt %s: internal error: %s\n", command.c_str(), e.what());
+        return 3;
+    }
+}
