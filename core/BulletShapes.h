@@ -1,6 +1,7 @@
 #pragma once
 // Private to core/: Bullet shapes for convex pieces (never included from public headers).
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <LinearMath/btTransform.h>
 
 #include <memory>
@@ -30,6 +31,16 @@ inline btTransform movingTransform(const Pose& pose, const Eigen::Vector3d& cent
     const Eigen::Vector3d origin = center + pose.translation - q * center;
     tf.setOrigin(toBt(origin));
     return tf;
+}
+
+/// Penetration depth of one convex pair (0 when separated or touching): GJK, then EPA on overlap.
+inline double pairDepth(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb) {
+    btGjkEpaSolver2::sResults result;
+    btVector3 guess = tb.getOrigin() - ta.getOrigin();
+    if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
+    if (btGjkEpaSolver2::Distance(&a, ta, &b, tb, guess, result)) return 0.0;
+    if (btGjkEpaSolver2::Penetration(&a, ta, &b, tb, guess, result, false)) return std::max(0.0, -result.distance);
+    return 0.0;  // EPA failed: the shapes only touch (degenerate contact)
 }
 
 }  // namespace unbolt::detail

@@ -1,7 +1,6 @@
 #include "core/CollisionChecker.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
@@ -48,17 +47,7 @@ struct CollisionChecker::Impl {
     }
 };
 
-namespace {
-/// Penetration depth of a pair (0 when separated or touching).
-double pairDepth(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb) {
-    btGjkEpaSolver2::sResults result;
-    btVector3 guess = tb.getOrigin() - ta.getOrigin();
-    if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
-    if (btGjkEpaSolver2::Distance(&a, ta, &b, tb, guess, result)) return 0.0;
-    if (btGjkEpaSolver2::Penetration(&a, ta, &b, tb, guess, result, false)) return std::max(0.0, -result.distance);
-    return 0.0;  // EPA failed: the shapes only touch (degenerate contact)
-}
-}  // namespace
+using detail::pairDepth;
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance)
     : scene_(std::move(scene)), tolerance_(penetrationTolerance), impl_(std::make_unique<Impl>()) {
