@@ -1,4 +1,6 @@
-# tools/: the `unbolt` command line.
+# tools/: the `unbolt` command line, the OSMesa renderer.
+add_subdirectory(render)
+
 add_library(unbolt_cli STATIC
     unbolt/Args.cpp
     unbolt/SceneSource.cpp
@@ -6,9 +8,13 @@ add_library(unbolt_cli STATIC
     unbolt/CmdInfo.cpp
     unbolt/CmdExport.cpp
     unbolt/CmdPlan.cpp
+    unbolt/BenchData.cpp
+    unbolt/CmdBench.cpp
+    unbolt/CmdBenchMerge.cpp
+    unbolt/CmdRender.cpp
 )
 target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core
+target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core unbolt::render
                                  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 
 add_executable(unbolt unbolt/main.cpp)

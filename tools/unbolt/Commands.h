@@ -10,5 +10,8 @@ int runScenarios(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
+int runBenchMerge(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
 
 }  // namespace unbolt::cli

@@ -16,7 +16,10 @@ const char* kUsage =
     "  scenarios   list the built-in scenarios (--planners: the planners)\n"
     "  info        load an assembly, check the start, print the scene summary\n"
     "  plan        plan an extraction, re-validate it, write result.json and path.csv\n"
-    "  export      write a scenario in the Assemble-Them-All folder layout\n\n"
+    "  export      write a scenario in the Assemble-Them-All folder layout\n"
+    "  bench       run scenarios x planners x runs, resumable; OMPL benchmark logs and runs.csv\n"
+    "  bench-merge combine the outputs of sharded benches\n"
+    "  render      headless PNG renders of the start and end states (and frames along a path)\n\n"
     "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n";
 }
 
@@ -41,7 +44,10 @@ int main(int argc, char** argv) {
         if (command == "info") return unbolt::cli::runInfo(rest);
         if (command == "plan") return unbolt::cli::runPlan(rest);
         if (command == "export") return unbolt::cli::runExport(rest);
-        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export\n",
+        if (command == "bench") return unbolt::cli::runBench(rest);
+        if (command == "bench-merge") return unbolt::cli::runBenchMerge(rest);
+        if (command == "render") return unbolt::cli::runRender(rest);
+        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render\n",
                      command.c_str());
         return 2;
     } catch (const unbolt::InputError& e) {

@@ -1,0 +1,170 @@
+#include "tools/render/Renderer.h"
+
+#include <GL/osmesa.h>
+// osmesa.h pulls in GL/gl.h.
+
+#include <algorithm>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace unbolt::render {
+
+struct Renderer::Context {
+    OSMesaContext ctx = nullptr;
+    std::vector<unsigned char> buffer;
+};
+
+Eigen::Vector3f partColor(std::size_t index) {
+    static const Eigen::Vector3f palette[] = {
+        {0.93f, 0.40f, 0.08f},  // moving part: orange
+        {0.18f, 0.42f, 0.85f},  // blue
+        {0.25f, 0.65f, 0.35f},  // green
+        {0.58f, 0.38f, 0.78f},  // purple
+        {0.50f, 0.52f, 0.58f},  // grey
+        {0.15f, 0.65f, 0.70f},  // teal
+    };
+    if (index == 0) return palette[0];
+    return palette[1 + (index - 1) % 5];
+}
+
+Renderer::Renderer(int width, int height, int supersample)
+    : context_(std::make_unique<Context>()), width_(width), height_(height), supersample_(std::max(1, supersample)) {
+    if (width < 1 || height < 1) throw std::runtime_error("render size must be positive");
+    context_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!context_->ctx) throw std::runtime_error("OSMesaCreateContextExt failed (is libOSMesa installed?)");
+    const int w = width_ * supersample_, h = height_ * supersample_;
+    context_->buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
+    if (!OSMesaMakeCurrent(context_->ctx, context_->buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+        OSMesaDestroyContext(context_->ctx);
+        throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(w) + " x " + std::to_string(h) +
+                                 " buffer");
+    }
+}
+
+Renderer::~Renderer() {
+    if (context_ && context_->ctx) OSMesaDestroyContext(context_->ctx);
+}
+
+namespace {
+
+void drawMesh(const Mesh& mesh, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place) {
+    std::vector<Eigen::Vector3d> v(mesh.vertices.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = place(mesh.vertices[i]);
+    glBegin(GL_TRIANGLES);
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3d& a = v[t[0]];
+        const Eigen::Vector3d& b = v[t[1]];
+        const Eigen::Vector3d& c = v[t[2]];
+        Eigen::Vector3d n = (b - a).cross(c - a);
+        if (n.norm() == 0) continue;
+        n.normalize();
+        glNormal3d(n.x(), n.y(), n.z());
+        glVertex3d(a.x(), a.y(), a.z());
+        glVertex3d(b.x(), b.y(), b.z());
+        glVertex3d(c.x(), c.y(), c.z());
+    }
+    glEnd();
+}
+
+}  // namespace
+
+Image Renderer::render(const Scene& scene, const Pose& moving, const Camera& camera, const RenderStyle& style) {
+    const int w = width_ * supersample_, h = height_ * supersample_;
+    if (!OSMesaMakeCurrent(context_->ctx, context_->buffer.data(), GL_UNSIGNED_BYTE, w, h))
+        throw std::runtime_error("OSMesaMakeCurrent failed");
+    glViewport(0, 0, w, h);
+    glClearColor(style.background.x(), style.background.y(), style.background.z(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glShadeModel(GL_FLAT);
+    glEnable(GL_NORMALIZE);
+
+    const double aspect = static_cast<double>(width_) / height_;
+    glMatrixMode(GL_PROJECTION);
+    const Eigen::Matrix4d proj = camera.projection(aspect);
+    glLoadMatrixd(proj.data());
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+
+    // Lights in eye space (set with an identity modelview): a key light from the upper left, a fill light.
+    glEnable(GL_LIGHTING);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    const GLfloat ambient[] = {0.28f, 0.28f, 0.30f, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    const GLfloat key[] = {-0.4f, 0.6f, 1.0f, 0.0f}, keyColor[] = {0.75f, 0.75f, 0.72f, 1.0f};
+    const GLfloat fill[] = {0.7f, -0.3f, 0.6f, 0.0f}, fillColor[] = {0.30f, 0.30f, 0.34f, 1.0f};
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, key);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, keyColor);
+    glEnable(GL_LIGHT1);
+    glLightfv(GL_LIGHT1, GL_POSITION, fill);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, fillColor);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+
+    const Eigen::Matrix4d view = camera.view();
+    glLoadMatrixd(view.data());
+
+    // The moving part, opaque.
+    const Eigen::Vector3d center = scene.rotationCenter();
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    const Eigen::Vector3f mc = partColor(0);
+    glColor4f(mc.x(), mc.y(), mc.z(), 1.0f);
+    drawMesh(scene.moving().mesh, [&](const Eigen::Vector3d& p) { return applyPose(moving, center, p); });
+
+    // Fixed parts: translucent (back faces, then front faces, without depth writes), or cut away.
+    if (style.cutaway) {
+        Eigen::Vector3d toEye = camera.eye - camera.target;
+        const Eigen::Vector3d a = style.cutawayAxis.norm() > 0 ? style.cutawayAxis.normalized() : Eigen::Vector3d::UnitZ();
+        Eigen::Vector3d n = toEye - toEye.dot(a) * a;
+        if (n.norm() < 1e-9 * toEye.norm()) n = toEye;
+        n.normalize();
+        const GLdouble plane[] = {-n.x(), -n.y(), -n.z(), n.dot(camera.target)};
+        glClipPlane(GL_CLIP_PLANE0, plane);
+        glEnable(GL_CLIP_PLANE0);
+    }
+    const bool translucent = !style.cutaway && style.fixedOpacity < 1.0;
+    if (translucent) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_CULL_FACE);
+    }
+    for (int pass = 0; pass < (translucent ? 2 : 1); ++pass) {
+        if (translucent) glCullFace(pass == 0 ? GL_FRONT : GL_BACK);
+        for (std::size_t i = 1; i < scene.parts.size(); ++i) {
+            const Eigen::Vector3f c = partColor(i);
+            glColor4f(c.x(), c.y(), c.z(), translucent ? static_cast<float>(style.fixedOpacity) : 1.0f);
+            drawMesh(scene.parts[i].mesh, [](const Eigen::Vector3d& p) { return p; });
+        }
+    }
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_CLIP_PLANE0);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glFinish();
+
+    // Average supersample x supersample blocks; OSMesa's row 0 is the bottom of the image.
+    Image out;
+    out.width = width_;
+    out.height = height_;
+    out.rgba.assign(static_cast<std::size_t>(width_) * height_ * 4, 255);
+    const int s = supersample_;
+    for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x)
+            for (int ch = 0; ch < 3; ++ch) {
+                int sum = 0;
+                for (int dy = 0; dy < s; ++dy)
+                    for (int dx = 0; dx < s; ++dx) {
+                        const int sy = (height_ - 1 - y) * s + dy, sx = x * s + dx;
+                        sum += context_->buffer[(static_cast<std::size_t>(sy) * w + sx) * 4 + ch];
+                    }
+                out.rgba[(static_cast<std::size_t>(y) * width_ + x) * 4 + ch] = static_cast<std::uint8_t>(sum / (s * s));
+            }
+    return out;
+}
+
+}  // namespace unbolt::render

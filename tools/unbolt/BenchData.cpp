@@ -1,0 +1,320 @@
+#include "tools/unbolt/BenchData.h"
+
+#include <nlohmann/json.hpp>
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "assets/Scenarios.h"
+#include "baselines/PlannerRegistry.h"
+#include "core/AtomicFile.h"
+#include "core/Errors.h"
+#include "core/Problem.h"
+
+namespace unbolt::cli::bench {
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::string cur;
+    std::istringstream in(s);
+    while (std::getline(in, cur, sep)) out.push_back(cur);
+    if (!s.empty() && s.back() == sep) out.emplace_back();
+    return out;
+}
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "nan";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+// unbolt's statuses that OMPL's enum has no word for come after OMPL's own values.
+const std::vector<std::string>& extraStatuses() {
+    static const std::vector<std::string> s = {"Path failed revalidation", "Already separated"};
+    return s;
+}
+
+}  // namespace
+
+std::uint32_t runSeed(const RunKey& key) {
+    const std::string s = key.scenario + "\n" + key.planner + "\n" + std::to_string(key.run);
+    std::uint32_t h = 2166136261u;  // FNV-1a
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 16777619u;
+    }
+    h &= 0x7fffffffu;
+    return h == 0 ? 1u : h;  // OMPL ignores seed 0
+}
+
+std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                            int runs, int shardIndex, int shardCount) {
+    std::vector<RunKey> out;
+    std::size_t index = 0;
+    for (int r = 0; r < runs; ++r)
+        for (const auto& s : scenarios)
+            for (const auto& p : planners) {
+                if (static_cast<int>(index % static_cast<std::size_t>(shardCount)) == shardIndex - 1)
+                    out.push_back({s, p, r});
+                ++index;
+            }
+    return out;
+}
+
+const char* kRunsCsvHeader =
+    "scenario,planner,run,seed,solved,status,time_s,iterations,collision_checks,path_length,path_valid,exit_code,"
+    "max_rss_kb,wall_s,end";
+
+std::string toCsvLine(const RunRow& r) {
+    std::string status = r.status;
+    std::replace(status.begin(), status.end(), ',', ';');
+    std::replace(status.begin(), status.end(), '\n', ' ');
+    std::ostringstream o;
+    o << r.key.scenario << "," << r.key.planner << "," << r.key.run << "," << r.seed << "," << (r.solved ? 1 : 0)
+      << "," << status << "," << num(r.timeS) << "," << r.iterations << "," << r.collisionChecks << ","
+      << num(r.pathLength) << "," << (r.pathValid ? 1 : 0) << "," << r.exitCode << "," << r.maxRssKb << ","
+      << num(r.wallS) << ",end";
+    return o.str();
+}
+
+std::optional<RunRow> parseCsvLine(const std::string& line) {
+    // The trailing "end" field marks a line written in full (a kill can cut the last line short).
+    const auto f = split(line, ',');
+    if (f.size() != 15 || f[0] == "scenario" || f[14] != "end") return std::nullopt;
+    try {
+        RunRow r;
+        std::size_t pos = 0;
+        r.key.scenario = f[0];
+        r.key.planner = f[1];
+        r.key.run = std::stoi(f[2], &pos);
+        r.seed = static_cast<std::uint32_t>(std::stoul(f[3]));
+        r.solved = f[4] == "1";
+        r.status = f[5];
+        r.timeS = std::stod(f[6]);
+        r.iterations = std::stoll(f[7]);
+        r.collisionChecks = std::stoll(f[8]);
+        r.pathLength = std::stod(f[9]);
+        r.pathValid = f[10] == "1";
+        r.exitCode = std::stoi(f[11]);
+        r.maxRssKb = std::stoll(f[12]);
+        r.wallS = std::stod(f[13]);
+        if (r.key.scenario.empty() || r.key.planner.empty() || r.key.run < 0) return std::nullopt;
+        return r;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+std::vector<RunRow> readRunsCsv(const std::filesystem::path& file, std::size_t* dropped) {
+    std::vector<RunRow> rows;
+    std::size_t bad = 0;
+    std::ifstream in(file);
+    if (in) {
+        std::set<RunKey> seen;
+        std::string line;
+        bool first = true;
+        while (std::getline(in, line)) {
+            const bool header = first && line.rfind("scenario,", 0) == 0;
+            first = false;
+            if (header || line.empty()) continue;
+            auto r = parseCsvLine(line);
+            if (!r || !seen.insert(r->key).second) {
+                ++bad;
+                continue;
+            }
+            rows.push_back(*r);
+        }
+    }
+    if (dropped) *dropped = bad;
+    return rows;
+}
+
+void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRow>& rows) {
+    std::string text = std::string(kRunsCsvHeader) + "\n";
+    for (const auto& r : rows) text += toCsvLine(r) + "\n";
+    writeFileAtomic(file, text);
+}
+
+int statusEnumValue(const RunRow& row) {
+    using PS = ompl::base::PlannerStatus;
+    for (int i = 0; i < PS::TYPE_COUNT; ++i)
+        if (PS(static_cast<PS::StatusType>(i)).asString() == row.status) return i;
+    if (row.status == "invalid-start") return PS::INVALID_START;
+    if (row.status == "path-failed-revalidation") return PS::TYPE_COUNT;
+    if (row.status == "already-separated") return PS::TYPE_COUNT + 1;
+    if (row.status.rfind("crash", 0) == 0) return PS::CRASH;
+    return PS::UNKNOWN;
+}
+
+Settings readSettings(const std::filesystem::path& file) {
+    Settings s;
+    std::ifstream in(file);
+    if (!in) return s;
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+        throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "delete it to rebuild it");
+    }
+    if (j.contains("params")) s.params = j["params"].get<decltype(s.params)>();
+    if (j.contains("setup")) s.setup = j["setup"].get<decltype(s.setup)>();
+    return s;
+}
+
+void writeSettings(const std::filesystem::path& file, const Settings& s) {
+    nlohmann::json j;
+    j["params"] = s.params;
+    j["setup"] = s.setup;
+    writeFileAtomic(file, j.dump(1) + "\n");
+}
+
+void completeSettings(Settings& settings, const std::vector<std::string>& scenarios,
+                      const std::vector<std::string>& planners) {
+    for (const auto& name : scenarios) {
+        bool missing = !settings.setup.count(name);
+        for (const auto& p : planners) missing = missing || !settings.params[name].count(p);
+        if (!missing) continue;
+        const auto scenario = assets::makeScenario(name);
+        const ExtractionProblem problem = makeProblem(scenario.scene);
+        settings.setup[name] = describe(problem);
+        for (const auto& p : planners) {
+            if (settings.params[name].count(p)) continue;
+            std::map<std::string, std::string> params;
+            try {
+                PlannerContext context{problem.si, problem.scale, &problem};
+                auto planner = plannerRegistry().create(p, context);
+                planner->params().getParams(params);
+                problem.si->params().getParams(params);
+            } catch (const std::exception& e) {
+                params["error"] = e.what();
+            }
+            settings.params[name][p] = params;
+        }
+    }
+}
+
+std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
+                                                 const Settings& settings, const LogMeta& meta) {
+    // scenario -> planner -> rows (planners in first-seen order, runs sorted)
+    std::map<std::string, std::vector<std::string>> plannerOrder;
+    std::map<std::string, std::map<std::string, std::vector<RunRow>>> grouped;
+    for (const auto& r : rows) {
+        auto& order = plannerOrder[r.key.scenario];
+        if (std::find(order.begin(), order.end(), r.key.planner) == order.end()) order.push_back(r.key.planner);
+        grouped[r.key.scenario][r.key.planner].push_back(r);
+    }
+    static const char* kProperties[] = {"approximate solution BOOLEAN", "collision checks INTEGER",
+                                        "correct solution BOOLEAN",     "iterations INTEGER",
+                                        "memory REAL",                  "run INTEGER",
+                                        "seed INTEGER",                 "solution length REAL",
+                                        "solved BOOLEAN",               "status ENUM",
+                                        "time REAL",                    "wall time REAL"};
+    std::vector<std::filesystem::path> written;
+    for (auto& [scenario, byPlanner] : grouped) {
+        std::ostringstream o;
+        double total = 0.0;
+        for (auto& [p, rs] : byPlanner)
+            for (const auto& r : rs) total += r.wallS;
+        o << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << "\n";
+        o << "Experiment " << scenario << "\n";
+        o << "0 experiment properties\n";
+        o << "Running on " << (meta.host.empty() ? "UNKNOWN" : meta.host) << "\n";
+        o << "Starting at " << meta.startedIso << "\n";
+        auto setup = settings.setup.count(scenario) ? settings.setup.at(scenario) : std::string("unbolt scenario\n");
+        if (setup.empty() || setup.back() != '\n') setup += "\n";
+        o << "<<<|\n" << setup << "Benchmarked by unbolt bench\n|>>>\n";
+        o << "<<<|\n|>>>\n";  // cpuinfo
+        o << "0 is the random seed\n";  // every run has its own seed (the "seed" property)
+        o << num(meta.timeLimit) << " seconds per run\n";
+        o << "0 MB per run\n";
+        o << meta.runsPerPlanner << " runs per planner\n";
+        o << num(total) << " seconds spent to collect the data\n";
+        o << "1 enum type\nstatus";
+        for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+            o << "|" << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
+        for (const auto& e : extraStatuses()) o << "|" << e;
+        o << "\n";
+        o << byPlanner.size() << " planners\n";
+        for (const auto& p : plannerOrder[scenario]) {
+            auto& rs = byPlanner[p];
+            std::sort(rs.begin(), rs.end(), [](const RunRow& a, const RunRow& b) { return a.key.run < b.key.run; });
+            o << "geometric_" << p << "\n";
+            std::map<std::string, std::string> params;
+            if (settings.params.count(scenario) && settings.params.at(scenario).count(p))
+                params = settings.params.at(scenario).at(p);
+            o << params.size() << " common properties\n";
+            for (const auto& [k, v] : params) {
+                std::string value = v;
+                std::replace(value.begin(), value.end(), '\n', ' ');
+                o << k << " = " << value << "\n";
+            }
+            o << std::size(kProperties) << " properties for each run\n";
+            for (const char* prop : kProperties) o << prop << "\n";
+            o << rs.size() << " runs\n";
+            for (const auto& r : rs) {
+                o << 0 << "; " << r.collisionChecks << "; " << (r.solved && r.pathValid ? 1 : 0) << "; " << r.iterations
+                  << "; " << num(static_cast<double>(r.maxRssKb) / 1024.0) << "; " << r.key.run << "; " << r.seed
+                  << "; " << (r.solved ? num(r.pathLength) : std::string()) << "; " << (r.solved ? 1 : 0) << "; "
+                  << statusEnumValue(r) << "; " << num(r.timeS) << "; " << num(r.wallS) << "; \n";
+            }
+            o << ".\n";
+        }
+        const auto file = dir / (scenario + ".log");
+        writeFileAtomic(file, o.str());
+        written.push_back(file);
+    }
+    return written;
+}
+
+std::string summaryTable(const std::vector<RunRow>& rows) {
+    std::map<std::string, std::map<std::string, std::vector<const RunRow*>>> g;
+    std::vector<std::string> planners;
+    for (const auto& r : rows) {
+        g[r.key.scenario][r.key.planner].push_back(&r);
+        if (std::find(planners.begin(), planners.end(), r.key.planner) == planners.end())
+            planners.push_back(r.key.planner);
+    }
+    std::ostringstream o;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%-14s", "solved/runs");
+    o << buf;
+    for (const auto& p : planners) {
+        std::snprintf(buf, sizeof buf, " %16s", p.c_str());
+        o << buf;
+    }
+    o << "\n";
+    for (const auto& [s, byPlanner] : g) {
+        std::snprintf(buf, sizeof buf, "%-14s", s.c_str());
+        o << buf;
+        for (const auto& p : planners) {
+            auto it = byPlanner.find(p);
+            if (it == byPlanner.end()) {
+                std::snprintf(buf, sizeof buf, " %16s", "-");
+            } else {
+                std::vector<double> t;
+                for (const auto* r : it->second)
+                    if (r->solved) t.push_back(r->timeS);
+                std::sort(t.begin(), t.end());
+                if (t.empty())
+                    std::snprintf(buf, sizeof buf, " %9zu/%-6zu", t.size(), it->second.size());
+                else
+                    std::snprintf(buf, sizeof buf, " %3zu/%-3zu %7.3gs", t.size(), it->second.size(), t[t.size() / 2]);
+            }
+            o << buf;
+        }
+        o << "\n";
+    }
+    o << "(median planning time of the solved runs)\n";
+    return o.str();
+}
+
+}  // namespace unbolt::cli::bench

@@ -1,0 +1,93 @@
+#pragma once
+// The data of `unbolt bench` and `unbolt bench-merge`: the run list, runs.csv (one durable line per
+// finished run; the resume key is scenario,planner,run), bench.json (the configuration), settings.json
+// (every planner's declared parameters per scenario) and the OMPL benchmark logs regenerated from them.
+//
+// OMPL log format: what ompl::tools::Benchmark::saveResultsToStream writes (OMPL 1.5) and
+// ompl_benchmark_statistics parses into the SQLite database Planner Arena reads.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <string>
+#include <vector>
+
+namespace unbolt::cli::bench {
+
+/// One run of the grid.
+struct RunKey {
+    std::string scenario, planner;
+    int run = 0;
+    bool operator<(const RunKey& o) const {
+        return std::tie(scenario, planner, run) < std::tie(o.scenario, o.planner, o.run);
+    }
+    bool operator==(const RunKey& o) const { return scenario == o.scenario && planner == o.planner && run == o.run; }
+    std::string str() const { return scenario + "/" + planner + "/" + std::to_string(run); }
+};
+
+/// The seed of a run: a hash of (scenario, planner, run), the same on every machine, shard and --jobs.
+std::uint32_t runSeed(const RunKey& key);
+
+/// The full grid, run-major (run 0 of every scenario x planner first, then run 1, ...), so an interrupted
+/// bench has early results in every cell. A shard i of n (1-based) takes the runs whose index % n == i - 1.
+std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                            int runs, int shardIndex = 1, int shardCount = 1);
+
+/// One finished run: a row of runs.csv.
+struct RunRow {
+    RunKey key;
+    std::uint32_t seed = 0;
+    bool solved = false;
+    std::string status;     ///< the plan's status ("Exact solution", "Timeout", "invalid-start", ...) or "crash: ..."
+    double timeS = 0.0;     ///< planning time reported by the plan (wall time of the child for a crash)
+    long long iterations = 0;
+    long long collisionChecks = 0;
+    double pathLength = 0.0;
+    bool pathValid = false;  ///< the plan's re-validation passed (false when no path)
+    int exitCode = 0;        ///< the child's exit code, or 128 + signal
+    long long maxRssKb = 0;  ///< peak resident memory of the child
+    double wallS = 0.0;      ///< wall time of the child (scene loading included)
+};
+
+extern const char* kRunsCsvHeader;
+std::string toCsvLine(const RunRow& row);
+/// Parses a runs.csv line; nullopt for the header, a truncated or a malformed line.
+std::optional<RunRow> parseCsvLine(const std::string& line);
+
+/// Reads runs.csv: valid rows in file order, the first of duplicate keys only. `dropped` counts lines
+/// that were malformed (a line cut short by a kill) or duplicates. A missing file is an empty list.
+std::vector<RunRow> readRunsCsv(const std::filesystem::path& file, std::size_t* dropped = nullptr);
+/// Rewrites runs.csv atomically with these rows (header first).
+void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRow>& rows);
+
+/// OMPL status enum index of a row (PlannerStatus::StatusType, plus unbolt's own values after them).
+int statusEnumValue(const RunRow& row);
+
+/// Planner parameters (declareParam names -> values) per scenario and planner, and per scenario the
+/// problem description, as written into the logs.
+struct Settings {
+    std::map<std::string, std::map<std::string, std::map<std::string, std::string>>> params;
+    std::map<std::string, std::string> setup;
+};
+Settings readSettings(const std::filesystem::path& file);
+void writeSettings(const std::filesystem::path& file, const Settings& settings);
+/// Adds the settings of the scenarios and planners not present yet (builds each problem once).
+void completeSettings(Settings& settings, const std::vector<std::string>& scenarios,
+                      const std::vector<std::string>& planners);
+
+/// Experiment-wide facts for the log header.
+struct LogMeta {
+    std::string host, startedIso;
+    double timeLimit = 0.0;
+    int runsPerPlanner = 0;
+};
+
+/// Writes DIR/<scenario>.log (atomically) for every scenario with rows; returns the files written.
+std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
+                                                 const Settings& settings, const LogMeta& meta);
+
+/// Prints the success table (scenario x planner: solved/runs, median time of the solved).
+std::string summaryTable(const std::vector<RunRow>& rows);
+
+}  // namespace unbolt::cli::bench

@@ -1,0 +1,134 @@
+// unbolt render: headless OSMesa renders of the start and end states (and frames along a path), PNG.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "assets/Scenarios.h"
+#include "core/Errors.h"
+#include "tools/render/SceneImages.h"
+#include "tools/unbolt/Args.h"
+#include "tools/unbolt/Commands.h"
+#include "tools/unbolt/SceneSource.h"
+
+namespace unbolt::cli {
+
+namespace {
+
+const char* kRenderHelp =
+    "usage: unbolt render (--scenario NAME | --assembly DIR) [--path FILE] --out DIR [options]\n\n"
+    "Renders the assembly headlessly (OSMesa: no display, no GPU) to DIR/start.png and, when a path moves\n"
+    "the part, DIR/end.png (its last pose): moving part orange, fixed parts translucent blue/green/...,\n"
+    "seen across the extraction direction. A built-in scenario without --path uses its reference path.\n\n"
+    "  --scenario NAME      a built-in scenario (see `unbolt scenarios`)\n"
+    "  --clearance MM       its clearance (default: the scenario's)\n"
+    "  --assembly DIR       an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
+    "  --hacd-concavity F   HACD concavity for non-convex meshes (0.002)\n"
+    "  --path FILE          path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`\n"
+    "  --frames K           also K frames along the path: DIR/frame_000.png ... (default 0)\n"
+    "  --width W            image width in pixels (default 1024)\n"
+    "  --height H           image height in pixels (default 768)\n"
+    "  --cutaway            section view: cut the fixed parts open along the passage instead of translucency\n"
+    "  --out DIR            output folder (created)\n";
+
+std::vector<Pose> readPathCsv(const std::string& file, std::istream& in) {
+    std::vector<Pose> path;
+    std::string line;
+    std::size_t lineNo = 0, columns = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.empty()) continue;
+        if (lineNo == 1 && line.find_first_of("xyz") != std::string::npos) {
+            columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+            continue;
+        }
+        std::vector<double> v;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) {
+            char* end = nullptr;
+            const double x = std::strtod(cell.c_str(), &end);
+            if (cell.empty() || *end != '\0')
+                throw InputError(file + ":" + std::to_string(lineNo), "not a number: \"" + cell + "\"",
+                                 "expected x,y,z or x,y,z,qx,qy,qz,qw per line");
+            v.push_back(x);
+        }
+        if ((v.size() != 3 && v.size() != 7) || (columns && v.size() != columns))
+            throw InputError(file + ":" + std::to_string(lineNo), std::to_string(v.size()) + " values",
+                             "expected x,y,z or x,y,z,qx,qy,qz,qw per line");
+        Pose p;
+        p.translation = Eigen::Vector3d(v[0], v[1], v[2]);
+        if (v.size() == 7) p.rotation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
+        path.push_back(p);
+    }
+    return path;
+}
+
+std::vector<Pose> readPath(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) throw InputError("--path " + file, "cannot open the file", "pass a path.csv or result.json");
+    if (file.size() >= 5 && file.substr(file.size() - 5) == ".json") {
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(in);
+        } catch (const std::exception& e) {
+            throw InputError("--path " + file, std::string("is not valid JSON: ") + e.what());
+        }
+        if (!j.contains("path") || !j["path"].is_array())
+            throw InputError("--path " + file, "has no \"path\" list", "pass the result.json of `unbolt plan`");
+        std::vector<Pose> path;
+        for (const auto& s : j["path"]) {
+            if (!s.is_array() || (s.size() != 3 && s.size() != 7))
+                throw InputError("--path " + file, "a path state is not [x, y, z] or [x, y, z, qx, qy, qz, qw]");
+            Pose p;
+            p.translation = Eigen::Vector3d(s[0].get<double>(), s[1].get<double>(), s[2].get<double>());
+            if (s.size() == 7)
+                p.rotation = Eigen::Quaterniond(s[6].get<double>(), s[3].get<double>(), s[4].get<double>(),
+                                                s[5].get<double>())
+                                 .normalized();
+            path.push_back(p);
+        }
+        return path;
+    }
+    return readPathCsv("--path " + file, in);
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& argv) {
+    Args args(argv, {"scenario", "assembly", "clearance", "hacd-concavity", "path", "frames", "width", "height", "out"},
+              {"cutaway"});
+    if (args.help()) {
+        std::printf("%s", kRenderHelp);
+        return 0;
+    }
+    const auto outDir = args.get("out");
+    if (!outDir) throw InputError("--out", "missing", "name the folder for the PNG files");
+    render::ImageSettings settings;
+    settings.width = static_cast<int>(args.integer("width", 1024, 16, 4096));
+    settings.height = static_cast<int>(args.integer("height", 768, 16, 4096));
+    settings.frames = static_cast<int>(args.integer("frames", 0, 0, 10000));
+    settings.cutaway = args.flag("cutaway");
+    std::vector<Pose> path;
+    if (const auto file = args.get("path")) path = readPath(*file);
+
+    const LoadedScene loaded = loadScene(args);
+    if (!args.has("path") && args.has("scenario")) {
+        std::optional<double> clearance;
+        if (args.has("clearance")) clearance = args.number("clearance", 0.0, -1e300, 1e300);
+        for (const auto& t : assets::makeScenario(*args.get("scenario"), clearance).referencePath) {
+            Pose p;
+            p.translation = t;
+            path.push_back(p);
+        }
+    }
+    const auto files = render::renderPathImages(*loaded.scene, path, *outDir, settings);
+    for (const auto& f : files) std::printf("wrote        %s\n", f.c_str());
+    if (files.size() == 1)
+        std::printf("note         no path moves the part: only the start state (pass --path path.csv for the end)\n");
+    return 0;
+}
+
+}  // namespace unbolt::cli
