@@ -12,6 +12,7 @@
 #include "core/Errors.h"
 #include "core/PathCheck.h"
 #include "planners/MabRrt.h"
+#include "tools/render/SceneImages.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/SceneSource.h"
 
@@ -28,6 +29,7 @@ const char* kPlanHelp =
     "  --time-limit S               seconds (default 30)\n"
     "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
+    "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders)\n"
     "  --out DIR                    output folder (created)\n";
 
 nlohmann::json poseJson(const Pose& p, bool rotation) {
@@ -62,6 +64,7 @@ int runPlan(const std::vector<std::string>& argv) {
     valued.insert({"planner", "time-limit", "seed", "out"});
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
+    flags.insert("render");
     Args args(argv, valued, flags);
     if (args.help()) {
         std::printf(kPlanHelp, kSceneHelp);
@@ -155,6 +158,9 @@ int runPlan(const std::vector<std::string>& argv) {
                     loaded.scene->units.c_str(),
                     result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
+    if (args.flag("render"))
+        for (const auto& f : render::renderPathImages(*loaded.scene, solved ? path : std::vector<Pose>{}, *outDir, {}))
+            std::printf("wrote        %s\n", f.c_str());
     return solved ? 0 : 1;
 }
 
