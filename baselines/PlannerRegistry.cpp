@@ -5,7 +5,10 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "baselines/MateVecTrrt.h"
+#include "baselines/SamplerRrt.h"
 #include "core/Errors.h"
+#include "core/Problem.h"
 #include "planners/MabRrt.h"
 
 namespace unbolt {
@@ -57,6 +60,20 @@ PlannerRegistry makeRegistry() {
     r.add({"bitrrt", "OMPL BiTRRT", [](const PlannerContext& c) {
                return ompl::base::PlannerPtr(std::make_shared<ompl::geometric::BiTRRT>(c.si));
            }});
+    // Geometric baselines of issue 5 (Assemble-Them-All's definitions).
+    for (auto [name, kind] : {std::pair{"rrt-bridge", baselines::ValidSamplerKind::Bridge},
+                              std::pair{"rrt-gaussian", baselines::ValidSamplerKind::Gaussian},
+                              std::pair{"rrt-obstacle", baselines::ValidSamplerKind::ObstacleBased}}) {
+        r.add({name, std::string("OMPL RRT fed by OMPL's ") + baselines::toString(kind) + " valid-state sampler",
+               [kind = kind](const PlannerContext& c) {
+                   return ompl::base::PlannerPtr(std::make_shared<baselines::SamplerRrt>(c.si, kind));
+               }});
+    }
+    r.add({"matevec-trrt", "mating-vector probes, then a targetless RRT (Assemble-Them-All)",
+           [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<baselines::MateVecTrrt>(c.si, c.problem->scene));
+           },
+           /*needsScene=*/true});
     return r;
 }
 }  // namespace

@@ -1,0 +1,134 @@
+#pragma once
+// MateVec-TRRT, the geometric baseline of Assemble-Them-All: straight probes along mating vectors,
+// then a targetless RRT biased toward leaving the fixed parts' bounding box.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "core/Scene.h"
+
+namespace unbolt::baselines {
+
+/// Assemble-Them-All's mating vectors: the unit face normals of all parts (moving and fixed), duplicates
+/// removed and sorted lexicographically (numpy's unique), then merged greedily: a normal is kept unless a
+/// kept vector has cosine > `mergeCosine` with it. The probes try them in this order.
+std::vector<Eigen::Vector3d> matingVectors(const Scene& scene, double mergeCosine = 0.95);
+
+/// MateVec-TRRT as Assemble-Them-All defines it (baselines/run_joint_plan.py, pyplanners/targetless_rrt.py),
+/// its absolute defaults scaled by L (ATA normalises scenes to L = 10):
+///  1. Probes: from the start, walk along each mating vector up to probe_length x L in steps of
+///     step x L; a step that collides ends that probe; the first step in the goal is the solution
+///     (path: start, that state; it joins the tree as the start's child). ATA probes only without rotation; here an SE(3) probe moves the
+///     translation and keeps the start rotation.
+///  2. Targetless RRT: each iteration (the first always) with probability goal_bias picks, over all
+///     tree nodes and the six axis directions, the node closest to moving its bounding box out of the
+///     fixed parts' bounding box along one axis, and extends it straight to that exit; otherwise it
+///     draws a collision-free uniform sample (rejection) and extends the nearest node toward it.
+///     An extension walks all the way (no range) in steps of step x L, one checkMotion per step, adds
+///     every step as a node and stops at the first collision; every node is goal-tested.
+/// Deviations (each a parameter): the exit target lies bbox_margin x L beyond the bounding-box face
+/// (ATA: on it, where touching hulls make the goal test ambiguous); nearest neighbours from OMPL's
+/// SelfConfig (ATA: linear scan, same answer); the per-direction closest node is kept incrementally
+/// (ATA: a scan of all nodes, same answer). No approximate solutions (ATA returns none either).
+///
+/// Parameters (declareParam): "mating_cosine" 0.95, "probe_length" 2 (x L), "step" 1e-3 (x L),
+/// "goal_bias" 0.2, "bbox_margin" 1e-3 (x L).
+class MateVecTrrt : public ompl::base::Planner {
+public:
+    /// `si`'s space must be the R^3 or SE(3) space of makeProblem() for this scene.
+    MateVecTrrt(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene);
+    ~MateVecTrrt() override;
+
+    using ompl::base::Planner::solve;
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+    void clear() override;
+    void setup() override;
+    void getPlannerData(ompl::base::PlannerData& data) const override;
+
+    void setMatingCosine(double v) { matingCosine_ = v; }   ///< "mating_cosine", 0.95
+    double getMatingCosine() const { return matingCosine_; }
+    void setProbeLength(double v) { probeLength_ = v; }     ///< "probe_length", 2 (x L)
+    double getProbeLength() const { return probeLength_; }
+    void setStep(double v) { step_ = v; }                   ///< "step", 1e-3 (x L)
+    double getStep() const { return step_; }
+    void setGoalBias(double v) { goalBias_ = v; }           ///< "goal_bias", 0.2
+    double getGoalBias() const { return goalBias_; }
+    void setBboxMargin(double v) { bboxMargin_ = v; }       ///< "bbox_margin", 1e-3 (x L)
+    double getBboxMargin() const { return bboxMargin_; }
+
+    // --- diagnostics since clear() ---
+    const std::vector<Eigen::Vector3d>& matingVectors() const { return matingVectors_; }
+    /// True when the last solution came from a straight probe (no tree growth).
+    bool solvedByProbe() const { return solvedByProbe_; }
+    bool probesDone() const { return probesDone_; }
+    /// Probe steps taken (each one checkMotion) and RRT iterations.
+    std::size_t probeSteps() const { return probeSteps_; }
+    std::size_t iterations() const { return iterations_; }
+    std::size_t treeSize() const { return motions_.size(); }
+
+private:
+    struct Motion {
+        ompl::base::State* state{nullptr};
+        Motion* parent{nullptr};
+    };
+    /// Distance the node's posed moving bounding box must travel along direction d (axis d / 2, towards
+    /// -axis for even d) to leave the fixed parts' bounding box.
+    struct Exit {
+        Motion* motion{nullptr};
+        double distance{0.0};
+    };
+
+    Motion* addMotion(const ompl::base::State* state, Motion* parent);
+    /// False when the termination condition cut the probes short (the next solve() runs them again).
+    bool runProbes(const ompl::base::PlannerTerminationCondition& ptc, Motion* startMotion);
+    /// Extends `from` toward `target`; returns the goal node reached, if any; `reached` = went all the way.
+    Motion* extend(Motion* from, const ompl::base::State* target, const ompl::base::PlannerTerminationCondition& ptc,
+                   bool* reached);
+    bool isGoal(const ompl::base::State* state) const;
+    /// Largest displacement of any point of the moving part between two states (translation + angle x radius).
+    double displacement(const ompl::base::State* a, const ompl::base::State* b) const;
+    Eigen::Vector3d translationOf(const ompl::base::State* state) const;
+    void setTranslation(ompl::base::State* state, const Eigen::Vector3d& t) const;
+    Aabb movingBox(const ompl::base::State* state) const;
+    /// Adds the tree path to goalMotion_ to the problem definition.
+    void reportSolution();
+    void freeMemory();
+
+    std::shared_ptr<const Scene> scene_;
+    double matingCosine_{0.95};
+    double probeLength_{2.0};
+    double step_{1e-3};
+    double goalBias_{0.2};
+    double bboxMargin_{1e-3};
+
+    // derived at setup()
+    bool rotation_{false};
+    double scale_{1.0};
+    double movingRadius_{0.0};
+    Aabb fixedBox_;
+    Aabb movingBox0_;                      ///< moving part's box in assembled pose
+    std::vector<Eigen::Vector3d> movingPoints_;  ///< its vertices (bounding boxes under rotation)
+    Eigen::Vector3d center_{Eigen::Vector3d::Zero()};
+    std::vector<Eigen::Vector3d> matingVectors_;
+
+    // search state
+    ompl::base::StateSamplerPtr sampler_;
+    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+    std::vector<Motion*> motions_;
+    std::array<Exit, 6> exits_{};
+    Motion* goalMotion_{nullptr};
+    bool probesDone_{false};
+    bool solvedByProbe_{false};
+    std::size_t probeSteps_{0};
+    std::size_t iterations_{0};
+    ompl::RNG rng_;
+};
+
+}  // namespace unbolt::baselines
