@@ -2,3 +2,15 @@ unbolt_add_test(test_cli
     SOURCES test_cli.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli unbolt)
+
+# bench / bench-merge end to end: runs the real ompl_benchmark_statistics (ompl-demos) and sqlite3.
+unbolt_add_test(test_bench
+    SOURCES test_bench.cpp
+    LIBS unbolt::core)
+add_dependencies(test_bench unbolt)
+
+# render / plan --render end to end; reads the PNGs back with the renderer's libpng reader.
+unbolt_add_test(test_render
+    SOURCES test_render.cpp
+    LIBS unbolt::render unbolt::core)
+add_dependencies(test_render unbolt)

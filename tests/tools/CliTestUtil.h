@@ -1,0 +1,49 @@
+#pragma once
+// Helpers of the end-to-end tests that run the `unbolt` binary.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace unbolt::test {
+
+struct CliRun {
+    int code = -1;
+    std::string output;  // stdout + stderr
+};
+
+inline std::string unboltBinary() { return std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt"; }
+
+/// Runs a shell command, returns its exit code and combined output.
+inline CliRun runShell(const std::string& command) {
+    CliRun r;
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    std::array<char, 4096> buf{};
+    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+    const int status = pipe ? ::pclose(pipe) : -1;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+inline CliRun runUnbolt(const std::string& args) { return runShell(unboltBinary() + " " + args); }
+
+inline std::filesystem::path tempDir(const std::string& name) {
+    std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("unbolt-test-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    return d;
+}
+
+inline std::string readText(const std::filesystem::path& f) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+}  // namespace unbolt::test
