@@ -5,6 +5,8 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "baselines/BkRrt.h"
+#include "baselines/DisassemblyBfs.h"
 #include "baselines/MateVecTrrt.h"
 #include "baselines/SamplerRrt.h"
 #include "core/Errors.h"
@@ -72,6 +74,17 @@ PlannerRegistry makeRegistry() {
     r.add({"matevec-trrt", "mating-vector probes, then a targetless RRT (Assemble-Them-All)",
            [](const PlannerContext& c) {
                return ompl::base::PlannerPtr(std::make_shared<baselines::MateVecTrrt>(c.si, c.problem->scene));
+           },
+           /*needsScene=*/true});
+    // Physics baselines of issue 6 (Bullet simulation, Assemble-Them-All's definitions).
+    r.add({"bk-rrt", "BK-RRT: RRT whose extension is a simulated push (Bullet)",
+           [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<baselines::BkRrt>(c.si, *c.problem));
+           },
+           /*needsScene=*/true});
+    r.add({"bfs", "disassembly BFS over simulated axis pushes (Assemble-Them-All)",
+           [](const PlannerContext& c) {
+               return ompl::base::PlannerPtr(std::make_shared<baselines::DisassemblyBfs>(c.si, *c.problem));
            },
            /*needsScene=*/true});
     return r;

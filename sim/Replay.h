@@ -1,0 +1,50 @@
+#pragma once
+// Physical replay: drive the moving part along a planned path in the Bullet world with a stiff tracking force
+// (never teleporting it), and report whether it followed, how deep it went into the walls, the contact impulses
+// and whether it ended physically separated.
+#include <string>
+#include <vector>
+
+#include "sim/SimWorld.h"
+
+namespace unbolt::sim {
+
+struct ReplayOptions {
+    double stepFraction = 5e-4;   ///< reference advance per simulation step, fraction of L (0.5 L/s at dt 1e-3)
+    double trackingGain = 0.5;    ///< fraction of the tracking error the servo removes per step (1 = deadbeat)
+    double maxForceFactor = 1e3;  ///< tracking force limit, in default push forces (SimWorld::pushForce)
+    double followFactor = 5.0;    ///< followed = tracking error <= this x the penetration tolerance, throughout
+    int settleSteps = 100;        ///< steps holding the final pose before the separation test
+    std::size_t maxSteps = 2000000;  ///< cap on steps: longer paths are replayed faster (a larger stepFraction)
+    int depthEvery = 1;           ///< measure the penetration depth (core's checker) every this many steps
+    bool keepTrajectory = false;  ///< keep the simulated poses (one every recordEvery steps)
+    int recordEvery = 10;
+};
+
+struct ReplayResult {
+    std::string status = "ok";      ///< "ok", "empty-path", or the SimStatus that ended the run (blew up)
+    bool followed = false;          ///< tracking error stayed within followTolerance the whole way
+    bool separated = false;         ///< the final simulated pose satisfies the disassembled goal
+    bool physical = false;          ///< followed, separated, maxPenetration <= the penetration tolerance, status ok
+    double followTolerance = 0.0;   ///< scene units
+    double maxTrackingError = 0.0;  ///< scene units: translation error + radius x rotation error
+    double finalTrackingError = 0.0;
+    long firstDeviationSegment = -1;  ///< path segment where the error first exceeded followTolerance, -1 if never
+    double maxPenetration = 0.0;      ///< deepest penetration (core's CollisionChecker) of any simulated pose
+    double maxBulletDepth = 0.0;      ///< deepest contact Bullet reported (scene units)
+    double maxContactImpulse = 0.0;   ///< largest per-step sum of contact normal impulses, unit mass x L / s
+    double totalContactImpulse = 0.0; ///< sum over the run, unit mass x L / s
+    std::size_t contactSteps = 0;     ///< steps with at least one touching contact
+    std::size_t steps = 0;
+    double simulatedTime = 0.0;       ///< s
+    double wallTime = 0.0;            ///< s
+    Pose finalPose;
+    std::vector<Pose> trajectory;     ///< with keepTrajectory
+};
+
+/// Replays `path` (poses of the moving part, relative to assembled, scene units) in a fresh world. The part starts
+/// at rest at path.front(). Never throws for physical outcomes; InputError for a path with non-finite entries.
+ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose>& path,
+                        const ReplayOptions& options = {}, const SimOptions& simOptions = {});
+
+}  // namespace unbolt::sim

@@ -1,0 +1,260 @@
+#include "sim/SimWorld.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/Errors.h"
+
+namespace unbolt::sim {
+
+namespace ob = ompl::base;
+
+const char* toString(SimStatus status) {
+    switch (status) {
+        case SimStatus::Ok:
+            return "ok";
+        case SimStatus::NonFinite:
+            return "simulation-blew-up-nan";
+        case SimStatus::Exploded:
+            return "simulation-blew-up-energy";
+    }
+    return "unknown";
+}
+
+namespace {
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+}  // namespace
+
+struct SimWorld::Impl {
+    double L = 1.0;       // scene scale: internal length = scene length / L
+    Eigen::Vector3d c;    // rotation centre (scene units)
+    btDefaultCollisionConfiguration config;
+    std::unique_ptr<btCollisionDispatcher> dispatcher;
+    std::unique_ptr<btDbvtBroadphase> broadphase;
+    std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+    std::unique_ptr<btDiscreteDynamicsWorld> world;
+    std::vector<std::unique_ptr<btConvexHullShape>> hulls;
+    std::vector<std::unique_ptr<btCompoundShape>> compounds;
+    std::vector<std::unique_ptr<btRigidBody>> fixedBodies;
+    std::unique_ptr<btRigidBody> moving;
+    btVector3 localInertia{1, 1, 1};
+    double margin = 0.0;  // internal units
+    ob::State* a = nullptr;
+    ob::State* b = nullptr;
+
+    btCompoundShape* makeCompound(const Part& part, const Eigen::Vector3d& origin, bool polyhedral) {
+        auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(part.pieces.size()));
+        for (const auto& piece : part.pieces) {
+            auto hull = std::make_unique<btConvexHullShape>();
+            for (const auto& p : piece.points) hull->addPoint(bt((p - origin) / L), false);
+            hull->recalcLocalAabb();
+            if (polyhedral) hull->initializePolyhedralFeatures();
+            hull->setMargin(margin);
+            compound->addChildShape(btTransform::getIdentity(), hull.get());
+            hulls.push_back(std::move(hull));
+        }
+        compounds.push_back(std::move(compound));
+        return compounds.back().get();
+    }
+};
+
+SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
+    : problem_(problem), options_(options), impl_(std::make_unique<Impl>()) {
+    if (!(options.dt > 0) || options.frameSkip < 1 || !(options.pushFraction > 0) || options.solverIterations < 1 ||
+        !(options.marginFraction >= 0))
+        throw InputError("simulation options", "dt, frame skip, push fraction and solver iterations must be positive",
+                         "use the defaults");
+    Impl& m = *impl_;
+    const Scene& scene = *problem.scene;
+    m.L = problem.scale;
+    m.c = scene.rotationCenter();
+    m.margin = options.marginFraction * problem.tolerance / m.L;
+    for (const auto& piece : scene.moving().pieces)
+        for (const auto& p : piece.points) radius_ = std::max(radius_, (p - m.c).norm());
+
+    m.dispatcher = std::make_unique<btCollisionDispatcher>(&m.config);
+    m.broadphase = std::make_unique<btDbvtBroadphase>();
+    m.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    m.world = std::make_unique<btDiscreteDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(), m.solver.get(), &m.config);
+    m.world->setGravity(btVector3(0, 0, 0));
+    btContactSolverInfo& info = m.world->getSolverInfo();
+    info.m_numIterations = options.solverIterations;
+    info.m_splitImpulse = 1;
+    info.m_splitImpulsePenetrationThreshold = 0;  // every penetration is removed by split impulse (adds no energy)
+    info.m_erp2 = options.erp;
+    info.m_linearSlop = 0;
+    info.m_restitution = 0;
+    info.m_friction = 0;
+    m.world->getDispatchInfo().m_useContinuous = true;
+
+    for (std::size_t i = 1; i < scene.parts.size(); ++i) {
+        btCompoundShape* shape = m.makeCompound(scene.parts[i], Eigen::Vector3d::Zero(), options.polyhedralContacts);
+        btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, shape);
+        ci.m_friction = 0;
+        ci.m_rollingFriction = 0;
+        ci.m_spinningFriction = 0;
+        ci.m_restitution = 0;
+        auto body = std::make_unique<btRigidBody>(ci);
+        m.world->addRigidBody(body.get());
+        m.fixedBodies.push_back(std::move(body));
+    }
+    btCompoundShape* shape = m.makeCompound(scene.moving(), m.c, options.polyhedralContacts);
+    shape->calculateLocalInertia(mass(), m.localInertia);
+    btRigidBody::btRigidBodyConstructionInfo ci(mass(), nullptr, shape, m.localInertia);
+    ci.m_friction = 0;
+    ci.m_rollingFriction = 0;
+    ci.m_spinningFriction = 0;
+    ci.m_restitution = 0;
+    ci.m_linearDamping = 0;
+    ci.m_angularDamping = 0;
+    ci.m_linearSleepingThreshold = 0;
+    ci.m_angularSleepingThreshold = 0;
+    m.moving = std::make_unique<btRigidBody>(ci);
+    m.moving->setActivationState(DISABLE_DEACTIVATION);
+    if (!problem.rotation) m.moving->setAngularFactor(btVector3(0, 0, 0));
+    double thinnest = std::numeric_limits<double>::infinity();
+    for (const auto& piece : scene.moving().pieces) thinnest = std::min(thinnest, piece.thickness());
+    const double ccd = options.ccdFraction * thinnest / m.L;
+    m.moving->setCcdMotionThreshold(ccd);
+    m.moving->setCcdSweptSphereRadius(0.5 * ccd);
+    m.world->addRigidBody(m.moving.get());
+    m.a = problem.si->allocState();
+    m.b = problem.si->allocState();
+    reset(Pose{});
+}
+
+SimWorld::~SimWorld() {
+    Impl& m = *impl_;
+    problem_.si->freeState(m.a);
+    problem_.si->freeState(m.b);
+    m.world->removeRigidBody(m.moving.get());
+    for (auto& b : m.fixedBodies) m.world->removeRigidBody(b.get());
+}
+
+void SimWorld::reset(const Pose& pose) {
+    Impl& m = *impl_;
+    btTransform tf;
+    const Eigen::Quaterniond q = pose.rotation.normalized();
+    tf.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+    tf.setOrigin(bt((m.c + pose.translation) / m.L));
+    m.moving->setWorldTransform(tf);
+    m.moving->setInterpolationWorldTransform(tf);
+    m.moving->setLinearVelocity(btVector3(0, 0, 0));
+    m.moving->setAngularVelocity(btVector3(0, 0, 0));
+    m.moving->setInterpolationLinearVelocity(btVector3(0, 0, 0));
+    m.moving->setInterpolationAngularVelocity(btVector3(0, 0, 0));
+    m.moving->clearForces();
+    m.moving->updateInertiaTensor();
+    // Contacts cached for the old pose would act at the new one.
+    m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(m.moving->getBroadphaseHandle(),
+                                                                             m.dispatcher.get());
+    m.world->updateSingleAabb(m.moving.get());
+}
+
+void SimWorld::setVelocity(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+    impl_->moving->setLinearVelocity(bt(linear / impl_->L));
+    impl_->moving->setAngularVelocity(problem_.rotation ? bt(angular) : btVector3(0, 0, 0));
+}
+
+Pose SimWorld::pose() const {
+    const btTransform& tf = impl_->moving->getWorldTransform();
+    Pose p;
+    p.translation = eig(tf.getOrigin()) * impl_->L - impl_->c;
+    if (problem_.rotation) {
+        const btQuaternion q = tf.getRotation();
+        p.rotation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
+    }
+    return p;
+}
+
+Eigen::Vector3d SimWorld::linearVelocity() const { return eig(impl_->moving->getLinearVelocity()) * impl_->L; }
+Eigen::Vector3d SimWorld::angularVelocity() const { return eig(impl_->moving->getAngularVelocity()); }
+
+double SimWorld::pushForce() const {
+    // d = F T^2 / (2 m)  ->  F = 2 m d / T^2 with d = pushFraction L.
+    const double T = frameTime();
+    return 2.0 * mass() * options_.pushFraction * problem_.scale / (T * T);
+}
+
+double SimWorld::pushTorque() const {
+    // Same for rotation about the axis of largest inertia (the hardest to turn).
+    const double T = frameTime();
+    const double I = impl_->localInertia.maxAxis() >= 0 ? impl_->localInertia[impl_->localInertia.maxAxis()] : 1.0;
+    return 2.0 * I * problem_.scale * problem_.scale * options_.pushAngle / (T * T);
+}
+
+Eigen::Matrix3d SimWorld::inertiaWorld() const {
+    const btMatrix3x3 inv = impl_->moving->getInvInertiaTensorWorld();
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m(i, j) = inv[i][j];
+    if (!problem_.rotation) return Eigen::Matrix3d::Identity() * std::numeric_limits<double>::infinity();
+    return m.inverse() * problem_.scale * problem_.scale;
+}
+
+SimStatus SimWorld::step(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+    Impl& m = *impl_;
+    m.moving->applyCentralForce(bt(force / m.L));
+    if (problem_.rotation) m.moving->applyTorque(bt(torque / (m.L * m.L)));
+    m.world->stepSimulation(options_.dt, 0, options_.dt);
+    ++steps_;
+    lastImpulse_ = 0.0;
+    lastDepth_ = 0.0;
+    lastContacts_ = 0;
+    const int n = m.dispatcher->getNumManifolds();
+    for (int i = 0; i < n; ++i) {
+        const btPersistentManifold* mf = m.dispatcher->getManifoldByIndexInternal(i);
+        if (mf->getBody0() != m.moving.get() && mf->getBody1() != m.moving.get()) continue;
+        for (int k = 0; k < mf->getNumContacts(); ++k) {
+            const btManifoldPoint& pt = mf->getContactPoint(k);
+            lastImpulse_ += pt.getAppliedImpulse();
+            if (pt.getDistance() < 0) lastDepth_ = std::max(lastDepth_, -pt.getDistance() * m.L);
+            if (pt.getDistance() <= 0) ++lastContacts_;
+        }
+    }
+    const btTransform& tf = m.moving->getWorldTransform();
+    const btVector3 v = m.moving->getLinearVelocity(), w = m.moving->getAngularVelocity();
+    const btQuaternion q = tf.getRotation();
+    if (!finite(tf.getOrigin()) || !finite(v) || !finite(w) || !std::isfinite(q.w()) || !finite(q.getAxis()))
+        return SimStatus::NonFinite;
+    if (v.length() > options_.blowupSpeed || w.length() > options_.blowupSpin) return SimStatus::Exploded;
+    return SimStatus::Ok;
+}
+
+FrameResult SimWorld::frame(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+    Impl& m = *impl_;
+    FrameResult out;
+    stopMotion();
+    Pose last = pose();
+    problem_.setState(m.a, last);
+    const double recordStep = options_.recordFraction * problem_.motionStep;
+    const double radius = std::max(radius_, 1e-12 * problem_.scale);
+    for (int k = 0; k < options_.frameSkip; ++k) {
+        out.status = step(force, torque);
+        ++out.steps;
+        if (out.status != SimStatus::Ok) return out;
+        const Pose p = pose();
+        problem_.setState(m.b, p);
+        if (!problem_.si->satisfiesBounds(m.b)) {
+            out.leftBounds = true;
+            return out;
+        }
+        const double moved = (p.translation - last.translation).norm() + radius * p.rotation.angularDistance(last.rotation);
+        if (moved < recordStep && k + 1 < options_.frameSkip) continue;
+        if (moved == 0.0) break;
+        if (!problem_.si->isValid(m.b) || !problem_.si->checkMotion(m.a, m.b)) {
+            out.invalid = true;
+            return out;
+        }
+        out.poses.push_back(p);
+        last = p;
+        std::swap(m.a, m.b);
+    }
+    return out;
+}
+
+}  // namespace unbolt::sim

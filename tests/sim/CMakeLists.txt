@@ -1,0 +1,7 @@
+unbolt_add_test(test_sim
+    SOURCES test_sim_world.cpp test_replay.cpp test_path_file.cpp
+    LIBS unbolt::sim unbolt::assets unbolt::core)
+
+unbolt_add_test(test_physics_planners
+    SOURCES test_physics_planners.cpp
+    LIBS unbolt::baselines unbolt::sim unbolt::assets unbolt::core)

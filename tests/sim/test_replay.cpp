@@ -1,0 +1,81 @@
+// Physical replay: a valid extraction is confirmed, a path through a wall is flagged.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "assets/PegInBore.h"
+#include "assets/Scenarios.h"
+#include "core/Errors.h"
+#include "sim/Replay.h"
+
+using namespace unbolt;
+using namespace unbolt::sim;
+
+namespace {
+ExtractionProblem peg(double clearance = 0.05) {
+    assets::PegInBoreOptions o;
+    o.clearance = clearance;
+    o.boreLength = 10.0;
+    return makeProblem(assets::makePegInBore(o));
+}
+Pose at(double x, double y, double z) {
+    Pose p;
+    p.translation = {x, y, z};
+    return p;
+}
+}  // namespace
+
+TEST(Replay, ConfirmsAStraightExtraction) {
+    ExtractionProblem p = peg();
+    const ReplayResult r = replayPath(p, {at(0, 0, 0), at(0, 0, 22)});
+    EXPECT_EQ(r.status, "ok");
+    EXPECT_TRUE(r.followed) << "max tracking error " << r.maxTrackingError;
+    EXPECT_TRUE(r.separated);
+    EXPECT_LE(r.maxPenetration, p.tolerance);
+    EXPECT_TRUE(r.physical);
+    EXPECT_NEAR(r.finalPose.translation.z(), 22.0, r.followTolerance);
+}
+
+TEST(Replay, ConfirmsAGrazingExtraction) {
+    // Slightly off-centre in the bore (within clearance): the wall is touched but never entered.
+    ExtractionProblem p = peg();
+    const ReplayResult r = replayPath(p, {at(0, 0, 0), at(0.04, 0, 1), at(0.04, 0, 22)});
+    EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " depth " << r.maxPenetration;
+}
+
+TEST(Replay, FlagsAPathThroughAWall) {
+    ExtractionProblem p = peg();
+    // Sideways through the block while still in the bore, then up.
+    const ReplayResult r = replayPath(p, {at(0, 0, 0), at(30, 0, 0), at(30, 0, 22)});
+    EXPECT_EQ(r.status, "ok");
+    EXPECT_FALSE(r.physical);
+    EXPECT_TRUE(!r.followed || r.maxPenetration > p.tolerance);
+    EXPECT_FALSE(r.followed);
+    EXPECT_EQ(r.firstDeviationSegment, 0);
+    EXPECT_GT(r.maxContactImpulse, 0.0);  // the wall pushed back
+}
+
+TEST(Replay, ConfirmsTheTBoltReferencePath) {
+    const assets::Scenario s = assets::makeScenario("t-bolt");
+    ExtractionProblem p = makeProblem(s.scene);
+    std::vector<Pose> path;
+    for (const auto& t : s.referencePath) path.push_back(at(t.x(), t.y(), t.z()));
+    const ReplayResult r = replayPath(p, path);
+    EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " depth " << r.maxPenetration;
+}
+
+TEST(Replay, EmptyAndNonFinitePaths) {
+    ExtractionProblem p = peg(0.5);
+    EXPECT_EQ(replayPath(p, {}).status, "empty-path");
+    EXPECT_THROW(replayPath(p, {at(0, 0, 0), at(0, std::numeric_limits<double>::quiet_NaN(), 1)}), InputError);
+}
+
+TEST(Replay, BlowUpEndsTheRunWithAStatus) {
+    ExtractionProblem p = peg(0.5);
+    SimOptions so;
+    so.blowupSpeed = 1e-3;
+    const ReplayResult r = replayPath(p, {at(0, 0, 0), at(0, 0, 22)}, {}, so);
+    EXPECT_EQ(r.status, "simulation-blew-up-energy");
+    EXPECT_FALSE(r.physical);
+    EXPECT_LT(r.steps, 10u);
+}
