@@ -19,3 +19,7 @@ target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt:
 
 add_executable(unbolt unbolt/main.cpp)
 target_link_libraries(unbolt PRIVATE unbolt_cli spdlog::spdlog)
+
+# The data behind the paper's 2-D figures (drawn by tools/plots/*.py).
+add_executable(unbolt-figure-data plots/figure_data.cpp)
+target_link_libraries(unbolt-figure-data PRIVATE unbolt_cli nlohmann_json::nlohmann_json)
