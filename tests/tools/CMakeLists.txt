@@ -14,3 +14,10 @@ unbolt_add_test(test_render
     SOURCES test_render.cpp
     LIBS unbolt::render unbolt::core)
 add_dependencies(test_render unbolt)
+
+# The plotting pipeline: unbolt-figure-data and tools/plots/*.py (python3-matplotlib).
+unbolt_add_test(test_plots
+    SOURCES test_plots.cpp
+    LIBS unbolt::core)
+target_compile_definitions(test_plots PRIVATE UNBOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_plots unbolt unbolt-figure-data)

@@ -1,0 +1,59 @@
+// Smoke tests of the plotting pipeline: unbolt-figure-data writes the 2-D figures' data and every script in
+// tools/plots/ (Debian's python3-matplotlib) turns its input into a non-empty image.
+#include <gtest/gtest.h>
+
+#include "tests/tools/CliTestUtil.h"
+
+namespace fs = std::filesystem;
+using namespace unbolt::test;
+
+namespace {
+const std::string kPlots = std::string(UNBOLT_SOURCE_DIR) + "/tools/plots/";
+
+void expectImage(const fs::path& f) {
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_GT(fs::file_size(f), 5000u) << f;
+}
+}  // namespace
+
+TEST(Plots, FigureDataAndTheTwoDimensionalFigures) {
+    const fs::path out = tempDir("plots-2d");
+    const CliRun data = runShell(std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt-figure-data --time-limit 0.5 --out " +
+                                 out.string());
+    ASSERT_EQ(data.code, 0) << data.output;
+    const std::string csv = readText(out / "scale_search.csv");
+    for (const char* env : {"tunnel-5", "tunnel-10", "tunnel-15", "slit", "corner-pocket", "l-corridor"})
+        EXPECT_NE(csv.find(std::string(env) + ",1e-06,"), std::string::npos) << env;
+    EXPECT_NE(csv.find("tunnel-5,25,"), std::string::npos);
+
+    CliRun r = runShell("/usr/bin/python3 " + kPlots + "scale_search.py " + (out / "scale_search.csv").string() +
+                        " --out " + (out / "scale_search.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    expectImage(out / "scale_search.png");
+    r = runShell("/usr/bin/python3 " + kPlots + "tunnels.py " + out.string() + " --out " + (out / "tunnels.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    expectImage(out / "tunnels.png");
+    r = runShell("/usr/bin/python3 " + kPlots + "bandit_dynamics.py " + (out / "trace_tunnel_10.csv").string() +
+                 " --out " + (out / "bandit.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    expectImage(out / "bandit.png");
+    fs::remove_all(out);
+}
+
+TEST(Plots, SuccessRateFromABench) {
+    const fs::path out = tempDir("plots-bench");
+    const CliRun b = runUnbolt("bench --scenarios socket,t-bolt --planners mabrrt,rrt --runs 1 --time-limit 0.3 --jobs 2 "
+                               "--out " + out.string());
+    ASSERT_EQ(b.code, 0) << b.output;
+    const CliRun r = runShell("/usr/bin/python3 " + kPlots + "success_rate.py " + out.string() + " --out " +
+                              (out / "success.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    expectImage(out / "success.png");
+    fs::remove_all(out);
+}
+
+TEST(Plots, FigureDataBadArgumentExitsTwo) {
+    const CliRun r = runShell(std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt-figure-data --out /tmp/x --seed abc");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
+}
