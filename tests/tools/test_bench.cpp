@@ -180,6 +180,16 @@ TEST(Bench, ShardsMergeIntoTheFullGridWithTheSameSeeds) {
     for (const auto& d : {a, b, m, single}) fs::remove_all(d);
 }
 
+TEST(Bench, NewCommandsHaveHelp) {
+    for (const char* cmd : {"bench", "bench-merge", "render"}) {
+        const CliRun r = runUnbolt(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd;
+        EXPECT_NE(r.output.find(std::string("usage: unbolt ") + cmd), std::string::npos) << cmd << r.output;
+    }
+    const CliRun r = runUnbolt("--help");
+    for (const char* cmd : {"bench ", "bench-merge ", "render "}) EXPECT_NE(r.output.find(cmd), std::string::npos) << cmd;
+}
+
 TEST(Bench, BadArgumentsExitTwoNamingTheArgument) {
     const fs::path out = tempDir("bench-bad");
     const std::string o = " --out " + out.string();

@@ -304,6 +304,7 @@ int runBench(const std::vector<std::string>& argv) {
     LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), timeLimit,
                  config["runs"].get<int>()};
     auto regenerate = [&]() { writeOmplLogs(out, readRunsCsv(runsCsv), settings, meta); };
+    if (!rows.empty()) regenerate();  // the logs match runs.csv even if this session is killed too
 
     struct sigaction sa {};
     sa.sa_handler = onSignal;
