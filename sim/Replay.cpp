@@ -96,15 +96,16 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
         const double t1 = std::min(ref.length(), static_cast<double>(k + 1) * advance);
         const Pose next = ref.at(t1, &segment);
         const Pose x = world.pose();
-        // Servo: velocity after the step = feed-forward + gain x error / dt; force = m dv / dt, limited.
+        // Servo: velocity after the step = feed-forward + gain x current error / dt (the error then decays by
+        // (1 - gain) per step); force = m dv / dt, limited to maxForceFactor pushes.
         const Eigen::Vector3d vff = (next.translation - target.translation) / dt;
-        const Eigen::Vector3d vWant = vff + options.trackingGain * (next.translation - x.translation) / dt;
+        const Eigen::Vector3d vWant = vff + options.trackingGain * (target.translation - x.translation) / dt;
         Eigen::Vector3d force = world.mass() * (vWant - world.linearVelocity()) / dt;
         if (force.norm() > maxForce) force *= maxForce / force.norm();
         Eigen::Vector3d torque = Eigen::Vector3d::Zero();
         if (problem.rotation) {
             const Eigen::Vector3d wff = rotationVector(target.rotation, next.rotation) / dt;
-            const Eigen::Vector3d wWant = wff + options.trackingGain * rotationVector(x.rotation, next.rotation) / dt;
+            const Eigen::Vector3d wWant = wff + options.trackingGain * rotationVector(x.rotation, target.rotation) / dt;
             torque = world.inertiaWorld() * (wWant - world.angularVelocity()) / dt;
             const double maxTorque = options.maxForceFactor * world.pushTorque();
             if (torque.norm() > maxTorque) torque *= maxTorque / torque.norm();

@@ -12,9 +12,10 @@ add_library(unbolt_cli STATIC
     unbolt/CmdBench.cpp
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdRender.cpp
+    unbolt/CmdReplay.cpp
 )
 target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core unbolt::render
+target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core unbolt::render unbolt::sim
                                  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 
 add_executable(unbolt unbolt/main.cpp)

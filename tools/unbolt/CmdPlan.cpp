@@ -5,15 +5,20 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "baselines/BkRrt.h"
+#include "baselines/DisassemblyBfs.h"
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "core/PathCheck.h"
 #include "planners/MabRrt.h"
+#include "sim/Replay.h"
 #include "tools/render/SceneImages.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
 
 namespace unbolt::cli {
@@ -30,6 +35,7 @@ const char* kPlanHelp =
     "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
     "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders)\n"
+    "  --replay                     replay the path in the Bullet simulation; verdict in result.json \"replay\"\n"
     "  --out DIR                    output folder (created)\n";
 
 nlohmann::json poseJson(const Pose& p, bool rotation) {
@@ -65,6 +71,7 @@ int runPlan(const std::vector<std::string>& argv) {
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
     flags.insert("render");
+    flags.insert("replay");
     Args args(argv, valued, flags);
     if (args.help()) {
         std::printf(kPlanHelp, kSceneHelp);
@@ -115,6 +122,10 @@ int runPlan(const std::vector<std::string>& argv) {
         const ompl::base::PlannerStatus st = planner->solve(timeLimit);
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         status = st.asString();
+        if (st == ompl::base::PlannerStatus::CRASH) {  // physics planners: say why (the simulation blew up)
+            if (auto* bk = dynamic_cast<baselines::BkRrt*>(planner.get())) status = bk->simulationStatus();
+            if (auto* bfs = dynamic_cast<baselines::DisassemblyBfs*>(planner.get())) status = bfs->simulationStatus();
+        }
         ompl::base::PlannerData data(problem.si);
         planner->getPlannerData(data);
         iterations = mab ? mab->iterations() : data.numVertices();
@@ -140,6 +151,12 @@ int runPlan(const std::vector<std::string>& argv) {
             status = "path-failed-revalidation";
         }
     }
+    std::optional<sim::ReplayResult> replay;
+    if (args.flag("replay") && !path.empty()) {
+        std::fprintf(stderr, "replaying the path in the simulation...\n");
+        replay = sim::replayPath(problem, path);
+        result["replay"] = replayJson(*replay, problem.rotation);
+    }
     result["solved"] = solved;
     result["status"] = status;
     result["path_length"] = lengthOf(path);
@@ -157,6 +174,7 @@ int runPlan(const std::vector<std::string>& argv) {
         std::printf("path         %zu states, length %.6g %s, re-validated: %s\n", path.size(), lengthOf(path),
                     loaded.scene->units.c_str(),
                     result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
+    if (replay) std::printf("%s", replaySummary(*replay, loaded.scene->units).c_str());
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
     if (args.flag("render"))
         for (const auto& f : render::renderPathImages(*loaded.scene, solved ? path : std::vector<Pose>{}, *outDir, {}))

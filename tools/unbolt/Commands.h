@@ -13,5 +13,6 @@ int runPlan(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 int runBenchMerge(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runReplay(const std::vector<std::string>& args);
 
 }  // namespace unbolt::cli

@@ -19,7 +19,8 @@ const char* kUsage =
     "  export      write a scenario in the Assemble-Them-All folder layout\n"
     "  bench       run scenarios x planners x runs, resumable; OMPL benchmark logs and runs.csv\n"
     "  bench-merge combine the outputs of sharded benches\n"
-    "  render      headless PNG renders of the start and end states (and frames along a path)\n\n"
+    "  render      headless PNG renders of the start and end states (and frames along a path)\n"
+    "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n\n"
     "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n";
 }
 
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
         if (command == "bench") return unbolt::cli::runBench(rest);
         if (command == "bench-merge") return unbolt::cli::runBenchMerge(rest);
         if (command == "render") return unbolt::cli::runRender(rest);
-        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render\n",
+        if (command == "replay") return unbolt::cli::runReplay(rest);
+        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render, replay\n",
                      command.c_str());
         return 2;
     } catch (const unbolt::InputError& e) {

@@ -1,0 +1,109 @@
+#include <cstdio>
+#include <sstream>
+
+#include "core/AtomicFile.h"
+#include "core/Errors.h"
+#include "sim/PathFile.h"
+#include "tools/unbolt/Commands.h"
+#include "tools/unbolt/ReplayReport.h"
+#include "tools/unbolt/SceneSource.h"
+
+namespace unbolt::cli {
+
+namespace {
+const char* kReplayHelp =
+    "usage: unbolt replay (--scenario NAME | --assembly DIR) --path FILE [options]\n\n"
+    "Drives the moving part along a saved path (path.csv of `unbolt plan`, any planner) in the Bullet\n"
+    "simulation with a stiff tracking force, and reports whether it followed, the deepest penetration, the\n"
+    "contact impulses and whether it ended physically separated. Exit 0 physical (followed, within the\n"
+    "penetration tolerance, separated), 1 not, 2 bad input.\n\n"
+    "%s"
+    "  --path FILE                  the path (header x,y,z or x,y,z,qx,qy,qz,qw, one state per line)\n"
+    "  --follow-factor F            followed = tracking error <= F x penetration tolerance (default 5)\n"
+    "  --speed-fraction F           reference advance per 1 ms step, fraction of L (default 5e-4)\n"
+    "  --out DIR                    also write DIR/replay.json and DIR/replay_path.csv (simulated poses)\n";
+
+std::string poseCsv(const std::vector<Pose>& path, bool rotation) {
+    std::ostringstream out;
+    out.precision(17);
+    out << (rotation ? "x,y,z,qx,qy,qz,qw\n" : "x,y,z\n");
+    for (const auto& p : path) {
+        out << p.translation.x() << "," << p.translation.y() << "," << p.translation.z();
+        if (rotation) out << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z() << "," << p.rotation.w();
+        out << "\n";
+    }
+    return out.str();
+}
+}  // namespace
+
+nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
+    nlohmann::json final = {r.finalPose.translation.x(), r.finalPose.translation.y(), r.finalPose.translation.z()};
+    if (rotation)
+        for (double v : {r.finalPose.rotation.x(), r.finalPose.rotation.y(), r.finalPose.rotation.z(),
+                         r.finalPose.rotation.w()})
+            final.push_back(v);
+    return {{"followed", r.followed},
+            {"max_penetration", r.maxPenetration},
+            {"separated", r.separated},
+            {"physical", r.physical},
+            {"status", r.status},
+            {"follow_tolerance", r.followTolerance},
+            {"max_tracking_error", r.maxTrackingError},
+            {"final_tracking_error", r.finalTrackingError},
+            {"first_deviation_segment", r.firstDeviationSegment},
+            {"max_bullet_depth", r.maxBulletDepth},
+            {"max_contact_impulse", r.maxContactImpulse},
+            {"total_contact_impulse", r.totalContactImpulse},
+            {"contact_steps", r.contactSteps},
+            {"steps", r.steps},
+            {"simulated_time_s", r.simulatedTime},
+            {"wall_time_s", r.wallTime},
+            {"final_pose", final}};
+}
+
+std::string replaySummary(const sim::ReplayResult& r, const std::string& units) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "replay       %s: %s, max penetration %.3g %s, %s (status %s)\n"
+                  "             tracking error max %.3g %s (tolerance %.3g), %zu steps, %zu in contact, "
+                  "max contact impulse %.3g m L/s\n",
+                  r.physical ? "PHYSICAL" : "NOT PHYSICAL", r.followed ? "followed" : "did NOT follow",
+                  r.maxPenetration, units.c_str(), r.separated ? "separated" : "NOT separated", r.status.c_str(),
+                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse);
+    return buf;
+}
+
+int runReplay(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = kSceneOptions;
+    valued.insert({"path", "follow-factor", "speed-fraction", "out"});
+    Args args(argv, valued, kSceneFlags);
+    if (args.help()) {
+        std::printf(kReplayHelp, kSceneHelp);
+        return 0;
+    }
+    const auto pathFile = args.get("path");
+    if (!pathFile) throw InputError("--path", "missing", "name the path.csv to replay");
+    sim::ReplayOptions options;
+    options.followFactor = args.number("follow-factor", options.followFactor, 1e-6, 1e9);
+    options.stepFraction = args.number("speed-fraction", options.stepFraction, 1e-9, 1.0);
+    const auto outDir = args.get("out");
+    options.keepTrajectory = outDir.has_value();
+    const LoadedScene loaded = loadScene(args);
+    const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    const std::vector<Pose> path = sim::readPathCsv(*pathFile, problem);
+    std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathFile->c_str(), loaded.label.c_str());
+    const sim::ReplayResult r = sim::replayPath(problem, path, options);
+    std::printf("%s", replaySummary(r, loaded.scene->units).c_str());
+    if (outDir) {
+        nlohmann::json j = replayJson(r, problem.rotation);
+        j["scenario"] = loaded.label;
+        j["path_file"] = *pathFile;
+        j["penetration_tolerance"] = problem.tolerance;
+        writeFileAtomic(*outDir + "/replay.json", j.dump(2) + "\n");
+        writeFileAtomic(*outDir + "/replay_path.csv", poseCsv(r.trajectory, problem.rotation));
+        std::printf("wrote        %s/replay.json, %s/replay_path.csv\n", outDir->c_str(), outDir->c_str());
+    }
+    return r.physical ? 0 : 1;
+}
+
+}  // namespace unbolt::cli
