@@ -2,6 +2,8 @@
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 
+#include <limits>
+
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
 
@@ -91,20 +93,36 @@ double CollisionChecker::penetrationDepth(const Pose& pose) const {
     return deepest;
 }
 
-double CollisionChecker::signedDistance(const Pose& pose, double searchRadius) const {
-    const btTransform tf = detail::movingTransform(pose, impl_->center);
+namespace {
+/// Smallest signed distance over candidate pairs within `searchRadius`; stops early when a pair
+/// penetrates deeper than `stopDepth`.
+template <typename Impl>
+double distanceQuery(const Impl& impl, const Pose& pose, double searchRadius, double stopDepth) {
+    const btTransform tf = detail::movingTransform(pose, impl.center);
     double best = searchRadius;
-    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
+    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
         btGjkEpaSolver2::sResults result;
-        btVector3 guess = impl_->identity.getOrigin() - tf.getOrigin();
+        btVector3 guess = impl.identity.getOrigin() - tf.getOrigin();
         if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
-        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl_->identity, guess, result))
-            best = std::min(best, result.distance);
-        else
-            best = std::min(best, -pairDepth(m, tf, f, impl_->identity));
-        return true;
+        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl.identity, guess, result)) {
+            best = std::min(best, static_cast<double>(result.distance));
+            return true;
+        }
+        const double depth = pairDepth(m, tf, f, impl.identity);
+        best = std::min(best, -depth);
+        return depth <= stopDepth;
     });
     return best;
+}
+}  // namespace
+
+double CollisionChecker::signedDistance(const Pose& pose, double searchRadius) const {
+    return distanceQuery(*impl_, pose, searchRadius, std::numeric_limits<double>::infinity());
+}
+
+double CollisionChecker::clearance(const Pose& pose, double searchRadius) const {
+    queries_.fetch_add(1, std::memory_order_relaxed);
+    return distanceQuery(*impl_, pose, searchRadius, tolerance_);
 }
 
 }  // namespace unbolt

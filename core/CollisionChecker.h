@@ -25,6 +25,9 @@ public:
     /// (minus the deepest depth). Only pairs whose AABBs are within `searchRadius` are examined;
     /// returns +searchRadius when none are.
     double signedDistance(const Pose& pose, double searchRadius) const;
+    /// Like signedDistance, but stops at the first pair penetrating deeper than the tolerance and
+    /// returns minus that depth (the caller only needs to know the pose is invalid).
+    double clearance(const Pose& pose, double searchRadius) const;
 
     double penetrationTolerance() const { return tolerance_; }
     const Scene& scene() const { return *scene_; }

@@ -4,53 +4,49 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <cmath>
-#include <queue>
+
+#include "core/Problem.h"
 
 namespace unbolt {
 
 namespace ob = ompl::base;
 
-SceneMotionValidator::SceneMotionValidator(const ob::SpaceInformationPtr& si, double step, double radius)
-    : ob::MotionValidator(si), step_(step), radius_(radius) {}
+SceneMotionValidator::SceneMotionValidator(const ob::SpaceInformationPtr& si,
+                                           std::shared_ptr<const CollisionChecker> checker, bool rotation,
+                                           double maxStep, double radius)
+    : ob::MotionValidator(si), checker_(std::move(checker)), rotation_(rotation), maxStep_(maxStep), radius_(radius) {}
 
-unsigned int SceneMotionValidator::segmentCount(const ob::State* s1, const ob::State* s2) const {
-    double bound = 0.0;
-    if (const auto* se3a = dynamic_cast<const ob::SE3StateSpace::StateType*>(s1)) {
-        const auto* se3b = static_cast<const ob::SE3StateSpace::StateType*>(s2);
-        const double dx = se3a->getX() - se3b->getX(), dy = se3a->getY() - se3b->getY(),
-                     dz = se3a->getZ() - se3b->getZ();
-        const auto& qa = se3a->rotation();
-        const auto& qb = se3b->rotation();
-        const double dot = std::min(1.0, std::abs(qa.x * qb.x + qa.y * qb.y + qa.z * qb.z + qa.w * qb.w));
-        const double angle = 2.0 * std::acos(dot);  // rotation angle between the two orientations
-        bound = std::sqrt(dx * dx + dy * dy + dz * dz) + angle * radius_;
-    } else {
-        bound = si_->distance(s1, s2);
+double SceneMotionValidator::displacementBound(const ob::State* s1, const ob::State* s2) const {
+    const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
+    double bound = (b.translation - a.translation).norm();
+    if (rotation_) bound += a.rotation.angularDistance(b.rotation) * radius_;
+    return bound;
+}
+
+double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) const {
+    if (!si_->satisfiesBounds(s2)) return 0.0;
+    const double total = displacementBound(s1, s2);
+    if (!(total > 0)) return 1.0;
+    const double tol = checker_->penetrationTolerance();
+    ob::State* test = si_->allocState();
+    double t = 0.0, lastValid = 0.0;
+    Pose pose = poseFromState(s1, rotation_);
+    for (;;) {
+        const double d = checker_->clearance(pose, maxStep_);
+        if (d < -tol) break;  // penetrates beyond the tolerance: t is not valid
+        lastValid = t;
+        if (t >= 1.0) break;
+        const double advance = std::min(maxStep_, std::max(d + tol, kContactAdvance * tol));
+        t = std::min(1.0, t + advance / total);
+        si_->getStateSpace()->interpolate(s1, s2, t, test);
+        pose = poseFromState(test, rotation_);
     }
-    return std::max(1u, static_cast<unsigned int>(std::ceil(bound / step_)));
+    si_->freeState(test);
+    return lastValid;
 }
 
 bool SceneMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-    if (!si_->isValid(s2)) {
-        invalid_++;
-        return false;
-    }
-    const unsigned int n = segmentCount(s1, s2);
-    ob::State* test = si_->allocState();
-    // Bisection order: the middle first, then the quarter points, ... (finds collisions early).
-    std::queue<std::pair<unsigned int, unsigned int>> pending;
-    if (n >= 2) pending.emplace(1, n - 1);
-    bool ok = true;
-    while (ok && !pending.empty()) {
-        auto [lo, hi] = pending.front();
-        pending.pop();
-        const unsigned int mid = (lo + hi) / 2;
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(mid) / n, test);
-        if (!si_->isValid(test)) ok = false;
-        if (lo < mid) pending.emplace(lo, mid - 1);
-        if (mid < hi) pending.emplace(mid + 1, hi);
-    }
-    si_->freeState(test);
+    const bool ok = walk(s1, s2) >= 1.0;
     if (ok)
         valid_++;
     else
@@ -60,22 +56,11 @@ bool SceneMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
 
 bool SceneMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& lastValid) const {
-    // Walk forward so the last valid state is the furthest reachable one.
-    const unsigned int n = segmentCount(s1, s2);
-    ob::State* test = si_->allocState();
-    bool ok = true;
-    unsigned int i = 1;
-    for (; i <= n; ++i) {
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, test);
-        if (!si_->isValid(test)) {
-            ok = false;
-            break;
-        }
-    }
-    si_->freeState(test);
+    const double t = walk(s1, s2);
+    const bool ok = t >= 1.0;
     if (!ok) {
-        lastValid.second = static_cast<double>(i - 1) / n;
-        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        lastValid.second = t;
+        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
         invalid_++;
     } else {
         valid_++;

@@ -1,31 +1,42 @@
 #pragma once
-// Motion validation that cannot step through a wall.
+// Motion validation that can never step through a wall, and never clips a corner unseen.
 #include <ompl/base/MotionValidator.h>
+
+#include <memory>
 
 #include "core/CollisionChecker.h"
 
 namespace unbolt {
 
-struct ExtractionProblem;
-
-/// Checks a straight motion (linear in translation, slerp in rotation) at sub-steps whose largest
-/// displacement of any point of the moving part is at most `step` (<= half the thinnest convex piece,
-/// so no wall can fit between two checked poses). Checks the end state first, then bisection order.
+/// Checks a straight motion (linear in translation, slerp in rotation) by conservative advancement:
+/// at each checked pose the signed distance d to the fixed parts bounds how far any point of the moving
+/// part may travel without penetrating deeper than the tolerance, so the next pose is d + tolerance
+/// further on (at least `contactAdvance` x tolerance while in tolerated contact), and never more than
+/// `maxStep` (<= half the thinnest convex piece). Between checks the depth stays within the tolerance
+/// when the part is clear, and within (1 + contactAdvance) x tolerance while it slides in contact.
 class SceneMotionValidator : public ompl::base::MotionValidator {
 public:
     /// `radius`: largest distance of the moving part's points from its rotation centre (SE(3) only).
-    SceneMotionValidator(const ompl::base::SpaceInformationPtr& si, double step, double radius);
+    SceneMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
+                         bool rotation, double maxStep, double radius);
 
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& lastValid) const override;
 
-    double step() const { return step_; }
-    /// Number of sub-steps needed between two states.
-    unsigned int segmentCount(const ompl::base::State* s1, const ompl::base::State* s2) const;
+    double maxStep() const { return maxStep_; }
+    /// Advance while in tolerated contact, as a fraction of the tolerance (progress guarantee).
+    static constexpr double kContactAdvance = 0.25;
+    /// Largest displacement of any point of the moving part between s1 and s2.
+    double displacementBound(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
 private:
-    double step_;
+    /// Walks from s1 to s2; returns the parameter of the last valid pose (1 when the motion is valid).
+    double walk(const ompl::base::State* s1, const ompl::base::State* s2) const;
+
+    std::shared_ptr<const CollisionChecker> checker_;
+    bool rotation_;
+    double maxStep_;
     double radius_;
 };
 

@@ -19,7 +19,7 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
         result.valid = false;
         return result;
     }
-    if (!(step > 0)) step = 0.25 * problem.motionStep;
+    if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
     // Largest distance of a moving point from the rotation centre bounds the displacement of a rotation.
     double radius = 0.0;
     const Eigen::Vector3d c = problem.scene->rotationCenter();

@@ -14,8 +14,8 @@ struct PathCheckResult {
     std::size_t posesChecked = 0;
 };
 
-/// Checks every segment at sub-steps of `step` (moving-point displacement; <= 0 means a quarter of the
-/// problem's motion step), with the problem's tolerance.
+/// Checks every segment at sub-steps of `step` (largest displacement of a moving point; <= 0 means the
+/// penetration tolerance, so a corner clipped between two checks shows), with the problem's tolerance.
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
 
 /// Poses of an OMPL path's states.

@@ -149,7 +149,8 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
         problem.motionStep = floorStep;
     }
     problem.si->setMotionValidator(
-        std::make_shared<SceneMotionValidator>(problem.si, problem.motionStep, movingRadius(*scene)));
+        std::make_shared<SceneMotionValidator>(problem.si, problem.checker, problem.rotation, problem.motionStep,
+                                               movingRadius(*scene)));
     problem.si->setStateValidityCheckingResolution(
         std::min(0.5, problem.motionStep / std::max(1e-300, space->getMaximumExtent())));
     problem.si->setup();
