@@ -7,3 +7,7 @@ target_link_libraries(bench_planners PRIVATE unbolt::planners benchmark::benchma
 # core: collision queries, unbolt's checker vs contactPairTest vs the GJK floor
 add_executable(bench_collision bench_collision.cpp)
 target_link_libraries(bench_collision PRIVATE unbolt::assets unbolt::core unbolt::bullet benchmark::benchmark)
+
+# sim: Bullet steps per second on gear-reducer, frames, replay
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE unbolt::sim unbolt::assets unbolt::core benchmark::benchmark)
