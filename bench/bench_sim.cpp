@@ -44,6 +44,26 @@ void BM_StepSliding(benchmark::State& state) {
 }
 BENCHMARK(BM_StepSliding)->Unit(benchmark::kMicrosecond);
 
+// One frame pushing along the reference direction from the assembled pose, on every scenario; arg 1: Bullet's
+// polyhedral (face clipping) contacts on/off.
+void BM_FrameScenario(benchmark::State& state) {
+    const auto& info = assets::builtinScenarios().at(static_cast<std::size_t>(state.range(0)));
+    const assets::Scenario s = info.make(info.defaultClearance);
+    const ExtractionProblem p = makeProblem(s.scene);
+    sim::SimOptions o;
+    o.polyhedralContacts = state.range(1) != 0;
+    sim::SimWorld world(p, o);
+    const Eigen::Vector3d dir = (s.referencePath[1] - s.referencePath[0]).normalized();
+    const Eigen::Vector3d force = world.pushForce() * (dir + Eigen::Vector3d(0.2, 0.1, 0)).normalized();
+    for (auto _ : state) {
+        world.reset(Pose{});
+        benchmark::DoNotOptimize(world.frame(force));
+    }
+    state.SetLabel(info.name + (o.polyhedralContacts ? " polyhedral" : " gjk"));
+    state.counters["steps/s"] = benchmark::Counter(100.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FrameScenario)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 0}})->Unit(benchmark::kMillisecond);
+
 // One BK-RRT / BFS frame (100 steps, recording and validating poses).
 void BM_Frame(benchmark::State& state) {
     const ExtractionProblem& p = gearProblem();

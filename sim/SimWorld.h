@@ -79,7 +79,7 @@ public:
     double mass() const { return 1.0; }
     /// Force of a default push: moves the part pushFraction L in one frame from rest in free space.
     double pushForce() const;
-    /// Torque (about the principal axis of least inertia... used as a scalar on any axis) of a default twist.
+    /// Torque of a default twist: turns the part pushAngle in one frame from rest about its axis of largest inertia.
     double pushTorque() const;
     /// Inertia tensor (scene units) of the moving part about its rotation centre, in the world frame.
     Eigen::Matrix3d inertiaWorld() const;
