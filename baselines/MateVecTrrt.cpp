@@ -117,6 +117,9 @@ void MateVecTrrt::setup() {
     for (const auto& p : pts) movingRadius_ = std::max(movingRadius_, (p - center_).norm());
     movingPoints_ = ConvexPiece::fromPoints(std::move(pts)).points;
     matingVectors_ = baselines::matingVectors(*scene_, matingCosine_);
+    const ob::RealVectorBounds& b = rotation_ ? space->as<ob::SE3StateSpace>()->getBounds()
+                                              : space->as<ob::RealVectorStateSpace>()->getBounds();
+    bounds_ = b;
 
     if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
@@ -177,49 +180,59 @@ MateVecTrrt::Motion* MateVecTrrt::addMotion(const ob::State* state, Motion* pare
     return m;
 }
 
+double MateVecTrrt::boundsFraction(const ob::State* from, const ob::State* to) const {
+    const Eigen::Vector3d a = translationOf(from), b = translationOf(to);
+    double t = 1.0;
+    for (int i = 0; i < 3; ++i) {
+        const double lo = bounds_.low[static_cast<std::size_t>(i)], hi = bounds_.high[static_cast<std::size_t>(i)];
+        if (b[i] > hi && b[i] != a[i]) t = std::min(t, (hi - a[i]) / (b[i] - a[i]));
+        if (b[i] < lo && b[i] != a[i]) t = std::min(t, (lo - a[i]) / (b[i] - a[i]));
+    }
+    return std::max(0.0, t);
+}
+
+double MateVecTrrt::freeFraction(const ob::State* from, const ob::State* to) const {
+    std::pair<ob::State*, double> lastValid(nullptr, 0.0);
+    if (si_->checkMotion(from, to, lastValid)) return 1.0;
+    return lastValid.second;
+}
+
 bool MateVecTrrt::runProbes(const ob::PlannerTerminationCondition& ptc, Motion* startMotion) {
     const ob::State* start = startMotion->state;
     const double stepLength = step_ * scale_;
     const double probeLength = probeLength_ * scale_;
-    const auto n = static_cast<std::size_t>(std::ceil(probeLength / stepLength));
     const Eigen::Vector3d t0 = translationOf(start);
-    auto probeState = [&](ob::State* s, const Eigen::Vector3d& v, std::size_t k) {
-        si_->copyState(s, start);
-        setTranslation(s, t0 + v * std::min(static_cast<double>(k) * stepLength, probeLength));
-    };
-    ob::State* prev = si_->allocState();
+    ob::State* end = si_->allocState();
     ob::State* q = si_->allocState();
     bool interrupted = false;
     for (const Eigen::Vector3d& v : matingVectors_) {
-        si_->copyState(prev, start);
-        for (std::size_t k = 1; k <= n && goalMotion_ == nullptr; ++k) {
+        if (ptc()) {
+            interrupted = true;
+            break;
+        }
+        // One validator call finds how far the straight probe stays collision-free (inside the bounds);
+        // then the steps up to there are goal-tested in order, as ATA's step-wise loop does.
+        si_->copyState(end, start);
+        setTranslation(end, t0 + v * probeLength);
+        const double reach = probeLength * boundsFraction(start, end) * (1.0 - 1e-12);
+        setTranslation(end, t0 + v * reach);
+        const double freeLength = reach * freeFraction(start, end);
+        for (std::size_t k = 1; static_cast<double>(k) * stepLength <= freeLength; ++k) {
             if (ptc()) {
                 interrupted = true;
                 break;
             }
-            probeState(q, v, k);
+            si_->copyState(q, start);
+            setTranslation(q, t0 + v * (static_cast<double>(k) * stepLength));
             ++probeSteps_;
-            if (!si_->checkMotion(prev, q)) break;
             if (isGoal(q)) {
-                // The probe's end joins the tree as a child of the start: one straight segment. Should the
-                // validator's own sub-steps of the whole segment disagree with the step-wise check, the
-                // steps join as a chain instead.
-                if (si_->checkMotion(start, q)) {
-                    goalMotion_ = addMotion(q, startMotion);
-                } else {
-                    Motion* last = startMotion;
-                    for (std::size_t j = 1; j <= k; ++j) {
-                        probeState(q, v, j);
-                        last = addMotion(q, last);
-                    }
-                    goalMotion_ = last;
-                }
+                goalMotion_ = addMotion(q, startMotion);  // one straight segment from the start
+                break;
             }
-            si_->copyState(prev, q);
         }
         if (interrupted || goalMotion_ != nullptr) break;
     }
-    si_->freeState(prev);
+    si_->freeState(end);
     si_->freeState(q);
     if (interrupted) return false;
     probesDone_ = true;
@@ -237,25 +250,36 @@ void MateVecTrrt::reportSolution() {
 
 MateVecTrrt::Motion* MateVecTrrt::extend(Motion* from, const ob::State* target,
                                          const ob::PlannerTerminationCondition& ptc, bool* reached) {
-    *reached = false;
-    const double d = displacement(from->state, target);
+    ob::State* goalState = si_->allocState();  // the target, clipped to the state bounds
+    const double inBounds = boundsFraction(from->state, target);
+    if (inBounds < 1.0)
+        si_->getStateSpace()->interpolate(from->state, target, inBounds * (1.0 - 1e-12), goalState);
+    else
+        si_->copyState(goalState, target);
+    // One validator call: how far the straight extension stays collision-free. Then a node at every step
+    // up to there (ATA adds every step until the first colliding one), each goal-tested.
+    const double free = freeFraction(from->state, goalState);
+    const double d = displacement(from->state, goalState);
     const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(d / (step_ * scale_))));
+    *reached = free >= 1.0 && inBounds >= 1.0;
     ob::State* q = si_->allocState();
     Motion* last = from;
-    std::size_t k = 1;
-    for (; k <= n; ++k) {
-        if (ptc()) break;
-        si_->getStateSpace()->interpolate(from->state, target, static_cast<double>(k) / static_cast<double>(n), q);
-        if (!si_->checkMotion(last->state, q)) break;
+    Motion* solution = nullptr;
+    for (std::size_t k = 1; k <= n && static_cast<double>(k) / static_cast<double>(n) <= free; ++k) {
+        if (ptc()) {
+            *reached = false;
+            break;
+        }
+        si_->getStateSpace()->interpolate(from->state, goalState, static_cast<double>(k) / static_cast<double>(n), q);
         last = addMotion(q, last);
         if (isGoal(last->state)) {
-            si_->freeState(q);
-            return last;
+            solution = last;
+            break;
         }
     }
-    *reached = k > n;
     si_->freeState(q);
-    return nullptr;
+    si_->freeState(goalState);
+    return solution;
 }
 
 ob::PlannerStatus MateVecTrrt::solve(const ob::PlannerTerminationCondition& ptc) {

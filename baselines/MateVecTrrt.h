@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -31,8 +32,11 @@ std::vector<Eigen::Vector3d> matingVectors(const Scene& scene, double mergeCosin
 ///     tree nodes and the six axis directions, the node closest to moving its bounding box out of the
 ///     fixed parts' bounding box along one axis, and extends it straight to that exit; otherwise it
 ///     draws a collision-free uniform sample (rejection) and extends the nearest node toward it.
-///     An extension walks all the way (no range) in steps of step x L, one checkMotion per step, adds
-///     every step as a node and stops at the first collision; every node is goal-tested.
+///     An extension goes all the way (no range) and adds a node every step x L up to the first
+///     collision; every node is goal-tested. How far a probe or extension is collision-free is found by
+///     one call of the problem's motion validator (lastValid), not one call per step: the same answer at
+///     the validator's resolution, without re-checking each step's start pose. Probes and extensions are
+///     clipped to the state bounds (a validator rejects a motion whose end is out of bounds).
 /// Deviations (each a parameter): the exit target lies bbox_margin x L beyond the bounding-box face
 /// (ATA: on it, where touching hulls make the goal test ambiguous); nearest neighbours from OMPL's
 /// SelfConfig (ATA: linear scan, same answer); the per-direction closest node is kept incrementally
@@ -68,7 +72,7 @@ public:
     /// True when the last solution came from a straight probe (no tree growth).
     bool solvedByProbe() const { return solvedByProbe_; }
     bool probesDone() const { return probesDone_; }
-    /// Probe steps taken (each one checkMotion) and RRT iterations.
+    /// Probe steps goal-tested and RRT iterations.
     std::size_t probeSteps() const { return probeSteps_; }
     std::size_t iterations() const { return iterations_; }
     std::size_t treeSize() const { return motions_.size(); }
@@ -92,6 +96,10 @@ private:
     Motion* extend(Motion* from, const ompl::base::State* target, const ompl::base::PlannerTerminationCondition& ptc,
                    bool* reached);
     bool isGoal(const ompl::base::State* state) const;
+    /// Largest t in [0, 1] such that the translation from + t (to - from) is inside the state bounds.
+    double boundsFraction(const ompl::base::State* from, const ompl::base::State* to) const;
+    /// Collision-free fraction of the straight motion from -> to: one call of the problem's motion validator.
+    double freeFraction(const ompl::base::State* from, const ompl::base::State* to) const;
     /// Largest displacement of any point of the moving part between two states (translation + angle x radius).
     double displacement(const ompl::base::State* a, const ompl::base::State* b) const;
     Eigen::Vector3d translationOf(const ompl::base::State* state) const;
@@ -113,6 +121,7 @@ private:
     double scale_{1.0};
     double movingRadius_{0.0};
     Aabb fixedBox_;
+    ompl::base::RealVectorBounds bounds_{3};  ///< translation bounds of the space
     Aabb movingBox0_;                      ///< moving part's box in assembled pose
     std::vector<Eigen::Vector3d> movingPoints_;  ///< its vertices (bounding boxes under rotation)
     Eigen::Vector3d center_{Eigen::Vector3d::Zero()};
