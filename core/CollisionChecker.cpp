@@ -125,4 +125,30 @@ double CollisionChecker::clearance(const Pose& pose, double searchRadius) const 
     return distanceQuery(*impl_, pose, searchRadius, tolerance_);
 }
 
+double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir, double searchRadius) const {
+    queries_.fetch_add(1, std::memory_order_relaxed);
+    const btTransform tf = detail::movingTransform(pose, impl_->center);
+    const btVector3 u = toBt(dir);
+    double travel = searchRadius;
+    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
+        btGjkEpaSolver2::sResults result;
+        btVector3 guess = impl_->identity.getOrigin() - tf.getOrigin();
+        if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
+        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl_->identity, guess, result)) {
+            // result.normal points from the fixed piece to the moving one: approach rate = -u . normal.
+            const double rate = -u.dot(result.normal);
+            if (rate > 1e-12) travel = std::min(travel, static_cast<double>(result.distance) / rate);
+            return true;
+        }
+        const double depth = pairDepth(m, tf, f, impl_->identity);
+        if (depth > tolerance_) {
+            travel = -depth;
+            return false;
+        }
+        travel = std::min(travel, 0.0);
+        return true;
+    });
+    return travel;
+}
+
 }  // namespace unbolt

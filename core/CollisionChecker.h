@@ -28,6 +28,12 @@ public:
     /// Like signedDistance, but stops at the first pair penetrating deeper than the tolerance and
     /// returns minus that depth (the caller only needs to know the pose is invalid).
     double clearance(const Pose& pose, double searchRadius) const;
+    /// How far the moving part can translate along the unit direction `dir` from `pose` before any
+    /// pair could penetrate: min over pairs within `searchRadius` of gap / approach rate (the gap between
+    /// convex sets is convex along a translation, so this bound is conservative). Pairs moving apart or
+    /// parallel do not limit it; nothing near gives `searchRadius`. A tolerated contact gives 0; a pair
+    /// deeper than the tolerance gives a negative value.
+    double freeTravel(const Pose& pose, const Eigen::Vector3d& dir, double searchRadius) const;
 
     double penetrationTolerance() const { return tolerance_; }
     const Scene& scene() const { return *scene_; }

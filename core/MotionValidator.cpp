@@ -25,18 +25,27 @@ double SceneMotionValidator::displacementBound(const ob::State* s1, const ob::St
 
 double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) const {
     if (!si_->satisfiesBounds(s2)) return 0.0;
+    const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
     const double total = displacementBound(s1, s2);
-    if (!(total > 0)) return 1.0;
+    if (!(total > 0)) return checker_->isValid(a) ? 1.0 : 0.0;
+    // A pure translation can use the directional bound (gap / approach rate); a rotation only the gap.
+    const bool translation = !rotation_ || a.rotation.angularDistance(b.rotation) < 1e-12;
+    const Eigen::Vector3d dir = (b.translation - a.translation) / std::max(1e-300, (b.translation - a.translation).norm());
     const double tol = checker_->penetrationTolerance();
     ob::State* test = si_->allocState();
     double t = 0.0, lastValid = 0.0;
-    Pose pose = poseFromState(s1, rotation_);
+    Pose pose = a;
+    // Search only as far as the next advance can reach (fewer candidate pairs): start at a few
+    // tolerances, double while nothing limits the advance, up to maxStep.
+    double radius = std::min(maxStep_, 4.0 * tol);
     for (;;) {
-        const double d = checker_->clearance(pose, maxStep_);
-        if (d < -tol) break;  // penetrates beyond the tolerance: t is not valid
+        const double free = translation ? checker_->freeTravel(pose, dir, radius) : checker_->clearance(pose, radius);
+        if (free < -tol) break;  // deeper than the tolerance: t is not valid
         lastValid = t;
         if (t >= 1.0) break;
-        const double advance = std::min(maxStep_, std::max(d + tol, kContactAdvance * tol));
+        const double reach = std::max(free, 0.0);
+        radius = reach >= radius ? std::min(maxStep_, 2.0 * radius) : std::min(maxStep_, std::max(4.0 * tol, 2.0 * reach));
+        const double advance = std::min(maxStep_, std::max(reach + tol, kContactAdvance * tol));
         t = std::min(1.0, t + advance / total);
         si_->getStateSpace()->interpolate(s1, s2, t, test);
         pose = poseFromState(test, rotation_);

@@ -8,12 +8,13 @@
 
 namespace unbolt {
 
-/// Checks a straight motion (linear in translation, slerp in rotation) by conservative advancement:
-/// at each checked pose the signed distance d to the fixed parts bounds how far any point of the moving
-/// part may travel without penetrating deeper than the tolerance, so the next pose is d + tolerance
-/// further on (at least `contactAdvance` x tolerance while in tolerated contact), and never more than
-/// `maxStep` (<= half the thinnest convex piece). Between checks the depth stays within the tolerance
-/// when the part is clear, and within (1 + contactAdvance) x tolerance while it slides in contact.
+/// Checks a straight motion (linear in translation, slerp in rotation) by conservative advancement.
+/// At each checked pose a bound b on the free travel is computed: for a pure translation the smallest
+/// gap / approach-rate over the nearby piece pairs (CollisionChecker::freeTravel), for a rotation the
+/// signed distance itself. The next pose is b + tolerance further on (at least kContactAdvance x
+/// tolerance while in tolerated contact) and never more than `maxStep` (<= half the thinnest convex
+/// piece, so no wall is stepped over). Between checks the depth stays within the tolerance while the
+/// part is clear, and within (1 + kContactAdvance) x tolerance while it slides in contact.
 class SceneMotionValidator : public ompl::base::MotionValidator {
 public:
     /// `radius`: largest distance of the moving part's points from its rotation centre (SE(3) only).
