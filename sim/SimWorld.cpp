@@ -43,6 +43,35 @@ struct SimWorld::Impl {
     std::unique_ptr<btRigidBody> moving;
     btVector3 localInertia{1, 1, 1};
     double margin = 0.0;  // internal units
+    double ccdThreshold = 0.0;  // internal units: per-step displacement beyond which the sweep test runs
+    btCompoundShape* movingShape = nullptr;
+
+    /// Bullet's own CCD skips compound bodies (it sweeps a sphere only for convex shapes), so sweep every convex
+    /// piece of the moving part along the step's motion; returns the fraction of the motion that is free.
+    double sweptFraction(const btTransform& from, const btTransform& to) {
+        struct Callback : btCollisionWorld::ClosestConvexResultCallback {
+            const btCollisionObject* me;
+            btVector3 motion;
+            Callback(const btCollisionObject* m, const btVector3& a, const btVector3& b)
+                : btCollisionWorld::ClosestConvexResultCallback(a, b), me(m), motion(b - a) {}
+            btScalar addSingleResult(btCollisionWorld::LocalConvexResult& r, bool normalInWorld) override {
+                if (r.m_hitCollisionObject == me) return 1;
+                const btVector3 n = normalInWorld ? r.m_hitNormalLocal
+                                                  : r.m_hitCollisionObject->getWorldTransform().getBasis() * r.m_hitNormalLocal;
+                if (n.dot(motion) >= 0) return 1;  // sliding along or moving away from a touching wall: no impact
+                return ClosestConvexResultCallback::addSingleResult(r, normalInWorld);
+            }
+        };
+        double fraction = 1.0;
+        for (int i = 0; i < movingShape->getNumChildShapes(); ++i) {
+            const auto* child = static_cast<const btConvexShape*>(movingShape->getChildShape(i));
+            const btTransform a = from * movingShape->getChildTransform(i), b = to * movingShape->getChildTransform(i);
+            Callback cb(moving.get(), a.getOrigin(), b.getOrigin());
+            world->convexSweepTest(child, a, b, cb, 0.0);
+            if (cb.hasHit()) fraction = std::min(fraction, static_cast<double>(cb.m_closestHitFraction));
+        }
+        return fraction;
+    }
     ob::State* a = nullptr;
     ob::State* b = nullptr;
 
@@ -121,6 +150,8 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     const double ccd = options.ccdFraction * thinnest / m.L;
     m.moving->setCcdMotionThreshold(ccd);
     m.moving->setCcdSweptSphereRadius(0.5 * ccd);
+    m.ccdThreshold = ccd;
+    m.movingShape = shape;
     m.world->addRigidBody(m.moving.get());
     m.a = problem.si->allocState();
     m.b = problem.si->allocState();
@@ -198,8 +229,30 @@ Eigen::Matrix3d SimWorld::inertiaWorld() const {
 
 SimStatus SimWorld::step(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
     Impl& m = *impl_;
-    m.moving->applyCentralForce(bt(force / m.L));
-    if (problem_.rotation) m.moving->applyTorque(bt(torque / (m.L * m.L)));
+    // Continuous collision detection: when this step would move the part more than the CCD threshold, sweep its
+    // pieces and cut the step's velocity to the time of impact (contacts take over from there).
+    const btVector3 v1 = m.moving->getLinearVelocity() + bt(force / m.L) * (options_.dt / mass());
+    const btVector3 w1 = problem_.rotation
+                             ? m.moving->getAngularVelocity() +
+                                   m.moving->getInvInertiaTensorWorld() * bt(torque / (m.L * m.L)) * options_.dt
+                             : btVector3(0, 0, 0);
+    const double reach = (v1.length() + w1.length() * radius_ / m.L) * options_.dt;
+    bool clamped = false;
+    if (m.ccdThreshold > 0 && reach > m.ccdThreshold && std::isfinite(reach)) {
+        const btTransform from = m.moving->getWorldTransform();
+        btTransform to;
+        btTransformUtil::integrateTransform(from, v1, w1, options_.dt, to);
+        const double f = m.sweptFraction(from, to);
+        if (f < 1.0) {
+            m.moving->setLinearVelocity(v1 * f);
+            m.moving->setAngularVelocity(w1 * f);
+            clamped = true;
+        }
+    }
+    if (!clamped) {
+        m.moving->applyCentralForce(bt(force / m.L));
+        if (problem_.rotation) m.moving->applyTorque(bt(torque / (m.L * m.L)));
+    }
     m.world->stepSimulation(options_.dt, 0, options_.dt);
     ++steps_;
     lastImpulse_ = 0.0;

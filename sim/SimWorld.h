@@ -26,7 +26,8 @@ struct SimOptions {
     double blowupSpeed = 1e3;     ///< speed (L/s) beyond which the run counts as exploded (a push reaches ~1 L/s)
     double blowupSpin = 1e3;      ///< angular speed (rad/s) beyond which the run counts as exploded
     bool polyhedralContacts = true;  ///< full face-face contact manifolds (Bullet's hull clipping), not 1 GJK point
-    double ccdFraction = 0.5;     ///< CCD motion threshold, fraction of the thinnest moving piece (swept sphere: half)
+    double ccdFraction = 0.5;     ///< CCD: a step moving the part more than this x its thinnest piece is swept (every
+                                  ///< piece, own sweep: Bullet's CCD skips compound bodies) and cut at the impact
     double recordFraction = 1.0;  ///< frames record a pose every this x the problem's motion step of displacement
 };
 

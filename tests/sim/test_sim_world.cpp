@@ -115,3 +115,19 @@ TEST(SimWorld, BlowUpIsAStatusNotAHang) {
         EXPECT_LT(f.steps, o.frameSkip);
     }
 }
+
+TEST(SimWorld, ContinuousCollisionDetectionStopsAFastPartAtTheWall) {
+    ExtractionProblem p = peg(0.05);
+    SimWorld world(p);
+    Pose above;
+    above.translation = {12.0, 0.0, 20.0};  // over the solid block, its lower end 5 mm above the top face
+    world.reset(above);
+    ASSERT_EQ(p.checker->penetrationDepth(above), 0.0);
+    // 40 mm per step downwards: without CCD one step would carry the 20 mm peg through the 10 mm block.
+    world.setVelocity(Eigen::Vector3d(0, 0, -40.0 / world.options().dt));
+    ASSERT_EQ(world.step(Eigen::Vector3d::Zero()), SimStatus::Ok);
+    EXPECT_GT(world.pose().translation.z(), 5.0) << "tunnelled into or through the block";
+    for (int k = 0; k < 50; ++k) ASSERT_EQ(world.step(Eigen::Vector3d::Zero()), SimStatus::Ok);
+    EXPECT_GT(world.pose().translation.z(), 15.0 - p.tolerance);  // resting on the top face, not in it
+    EXPECT_LE(p.checker->penetrationDepth(world.pose()), p.tolerance);
+}
