@@ -124,6 +124,10 @@ TEST(Bench, KilledMidwayAndRestartedEndsWithExactlyTheFullSetOfRuns) {
     // kill -9 (as a power loss would): no chance to clean up; plus a line cut short mid-write.
     pid = spawnBench(args, out.string() + ".log2");
     ASSERT_TRUE(waitForRuns(csv, afterInterrupt + 1, pid)) << readText(out.string() + ".log2");
+    // Meanwhile a second bench on the same folder is refused (it would run the same runs).
+    const CliRun concurrent = runUnbolt("bench " + args);
+    EXPECT_EQ(concurrent.code, 2) << concurrent.output;
+    EXPECT_NE(concurrent.output.find("another"), std::string::npos) << concurrent.output;
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
     const std::size_t afterKill = dataLines(csv).size();

@@ -2,6 +2,7 @@
 // every finished run appended durably to runs.csv, OMPL benchmark logs regenerated from it.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -251,6 +252,12 @@ int runBench(const std::vector<std::string>& argv) {
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw InputError("--out " + out.string(), "cannot create the folder: " + ec.message());
+
+    // One bench per folder at a time: two would run (and record) the same runs. The lock dies with the process.
+    const int lockFd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
+        throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
+                         "wait for it, or stop it (a stopped bench resumes with the same command)");
 
     // Configuration: a resumed bench must keep its time limit (runs with another limit would mix).
     const fs::path benchJson = out / "bench.json";
