@@ -29,6 +29,7 @@ BkRrt::BkRrt(const ob::SpaceInformationPtr& si, const ExtractionProblem& problem
     Planner::declareParam<double>("push_fraction", this, &BkRrt::setPushFraction, &BkRrt::getPushFraction);
     Planner::declareParam<int>("frame_skip", this, &BkRrt::setFrameSkip, &BkRrt::getFrameSkip, "1:1:1000");
     Planner::declareParam<double>("dt", this, &BkRrt::setDt, &BkRrt::getDt);
+    Planner::declareParam<double>("blowup_speed", this, &BkRrt::setBlowupSpeed, &BkRrt::getBlowupSpeed);
     Planner::declareParam<double>("min_progress", this, &BkRrt::setMinProgress, &BkRrt::getMinProgress);
 }
 
@@ -40,6 +41,10 @@ void BkRrt::setPushFraction(double v) {
 }
 void BkRrt::setFrameSkip(int v) {
     simOptions_.frameSkip = v;
+    world_.reset();
+}
+void BkRrt::setBlowupSpeed(double v) {
+    simOptions_.blowupSpeed = v;
     world_.reset();
 }
 void BkRrt::setDt(double v) {

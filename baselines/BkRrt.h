@@ -23,7 +23,7 @@ namespace unbolt::baselines {
 /// simulationStatus() says why.
 ///
 /// Parameters (declareParam): "goal_bias" (0.05), "toward_sample" (1), "push_fraction" (0.05 L / frame),
-/// "frame_skip" (100), "dt" (1e-3), "min_progress" (1e-3 L: shorter frames add no node).
+/// "frame_skip" (100), "dt" (1e-3), "blowup_speed" (1e3 L/s), "min_progress" (1e-3 L: shorter frames add no node).
 class BkRrt : public ompl::base::Planner {
 public:
     BkRrt(const ompl::base::SpaceInformationPtr& si, const ExtractionProblem& problem);
@@ -44,6 +44,9 @@ public:
     void setFrameSkip(int v);
     int getFrameSkip() const { return simOptions_.frameSkip; }
     void setDt(double v);
+    /// "blowup_speed" (1e3 L/s): a simulated speed beyond it ends the run with CRASH (energy explosion).
+    void setBlowupSpeed(double v);
+    double getBlowupSpeed() const { return simOptions_.blowupSpeed; }
     double getDt() const { return simOptions_.dt; }
     void setMinProgress(double v) { minProgress_ = v; }
     double getMinProgress() const { return minProgress_; }

@@ -27,6 +27,7 @@ DisassemblyBfs::DisassemblyBfs(const ob::SpaceInformationPtr& si, const Extracti
     Planner::declareParam<int>("frame_skip", this, &DisassemblyBfs::setFrameSkip, &DisassemblyBfs::getFrameSkip,
                                "1:1:1000");
     Planner::declareParam<double>("dt", this, &DisassemblyBfs::setDt, &DisassemblyBfs::getDt);
+    Planner::declareParam<double>("blowup_speed", this, &DisassemblyBfs::setBlowupSpeed, &DisassemblyBfs::getBlowupSpeed);
     Planner::declareParam<double>("similarity", this, &DisassemblyBfs::setSimilarity, &DisassemblyBfs::getSimilarity);
     Planner::declareParam<double>("quat_similarity", this, &DisassemblyBfs::setQuatSimilarity,
                                   &DisassemblyBfs::getQuatSimilarity);
@@ -42,6 +43,10 @@ void DisassemblyBfs::setPushFraction(double v) {
 }
 void DisassemblyBfs::setFrameSkip(int v) {
     simOptions_.frameSkip = v;
+    world_.reset();
+}
+void DisassemblyBfs::setBlowupSpeed(double v) {
+    simOptions_.blowupSpeed = v;
     world_.reset();
 }
 void DisassemblyBfs::setDt(double v) {

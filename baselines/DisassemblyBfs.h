@@ -38,6 +38,9 @@ public:
     void setFrameSkip(int v);
     int getFrameSkip() const { return simOptions_.frameSkip; }
     void setDt(double v);
+    /// "blowup_speed" (1e3 L/s): a simulated speed beyond it ends the run with CRASH (energy explosion).
+    void setBlowupSpeed(double v);
+    double getBlowupSpeed() const { return simOptions_.blowupSpeed; }
     double getDt() const { return simOptions_.dt; }
     void setSimilarity(double v) { similarity_ = v; }
     double getSimilarity() const { return similarity_; }

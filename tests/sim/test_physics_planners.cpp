@@ -108,8 +108,8 @@ TEST(PhysicsPlanners, BlowUpEndsTheRunWithAStatus) {
     ExtractionProblem p = peg(0.25);
     for (const std::string name : {"bfs", "bk-rrt"}) {
         ob::PlannerPtr planner = make(name, p);
-        // An absurd push: 1e6 L per frame explodes on the first step (speed beyond blowupSpeed).
-        planner->params().setParam("push_fraction", "1e6");
+        // An explosion threshold of 1e-6 L/s: the first push "explodes".
+        planner->params().setParam("blowup_speed", "1e-6");
         planner->setup();
         p.pdef->clearSolutionPaths();
         EXPECT_EQ(planner->solve(10.0), ob::PlannerStatus::CRASH) << name;
