@@ -15,4 +15,5 @@ cmake --build build -j2
 scenario="${UNBOLT_SCENARIO:-cross-pin}"
 echo
 echo "== unbolt plan --scenario $scenario =="
-./build/tools/unbolt plan --scenario "$scenario" --planner mabrrt --time-limit 60 --seed 1 --out "out/$scenario"
+./build/tools/unbolt plan --scenario "$scenario" --planner mabrrt --time-limit 60 --seed 1 --replay --render \
+    --out "out/$scenario"

@@ -27,7 +27,7 @@ namespace {
 
 const char* kPlanHelp =
     "usage: unbolt plan (--scenario NAME | --assembly DIR) --out DIR [options]\n\n"
-    "Plans the extraction of the moving part, re-validates the path at a quarter of the motion step,\n"
+    "Plans the extraction of the moving part, re-validates the path in steps of the penetration tolerance,\n"
     "writes DIR/result.json and DIR/path.csv and prints a summary. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
     "%s"
     "  --planner NAME               planner (default mabrrt; `unbolt scenarios --planners` lists them)\n"

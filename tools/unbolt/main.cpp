@@ -1,4 +1,5 @@
 // unbolt: plan how to pull a part out of an assembly through sub-millimetre clearances.
+#include <ompl/util/Console.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -27,10 +28,18 @@ const char* kUsage =
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     spdlog::set_level(spdlog::level::warn);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     spdlog::set_pattern("[%l] %v");
     for (std::size_t i = 0; i + 1 < args.size(); ++i)
         if (args[i] == "--log-level") {
-            spdlog::set_level(spdlog::level::from_str(args[i + 1]));
+            const auto level = spdlog::level::from_str(args[i + 1]);
+            spdlog::set_level(level);
+            // OMPL's own messages follow the same level.
+            ompl::msg::setLogLevel(level <= spdlog::level::debug  ? ompl::msg::LOG_DEBUG
+                                   : level == spdlog::level::info ? ompl::msg::LOG_INFO
+                                   : level == spdlog::level::warn ? ompl::msg::LOG_WARN
+                                   : level == spdlog::level::off  ? ompl::msg::LOG_NONE
+                                                                  : ompl::msg::LOG_ERROR);
             args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
             break;
         }
