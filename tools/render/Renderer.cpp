@@ -115,7 +115,7 @@ Image Renderer::render(const Scene& scene, const Pose& moving, const Camera& cam
     glColor4f(mc.x(), mc.y(), mc.z(), 1.0f);
     drawMesh(scene.moving().mesh, [&](const Eigen::Vector3d& p) { return applyPose(moving, center, p); });
 
-    // Fixed parts: translucent (back faces, then front faces, without depth writes), or cut away.
+    // Fixed parts: translucent, or cut away (section view).
     if (style.cutaway) {
         Eigen::Vector3d toEye = camera.eye - camera.target;
         const Eigen::Vector3d a = style.cutawayAxis.norm() > 0 ? style.cutawayAxis.normalized() : Eigen::Vector3d::UnitZ();
@@ -126,20 +126,57 @@ Image Renderer::render(const Scene& scene, const Pose& moving, const Camera& cam
         glClipPlane(GL_CLIP_PLANE0, plane);
         glEnable(GL_CLIP_PLANE0);
     }
+    // Translucent: of each fixed part only its front-most surface is blended over what lies behind it (per
+    // part: reset the depth to the moving part's, a depth-only pass, then colour where the depth matches),
+    // so a part made of many touching convex pieces does not stack layer on layer, and a housing does not
+    // hide the fixed parts inside it. Parts are blended far to near.
     const bool translucent = !style.cutaway && style.fixedOpacity < 1.0;
+    const auto drawPart = [&](std::size_t i, float alpha) {
+        const Eigen::Vector3f c = partColor(i);
+        glColor4f(c.x(), c.y(), c.z(), alpha);
+        drawMesh(scene.parts[i].mesh, [](const Eigen::Vector3d& p) { return p; });
+    };
     if (translucent) {
+        std::vector<GLfloat> depth(static_cast<std::size_t>(w) * h);
+        glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+        std::vector<std::size_t> order;
+        for (std::size_t i = 1; i < scene.parts.size(); ++i) order.push_back(i);
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return (scene.parts[a].bounds().center() - camera.eye).norm() >
+                   (scene.parts[b].bounds().center() - camera.eye).norm();
+        });
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_CULL_FACE);
-    }
-    for (int pass = 0; pass < (translucent ? 2 : 1); ++pass) {
-        if (translucent) glCullFace(pass == 0 ? GL_FRONT : GL_BACK);
-        for (std::size_t i = 1; i < scene.parts.size(); ++i) {
-            const Eigen::Vector3f c = partColor(i);
-            glColor4f(c.x(), c.y(), c.z(), translucent ? static_cast<float>(style.fixedOpacity) : 1.0f);
-            drawMesh(scene.parts[i].mesh, [](const Eigen::Vector3d& p) { return p; });
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            if (k > 0) {  // back to the moving part's depth
+                glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+                glDepthMask(GL_TRUE);
+                glDepthFunc(GL_ALWAYS);
+                glMatrixMode(GL_PROJECTION);
+                glPushMatrix();
+                glLoadIdentity();
+                glMatrixMode(GL_MODELVIEW);
+                glPushMatrix();
+                glLoadIdentity();
+                glRasterPos2i(-1, -1);
+                glDrawPixels(w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+                glPopMatrix();
+                glMatrixMode(GL_PROJECTION);
+                glPopMatrix();
+                glMatrixMode(GL_MODELVIEW);
+            }
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glDepthMask(GL_TRUE);
+            glDepthFunc(GL_LESS);
+            drawPart(order[k], 1.0f);
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+            glDepthMask(GL_FALSE);
+            glDepthFunc(GL_EQUAL);
+            drawPart(order[k], static_cast<float>(style.fixedOpacity));
         }
+        glDepthFunc(GL_LEQUAL);
+    } else {
+        for (std::size_t i = 1; i < scene.parts.size(); ++i) drawPart(i, 1.0f);
     }
     glDisable(GL_CULL_FACE);
     glDisable(GL_CLIP_PLANE0);
