@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/ioctl.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -354,7 +355,12 @@ int runBench(const std::vector<std::string>& argv) {
         std::snprintf(head, sizeof head, "[%zu/%zu] %3.0f%% elapsed %s ETA %s | solved:", already + finished,
                       list.size(), 100.0 * static_cast<double>(already + finished) / std::max<std::size_t>(1, list.size()),
                       duration(elapsed).c_str(), duration(eta).c_str());
-        return std::string(head) + rates;
+        std::string line = std::string(head) + rates;
+        // On a terminal the line is redrawn in place: it must not wrap.
+        winsize ws{};
+        if (tty && ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10 && line.size() >= ws.ws_col)
+            line = line.substr(0, ws.ws_col - 4) + "...";
+        return line;
     };
 
     int exitCode = 0;
