@@ -90,4 +90,16 @@ std::vector<Pose> readPathCsv(const std::string& file, const ExtractionProblem& 
     return parsePathCsv(ss.str(), file, problem);
 }
 
+std::string formatPathCsv(const std::vector<Pose>& path, bool rotation) {
+    std::ostringstream out;
+    out.precision(17);
+    out << (rotation ? "x,y,z,qx,qy,qz,qw\n" : "x,y,z\n");
+    for (const auto& p : path) {
+        out << p.translation.x() << "," << p.translation.y() << "," << p.translation.z();
+        if (rotation) out << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z() << "," << p.rotation.w();
+        out << "\n";
+    }
+    return out.str();
+}
+
 }  // namespace unbolt::sim

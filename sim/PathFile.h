@@ -16,4 +16,7 @@ std::vector<Pose> parsePathCsv(const std::string& text, const std::string& where
 /// Reads and parses a file; InputError when it cannot be read.
 std::vector<Pose> readPathCsv(const std::string& file, const ExtractionProblem& problem);
 
+/// The path file text: header x,y,z (or x,y,z,qx,qy,qz,qw with rotation), one pose per line, full precision.
+std::string formatPathCsv(const std::vector<Pose>& path, bool rotation);
+
 }  // namespace unbolt::sim

@@ -38,6 +38,24 @@ TEST(PathFile, ReadsWhatPlanWrites) {
     EXPECT_NEAR(se3[1].rotation.norm(), 1.0, 1e-12);
 }
 
+TEST(PathFile, FormatThenParseGivesTheSamePosesExactly) {
+    for (bool rotation : {false, true}) {
+        ExtractionProblem p = peg(rotation);
+        std::vector<Pose> path(3);
+        path[1].translation = {0.1234567890123, -0.2, 3.0 / 7.0};
+        path[2].translation = {0, 0, 20};
+        if (rotation) path[2].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+        const std::string text = formatPathCsv(path, rotation);
+        EXPECT_EQ(text.substr(0, text.find('\n')), rotation ? "x,y,z,qx,qy,qz,qw" : "x,y,z");
+        const auto back = parsePathCsv(text, "path.csv", p);
+        ASSERT_EQ(back.size(), path.size());
+        for (std::size_t i = 0; i < path.size(); ++i) {
+            EXPECT_EQ(back[i].translation, path[i].translation);
+            EXPECT_NEAR(back[i].rotation.angularDistance(path[i].rotation), 0.0, 1e-12);
+        }
+    }
+}
+
 TEST(PathFile, WrongDimensionNamesTheLine) {
     ExtractionProblem p = peg();
     EXPECT_NE(errorOf("x,y,z\n0,0,0\n0,0\n", p).find("path.csv:3"), std::string::npos);

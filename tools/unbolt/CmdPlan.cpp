@@ -17,6 +17,7 @@
 #include "planners/MabRrt.h"
 #include "sim/Replay.h"
 #include "tools/render/SceneImages.h"
+#include "sim/PathFile.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
@@ -43,18 +44,6 @@ nlohmann::json poseJson(const Pose& p, bool rotation) {
     if (rotation)
         for (double v : {p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) a.push_back(v);
     return a;
-}
-
-std::string pathCsv(const std::vector<Pose>& path, bool rotation) {
-    std::ostringstream out;
-    out.precision(17);
-    out << (rotation ? "x,y,z,qx,qy,qz,qw\n" : "x,y,z\n");
-    for (const auto& p : path) {
-        out << p.translation.x() << "," << p.translation.y() << "," << p.translation.z();
-        if (rotation) out << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z() << "," << p.rotation.w();
-        out << "\n";
-    }
-    return out.str();
 }
 
 double lengthOf(const std::vector<Pose>& path) {
@@ -164,7 +153,7 @@ int runPlan(const std::vector<std::string>& argv) {
     for (const auto& p : path) result["path"].push_back(poseJson(p, problem.rotation));
 
     writeFileAtomic(*outDir + "/result.json", result.dump(2) + "\n");
-    writeFileAtomic(*outDir + "/path.csv", pathCsv(path, problem.rotation));
+    writeFileAtomic(*outDir + "/path.csv", sim::formatPathCsv(path, problem.rotation));
     std::printf("%s", describe(problem).c_str());
     std::printf("planner      %s, seed %ld\n", plannerName.c_str(), seed);
     std::printf("result       %s (%s) in %.3f s, %zu iterations, %llu collision checks\n", solved ? "SOLVED" : "not solved",

@@ -23,17 +23,6 @@ const char* kReplayHelp =
     "  --speed-fraction F           reference advance per 1 ms step, fraction of L (default 5e-4)\n"
     "  --out DIR                    also write DIR/replay.json and DIR/replay_path.csv (simulated poses)\n";
 
-std::string poseCsv(const std::vector<Pose>& path, bool rotation) {
-    std::ostringstream out;
-    out.precision(17);
-    out << (rotation ? "x,y,z,qx,qy,qz,qw\n" : "x,y,z\n");
-    for (const auto& p : path) {
-        out << p.translation.x() << "," << p.translation.y() << "," << p.translation.z();
-        if (rotation) out << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z() << "," << p.rotation.w();
-        out << "\n";
-    }
-    return out.str();
-}
 }  // namespace
 
 nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
@@ -100,7 +89,7 @@ int runReplay(const std::vector<std::string>& argv) {
         j["path_file"] = *pathFile;
         j["penetration_tolerance"] = problem.tolerance;
         writeFileAtomic(*outDir + "/replay.json", j.dump(2) + "\n");
-        writeFileAtomic(*outDir + "/replay_path.csv", poseCsv(r.trajectory, problem.rotation));
+        writeFileAtomic(*outDir + "/replay_path.csv", sim::formatPathCsv(r.trajectory, problem.rotation));
         std::printf("wrote        %s/replay.json, %s/replay_path.csv\n", outDir->c_str(), outDir->c_str());
     }
     return r.physical ? 0 : 1;
