@@ -306,8 +306,11 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
                 std::sort(t.begin(), t.end());
                 if (t.empty())
                     std::snprintf(buf, sizeof buf, " %9zu/%-6zu", t.size(), it->second.size());
-                else
-                    std::snprintf(buf, sizeof buf, " %3zu/%-3zu %7.3gs", t.size(), it->second.size(), t[t.size() / 2]);
+                else {
+                    const std::size_t n = t.size();
+                    const double median = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+                    std::snprintf(buf, sizeof buf, " %3zu/%-3zu %7.3gs", n, it->second.size(), median);
+                }
             }
             o << buf;
         }
