@@ -21,38 +21,16 @@ struct BkRrt::Node {
 };
 
 BkRrt::BkRrt(const ob::SpaceInformationPtr& si, const ExtractionProblem& problem)
-    : ob::Planner(si, "bk-rrt"), problem_(problem) {
+    : PhysicsPlanner(si, "bk-rrt", problem) {
     specs_.approximateSolutions = true;
     specs_.directed = true;
     Planner::declareParam<double>("goal_bias", this, &BkRrt::setGoalBias, &BkRrt::getGoalBias, "0.:.05:1.");
     Planner::declareParam<bool>("toward_sample", this, &BkRrt::setTowardSample, &BkRrt::getTowardSample, "0,1");
-    Planner::declareParam<double>("push_fraction", this, &BkRrt::setPushFraction, &BkRrt::getPushFraction);
-    Planner::declareParam<int>("frame_skip", this, &BkRrt::setFrameSkip, &BkRrt::getFrameSkip, "1:1:1000");
-    Planner::declareParam<double>("dt", this, &BkRrt::setDt, &BkRrt::getDt);
-    Planner::declareParam<double>("blowup_speed", this, &BkRrt::setBlowupSpeed, &BkRrt::getBlowupSpeed);
     Planner::declareParam<double>("min_progress", this, &BkRrt::setMinProgress, &BkRrt::getMinProgress);
 }
 
 BkRrt::~BkRrt() { freeMemory(); }
 
-void BkRrt::setPushFraction(double v) {
-    simOptions_.pushFraction = v;
-    world_.reset();
-}
-void BkRrt::setFrameSkip(int v) {
-    simOptions_.frameSkip = v;
-    world_.reset();
-}
-void BkRrt::setBlowupSpeed(double v) {
-    simOptions_.blowupSpeed = v;
-    world_.reset();
-}
-void BkRrt::setDt(double v) {
-    simOptions_.dt = v;
-    world_.reset();
-}
-
-std::uint64_t BkRrt::simulationSteps() const { return world_ ? world_->stepCount() - stepsBefore_ : 0; }
 
 void BkRrt::setup() {
     Planner::setup();

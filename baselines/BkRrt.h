@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "core/Problem.h"
+#include "baselines/PhysicsPlanner.h"
 #include "sim/SimWorld.h"
 
 namespace unbolt::baselines {
@@ -24,7 +25,7 @@ namespace unbolt::baselines {
 ///
 /// Parameters (declareParam): "goal_bias" (0.05), "toward_sample" (1), "push_fraction" (0.05 L / frame),
 /// "frame_skip" (100), "dt" (1e-3), "blowup_speed" (1e3 L/s), "min_progress" (1e-3 L: shorter frames add no node).
-class BkRrt : public ompl::base::Planner {
+class BkRrt : public PhysicsPlanner {
 public:
     BkRrt(const ompl::base::SpaceInformationPtr& si, const ExtractionProblem& problem);
     ~BkRrt() override;
@@ -39,30 +40,15 @@ public:
     double getGoalBias() const { return goalBias_; }
     void setTowardSample(bool v) { towardSample_ = v; }
     bool getTowardSample() const { return towardSample_; }
-    void setPushFraction(double v);
-    double getPushFraction() const { return simOptions_.pushFraction; }
-    void setFrameSkip(int v);
-    int getFrameSkip() const { return simOptions_.frameSkip; }
-    void setDt(double v);
-    /// "blowup_speed" (1e3 L/s): a simulated speed beyond it ends the run with CRASH (energy explosion).
-    void setBlowupSpeed(double v);
-    double getBlowupSpeed() const { return simOptions_.blowupSpeed; }
-    double getDt() const { return simOptions_.dt; }
     void setMinProgress(double v) { minProgress_ = v; }
     double getMinProgress() const { return minProgress_; }
 
     std::size_t iterations() const { return iterations_; }
-    std::uint64_t simulationSteps() const;
-    /// "ok" or the reason the last solve() crashed (simulation blew up).
-    const std::string& simulationStatus() const { return simStatus_; }
 
     struct Node;
 
 private:
     void freeMemory();
-    const ExtractionProblem& problem_;
-    sim::SimOptions simOptions_;
-    std::unique_ptr<sim::SimWorld> world_;
     std::shared_ptr<ompl::NearestNeighbors<Node*>> nn_;
     std::vector<Node*> nodes_;
     ompl::base::StateSamplerPtr sampler_;
@@ -71,8 +57,6 @@ private:
     bool towardSample_ = true;
     double minProgress_ = 1e-3;
     std::size_t iterations_ = 0;
-    std::uint64_t stepsBefore_ = 0;
-    std::string simStatus_ = "ok";
 };
 
 }  // namespace unbolt::baselines

@@ -1,5 +1,5 @@
 # unbolt::baselines — the planner registry and the baseline planners.
-add_library(unbolt_baselines PlannerRegistry.cpp SamplerRrt.cpp MateVecTrrt.cpp
+add_library(unbolt_baselines PhysicsPlanner.cpp PlannerRegistry.cpp SamplerRrt.cpp MateVecTrrt.cpp
     BkRrt.cpp DisassemblyBfs.cpp)
 add_library(unbolt::baselines ALIAS unbolt_baselines)
 target_include_directories(unbolt_baselines PUBLIC ${PROJECT_SOURCE_DIR})

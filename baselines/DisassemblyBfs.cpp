@@ -19,15 +19,9 @@ struct DisassemblyBfs::Node {
 };
 
 DisassemblyBfs::DisassemblyBfs(const ob::SpaceInformationPtr& si, const ExtractionProblem& problem)
-    : ob::Planner(si, "bfs"), problem_(problem) {
+    : PhysicsPlanner(si, "bfs", problem) {
     specs_.approximateSolutions = true;
     specs_.directed = true;
-    Planner::declareParam<double>("push_fraction", this, &DisassemblyBfs::setPushFraction,
-                                  &DisassemblyBfs::getPushFraction);
-    Planner::declareParam<int>("frame_skip", this, &DisassemblyBfs::setFrameSkip, &DisassemblyBfs::getFrameSkip,
-                               "1:1:1000");
-    Planner::declareParam<double>("dt", this, &DisassemblyBfs::setDt, &DisassemblyBfs::getDt);
-    Planner::declareParam<double>("blowup_speed", this, &DisassemblyBfs::setBlowupSpeed, &DisassemblyBfs::getBlowupSpeed);
     Planner::declareParam<double>("similarity", this, &DisassemblyBfs::setSimilarity, &DisassemblyBfs::getSimilarity);
     Planner::declareParam<double>("quat_similarity", this, &DisassemblyBfs::setQuatSimilarity,
                                   &DisassemblyBfs::getQuatSimilarity);
@@ -36,25 +30,6 @@ DisassemblyBfs::DisassemblyBfs(const ob::SpaceInformationPtr& si, const Extracti
 }
 
 DisassemblyBfs::~DisassemblyBfs() { freeMemory(); }
-
-void DisassemblyBfs::setPushFraction(double v) {
-    simOptions_.pushFraction = v;
-    world_.reset();
-}
-void DisassemblyBfs::setFrameSkip(int v) {
-    simOptions_.frameSkip = v;
-    world_.reset();
-}
-void DisassemblyBfs::setBlowupSpeed(double v) {
-    simOptions_.blowupSpeed = v;
-    world_.reset();
-}
-void DisassemblyBfs::setDt(double v) {
-    simOptions_.dt = v;
-    world_.reset();
-}
-
-std::uint64_t DisassemblyBfs::simulationSteps() const { return world_ ? world_->stepCount() - stepsBefore_ : 0; }
 
 void DisassemblyBfs::setup() {
     Planner::setup();

@@ -7,6 +7,7 @@
 #include <ompl/base/Planner.h>
 
 #include "core/Problem.h"
+#include "baselines/PhysicsPlanner.h"
 #include "sim/SimWorld.h"
 
 namespace unbolt::baselines {
@@ -22,7 +23,7 @@ namespace unbolt::baselines {
 ///
 /// Parameters (declareParam): "push_fraction" (0.05 L of free travel per frame), "frame_skip" (100), "dt" (1e-3),
 /// "similarity" (5e-3, fraction of L), "quat_similarity" (0.5), "max_frames" (200 per push).
-class DisassemblyBfs : public ompl::base::Planner {
+class DisassemblyBfs : public PhysicsPlanner {
 public:
     DisassemblyBfs(const ompl::base::SpaceInformationPtr& si, const ExtractionProblem& problem);
     ~DisassemblyBfs() override;
@@ -33,15 +34,6 @@ public:
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    void setPushFraction(double v);
-    double getPushFraction() const { return simOptions_.pushFraction; }
-    void setFrameSkip(int v);
-    int getFrameSkip() const { return simOptions_.frameSkip; }
-    void setDt(double v);
-    /// "blowup_speed" (1e3 L/s): a simulated speed beyond it ends the run with CRASH (energy explosion).
-    void setBlowupSpeed(double v);
-    double getBlowupSpeed() const { return simOptions_.blowupSpeed; }
-    double getDt() const { return simOptions_.dt; }
     void setSimilarity(double v) { similarity_ = v; }
     double getSimilarity() const { return similarity_; }
     void setQuatSimilarity(double v) { quatSimilarity_ = v; }
@@ -53,25 +45,18 @@ public:
     std::size_t stages() const { return stages_; }
     std::size_t nodeCount() const { return nodes_.size(); }
     bool exhausted() const { return exhausted_; }
-    std::uint64_t simulationSteps() const;
-    const std::string& simulationStatus() const { return simStatus_; }
 
     struct Node;
 
 private:
     bool similar(const Pose& a, const Pose& b) const;
     void freeMemory();
-    const ExtractionProblem& problem_;
-    sim::SimOptions simOptions_;
-    std::unique_ptr<sim::SimWorld> world_;
     std::vector<Node*> nodes_;
     double similarity_ = 5e-3;
     double quatSimilarity_ = 0.5;
     int maxFrames_ = 200;
     std::size_t pushes_ = 0, stages_ = 0;
     bool exhausted_ = false;
-    std::uint64_t stepsBefore_ = 0;
-    std::string simStatus_ = "ok";
 };
 
 }  // namespace unbolt::baselines

@@ -8,8 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "baselines/BkRrt.h"
-#include "baselines/DisassemblyBfs.h"
+#include "baselines/PhysicsPlanner.h"
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
@@ -112,8 +111,8 @@ int runPlan(const std::vector<std::string>& argv) {
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         status = st.asString();
         if (st == ompl::base::PlannerStatus::CRASH) {  // physics planners: say why (the simulation blew up)
-            if (auto* bk = dynamic_cast<baselines::BkRrt*>(planner.get())) status = bk->simulationStatus();
-            if (auto* bfs = dynamic_cast<baselines::DisassemblyBfs*>(planner.get())) status = bfs->simulationStatus();
+            if (auto* physics = dynamic_cast<baselines::PhysicsPlanner*>(planner.get()))
+                status = physics->simulationStatus();
         }
         ompl::base::PlannerData data(problem.si);
         planner->getPlannerData(data);
