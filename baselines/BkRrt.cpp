@@ -143,29 +143,11 @@ ob::PlannerStatus BkRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
     Node* end = solution ? solution : approx;
     if (!end) return ob::PlannerStatus::TIMEOUT;
-    std::vector<const Node*> chain;
-    for (const Node* n = end; n; n = n->parent) chain.push_back(n);
-    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-    ob::State* tmp = si_->allocState();
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-        for (const Pose& p : (*it)->segment) {
-            problem_.setState(tmp, p);
-            path->append(tmp);
-        }
-    si_->freeState(tmp);
-    if (!solution && chain.size() < 2) return ob::PlannerStatus::TIMEOUT;
-    pdef_->addSolutionPath(path, !solution, solution ? 0.0 : approxDist, getName());
+    if (!solution && !end->parent) return ob::PlannerStatus::TIMEOUT;
+    addSegmentPath(end, solution != nullptr, approxDist);
     return solution ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
 }
 
-void BkRrt::getPlannerData(ob::PlannerData& data) const {
-    Planner::getPlannerData(data);
-    for (const Node* n : nodes_) {
-        if (!n->parent)
-            data.addStartVertex(ob::PlannerDataVertex(n->state));
-        else
-            data.addEdge(ob::PlannerDataVertex(n->parent->state), ob::PlannerDataVertex(n->state));
-    }
-}
+void BkRrt::getPlannerData(ob::PlannerData& data) const { treeData(nodes_, data); }
 
 }  // namespace unbolt::baselines

@@ -174,33 +174,13 @@ ob::PlannerStatus DisassemblyBfs::solve(const ob::PlannerTerminationCondition& p
                     pushes_, nodes_.size());
     }
     Node* end = solution ? solution : approx;
-    if (end && (solution || end->parent)) {
-        std::vector<const Node*> chain;
-        for (const Node* n = end; n; n = n->parent) chain.push_back(n);
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        ob::State* s = si_->allocState();
-        for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-            for (const Pose& p : (*it)->segment) {
-                problem_.setState(s, p);
-                path->append(s);
-            }
-        si_->freeState(s);
-        pdef_->addSolutionPath(path, !solution, solution ? 0.0 : approxDist, getName());
-    }
+    if (end && (solution || end->parent)) addSegmentPath(end, solution != nullptr, approxDist);
     if (crashed) return ob::PlannerStatus::CRASH;
     if (solution) return ob::PlannerStatus::EXACT_SOLUTION;
     if (end && end->parent) return ob::PlannerStatus::APPROXIMATE_SOLUTION;
     return exhausted_ ? ob::PlannerStatus::ABORT : ob::PlannerStatus::TIMEOUT;
 }
 
-void DisassemblyBfs::getPlannerData(ob::PlannerData& data) const {
-    Planner::getPlannerData(data);
-    for (const Node* n : nodes_) {
-        if (!n->parent)
-            data.addStartVertex(ob::PlannerDataVertex(n->state));
-        else
-            data.addEdge(ob::PlannerDataVertex(n->parent->state), ob::PlannerDataVertex(n->state));
-    }
-}
+void DisassemblyBfs::getPlannerData(ob::PlannerData& data) const { treeData(nodes_, data); }
 
 }  // namespace unbolt::baselines
