@@ -135,3 +135,17 @@ TEST(Cli, PlanWritesAValidPathAndTheSeedReproducesIt) {
     std::getline(csv, header);
     EXPECT_EQ(header, "x,y,z");
 }
+
+TEST(Cli, PlanTraceWritesOneRowPerIteration) {
+    const fs::path out = tmp("trace");
+    const CliRun r = runUnbolt("plan --scenario t-bolt --seed 2 --time-limit 60 --trace --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream csv(out / "trace.csv");
+    ASSERT_TRUE(csv.good());
+    std::string header, line;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("iteration,arm", 0), 0u) << header;
+    std::size_t rows = 0;
+    while (std::getline(csv, line)) rows += !line.empty();
+    EXPECT_EQ(rows, readJson(out / "result.json")["iterations"].get<std::size_t>());
+}

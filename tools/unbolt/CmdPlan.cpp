@@ -122,7 +122,11 @@ int runPlan(const std::vector<std::string>& argv) {
             path = posesOf(problem, geometric->getStates());
             solved = true;
         }
-        if (mab && args.flag("trace")) mab->trace().writeCsv(*outDir + "/trace.csv");
+        if (mab && args.flag("trace")) {  // written like every other output: whole or not at all
+            std::ostringstream csv;
+            mab->trace().writeCsv(csv);
+            writeFileAtomic(*outDir + "/trace.csv", csv.str());
+        }
     }
     result["iterations"] = iterations;
     result["time_s"] = seconds;
