@@ -12,6 +12,7 @@
 #include "assets/Scenarios.h"
 #include "baselines/MateVecTrrt.h"
 #include "baselines/PlannerRegistry.h"
+#include "tests/baselines/PlannerTestUtil.h"
 #include "core/Problem.h"
 
 using namespace unbolt;
@@ -54,21 +55,9 @@ std::shared_ptr<Scene> tSlotWithPocket(double c) {
 }
 
 std::shared_ptr<MateVecTrrt> makePlanner(const ExtractionProblem& p) {
-    ob::PlannerPtr planner = plannerRegistry().create("matevec-trrt", PlannerContext{p.si, p.scale, &p});
-    planner->setProblemDefinition(p.pdef);
-    planner->setup();
-    return std::dynamic_pointer_cast<MateVecTrrt>(planner);
+    return std::dynamic_pointer_cast<MateVecTrrt>(test::makePlanner("matevec-trrt", p));
 }
 
-void expectValidPath(const ExtractionProblem& p) {
-    auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    const auto& states = path->getStates();
-    ASSERT_GE(states.size(), 2u);
-    EXPECT_EQ(p.poseOf(states.front()).translation.norm(), 0.0);
-    for (std::size_t i = 0; i + 1 < states.size(); ++i)
-        EXPECT_TRUE(p.si->checkMotion(states[i], states[i + 1])) << "segment " << i;
-    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(states.back()));
-}
 
 }  // namespace
 
@@ -130,7 +119,7 @@ TEST(MateVecTrrt, SolvesAStraightPegInBoreByItsProbeAlone) {
     EXPECT_EQ(path->getStateCount(), 2u);
     const Eigen::Vector3d end = p.poseOf(path->getState(1)).translation;
     EXPECT_NEAR(std::abs(end.z()), end.norm(), 1e-9);  // straight out along the bore axis
-    expectValidPath(p);
+    test::expectValidSolution(p);
     ob::PlannerData data(p.si);
     planner->getPlannerData(data);
     EXPECT_EQ(data.numVertices(), 2u);
@@ -143,7 +132,7 @@ TEST(MateVecTrrt, SolvesTheBuiltinTBoltByItsProbe) {
     auto planner = makePlanner(p);
     ASSERT_EQ(planner->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(planner->solvedByProbe());
-    expectValidPath(p);
+    test::expectValidSolution(p);
 }
 
 TEST(MateVecTrrt, GrowsItsTreeWhenEveryProbeFails) {
@@ -158,7 +147,7 @@ TEST(MateVecTrrt, GrowsItsTreeWhenEveryProbeFails) {
     EXPECT_GT(planner->iterations(), 0u);
     RecordProperty("iterations", std::to_string(planner->iterations()));
     RecordProperty("tree_size", std::to_string(planner->treeSize()));
-    expectValidPath(p);
+    test::expectValidSolution(p);
     // The path goes through the pocket: somewhere the head is 26 mm along +y.
     auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
     double maxY = 0;

@@ -9,6 +9,7 @@
 
 #include "assets/PegInBore.h"
 #include "baselines/PlannerRegistry.h"
+#include "tests/baselines/PlannerTestUtil.h"
 #include "core/Problem.h"
 
 using namespace unbolt;
@@ -25,24 +26,6 @@ ExtractionProblem easyProblem() {
     return makeProblem(assets::makePegInBore(o));
 }
 
-ob::PlannerPtr make(const std::string& name, const ExtractionProblem& p) {
-    ob::PlannerPtr planner = plannerRegistry().create(name, PlannerContext{p.si, p.scale, &p});
-    planner->setProblemDefinition(p.pdef);
-    planner->setup();
-    return planner;
-}
-
-// The contract: every segment passes the problem's own motion validator and the path ends in the goal.
-// (`unbolt plan` additionally re-checks at a finer step, which a coarse planner may fail.)
-void expectValidSolution(const ExtractionProblem& p) {
-    auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    const auto& states = path->getStates();
-    ASSERT_GE(states.size(), 2u);
-    EXPECT_EQ(p.poseOf(states.front()).translation.norm(), 0.0);
-    for (std::size_t i = 0; i + 1 < states.size(); ++i)
-        EXPECT_TRUE(p.si->checkMotion(states[i], states[i + 1])) << "segment " << i;
-    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(states.back()));
-}
 }  // namespace
 
 class PlannerContract : public ::testing::TestWithParam<std::string> {};
@@ -51,9 +34,9 @@ TEST_P(PlannerContract, SolvesClearsAndSolvesAgain) {
     ompl::RNG::setSeed(11);
     ExtractionProblem p = easyProblem();
     ASSERT_EQ(p.startStatus, StartStatus::Valid);
-    ob::PlannerPtr planner = make(GetParam(), p);
+    ob::PlannerPtr planner = test::makePlanner(GetParam(), p);
     ASSERT_EQ(planner->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectValidSolution(p);
+    test::expectValidSolution(p);  // unbolt plan also re-checks at a finer step, which a coarse planner may fail
     ob::PlannerData data(p.si);
     planner->getPlannerData(data);
     EXPECT_GE(data.numVertices(), 2u);
@@ -64,14 +47,14 @@ TEST_P(PlannerContract, SolvesClearsAndSolvesAgain) {
     EXPECT_EQ(cleared.numVertices(), 0u);
     p.pdef->clearSolutionPaths();
     ASSERT_EQ(planner->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectValidSolution(p);
+    test::expectValidSolution(p);  // unbolt plan also re-checks at a finer step, which a coarse planner may fail
 }
 
 TEST_P(PlannerContract, HonoursATinyTimeBudget) {
     ompl::RNG::setSeed(12);
     assets::PegInBoreOptions hard;  // 0.05 mm clearance: not solvable in a millisecond
     ExtractionProblem p = makeProblem(assets::makePegInBore(hard));
-    ob::PlannerPtr planner = make(GetParam(), p);
+    ob::PlannerPtr planner = test::makePlanner(GetParam(), p);
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus st = planner->solve(0.001);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -89,7 +72,7 @@ TEST_P(PlannerContract, ReportsAnInvalidStart) {
     p.setState(inWall.get(), pose);
     ASSERT_FALSE(p.si->isValid(inWall.get()));
     p.pdef->addStartState(inWall);
-    ob::PlannerPtr planner = make(GetParam(), p);
+    ob::PlannerPtr planner = test::makePlanner(GetParam(), p);
     EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::INVALID_START);
 }
 

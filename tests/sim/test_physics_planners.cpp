@@ -9,6 +9,7 @@
 #include "baselines/BkRrt.h"
 #include "baselines/DisassemblyBfs.h"
 #include "baselines/PlannerRegistry.h"
+#include "tests/baselines/PlannerTestUtil.h"
 #include "sim/Replay.h"
 
 using namespace unbolt;
@@ -23,13 +24,6 @@ ExtractionProblem peg(double clearance, double unit = 1.0, double boreLength = 1
     return makeProblem(assets::makePegInBore(o));
 }
 
-ob::PlannerPtr make(const std::string& name, const ExtractionProblem& p) {
-    ob::PlannerPtr planner = plannerRegistry().create(name, PlannerContext{p.si, p.scale, &p});
-    planner->setProblemDefinition(p.pdef);
-    planner->setup();
-    return planner;
-}
-
 std::vector<Pose> solutionPoses(const ExtractionProblem& p) {
     std::vector<Pose> out;
     for (const ob::State* s : p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
@@ -37,20 +31,14 @@ std::vector<Pose> solutionPoses(const ExtractionProblem& p) {
     return out;
 }
 
-void expectPhysicalSolution(const ExtractionProblem& p) {
-    const auto& states = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates();
-    ASSERT_GE(states.size(), 2u);
-    for (std::size_t i = 0; i + 1 < states.size(); ++i) ASSERT_TRUE(p.si->checkMotion(states[i], states[i + 1])) << i;
-    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(states.back()));
-}
 }  // namespace
 
 TEST(DisassemblyBfs, SolvesAStraightPegInHole) {
     ompl::RNG::setSeed(1);
     ExtractionProblem p = peg(0.05);
-    ob::PlannerPtr planner = make("bfs", p);
+    ob::PlannerPtr planner = test::makePlanner("bfs", p);
     ASSERT_EQ(planner->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectPhysicalSolution(p);
+    test::expectValidSolution(p);
     // The push along the bore axis extracts it: the end is straight above (or below) the start.
     const Pose end = solutionPoses(p).back();
     EXPECT_NEAR(end.translation.x(), 0.0, p.tolerance);
@@ -62,9 +50,9 @@ TEST(DisassemblyBfs, SolvesTheTSlotAlongTheSlotThenOut) {
     ompl::RNG::setSeed(1);
     const assets::Scenario s = assets::makeScenario("t-bolt");
     ExtractionProblem p = makeProblem(s.scene);
-    ob::PlannerPtr planner = make("bfs", p);
+    ob::PlannerPtr planner = test::makePlanner("bfs", p);
     ASSERT_EQ(planner->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
-    expectPhysicalSolution(p);
+    test::expectValidSolution(p);
     const auto poses = solutionPoses(p);
     // It left through the open end (+y), not through the lips or the cap.
     EXPECT_GT(poses.back().translation.y(), 50.0);
@@ -77,10 +65,10 @@ TEST(DisassemblyBfs, SolvesTheTSlotAlongTheSlotThenOut) {
 TEST(DisassemblyBfs, MillimetresAndMetresGiveTheSameOutcome) {
     ExtractionProblem mm = peg(0.05, 1.0), m = peg(0.05, 0.001);
     ompl::RNG::setSeed(3);
-    ob::PlannerPtr a = make("bfs", mm);
+    ob::PlannerPtr a = test::makePlanner("bfs", mm);
     const auto sa = a->solve(60.0);
     ompl::RNG::setSeed(3);
-    ob::PlannerPtr b = make("bfs", m);
+    ob::PlannerPtr b = test::makePlanner("bfs", m);
     const auto sb = b->solve(60.0);
     ASSERT_EQ(sa, ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_EQ(sb, ob::PlannerStatus::EXACT_SOLUTION);
@@ -97,9 +85,9 @@ TEST(BkRrt, SolvesThePegInHoleWithinAGenerousLimit) {
     for (std::uint_fast32_t seed : {1u, 2u}) {
         ompl::RNG::setSeed(seed);
         ExtractionProblem p = peg(0.25);
-        ob::PlannerPtr planner = make("bk-rrt", p);
+        ob::PlannerPtr planner = test::makePlanner("bk-rrt", p);
         ASSERT_EQ(planner->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
-        expectPhysicalSolution(p);
+        test::expectValidSolution(p);
         EXPECT_EQ(planner->as<baselines::BkRrt>()->simulationStatus(), "ok");
     }
 }
@@ -107,7 +95,7 @@ TEST(BkRrt, SolvesThePegInHoleWithinAGenerousLimit) {
 TEST(PhysicsPlanners, BlowUpEndsTheRunWithAStatus) {
     ExtractionProblem p = peg(0.25);
     for (const std::string name : {"bfs", "bk-rrt"}) {
-        ob::PlannerPtr planner = make(name, p);
+        ob::PlannerPtr planner = test::makePlanner(name, p);
         // An explosion threshold of 1e-6 L/s: the first push "explodes".
         planner->params().setParam("blowup_speed", "1e-6");
         planner->setup();
