@@ -8,6 +8,12 @@
 
 namespace unbolt::test {
 
+/// A pure translation of the moving part.
+inline Pose at(double x, double y, double z) {
+    Pose p;
+    p.translation = {x, y, z};
+    return p;
+}
 /// Closed box mesh, CCW outward.
 Mesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 /// A part made of one box piece.

@@ -11,17 +11,11 @@
 #include "core/Problem.h"
 #include "tests/core/TestGeometry.h"
 
+using unbolt::test::at;
 using namespace unbolt;
 using unbolt::test::boxPart;
 using unbolt::test::twoPartScene;
 
-namespace {
-Pose at(double x, double y, double z) {
-    Pose p;
-    p.translation = {x, y, z};
-    return p;
-}
-}  // namespace
 
 TEST(CollisionChecker, DepthOfOverlappingBoxes) {
     auto scene = twoPartScene(boxPart("m", {0, 0, 0}, {1, 1, 1}), boxPart("f", {1.5, -1, -1}, {3, 2, 2}));

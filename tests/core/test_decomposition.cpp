@@ -8,15 +8,11 @@
 #include "core/Problem.h"
 #include "tests/core/TestGeometry.h"
 
+using unbolt::test::at;
 using namespace unbolt;
 namespace fs = std::filesystem;
 
 namespace {
-Pose at(double x, double y, double z) {
-    Pose p;
-    p.translation = {x, y, z};
-    return p;
-}
 // A peg (circumradius 2.9) through a pipe (one watertight non-convex shell, bore apothem 3).
 fs::path writePegInPipe(const std::string& name) {
     const fs::path dir = test::freshDir(name);

@@ -8,16 +8,12 @@
 #include "core/Problem.h"
 #include "tests/core/TestGeometry.h"
 
+using unbolt::test::at;
 using namespace unbolt;
 using unbolt::test::boxPart;
 using unbolt::test::twoPartScene;
 
 namespace {
-Pose at(double x, double y, double z) {
-    Pose p;
-    p.translation = {x, y, z};
-    return p;
-}
 const DisassembledGoal& goalOf(const ExtractionProblem& p) {
     return *std::static_pointer_cast<DisassembledGoal>(p.pdef->getGoal());
 }

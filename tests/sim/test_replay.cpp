@@ -7,7 +7,9 @@
 #include "assets/Scenarios.h"
 #include "core/Errors.h"
 #include "sim/Replay.h"
+#include "tests/core/TestGeometry.h"
 
+using unbolt::test::at;
 using namespace unbolt;
 using namespace unbolt::sim;
 
@@ -17,11 +19,6 @@ ExtractionProblem peg(double clearance = 0.05) {
     o.clearance = clearance;
     o.boreLength = 10.0;
     return makeProblem(assets::makePegInBore(o));
-}
-Pose at(double x, double y, double z) {
-    Pose p;
-    p.translation = {x, y, z};
-    return p;
 }
 }  // namespace
 
