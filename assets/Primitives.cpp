@@ -444,6 +444,13 @@ Eigen::Isometry3d rotation(const Vec3& axis, double angle, const Vec3& t) {
     return T;
 }
 
+Eigen::Isometry3d ringInXz(const Vec3& center) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    T.translation() = center;
+    return T;
+}
+
 Eigen::Isometry3d alongAxis(const Vec3& axis, const Vec3& origin) {
     const Vec3 z = axis.normalized();
     const Vec3 x = z.unitOrthogonal();

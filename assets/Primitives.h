@@ -141,6 +141,9 @@ Eigen::Isometry3d translation(const Vec3& t);
 Eigen::Isometry3d rotation(const Vec3& axis, double angle, const Vec3& t = Vec3::Zero());
 /// Frame whose z axis points along `axis` (x axis chosen perpendicular), origin at `origin`.
 Eigen::Isometry3d alongAxis(const Vec3& axis, const Vec3& origin = Vec3::Zero());
+/// Ring frame (a ring about local z, as ringSegments builds it) -> the ring standing in the world
+/// xz-plane (axis y), centred at `center`.
+Eigen::Isometry3d ringInXz(const Vec3& center = Vec3::Zero());
 
 Mesh transformed(const Mesh& mesh, const Eigen::Isometry3d& T);
 ConvexPiece transformed(const ConvexPiece& piece, const Eigen::Isometry3d& T);

@@ -3,16 +3,6 @@
 
 namespace unbolt::assets::detail {
 
-namespace {
-/// Local ring frame (ring about local z) -> ring in the world xz-plane (axis y), centre at `center`.
-Eigen::Isometry3d ringInXz(const Vec3& center) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-    T.translation() = center;
-    return T;
-}
-}  // namespace
-
 Scenario makeEyeBolt(double c) {
     // Fixed: 40 x 40 x 30 block, through-bore 8 + 2c along z (z from 0 to 30).
     PartBuilder block("block");
@@ -25,7 +15,7 @@ Scenario makeEyeBolt(double c) {
     const double collar0 = 30.0 + c, collar1 = collar0 + 4.0;
     const Polygon2 wire = regularPolygon(12, 3.0, RadiusKind::Circumscribed, 0.0, Vec2(12.0, 0.0));
     std::vector<Polytope> ring;
-    for (const auto& p : ringSegments(wire, -0.5 * kPi, 1.5 * kPi, 24, false)) ring.push_back(p.transformed(ringInXz(Vec3::Zero())));
+    for (const auto& p : ringSegments(wire, -0.5 * kPi, 1.5 * kPi, 24, false)) ring.push_back(p.transformed(ringInXz()));
     const double lowest = zRange(ring).first;
     PartBuilder bolt("eye-bolt");
     bolt.add(cylinder(32, 4.0, RadiusKind::Inscribed, collar0 - 40.0, collar0));

@@ -16,11 +16,9 @@ Scenario makeRingBolt(double c) {
     PartBuilder bolt("ring-bolt");
     bolt.add(cylinder(48, 9.0, RadiusKind::Inscribed, collar0, collar1));
     bolt.add(cylinder(32, 5.0, RadiusKind::Inscribed, collar0 - 35.0, collar0));
-    Eigen::Isometry3d ringFrame = Eigen::Isometry3d::Identity();
-    ringFrame.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
     const Polygon2 wire = regularPolygon(16, 4.0, RadiusKind::Circumscribed, 0.0, Vec2(16.0, 0.0));
     std::vector<Polytope> ring;
-    for (const auto& p : ringSegments(wire, -0.5 * kPi, 1.5 * kPi, 32, false)) ring.push_back(p.transformed(ringFrame));
+    for (const auto& p : ringSegments(wire, -0.5 * kPi, 1.5 * kPi, 32, false)) ring.push_back(p.transformed(ringInXz()));
     const double lowest = zRange(ring).first;
     bolt.add(ring, translation(Vec3(0, 0, collar1 - 0.5 - lowest)));
 

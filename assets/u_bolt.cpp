@@ -25,11 +25,8 @@ Scenario makeUBolt(double c) {
     PartBuilder ubolt("u-bolt");
     for (double x : {-20.0, 20.0})
         ubolt.add(cylinder(32, 4.0, RadiusKind::Inscribed, zp - 50.0, zp), translation(Vec3(x, 0, 0)));
-    Eigen::Isometry3d ringFrame = Eigen::Isometry3d::Identity();
-    ringFrame.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // ring about local z -> ring in the xz-plane
-    ringFrame.translation() = Vec3(0, 0, zp);
     const Polygon2 section = regularPolygon(32, 4.0, RadiusKind::Inscribed, 0.0, Vec2(20.0, 0.0));
-    ubolt.add(ringSegments(section, 0.0, kPi, 24, true), ringFrame);
+    ubolt.add(ringSegments(section, 0.0, kPi, 24, true), ringInXz(Vec3(0, 0, zp)));
 
     Scenario s;
     s.scene = makeScene("u-bolt", {ubolt.build(), plate.build(), pipe.build()}, c);
