@@ -113,8 +113,7 @@ void MateVecTrrt::setup() {
     center_ = scene_->rotationCenter();
     std::vector<Eigen::Vector3d> pts = scene_->moving().mesh.vertices;
     for (const auto& piece : scene_->moving().pieces) pts.insert(pts.end(), piece.points.begin(), piece.points.end());
-    movingRadius_ = 0.0;
-    for (const auto& p : pts) movingRadius_ = std::max(movingRadius_, (p - center_).norm());
+    movingRadius_ = scene_->movingRadius();
     movingPoints_ = ConvexPiece::fromPoints(std::move(pts)).points;
     matingVectors_ = baselines::matingVectors(*scene_, matingCosine_);
     const ob::RealVectorBounds& b = rotation_ ? space->as<ob::SE3StateSpace>()->getBounds()

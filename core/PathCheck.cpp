@@ -20,11 +20,7 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
         return result;
     }
     if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
-    // Largest distance of a moving point from the rotation centre bounds the displacement of a rotation.
-    double radius = 0.0;
-    const Eigen::Vector3d c = problem.scene->rotationCenter();
-    for (const auto& piece : problem.scene->moving().pieces)
-        for (const auto& p : piece.points) radius = std::max(radius, (p - c).norm());
+    const double radius = problem.scene->movingRadius();
     auto check = [&](const Pose& pose, long segment) {
         const double depth = problem.checker->penetrationDepth(pose);
         ++result.posesChecked;

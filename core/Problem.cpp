@@ -89,14 +89,6 @@ ob::RealVectorBounds translationBounds(const Scene& scene) {
     return bounds;
 }
 
-double movingRadius(const Scene& scene) {
-    const Eigen::Vector3d c = scene.rotationCenter();
-    double r = 0.0;
-    for (const auto& piece : scene.moving().pieces)
-        for (const auto& p : piece.points) r = std::max(r, (p - c).norm());
-    return r;
-}
-
 }  // namespace
 
 ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemOptions& options) {
@@ -150,7 +142,7 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     }
     problem.si->setMotionValidator(
         std::make_shared<SceneMotionValidator>(problem.si, problem.checker, problem.rotation, problem.motionStep,
-                                               movingRadius(*scene)));
+                                               scene->movingRadius()));
     problem.si->setStateValidityCheckingResolution(
         std::min(0.5, problem.motionStep / std::max(1e-300, space->getMaximumExtent())));
     problem.si->setup();

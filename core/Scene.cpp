@@ -25,6 +25,15 @@ double Scene::scale() const {
     return box.largestExtent();
 }
 
+double Scene::movingRadius() const {
+    const Eigen::Vector3d c = rotationCenter();
+    double r = 0.0;
+    for (const auto& v : moving().mesh.vertices) r = std::max(r, (v - c).norm());
+    for (const auto& piece : moving().pieces)
+        for (const auto& p : piece.points) r = std::max(r, (p - c).norm());
+    return r;
+}
+
 double Scene::thinnestPiece() const {
     double thinnest = std::numeric_limits<double>::infinity();
     for (const auto& part : parts)

@@ -44,6 +44,9 @@ struct Scene {
     double scale() const;
     /// Rotation centre c of the moving part (centre of its assembled bounding box).
     Eigen::Vector3d rotationCenter() const { return moving().bounds().center(); }
+    /// Largest distance of a moving-part point (mesh vertex or piece point) from rotationCenter(): a
+    /// rotation by angle a moves no point further than a * movingRadius().
+    double movingRadius() const;
     /// Smallest thickness() over all convex pieces of all parts.
     double thinnestPiece() const;
     /// Total number of convex pieces.

@@ -102,8 +102,7 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     m.L = problem.scale;
     m.c = scene.rotationCenter();
     m.margin = options.marginFraction * problem.tolerance / m.L;
-    for (const auto& piece : scene.moving().pieces)
-        for (const auto& p : piece.points) radius_ = std::max(radius_, (p - m.c).norm());
+    radius_ = scene.movingRadius();
 
     m.dispatcher = std::make_unique<btCollisionDispatcher>(&m.config);
     m.broadphase = std::make_unique<btDbvtBroadphase>();
