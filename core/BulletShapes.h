@@ -33,14 +33,30 @@ inline btTransform movingTransform(const Pose& pose, const Eigen::Vector3d& cent
     return tf;
 }
 
+/// GJK's starting direction: from shape a's origin to shape b's (any direction when they coincide).
+inline btVector3 gjkGuess(const btTransform& ta, const btTransform& tb) {
+    const btVector3 guess = tb.getOrigin() - ta.getOrigin();
+    return guess.length2() < 1e-300 ? btVector3(1, 0, 0) : guess;
+}
+
+/// GJK distance of one convex pair: true when separated (result.distance, result.normal set).
+inline bool pairDistance(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb,
+                         btGjkEpaSolver2::sResults& result) {
+    return btGjkEpaSolver2::Distance(&a, ta, &b, tb, gjkGuess(ta, tb), result);
+}
+
+/// EPA depth of a pair GJK found overlapping (0 when EPA fails: the shapes only touch).
+inline double overlapDepth(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb) {
+    btGjkEpaSolver2::sResults result;
+    if (btGjkEpaSolver2::Penetration(&a, ta, &b, tb, gjkGuess(ta, tb), result, false))
+        return std::max(0.0, -static_cast<double>(result.distance));
+    return 0.0;
+}
+
 /// Penetration depth of one convex pair (0 when separated or touching): GJK, then EPA on overlap.
 inline double pairDepth(const btConvexShape& a, const btTransform& ta, const btConvexShape& b, const btTransform& tb) {
     btGjkEpaSolver2::sResults result;
-    btVector3 guess = tb.getOrigin() - ta.getOrigin();
-    if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
-    if (btGjkEpaSolver2::Distance(&a, ta, &b, tb, guess, result)) return 0.0;
-    if (btGjkEpaSolver2::Penetration(&a, ta, &b, tb, guess, result, false)) return std::max(0.0, -result.distance);
-    return 0.0;  // EPA failed: the shapes only touch (degenerate contact)
+    return pairDistance(a, ta, b, tb, result) ? 0.0 : overlapDepth(a, ta, b, tb);
 }
 
 }  // namespace unbolt::detail

@@ -102,13 +102,11 @@ double distanceQuery(const Impl& impl, const Pose& pose, double searchRadius, do
     double best = searchRadius;
     impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
         btGjkEpaSolver2::sResults result;
-        btVector3 guess = impl.identity.getOrigin() - tf.getOrigin();
-        if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
-        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl.identity, guess, result)) {
+        if (detail::pairDistance(m, tf, f, impl.identity, result)) {
             best = std::min(best, static_cast<double>(result.distance));
             return true;
         }
-        const double depth = pairDepth(m, tf, f, impl.identity);
+        const double depth = detail::overlapDepth(m, tf, f, impl.identity);
         best = std::min(best, -depth);
         return depth <= stopDepth;
     });
@@ -132,15 +130,13 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
     double travel = searchRadius;
     impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
         btGjkEpaSolver2::sResults result;
-        btVector3 guess = impl_->identity.getOrigin() - tf.getOrigin();
-        if (guess.length2() < 1e-300) guess = btVector3(1, 0, 0);
-        if (btGjkEpaSolver2::Distance(&m, tf, &f, impl_->identity, guess, result)) {
+        if (detail::pairDistance(m, tf, f, impl_->identity, result)) {
             // result.normal points from the fixed piece to the moving one: approach rate = -u . normal.
             const double rate = -u.dot(result.normal);
             if (rate > 1e-12) travel = std::min(travel, static_cast<double>(result.distance) / rate);
             return true;
         }
-        const double depth = pairDepth(m, tf, f, impl_->identity);
+        const double depth = detail::overlapDepth(m, tf, f, impl_->identity);
         if (depth > tolerance_) {
             travel = -depth;
             return false;

@@ -66,12 +66,14 @@ static HullTest evaluateHulls(const DisassembledGoal::Hulls& hulls, const Pose& 
     return out;
 }
 
+/// The goal test on evaluated hulls; touching (gap within 1e-9 L) is not disassembled.
+static bool disassembled(const HullTest& t, double scale) { return t.gap > 1e-9 * scale && !t.nested; }
+
 double DisassembledGoal::distanceGoal(const ompl::base::State* st) const {
     // 0 inside the goal; outside it, the hull penetration depth plus a small positive floor (1e-6 L),
     // so OMPL's `distance <= threshold (0)` test agrees with isDisassembled().
-    const Pose pose = poseOf_(st);
-    if (isDisassembled(pose)) return 0.0;
-    const HullTest t = evaluateHulls(*hulls_, pose);
+    const HullTest t = evaluateHulls(*hulls_, poseOf_(st));
+    if (disassembled(t, scene_->scale())) return 0.0;
     return std::max(0.0, -t.gap) + 1e-6 * scene_->scale();
 }
 
@@ -82,9 +84,7 @@ bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance
 }
 
 bool DisassembledGoal::isDisassembled(const Pose& pose) const {
-    // Touching (gap within 1e-9 L) is not disassembled.
-    const HullTest t = evaluateHulls(*hulls_, pose);
-    return t.gap > 1e-9 * scene_->scale() && !t.nested;
+    return disassembled(evaluateHulls(*hulls_, pose), scene_->scale());
 }
 
 bool DisassembledGoal::isSatisfied(const ompl::base::State* st) const { return isDisassembled(poseOf_(st)); }
