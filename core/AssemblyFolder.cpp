@@ -25,7 +25,7 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
     json doc;
     try {
         doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond double (1e400)
         throw InputError(where, std::string("is not valid JSON: ") + e.what(), "fix the syntax");
     }
     if (!doc.is_object()) throw InputError(where, "must hold a JSON object", "write {\"units\": \"mm\", ...}");
@@ -99,9 +99,7 @@ Part loadPart(const fs::path& file, const LoadOptions& options, const fs::path& 
     DecompositionSettings settings = options.decomposition;
     settings.cacheDir = cacheDir;
     for (const Mesh& raw : objects) {
-        const double extent = raw.bounds().largestExtent();
-        Mesh object = weldVertices(raw, 1e-9 * std::max(extent, 1e-300));
-        validateClosedMesh(object, part.source);
+        const Mesh object = prepareMeshObject(raw, part.source);
         PieceSet set = convexPieces(object, settings, part.source);
         part.decomposed = part.decomposed || set.decomposed;
         part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());

@@ -130,25 +130,40 @@ bool isConvex(const Mesh& mesh, double tolerance) {
     return true;
 }
 
-void validateClosedMesh(const Mesh& mesh, const std::string& where) {
+namespace {
+/// Empty, non-finite or out-of-range indices: what must be caught before any geometry is computed.
+void checkFiniteAndIndexed(const Mesh& mesh, const std::string& where) {
     if (mesh.vertices.empty() || mesh.triangles.empty())
         throw InputError(where, "mesh has no triangles", "export the part as a closed triangle mesh");
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
         if (!mesh.vertices[i].allFinite())
             throw InputError(where, "vertex " + std::to_string(i) + " has a NaN or infinite coordinate",
                              "repair the mesh in a CAD or mesh tool");
-    const int n = static_cast<int>(mesh.vertices.size());
+    const auto n = static_cast<long long>(mesh.vertices.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
         for (int k : mesh.triangles[i])
             if (k < 0 || k >= n)
                 throw InputError(where, "triangle " + std::to_string(i) + " refers to a missing vertex",
                                  "repair the mesh");
+}
+}  // namespace
+
+void validateClosedMesh(const Mesh& mesh, const std::string& where) {
+    checkFiniteAndIndexed(mesh, where);
     const std::size_t open = countOpenEdges(mesh);
     if (open > 0)
         throw InputError(where,
                          "mesh is not watertight (" + std::to_string(open) +
                              " edges are not shared by exactly two triangles)",
                          "close the holes (e.g. MeshLab 'Close Holes') and export again");
+}
+
+Mesh prepareMeshObject(const Mesh& raw, const std::string& where) {
+    checkFiniteAndIndexed(raw, where);  // before welding, which indexes by the triangles
+    const double extent = raw.bounds().largestExtent();
+    Mesh object = weldVertices(raw, 1e-9 * std::max(extent, 1e-300));
+    validateClosedMesh(object, where);
+    return object;
 }
 
 }  // namespace unbolt

@@ -65,4 +65,8 @@ bool isConvex(const Mesh& mesh, double tolerance);
 /// Throws InputError (naming `where`) for an empty mesh, non-finite vertices, degenerate indices or open edges.
 void validateClosedMesh(const Mesh& mesh, const std::string& where);
 
+/// One object as read from a file, made usable: checked for finite coordinates and valid indices, vertices
+/// closer than 1e-9 of its extent welded, then validateClosedMesh. Throws InputError naming `where`.
+Mesh prepareMeshObject(const Mesh& raw, const std::string& where);
+
 }  // namespace unbolt

@@ -48,6 +48,29 @@ TEST(Mesh, WeldJoinsDuplicatedVerticesOfASoup) {
     EXPECT_EQ(countOpenEdges(welded), 0u);
 }
 
+TEST(Mesh, PrepareChecksIndicesBeforeWeldingAndWeldsASoup) {
+    Mesh soup;
+    const Mesh box = boxMesh({0, 0, 0}, {2, 1, 1});
+    for (const auto& t : box.triangles) {
+        const int base = static_cast<int>(soup.vertices.size());
+        for (int k : t) soup.vertices.push_back(box.vertices[k]);
+        soup.triangles.push_back({base, base + 1, base + 2});
+    }
+    const Mesh ready = prepareMeshObject(soup, "soup.stl");
+    EXPECT_EQ(ready.vertices.size(), 8u);
+    EXPECT_EQ(countOpenEdges(ready), 0u);
+    // An index past the vertices must be named, not read out of bounds by the weld.
+    Mesh bad = soup;
+    bad.triangles[5][1] = 1000;
+    try {
+        prepareMeshObject(bad, "bad.stl");
+        FAIL() << "an out-of-range index was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.stl: triangle 5 refers to a missing vertex"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(Mesh, ValidationRejectsEmptyNonFiniteAndOpenMeshes) {
     Mesh empty;
     EXPECT_THROW(validateClosedMesh(empty, "empty.obj"), InputError);
