@@ -35,6 +35,18 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
     for (unsigned int c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], tf, out);
 }
+// No aiProcess_PreTransformVertices: it would merge objects that share a material.
+constexpr unsigned int kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+
+std::vector<Mesh> objectsOf(const Assimp::Importer& importer, const aiScene* scene, const std::string& where) {
+    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+        throw InputError(where, std::string("cannot read mesh: ") + importer.GetErrorString(),
+                         "check that the file is a valid OBJ/STL/PLY/glTF mesh");
+    std::vector<Mesh> objects;
+    collect(scene, scene->mRootNode, aiMatrix4x4(), objects);
+    if (objects.empty()) throw InputError(where, "mesh has no triangles", "export the part as a triangle mesh");
+    return objects;
+}
 }  // namespace
 
 bool isMeshFileExtension(const std::string& extension) {
@@ -53,16 +65,15 @@ std::vector<Mesh> loadMeshObjects(const std::filesystem::path& file) {
     if (std::filesystem::file_size(file, ec) == 0)
         throw InputError(where, "mesh file is empty", "export the part again");
     Assimp::Importer importer;
-    // No aiProcess_PreTransformVertices: it would merge objects that share a material.
-    const aiScene* scene = importer.ReadFile(
-        where, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-        throw InputError(where, std::string("cannot read mesh: ") + importer.GetErrorString(),
-                         "check that the file is a valid OBJ/STL/PLY/glTF mesh");
-    std::vector<Mesh> objects;
-    collect(scene, scene->mRootNode, aiMatrix4x4(), objects);
-    if (objects.empty()) throw InputError(where, "mesh has no triangles", "export the part as a triangle mesh");
-    return objects;
+    return objectsOf(importer, importer.ReadFile(where, kImportFlags), where);
+}
+
+std::vector<Mesh> loadMeshObjectsFromMemory(const std::string& data, const std::string& format,
+                                            const std::string& where) {
+    if (data.empty()) throw InputError(where, "mesh data is empty", "export the part again");
+    Assimp::Importer importer;
+    return objectsOf(importer, importer.ReadFileFromMemory(data.data(), data.size(), kImportFlags, format.c_str()),
+                     where);
 }
 
 void writeObj(const std::vector<Mesh>& objects, const std::filesystem::path& file) {

@@ -12,6 +12,11 @@ namespace unbolt {
 /// Throws InputError naming the file when it is missing, unreadable or holds no triangles.
 std::vector<Mesh> loadMeshObjects(const std::filesystem::path& file);
 
+/// The same from bytes in memory: `format` is the file extension without dot ("obj", "stl", ...), `where`
+/// names the source in errors. Files referenced by the data (OBJ material libraries) are not read.
+std::vector<Mesh> loadMeshObjectsFromMemory(const std::string& data, const std::string& format,
+                                            const std::string& where);
+
 /// Writes objects to an OBJ file (one `o` block each), atomically.
 void writeObj(const std::vector<Mesh>& objects, const std::filesystem::path& file);
 
