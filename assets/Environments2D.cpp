@@ -138,6 +138,16 @@ bool OccupancyMap::isFree(const Vec2& p) const {
 
 namespace {
 
+/// Maps larger than this are refused before any allocation (a corrupt header can declare 10^12 pixels).
+constexpr std::size_t kMaxMapPixels = std::size_t{1} << 28;
+
+void checkPixelCount(const std::string& path, long w, long h) {
+    if (w <= 0 || h <= 0 || static_cast<std::size_t>(w) * static_cast<std::size_t>(h) > kMaxMapPixels)
+        throw InputError(path, "map of " + std::to_string(w) + " x " + std::to_string(h) +
+                                   " pixels is empty or larger than " + std::to_string(kMaxMapPixels) + " pixels",
+                         "crop or downsample the map");
+}
+
 std::vector<unsigned char> readPgm(const std::string& path, const std::string& data, int& w, int& h) {
     std::size_t pos = 0;
     auto token = [&]() {
@@ -167,12 +177,16 @@ std::vector<unsigned char> readPgm(const std::string& path, const std::string& d
     const int maxval = number("maxval");
     if (maxval > 65535) throw InputError(path, "PGM maxval above 65535", "write a valid P2/P5 file");
     const std::size_t n = static_cast<std::size_t>(w) * h;
+    checkPixelCount(path, w, h);
+    const std::size_t bytes = maxval < 256 ? 1 : 2;
+    // The smallest file these dimensions need (P5: n * bytes; P2: a digit and a separator per pixel).
+    if (magic == "P5" ? data.size() < pos + 1 + n * bytes : data.size() < pos + 2 * n - 1)
+        throw InputError(path, "PGM pixel data is truncated (" + std::to_string(w) + " x " + std::to_string(h) +
+                                   " pixels declared)", "re-export the map");
     std::vector<unsigned char> grey(n);
     auto scale = [&](long v) { return static_cast<unsigned char>(std::min<long>(255, v * 255 / maxval)); };
     if (magic == "P5") {
         ++pos;  // the single whitespace after maxval
-        const std::size_t bytes = maxval < 256 ? 1 : 2;
-        if (data.size() < pos + n * bytes) throw InputError(path, "PGM pixel data is truncated", "re-export the map");
         for (std::size_t i = 0; i < n; ++i) {
             long v = static_cast<unsigned char>(data[pos + i * bytes]);
             if (bytes == 2) v = v * 256 + static_cast<unsigned char>(data[pos + i * bytes + 1]);
@@ -191,15 +205,25 @@ std::vector<unsigned char> readPgm(const std::string& path, const std::string& d
     return grey;
 }
 
-std::vector<unsigned char> readPng(const std::string& path, int& w, int& h) {
+std::vector<unsigned char> readPng(const std::string& path, const std::string& data, int& w, int& h) {
     png_image image;
     std::memset(&image, 0, sizeof image);
     image.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&image, path.c_str()))
+    if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
         throw InputError(path, std::string("cannot read PNG: ") + image.message, "check that the file is a valid PNG");
     image.format = PNG_FORMAT_GRAY;
+    if (image.width > 1000000 || image.height > 1000000) {
+        png_image_free(&image);
+        throw InputError(path, "PNG is wider or taller than 10^6 pixels", "crop or downsample the map");
+    }
     w = static_cast<int>(image.width);
     h = static_cast<int>(image.height);
+    try {
+        checkPixelCount(path, w, h);
+    } catch (...) {
+        png_image_free(&image);
+        throw;
+    }
     std::vector<unsigned char> grey(PNG_IMAGE_SIZE(image));
     png_color white{255, 255, 255};
     if (!png_image_finish_read(&image, &white, grey.data(), 0, nullptr)) {
@@ -215,17 +239,22 @@ std::vector<unsigned char> readPng(const std::string& path, int& w, int& h) {
 OccupancyMap OccupancyMap::load(const std::string& path, double resolution, const Vec2& origin) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "cannot open the map image", "check the path and the file's permissions");
-    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return decode(data, path, resolution, origin);
+}
+
+OccupancyMap OccupancyMap::decode(const std::string& data, const std::string& where, double resolution,
+                                  const Vec2& origin) {
     int w = 0, h = 0;
     std::vector<unsigned char> grey;
     if (data.size() >= 2 && data[0] == 'P' && (data[1] == '2' || data[1] == '5')) {
-        grey = readPgm(path, data, w, h);
+        grey = readPgm(where, data, w, h);
     } else if (data.size() >= 8 && static_cast<unsigned char>(data[0]) == 0x89 && data.compare(1, 3, "PNG") == 0) {
-        grey = readPng(path, w, h);
+        grey = readPng(where, data, w, h);
     } else {
-        throw InputError(path, "not a PGM (P2/P5) or PNG image", "convert the map to PGM or PNG");
+        throw InputError(where, "not a PGM (P2/P5) or PNG image", "convert the map to PGM or PNG");
     }
-    return OccupancyMap(w, h, std::move(grey), resolution, origin, path);
+    return OccupancyMap(w, h, std::move(grey), resolution, origin, where);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -66,6 +66,9 @@ public:
     /// `resolution`: scene units per pixel; `origin`: world position of the image's lower-left corner.
     /// Throws InputError when the file cannot be read or is not a supported image.
     static OccupancyMap load(const std::string& path, double resolution = 1.0, const Vec2& origin = Vec2::Zero());
+    /// The same from the file's bytes; `where` names the source in errors. Maps above 2^28 pixels are refused.
+    static OccupancyMap decode(const std::string& data, const std::string& where, double resolution = 1.0,
+                               const Vec2& origin = Vec2::Zero());
     /// From raw grey values, row 0 at the top of the image.
     OccupancyMap(int width, int height, std::vector<unsigned char> grey, double resolution, const Vec2& origin,
                  std::string name = "map");

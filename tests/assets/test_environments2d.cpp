@@ -181,3 +181,30 @@ TEST(OccupancyMap, UnreadableFilesThrow) {
     EXPECT_THROW(OccupancyMap::load(bad), InputError);
     std::remove(bad.c_str());
 }
+
+std::string decodeError(const std::string& bytes) {
+    try {
+        OccupancyMap::decode(bytes, "map.bin");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(OccupancyMap, HugeDeclaredSizesAreRefusedBeforeAllocating) {
+    // 10^6 x 10^6 pixels declared by a 20-byte header: refused by name, without a 1 TB allocation.
+    const std::string huge = decodeError("P5 1000000 1000000 255\n\x01");
+    EXPECT_NE(huge.find("larger than"), std::string::npos) << huge;
+    EXPECT_NE(huge.find("map.bin"), std::string::npos) << huge;
+    // Within the pixel budget but without the pixel data: truncated, also before allocating.
+    const std::string p2 = decodeError("P2 10000 10000 255\n0 0 0\n");
+    EXPECT_NE(p2.find("truncated"), std::string::npos) << p2;
+    const std::string p5 = decodeError("P5 3 2 255\n\x01\x02");
+    EXPECT_NE(p5.find("truncated"), std::string::npos) << p5;
+    // The same bytes as a file and from memory decode to the same map.
+    const auto map = OccupancyMap::decode(std::string("P5 3 2 255\n") + std::string("\x00\xff\x00\xff\xff\x00", 6),
+                                          "mem");
+    EXPECT_TRUE(map.occupiedPixel(0, 0));
+    EXPECT_FALSE(map.occupiedPixel(1, 0));
+    EXPECT_TRUE(map.occupiedPixel(2, 1));
+}
