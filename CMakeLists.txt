@@ -12,10 +12,20 @@ endif()
 option(UNBOLT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UNBOLT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(UNBOLT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UNBOLT_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang only; tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(UNBOLT_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(UNBOLT_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "UNBOLT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+    endif()
+    # Every library gets coverage instrumentation; only the fuzz targets link libFuzzer's main.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -56,3 +66,5 @@ if(UNBOLT_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
 endif()
+# After tests: the replay of each fuzz corpus is a CTest test.
+add_subdirectory(fuzz)
