@@ -216,6 +216,11 @@ TEST(AssemblyFolderErrors, ScenarioJsonUnknownKeysWrongTypesAndBadTolerance) {
     EXPECT_NE(loadError(dir).find("7.obj"), std::string::npos);
     writeText(dir / "scenario.json", R"({"name": )");
     EXPECT_NE(loadError(dir).find("not valid JSON"), std::string::npos);
+    // A number beyond double's range (found by fuzz_scenario_json): an InputError, not an uncaught exception.
+    writeText(dir / "scenario.json", R"({"penetration_tolerance": 2.5e3001})");
+    const std::string overflow = loadError(dir);
+    EXPECT_NE(overflow.find("not valid JSON"), std::string::npos) << overflow;
+    EXPECT_NE(overflow.find("scenario.json"), std::string::npos) << overflow;
 }
 
 TEST(AssemblyFolder, ExportThenLoadGivesTheSamePieces) {
