@@ -11,12 +11,15 @@ add_library(unbolt_cli STATIC
     unbolt/BenchData.cpp
     unbolt/CmdBench.cpp
     unbolt/CmdBenchMerge.cpp
+    unbolt/CmdBenchSlurm.cpp
     unbolt/CmdRender.cpp
     unbolt/CmdReplay.cpp
 )
 target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core unbolt::render unbolt::sim
                                  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+# The merge job of `unbolt bench --slurm` draws the success-rate plot with this folder's script.
+target_compile_definitions(unbolt_cli PRIVATE UNBOLT_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 
 add_executable(unbolt unbolt/main.cpp)
 target_link_libraries(unbolt PRIVATE unbolt_cli spdlog::spdlog)

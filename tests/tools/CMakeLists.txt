@@ -21,3 +21,9 @@ unbolt_add_test(test_plots
     LIBS unbolt::core)
 target_compile_definitions(test_plots PRIVATE UNBOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_plots unbolt unbolt-figure-data)
+
+# bench --slurm: against a stand-in sbatch, and end to end on a single-node Slurm the test starts (munged,
+# slurmctld, slurmd from Debian's slurmctld slurmd slurm-client munge); skips if those cannot start.
+unbolt_add_test(test_slurm
+    SOURCES test_slurm.cpp)
+add_dependencies(test_slurm unbolt)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace unbolt::test {
 
@@ -44,6 +45,16 @@ inline std::string readText(const std::filesystem::path& f) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+/// The data lines of a runs.csv (no header, no empty lines).
+inline std::vector<std::string> dataLines(const std::filesystem::path& csv) {
+    std::vector<std::string> out;
+    std::istringstream in(readText(csv));
+    std::string line;
+    while (std::getline(in, line))
+        if (!line.empty() && line.rfind("scenario,", 0) != 0) out.push_back(line);
+    return out;
 }
 
 }  // namespace unbolt::test

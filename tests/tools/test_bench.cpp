@@ -22,15 +22,6 @@ namespace {
 // A tiny grid: one scenario, two planners, short runs (each child loads the scene and plans ~0.3 s).
 const std::string kGrid = "--scenarios socket --planners mabrrt,rrt --time-limit 0.3";
 
-std::vector<std::string> dataLines(const fs::path& csv) {
-    std::vector<std::string> out;
-    std::istringstream in(readText(csv));
-    std::string line;
-    while (std::getline(in, line))
-        if (!line.empty() && line.rfind("scenario,", 0) != 0) out.push_back(line);
-    return out;
-}
-
 std::multiset<std::string> keys(const fs::path& csv) {
     std::multiset<std::string> out;
     for (const auto& l : dataLines(csv)) {

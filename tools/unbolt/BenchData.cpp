@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -68,6 +69,24 @@ std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std
                 ++index;
             }
     return out;
+}
+
+double runWallBound(double timeLimit) { return 1.5 * timeLimit + 60.0; }
+
+std::string selfExe() {
+    std::error_code ec;
+    auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot find the unbolt executable (/proc/self/exe): " + ec.message());
+    return p.string();
+}
+
+std::string nowIso() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    ::localtime_r(&t, &tm);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+    return buf;
 }
 
 const char* kRunsCsvHeader =

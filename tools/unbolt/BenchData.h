@@ -34,6 +34,16 @@ std::uint32_t runSeed(const RunKey& key);
 std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
                             int runs, int shardIndex = 1, int shardCount = 1);
 
+/// The longest a run may take before the bench's watchdog kills it as a crash: 1.5 x the time limit + 60 s
+/// (loading the scene, re-validating and writing the outputs). Also the per-run budget of a Slurm shard.
+double runWallBound(double timeLimit);
+
+/// The running unbolt executable (/proc/self/exe): what bench runs as its children and Slurm runs as tasks.
+std::string selfExe();
+
+/// Local time as 2024-01-31T12:00:00, for bench.json and the logs.
+std::string nowIso();
+
 /// One finished run: a row of runs.csv.
 struct RunRow {
     RunKey key;

@@ -19,6 +19,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "assets/Scenarios.h"
@@ -27,6 +28,7 @@
 #include "core/Errors.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/BenchSlurm.h"
 #include "tools/unbolt/Commands.h"
 
 namespace unbolt::cli {
@@ -38,7 +40,9 @@ namespace {
 
 const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all --planners x,y|all --runs N --time-limit S --out DIR\n"
-    "                    [--jobs J] [--shard I/N]\n\n"
+    "                    [--jobs J] [--shard I/N]\n"
+    "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
+    "                    [--partition P] [--sbatch-args \"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: all x all x 10 x 100 s), each run an `unbolt plan`\n"
     "child process with a seed derived from (scenario, planner, run), so shards and --jobs give the same runs.\n"
     "Every finished run is appended durably to DIR/runs.csv; running the same command again resumes an\n"
@@ -103,22 +107,6 @@ std::string hostName() {
     char buf[256] = {0};
     if (::gethostname(buf, sizeof buf - 1) != 0) return "UNKNOWN";
     return buf;
-}
-
-std::string nowIso() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    ::localtime_r(&t, &tm);
-    char buf[64];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
-    return buf;
-}
-
-std::string selfExe() {
-    std::error_code ec;
-    auto p = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw std::runtime_error("cannot find the unbolt executable (/proc/self/exe): " + ec.message());
-    return p.string();
 }
 
 std::string duration(double s) {
@@ -232,9 +220,11 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
-    Args args(argv, {"scenarios", "planners", "runs", "time-limit", "out", "jobs", "shard"}, {});
+    std::set<std::string> valued = {"scenarios", "planners", "runs", "time-limit", "out", "jobs", "shard"};
+    valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
+    Args args(argv, valued, slurmFlagOptions());
     if (args.help()) {
-        std::printf("%s", kBenchHelp);
+        std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
         return 0;
     }
     std::vector<std::string> scenarioNames;
@@ -247,6 +237,16 @@ int runBench(const std::vector<std::string>& argv) {
     const double timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
     const auto outOpt = args.get("out");
     if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
+    if (args.flag("slurm")) {
+        if (args.has("jobs"))
+            throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
+        if (args.has("shard"))
+            throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
+        return runBenchSlurm(args, BenchGrid{scenarios, planners, runs, timeLimit}, *outOpt);
+    }
+    for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
+        for (const auto& o : *options)
+            if (args.has(o)) throw InputError("--" + o, "goes with --slurm", "add --slurm to run the bench on Slurm");
     const int jobs = static_cast<int>(args.integer("jobs", 1, 1, 1024));
     const auto [shardIndex, shardCount] = parseShard(args.get("shard"));
     const fs::path out = *outOpt;
@@ -399,7 +399,7 @@ int runBench(const std::vector<std::string>& argv) {
             const auto now = std::chrono::steady_clock::now();
             for (auto& c : running)
                 if (!c.killedByWatchdog &&
-                    std::chrono::duration<double>(now - c.started).count() > 1.5 * timeLimit + 60.0) {
+                    std::chrono::duration<double>(now - c.started).count() > runWallBound(timeLimit)) {
                     c.killedByWatchdog = true;
                     ::kill(c.pid, SIGKILL);
                 }

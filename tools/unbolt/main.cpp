@@ -19,6 +19,7 @@ const char* kUsage =
     "  plan        plan an extraction, re-validate it, write result.json and path.csv\n"
     "  export      write a scenario in the Assemble-Them-All folder layout\n"
     "  bench       run scenarios x planners x runs, resumable; OMPL benchmark logs and runs.csv\n"
+    "              (--slurm: as one Slurm job array, a task per shard, and a merge job)\n"
     "  bench-merge combine the outputs of sharded benches\n"
     "  render      headless PNG renders of the start and end states (and frames along a path)\n"
     "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n\n"

@@ -1,0 +1,29 @@
+#pragma once
+// `unbolt bench ... --slurm`: the bench grid as one Slurm job array, one array task per shard, and a
+// dependent job that merges the shards (CmdBenchSlurm.cpp).
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tools/unbolt/Args.h"
+
+namespace unbolt::cli {
+
+/// What a bench runs: every scenario x planner x run, each run with this time limit.
+struct BenchGrid {
+    std::vector<std::string> scenarios, planners;
+    int runs = 1;
+    double timeLimit = 1.0;
+};
+
+/// The --help text of the Slurm options.
+extern const char* kBenchSlurmHelp;
+/// Options of `unbolt bench` that only go with --slurm (valued, then flags).
+const std::set<std::string>& slurmValuedOptions();
+const std::set<std::string>& slurmFlagOptions();
+
+/// Submits the grid to Slurm (or with --merge, merges the shards here), as --help describes.
+int runBenchSlurm(const Args& args, const BenchGrid& grid, const std::filesystem::path& out);
+
+}  // namespace unbolt::cli
