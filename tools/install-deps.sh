@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package unbolt needs to build, test, benchmark and plot.
+# Installs every Debian package unbolt needs to build, test, benchmark and plot (and Slurm, for
+# `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own).
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
@@ -24,6 +25,7 @@ packages=(
     clang libclang-rt-14-dev
     python3 python3-matplotlib
     sqlite3
+    slurmctld slurmd slurm-client munge
 )
 
 export DEBIAN_FRONTEND=noninteractive
