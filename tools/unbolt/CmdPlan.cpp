@@ -1,9 +1,12 @@
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -32,6 +35,8 @@ const char* kPlanHelp =
     "%s"
     "  --planner NAME               planner (default mabrrt; `unbolt scenarios --planners` lists them)\n"
     "  --time-limit S               seconds (default 30)\n"
+    "  --max-checks N               also stop after N collision checks (simulation steps for bk-rrt and bfs):\n"
+    "                               a run ended by it is reproducible whatever the machine's speed (default: no limit)\n"
     "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
     "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders)\n"
@@ -45,6 +50,29 @@ nlohmann::json poseJson(const Pose& p, bool rotation) {
     return a;
 }
 
+/// FNV-1a over the planner data: every vertex's state (in order) and every edge. Two runs with equal
+/// fingerprints grew the same tree; the determinism tests compare them across runs and --jobs values.
+std::string treeFingerprint(const ompl::base::PlannerData& data, const ompl::base::StateSpacePtr& space) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* bytes, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(bytes)[i]) * 1099511628211ull;
+    };
+    std::vector<double> reals;
+    std::vector<unsigned int> edges;
+    for (unsigned int v = 0; v < data.numVertices(); ++v) {
+        space->copyToReals(reals, data.getVertex(v).getState());
+        mix(reals.data(), reals.size() * sizeof(double));
+        data.getEdges(v, edges);
+        std::sort(edges.begin(), edges.end());
+        const std::uint64_t count = edges.size();
+        mix(&count, sizeof count);
+        mix(edges.data(), edges.size() * sizeof(unsigned int));
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return hex;
+}
+
 double lengthOf(const std::vector<Pose>& path) {
     double l = 0;
     for (std::size_t i = 1; i < path.size(); ++i) l += (path[i].translation - path[i - 1].translation).norm();
@@ -55,7 +83,7 @@ double lengthOf(const std::vector<Pose>& path) {
 
 int runPlan(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kSceneOptions;
-    valued.insert({"planner", "time-limit", "seed", "out"});
+    valued.insert({"planner", "time-limit", "max-checks", "seed", "out"});
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
     flags.insert("render");
@@ -70,6 +98,7 @@ int runPlan(const std::vector<std::string>& argv) {
     const std::string plannerName = args.get("planner", "mabrrt");
     const double timeLimit = args.number("time-limit", 30.0, 1e-3, 1e7);
     const long seed = args.integer("seed", 1, 0, 4294967295L);
+    const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
     if (!plannerRegistry().find(plannerName)) plannerRegistry().create(plannerName, {});  // throws, naming the known
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 
@@ -106,17 +135,29 @@ int runPlan(const std::vector<std::string>& argv) {
         planner->setup();
         std::fprintf(stderr, "planning %s with %s for up to %.3g s (seed %ld)...\n", loaded.label.c_str(),
                      plannerName.c_str(), timeLimit, seed);
+        auto* physics = dynamic_cast<baselines::PhysicsPlanner*>(planner.get());
+        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(timeLimit);
+        if (maxChecks > 0) {
+            const auto budget = static_cast<std::uint64_t>(maxChecks);
+            const auto* checker = problem.checker.get();
+            ptc = ompl::base::plannerOrTerminationCondition(
+                ptc, ompl::base::PlannerTerminationCondition([=] {
+                    return (physics ? physics->simulationSteps() : checker->queryCount() - checksBefore) >= budget;
+                }));
+        }
         const auto t0 = std::chrono::steady_clock::now();
-        const ompl::base::PlannerStatus st = planner->solve(timeLimit);
+        const ompl::base::PlannerStatus st = planner->solve(ptc);
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         status = st.asString();
-        if (st == ompl::base::PlannerStatus::CRASH) {  // physics planners: say why (the simulation blew up)
-            if (auto* physics = dynamic_cast<baselines::PhysicsPlanner*>(planner.get()))
-                status = physics->simulationStatus();
-        }
+        if (st == ompl::base::PlannerStatus::CRASH && physics)  // say why (the simulation blew up)
+            status = physics->simulationStatus();
+        if (physics) result["simulation_steps"] = physics->simulationSteps();
         ompl::base::PlannerData data(problem.si);
         planner->getPlannerData(data);
         iterations = mab ? mab->iterations() : data.numVertices();
+        result["tree"] = {{"vertices", data.numVertices()},
+                          {"edges", data.numEdges()},
+                          {"fingerprint", treeFingerprint(data, problem.si->getStateSpace())}};
         if (st == ompl::base::PlannerStatus::EXACT_SOLUTION) {
             auto geometric = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
             path = posesOf(problem, geometric->getStates());
@@ -128,6 +169,7 @@ int runPlan(const std::vector<std::string>& argv) {
             writeFileAtomic(*outDir + "/trace.csv", csv.str());
         }
     }
+    if (maxChecks > 0) result["max_checks"] = maxChecks;
     result["iterations"] = iterations;
     result["time_s"] = seconds;
     result["collision_checks"] = problem.checker->queryCount() - checksBefore;
