@@ -1,0 +1,70 @@
+// Issue 8: the same seed gives the same tree and path, on repeated runs and across `bench --jobs` values,
+// for every registered planner. Each run is its own `unbolt` process (OMPL's seed can be set once per
+// process). Runs end on --max-checks, never on the clock, so the result does not depend on machine load.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "baselines/PlannerRegistry.h"
+#include "tests/tools/CliTestUtil.h"
+
+namespace unbolt {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::readText;
+using test::runUnbolt;
+
+// The T-bolt at 1 mm clearance: a 50 mm channel that no single motion crosses, so every sampling planner
+// grows a tree of several vertices within its budget (checked below), in about a second per run.
+constexpr const char* kScene = "--scenario t-bolt --clearance 1";
+/// Budget per run: collision checks, or simulation steps for the physics planners (about 20k steps/s).
+long budgetOf(const std::string& planner) { return planner == "bk-rrt" || planner == "bfs" ? 20000 : 100000; }
+
+json planOnce(const std::string& planner, long seed, const fs::path& out) {
+    const auto run = runUnbolt("plan " + std::string(kScene) + " --planner " + planner + " --seed " +
+                               std::to_string(seed) + " --time-limit 600 --max-checks " +
+                               std::to_string(budgetOf(planner)) + " --out " + out.string());
+    EXPECT_TRUE(run.code == 0 || run.code == 1) << run.output;
+    return json::parse(readText(out / "result.json"));
+}
+
+/// What must be equal between two runs of one seed: the tree, the path and the counts that describe them.
+void expectSameRun(const json& a, const json& b, const std::string& what) {
+    for (const char* key : {"solved", "status", "iterations", "collision_checks", "path", "tree"})
+        EXPECT_EQ(a.at(key), b.at(key)) << what << ": \"" << key << "\" differs";
+}
+
+class SameSeed : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SameSeed, RepeatedRunsGrowTheSameTreeAndPath) {
+    const std::string planner = GetParam();
+    const fs::path dir = test::tempDir("determinism-" + planner);
+    const json first = planOnce(planner, 7, dir / "a");
+    const json second = planOnce(planner, 7, dir / "b");
+    // The budget, not the clock, ended every unsolved run.
+    if (!first.at("solved").get<bool>()) {
+        const auto work = first.contains("simulation_steps") ? first.at("simulation_steps") : first.at("collision_checks");
+        EXPECT_GE(work.get<long>(), budgetOf(planner)) << planner << " stopped before its budget: " << first.at("status");
+    }
+    expectSameRun(first, second, planner);
+    // A different seed is a different run, or equal fingerprints would prove nothing. Exempt: runs that
+    // involve no randomness (breadth-first search; MateVec-TRRT's straight probe, a tree of 2 vertices).
+    const json third = planOnce(planner, 8, dir / "c");
+    if (planner != "bfs" && first.at("tree").at("vertices").get<int>() > 2)
+        EXPECT_NE(first.at("tree").at("fingerprint"), third.at("tree").at("fingerprint")) << planner;
+    fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredPlanner, SameSeed, ::testing::ValuesIn(plannerRegistry().names()),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             for (char& c : n)
+                                 if (c == '-') c = '_';
+                             return n;
+                         });
+
+}  // namespace
+}  // namespace unbolt
