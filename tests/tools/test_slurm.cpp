@@ -458,19 +458,21 @@ protected:
 };
 
 TEST_F(SlurmCluster, FourShardSweepEqualsALocalBenchAndAResubmissionRunsOnlyTheLostShard) {
-    // Two scenarios x two planners x two runs; every run is solved in seconds, far below the 30 s limit, so
-    // the solved flags do not depend on how loaded the machine is.
-    const std::string grid = "--scenarios socket,t-bolt --planners bfs,mabrrt --runs 2 --time-limit 30";
+    // Two scenarios x two planners x two runs; each of these runs is solved in at most about 1 s here (an
+    // optimised build), far below the 30 s limit, so the solved flags do not depend on the machine's load or
+    // on a sanitizer build.
+    const std::string grid = "--scenarios socket,cross-pin --planners bfs,mabrrt --runs 2 --time-limit 30";
     const fs::path local = dir_ / "local", out = dir_ / "sweep";
     const CliRun ref = runUnbolt("bench " + grid + " --jobs 2 --out " + q(local));
     ASSERT_EQ(ref.code, 0) << ref.output;
     ASSERT_EQ(runSet(local / "runs.csv").size(), 8u);
+    for (const auto& run : runSet(local / "runs.csv")) EXPECT_EQ(run.back(), '1') << "not solved: " << run;
 
     const std::string submit = "bench " + grid + " --out " + q(out) + " --slurm --shards 4 --cpus-per-task 1";
     const Submission first = sweep(submit);
     EXPECT_EQ(first.shards, "1-4");
     EXPECT_EQ(runSet(out / "runs.csv"), runSet(local / "runs.csv"));
-    EXPECT_TRUE(fs::exists(out / "socket.log") && fs::exists(out / "t-bolt.log"));
+    EXPECT_TRUE(fs::exists(out / "socket.log") && fs::exists(out / "cross-pin.log"));
     EXPECT_TRUE(fs::exists(out / "success.png"))
         << readText(out / "slurm" / "logs" / ("merge-" + first.mergeJob + ".out"));
     for (int i = 1; i <= 4; ++i) EXPECT_EQ(dataLines(out / "shards" / std::to_string(i) / "runs.csv").size(), 2u) << i;
