@@ -15,6 +15,7 @@ struct BenchGrid {
     std::vector<std::string> scenarios, planners;
     int runs = 1;
     double timeLimit = 1.0;
+    long maxChecks = 0;  ///< plan --max-checks of every run; 0: none
 };
 
 /// The --help text of the Slurm options.

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,7 +41,7 @@ namespace {
 
 const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all --planners x,y|all --runs N --time-limit S --out DIR\n"
-    "                    [--jobs J] [--shard I/N]\n"
+    "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
     "                    [--partition P] [--sbatch-args \"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: all x all x 10 x 100 s), each run an `unbolt plan`\n"
@@ -53,6 +54,8 @@ const char* kBenchHelp =
     "  --planners LIST      comma-separated planners, or all (`unbolt scenarios --planners`)\n"
     "  --runs N             runs per scenario and planner\n"
     "  --time-limit S       seconds per run (must match when resuming)\n"
+    "  --max-checks N       each run also stops after N collision checks (`unbolt plan --help`): runs that\n"
+    "                       end on it are the same on any machine and load (must match when resuming)\n"
     "  --out DIR            output folder (created; an existing bench there is resumed)\n"
     "  --jobs J             runs at a time (default 1)\n"
     "  --shard I/N          only every N-th run of the list, starting at the I-th (1 <= I <= N), for\n"
@@ -131,7 +134,7 @@ struct Child {
     bool killedByWatchdog = false;
 };
 
-Child launch(const std::string& exe, const RunKey& key, double timeLimit, const fs::path& outDir) {
+Child launch(const std::string& exe, const RunKey& key, double timeLimit, long maxChecks, const fs::path& outDir) {
     Child c;
     c.key = key;
     c.seed = runSeed(key);
@@ -143,6 +146,7 @@ Child launch(const std::string& exe, const RunKey& key, double timeLimit, const 
     std::vector<std::string> argv = {exe,           "plan",  "--scenario", key.scenario, "--planner",
                                      key.planner,   "--time-limit", limit,  "--seed",     std::to_string(c.seed),
                                      "--out",       c.dir.string()};
+    if (maxChecks > 0) argv.insert(argv.end(), {"--max-checks", std::to_string(maxChecks)});
     const std::string log = (c.dir / "plan.log").string();
     std::vector<char*> cargv;
     for (auto& a : argv) cargv.push_back(a.data());
@@ -220,7 +224,7 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "planners", "runs", "time-limit", "out", "jobs", "shard"};
+    std::set<std::string> valued = {"scenarios", "planners", "runs", "time-limit", "max-checks", "out", "jobs", "shard"};
     valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
     Args args(argv, valued, slurmFlagOptions());
     if (args.help()) {
@@ -235,6 +239,7 @@ int runBench(const std::vector<std::string>& argv) {
     const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
     if (!args.has("time-limit")) throw InputError("--time-limit", "missing", "give the seconds per run");
     const double timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
+    const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
     const auto outOpt = args.get("out");
     if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
     if (args.flag("slurm")) {
@@ -242,7 +247,7 @@ int runBench(const std::vector<std::string>& argv) {
             throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
         if (args.has("shard"))
             throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
-        return runBenchSlurm(args, BenchGrid{scenarios, planners, runs, timeLimit}, *outOpt);
+        return runBenchSlurm(args, BenchGrid{scenarios, planners, runs, timeLimit, maxChecks}, *outOpt);
     }
     for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
         for (const auto& o : *options)
@@ -275,11 +280,16 @@ int runBench(const std::vector<std::string>& argv) {
             throw InputError("--time-limit", "differs from the bench already in " + out.string() + " (" +
                                                  std::to_string(previous) + " s)",
                              "resume with the same --time-limit, or use another --out");
+        if (config.value("max_checks", 0L) != maxChecks)
+            throw InputError("--max-checks", "differs from the bench already in " + out.string() + " (" +
+                                                 std::to_string(config.value("max_checks", 0L)) + ", 0: none)",
+                             "resume with the same --max-checks, or use another --out");
     } else {
         config["started"] = nowIso();
         config["host"] = hostName();
     }
     config["time_limit"] = timeLimit;
+    config["max_checks"] = maxChecks;
     config["runs"] = std::max(runs, config.value("runs", 0));
     config["scenarios"] = scenarios;
     config["planners"] = planners;
@@ -367,7 +377,7 @@ int runBench(const std::vector<std::string>& argv) {
     try {
         while ((next < todo.size() || !running.empty()) && !gInterrupted) {
             while (next < todo.size() && static_cast<int>(running.size()) < jobs && !gInterrupted)
-                running.push_back(launch(exe, todo[next++], timeLimit, out));
+                running.push_back(launch(exe, todo[next++], timeLimit, maxChecks, out));
             int status = 0;
             rusage usage{};
             const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);

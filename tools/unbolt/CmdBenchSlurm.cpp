@@ -288,7 +288,7 @@ void checkSweep(const fs::path& file, const nlohmann::json& now, const fs::path&
     }
     const std::pair<const char*, const char*> fields[] = {{"scenarios", "--scenarios"}, {"planners", "--planners"},
                                                           {"runs", "--runs"},           {"time_limit", "--time-limit"},
-                                                          {"shards", "--shards"}};
+                                                          {"max_checks", "--max-checks"}, {"shards", "--shards"}};
     for (const auto& [key, option] : fields)
         if (before.value(key, nlohmann::json()) != now[key])
             throw InputError(option, "differs from the sweep already in " + out.string() + " (" +
@@ -298,7 +298,8 @@ void checkSweep(const fs::path& file, const nlohmann::json& now, const fs::path&
 
 std::string gridArgs(const BenchGrid& g) {
     return "--scenarios " + shQuote(join(g.scenarios, ",")) + " --planners " + shQuote(join(g.planners, ",")) +
-           " --runs " + std::to_string(g.runs) + " --time-limit " + exact(g.timeLimit);
+           " --runs " + std::to_string(g.runs) + " --time-limit " + exact(g.timeLimit) +
+           (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string());
 }
 
 std::string sbatchHeader(const std::string& name, const fs::path& log, int cpus, const std::string& time,
@@ -428,7 +429,7 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
                          "wait for it to finish");
 
     const nlohmann::json sweep = {{"scenarios", grid.scenarios}, {"planners", grid.planners}, {"runs", grid.runs},
-                                  {"time_limit", grid.timeLimit}, {"shards", o.shards}};
+                                  {"time_limit", grid.timeLimit}, {"max_checks", grid.maxChecks}, {"shards", o.shards}};
     const fs::path sweepJson = slurmDir / "sweep.json";
     checkSweep(sweepJson, sweep, out);
     const auto states = shardStates(grid, o.shards, out);
@@ -490,7 +491,6 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
         return 0;
     }
     writeFileAtomic(sweepJson, sweep.dump(2) + "\n");
-    for (const int i : missing) fs::create_directories(shardDir(out, i));
 
     std::string arrayJob = "-";
     std::vector<std::string> mergeDeps;
