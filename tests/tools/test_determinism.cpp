@@ -66,5 +66,38 @@ INSTANTIATE_TEST_SUITE_P(EveryRegisteredPlanner, SameSeed, ::testing::ValuesIn(p
                              return n;
                          });
 
+TEST(SameSeedAcrossJobs, BenchWithOneAndTwoJobsRecordsTheSameRuns) {
+    // Every planner, two runs each, under one budget for all: with --jobs 2 two runs share the machine,
+    // which must change nothing but the timings.
+    const fs::path dir = test::tempDir("determinism-jobs");
+    const auto names = plannerRegistry().names();
+    std::string planners;
+    for (const auto& n : names) planners += (planners.empty() ? "" : ",") + n;
+    for (const char* jobs : {"1", "2"}) {
+        const auto run = runUnbolt("bench --scenarios t-bolt --planners " + planners +
+                                   " --runs 2 --time-limit 600 --max-checks 20000 --jobs " + jobs + " --out " +
+                                   (dir / jobs).string());
+        ASSERT_TRUE(run.code == 0 || run.code == 1) << run.output;
+    }
+    int compared = 0;
+    for (const auto& planner : names)
+        for (const char* run : {"0", "1"}) {
+            const fs::path rel = fs::path("runs") / "t-bolt" / planner / run / "result.json";
+            ASSERT_TRUE(fs::exists(dir / "1" / rel) && fs::exists(dir / "2" / rel)) << rel;
+            const json one = json::parse(readText(dir / "1" / rel));
+            const json two = json::parse(readText(dir / "2" / rel));
+            EXPECT_EQ(one.at("seed"), two.at("seed")) << rel;
+            expectSameRun(one, two, rel.string());
+            ++compared;
+        }
+    EXPECT_EQ(compared, 2 * static_cast<int>(names.size()));
+    // Resuming with another budget would mix runs of two settings: refused, naming the option.
+    const auto mixed = runUnbolt("bench --scenarios t-bolt --planners " + planners +
+                                 " --runs 2 --time-limit 600 --max-checks 30000 --out " + (dir / "1").string());
+    EXPECT_EQ(mixed.code, 2) << mixed.output;
+    EXPECT_NE(mixed.output.find("--max-checks"), std::string::npos) << mixed.output;
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace unbolt
