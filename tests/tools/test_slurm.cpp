@@ -21,7 +21,6 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -55,15 +54,20 @@ struct Submission {
     std::string arrayJob, shards, mergeJob;
 };
 
+/// The characters of `chars` that follow the first `marker` in `text` ("" when there is no marker).
+std::string after(const std::string& text, const std::string& marker, const std::string& chars) {
+    const auto at = text.find(marker);
+    if (at == std::string::npos) return {};
+    const std::string rest = text.substr(at + marker.size());
+    return rest.substr(0, rest.find_first_not_of(chars));
+}
+
 /// Parses what `unbolt bench --slurm` prints about the jobs it submitted.
 Submission parseSubmission(const std::string& output) {
     Submission s;
-    std::smatch m;
-    if (std::regex_search(output, m, std::regex("array job ([0-9]+): shards ([0-9,-]+)"))) {
-        s.arrayJob = m[1];
-        s.shards = m[2];
-    }
-    if (std::regex_search(output, m, std::regex("merge job ([0-9]+)"))) s.mergeJob = m[1];
+    s.arrayJob = after(output, "array job ", "0123456789");
+    if (!s.arrayJob.empty()) s.shards = after(output, "array job " + s.arrayJob + ": shards ", "0123456789,-");
+    s.mergeJob = after(output, "merge job ", "0123456789");
     return s;
 }
 
@@ -195,6 +199,17 @@ TEST(SlurmBench, DefaultsFitThePapersProtocol) {
     EXPECT_NE(script.find("#SBATCH --cpus-per-task=2"), std::string::npos) << script;
     EXPECT_NE(script.find("--jobs 2"), std::string::npos) << script;
     EXPECT_EQ(script.find("--partition"), std::string::npos) << script;
+
+    // Given options go into both scripts (and the sbatch command lines).
+    const CliRun given = runUnbolt("bench " + kQuickGrid + " --out " + q(out) + " --slurm --dry-run --slurm-time "
+                                   "1-12:00:00 --partition long --sbatch-args='--account=lab --qos=short'");
+    ASSERT_EQ(given.code, 0) << given.output;
+    EXPECT_NE(given.output.find("--account=lab --qos=short"), std::string::npos) << given.output;
+    for (const char* file : {"shard.sbatch", "merge.sbatch"}) {
+        const std::string text = readText(out / "slurm" / file);
+        EXPECT_NE(text.find("#SBATCH --partition=long"), std::string::npos) << text;
+    }
+    EXPECT_NE(readText(out / "slurm" / "shard.sbatch").find("#SBATCH --time=1-12:00:00"), std::string::npos);
     fs::remove_all(out);
 }
 
@@ -220,6 +235,8 @@ TEST(SlurmBench, BadArgumentsExitTwoNamingTheArgument) {
         {base + " --slurm --shards 5", "--shards"},  // more shards than runs
         {base + " --slurm --cpus-per-task 0", "--cpus-per-task"},
         {base + " --slurm --slurm-time soon", "--slurm-time"},
+        {base + " --slurm --slurm-time 1:2:3:4", "--slurm-time"},
+        {base + " --slurm --slurm-time 1-", "--slurm-time"},
         {base + " --slurm --sbatch-args account=lab", "account=lab"},
         {base + " --slurm --partition 'a b'", "--partition"},
         {"bench " + kQuickGrid + " --out '" + out.string() + " x' --slurm --dry-run", "--out"},
@@ -375,9 +392,9 @@ public:
 
     /// COMPLETED, FAILED, ... (slurmctld keeps finished jobs for MinJobAge = 10 min).
     std::string jobState(const std::string& id) {
-        std::smatch m;
         const std::string s = runShell("scontrol -o show job " + id).output;
-        return std::regex_search(s, m, std::regex("JobState=([A-Z_]+)")) ? std::string(m[1]) : s;
+        const std::string state = after(s, "JobState=", "ABCDEFGHIJKLMNOPQRSTUVWXYZ_");
+        return state.empty() ? s : state;
     }
 
     std::string tail(const std::string& file) {
@@ -440,15 +457,15 @@ protected:
         if (!HasFailure()) fs::remove_all(dir_);
     }
 
-    /// Submits, waits for the merge job, checks it completed; returns what was submitted.
-    Submission sweep(const std::string& command) {
+    /// Submits, waits for the merge job, checks how it ended; returns what was submitted.
+    Submission sweep(const std::string& command, const std::string& mergeState = "COMPLETED") {
         const CliRun r = runUnbolt(command);
         EXPECT_EQ(r.code, 0) << r.output;
         const Submission s = parseSubmission(r.output);
         EXPECT_FALSE(s.mergeJob.empty()) << r.output;
         if (s.mergeJob.empty()) return s;
         EXPECT_TRUE(slurm_->waitForJob(s.mergeJob, 240)) << "the merge job is still queued after 240 s";
-        EXPECT_EQ(slurm_->jobState(s.mergeJob), "COMPLETED")
+        EXPECT_EQ(slurm_->jobState(s.mergeJob), mergeState)
             << readText(dir_ / "sweep" / "slurm" / "logs" / ("merge-" + s.mergeJob + ".out"));
         return s;
     }
@@ -457,7 +474,7 @@ protected:
     std::unique_ptr<LocalSlurm> slurm_;
 };
 
-TEST_F(SlurmCluster, FourShardSweepEqualsALocalBenchAndAResubmissionRunsOnlyTheLostShard) {
+TEST_F(SlurmCluster, FourShardSweepEqualsALocalBenchAndResubmissionsRunOnlyTheFailedOrCutShards) {
     // Two scenarios x two planners x two runs; each of these runs is solved in at most about 1 s here (an
     // optimised build), far below the 30 s limit, so the solved flags do not depend on the machine's load or
     // on a sanitizer build.
@@ -469,32 +486,52 @@ TEST_F(SlurmCluster, FourShardSweepEqualsALocalBenchAndAResubmissionRunsOnlyTheL
     for (const auto& run : runSet(local / "runs.csv")) EXPECT_EQ(run.back(), '1') << "not solved: " << run;
 
     const std::string submit = "bench " + grid + " --out " + q(out) + " --slurm --shards 4 --cpus-per-task 1";
-    const Submission first = sweep(submit);
-    EXPECT_EQ(first.shards, "1-4");
-    EXPECT_EQ(runSet(out / "runs.csv"), runSet(local / "runs.csv"));
-    EXPECT_TRUE(fs::exists(out / "socket.log") && fs::exists(out / "cross-pin.log"));
-    EXPECT_TRUE(fs::exists(out / "success.png"))
-        << readText(out / "slurm" / "logs" / ("merge-" + first.mergeJob + ".out"));
-    for (int i = 1; i <= 4; ++i) EXPECT_EQ(dataLines(out / "shards" / std::to_string(i) / "runs.csv").size(), 2u) << i;
+    const auto shardCsv = [&](int i) { return out / "shards" / std::to_string(i) / "runs.csv"; };
+    const auto mergeLog = [&](const Submission& s) {
+        return readText(out / "slurm" / "logs" / ("merge-" + s.mergeJob + ".out"));
+    };
 
-    // Shard 3's results are lost (as a failed task leaves them): the same command resubmits shard 3 alone, the
-    // other shards are not run again, and the new merge again equals the local bench.
+    // Shard 2's task fails (its --out is a file). The merge job runs anyway (afterany), fails, names shard 2
+    // and writes no partial result.
+    fs::create_directories(out / "shards");
+    writeText(out / "shards" / "2", "not a folder\n");
+    const Submission first = sweep(submit, "FAILED");
+    EXPECT_EQ(first.shards, "1-4");
+    EXPECT_NE(mergeLog(first).find("2 (0/2 runs)"), std::string::npos) << mergeLog(first);
+    EXPECT_FALSE(fs::exists(out / "runs.csv"));
+    for (int i : {1, 3, 4}) EXPECT_EQ(dataLines(shardCsv(i)).size(), 2u) << i;
+
+    // The same command again submits shard 2 alone; the others are not run again; the merge equals the local
+    // bench: the same runs, seeds and solved flags.
+    fs::remove(out / "shards" / "2");
     std::map<int, std::string> kept;
-    for (int i : {1, 2, 4}) kept[i] = readText(out / "shards" / std::to_string(i) / "runs.csv");
-    fs::remove(out / "shards" / "3" / "runs.csv");
-    fs::remove(out / "runs.csv");
+    for (int i : {1, 3, 4}) kept[i] = readText(shardCsv(i));
     const Submission second = sweep(submit);
-    EXPECT_EQ(second.shards, "3");
+    EXPECT_EQ(second.shards, "2");
     EXPECT_NE(second.arrayJob, first.arrayJob);
     EXPECT_EQ(runSet(out / "runs.csv"), runSet(local / "runs.csv"));
-    for (const auto& [i, text] : kept) EXPECT_EQ(readText(out / "shards" / std::to_string(i) / "runs.csv"), text) << i;
+    EXPECT_TRUE(fs::exists(out / "socket.log") && fs::exists(out / "cross-pin.log"));
+    EXPECT_TRUE(fs::exists(out / "success.png")) << mergeLog(second);
+    for (const auto& [i, text] : kept) EXPECT_EQ(readText(shardCsv(i)), text) << i;
+
+    // Shard 3 lost its last run (runs.csv cut short): only shard 3 is resubmitted, and its bench runs only the
+    // missing run (the first line stays as it was).
+    const std::string shard3 = readText(shardCsv(3));
+    const std::string firstRow = dataLines(shardCsv(3)).at(0);
+    writeText(shardCsv(3), shard3.substr(0, shard3.find(firstRow) + firstRow.size() + 1) + "cross-pin,bfs,1,7");
+    fs::remove(out / "runs.csv");
+    const Submission third = sweep(submit);
+    EXPECT_EQ(third.shards, "3");
+    EXPECT_EQ(dataLines(shardCsv(3)).size(), 2u);
+    EXPECT_EQ(dataLines(shardCsv(3)).at(0), firstRow);
+    EXPECT_EQ(runSet(out / "runs.csv"), runSet(local / "runs.csv"));
 
     // Nothing missing: only the merge runs.
-    const Submission third = sweep(submit);
-    EXPECT_TRUE(third.arrayJob.empty());
+    const Submission fourth = sweep(submit);
+    EXPECT_TRUE(fourth.arrayJob.empty());
     EXPECT_EQ(runSet(out / "runs.csv"), runSet(local / "runs.csv"));
-    std::printf("Slurm: the 4-shard sweep ran on a real single-node Slurm (array jobs %s, %s)\n",
-                first.arrayJob.c_str(), second.arrayJob.c_str());
+    std::printf("Slurm: the 4-shard sweep ran on a real single-node Slurm (array jobs %s, %s, %s)\n",
+                first.arrayJob.c_str(), second.arrayJob.c_str(), third.arrayJob.c_str());
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
-    "                    [--partition P] [--sbatch-args \"A B\"] [--merge] [--dry-run]\n\n"
+    "                    [--partition P] [--sbatch-args=\"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: all x all x 10 x 100 s), each run an `unbolt plan`\n"
     "child process with a seed derived from (scenario, planner, run), so shards and --jobs give the same runs.\n"
     "Every finished run is appended durably to DIR/runs.csv; running the same command again resumes an\n"

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +23,6 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 #include "core/AtomicFile.h"
@@ -68,7 +68,9 @@ const char* kBenchSlurmHelp =
     "                       (1.5 x --time-limit + 60 s) C at a time, plus 5 min (the paper's: 00:19:00);\n"
     "                       may change between submissions, e.g. more time for shards that timed out\n"
     "  --partition P        partition of both jobs (default: the cluster's default partition)\n"
-    "  --sbatch-args \"A B\"  more sbatch options for both jobs, e.g. \"--account=lab --qos=short\"\n"
+    "  --sbatch-args=\"A B\"\n"
+    "                       more sbatch options for both jobs, given with = (they start with --), e.g.\n"
+    "                       --sbatch-args=\"--account=lab --qos=short\"\n"
     "  --merge              merge OUT/shards/* into OUT here and now (what the merge job runs); exits 1,\n"
     "                       naming the incomplete shards, without writing anything when one lacks runs\n"
     "  --dry-run            write the scripts and print the sbatch commands; submit nothing\n";
@@ -196,6 +198,24 @@ std::string oneLine(std::string s) {
     return s;
 }
 
+bool isDigits(const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+/// Slurm's time formats: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S.
+bool isSlurmTime(std::string t) {
+    const auto dash = t.find('-');
+    if (dash != std::string::npos) {
+        if (!isDigits(t.substr(0, dash))) return false;
+        t = t.substr(dash + 1);
+    }
+    std::vector<std::string> parts;
+    std::istringstream in(t);
+    for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+    if (!t.empty() && t.back() == ':') return false;
+    return !parts.empty() && parts.size() <= 3 && std::all_of(parts.begin(), parts.end(), isDigits);
+}
+
 struct SlurmOptions {
     int shards = 1;
     int cpus = kDefaultCpus;
@@ -211,8 +231,7 @@ SlurmOptions parseOptions(const Args& args, const BenchGrid& grid) {
     o.shards = static_cast<int>(args.integer("shards", (total + kRunsPerShard - 1) / kRunsPerShard, 1, total));
     o.cpus = static_cast<int>(args.integer("cpus-per-task", kDefaultCpus, 1, 1024));
     if (const auto t = args.get("slurm-time")) {
-        static const std::regex kFormat("^([0-9]+-[0-9]+(:[0-9]+){0,2}|[0-9]+(:[0-9]+){0,2})$");
-        if (!std::regex_match(*t, kFormat))
+        if (!isSlurmTime(*t))
             throw InputError("--slurm-time", "expects Slurm's time format, got \"" + *t + "\"",
                              "e.g. 02:00:00, 90 (minutes) or 1-00:00:00");
         o.time = *t;
@@ -228,7 +247,7 @@ SlurmOptions parseOptions(const Args& args, const BenchGrid& grid) {
     std::istringstream in(args.get("sbatch-args", ""));
     for (std::string a; in >> a;) {
         if (a.rfind("-", 0) != 0)
-            throw InputError("--sbatch-args " + a, "is not an sbatch option", "give options like --account=lab");
+            throw InputError("--sbatch-args " + a, "is not an sbatch option", "give options like --sbatch-args=\"--account=lab\"");
         o.sbatchArgs.push_back(a);
     }
     o.merge = args.flag("merge");
@@ -352,13 +371,12 @@ std::string submit(const std::string& sbatch, std::vector<std::string> options, 
     argv.insert(argv.end(), o.sbatchArgs.begin(), o.sbatchArgs.end());
     argv.push_back(script.string());
     const ProcessResult r = runProcess(argv);
-    std::smatch m;
-    const std::string first = r.out.substr(0, r.out.find('\n'));
-    if (r.code != 0 || !std::regex_search(first, m, std::regex("^([0-9]+)")))
+    const std::string id = r.out.substr(0, r.out.find_first_not_of("0123456789"));
+    if (r.code != 0 || id.empty())
         throw InputError("sbatch " + script.filename().string(),
                          "failed (exit " + std::to_string(r.code) + "): " + oneLine(r.err + r.out),
                          "check --partition, --slurm-time, --cpus-per-task and --sbatch-args against `sinfo`");
-    return m[1];
+    return id;
 }
 
 /// Lines of `squeue -r` (job or array task ids) that belong to earlier submissions of this sweep.
