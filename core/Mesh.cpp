@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/Errors.h"
+#include "core/Fnv1a.h"
 
 namespace unbolt {
 
@@ -31,17 +32,10 @@ double Mesh::signedVolume() const {
 }
 
 std::uint64_t Mesh::hash() const {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const void* data, std::size_t n) {
-        const auto* bytes = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) {
-            h ^= bytes[i];
-            h *= 1099511628211ull;
-        }
-    };
-    for (const auto& v : vertices) mix(v.data(), 3 * sizeof(double));
-    for (const auto& t : triangles) mix(t.data(), 3 * sizeof(int));
-    return h;
+    Fnv1a h;
+    for (const auto& v : vertices) h.mix(v.data(), 3 * sizeof(double));
+    for (const auto& t : triangles) h.mix(t.data(), 3 * sizeof(int));
+    return h.value;
 }
 
 Mesh weldVertices(const Mesh& mesh, double tolerance) {

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -15,6 +15,7 @@
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
+#include "core/Fnv1a.h"
 #include "core/PathCheck.h"
 #include "planners/MabRrt.h"
 #include "sim/Replay.h"
@@ -53,23 +54,20 @@ nlohmann::json poseJson(const Pose& p, bool rotation) {
 /// FNV-1a over the planner data: every vertex's state (in order) and every edge. Two runs with equal
 /// fingerprints grew the same tree; the determinism tests compare them across runs and --jobs values.
 std::string treeFingerprint(const ompl::base::PlannerData& data, const ompl::base::StateSpacePtr& space) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const void* bytes, std::size_t n) {
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(bytes)[i]) * 1099511628211ull;
-    };
+    Fnv1a h;
     std::vector<double> reals;
     std::vector<unsigned int> edges;
     for (unsigned int v = 0; v < data.numVertices(); ++v) {
         space->copyToReals(reals, data.getVertex(v).getState());
-        mix(reals.data(), reals.size() * sizeof(double));
+        h.mix(reals.data(), reals.size() * sizeof(double));
         data.getEdges(v, edges);
         std::sort(edges.begin(), edges.end());
         const std::uint64_t count = edges.size();
-        mix(&count, sizeof count);
-        mix(edges.data(), edges.size() * sizeof(unsigned int));
+        h.mix(&count, sizeof count);
+        h.mix(edges.data(), edges.size() * sizeof(unsigned int));
     }
     char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.value));
     return hex;
 }
 
