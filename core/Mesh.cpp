@@ -38,26 +38,6 @@ std::uint64_t Mesh::hash() const {
     return h.value;
 }
 
-Mesh weldVertices(const Mesh& mesh, double tolerance) {
-    // Quantise to a grid of cell `tolerance`; merge vertices falling into the same cell.
-    Mesh out;
-    std::map<std::array<long long, 3>, int> cells;
-    std::vector<int> remap(mesh.vertices.size());
-    const double inv = tolerance > 0 ? 1.0 / tolerance : 0.0;
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const auto& v = mesh.vertices[i];
-        std::array<long long, 3> key{std::llround(v.x() * inv), std::llround(v.y() * inv), std::llround(v.z() * inv)};
-        auto [it, inserted] = cells.emplace(key, static_cast<int>(out.vertices.size()));
-        if (inserted) out.vertices.push_back(v);
-        remap[i] = it->second;
-    }
-    for (const auto& t : mesh.triangles) {
-        std::array<int, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
-        if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) out.triangles.push_back(r);
-    }
-    return out;
-}
-
 namespace {
 std::uint64_t edgeKey(int a, int b) {
     if (a > b) std::swap(a, b);
@@ -124,7 +104,6 @@ bool isConvex(const Mesh& mesh, double tolerance) {
     return true;
 }
 
-namespace {
 /// Empty, non-finite or out-of-range indices: what must be caught before any geometry is computed.
 void checkFiniteAndIndexed(const Mesh& mesh, const std::string& where) {
     if (mesh.vertices.empty() || mesh.triangles.empty())
@@ -140,7 +119,8 @@ void checkFiniteAndIndexed(const Mesh& mesh, const std::string& where) {
                 throw InputError(where, "triangle " + std::to_string(i) + " refers to a missing vertex",
                                  "repair the mesh");
 }
-}  // namespace
+
+bool isClosed(const Mesh& mesh) { return !mesh.empty() && countOpenEdges(mesh) == 0; }
 
 void validateClosedMesh(const Mesh& mesh, const std::string& where) {
     checkFiniteAndIndexed(mesh, where);
@@ -150,14 +130,6 @@ void validateClosedMesh(const Mesh& mesh, const std::string& where) {
                          "mesh is not watertight (" + std::to_string(open) +
                              " edges are not shared by exactly two triangles)",
                          "close the holes (e.g. MeshLab 'Close Holes') and export again");
-}
-
-Mesh prepareMeshObject(const Mesh& raw, const std::string& where) {
-    checkFiniteAndIndexed(raw, where);  // before welding, which indexes by the triangles
-    const double extent = raw.bounds().largestExtent();
-    Mesh object = weldVertices(raw, 1e-9 * std::max(extent, 1e-300));
-    validateClosedMesh(object, where);
-    return object;
 }
 
 }  // namespace unbolt

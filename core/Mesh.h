@@ -50,7 +50,8 @@ struct Mesh {
     std::uint64_t hash() const;
 };
 
-/// Merges vertices closer than `tolerance` (exporters often duplicate vertices per face).
+/// Merges vertices closer than `tolerance` (exporters often duplicate vertices per face). Vertices in
+/// neighbouring grid cells are merged too, so two copies straddling a cell boundary are joined.
 Mesh weldVertices(const Mesh& mesh, double tolerance);
 
 /// Splits a mesh into its edge-connected components.
@@ -62,11 +63,47 @@ std::size_t countOpenEdges(const Mesh& mesh);
 /// True when the closed mesh is convex: no vertex lies outside any face plane by more than `tolerance`.
 bool isConvex(const Mesh& mesh, double tolerance);
 
+/// Throws InputError (naming `where`) for an empty mesh, a NaN/infinite coordinate or an index past the vertices.
+void checkFiniteAndIndexed(const Mesh& mesh, const std::string& where);
+
+/// True when every edge is shared by exactly two faces (a watertight, edge-manifold mesh). (every edge shared by exactly two faces).
+bool isClosed(const Mesh& mesh);
+
 /// Throws InputError (naming `where`) for an empty mesh, non-finite vertices, degenerate indices or open edges.
 void validateClosedMesh(const Mesh& mesh, const std::string& where);
 
-/// One object as read from a file, made usable: checked for finite coordinates and valid indices, vertices
-/// closer than 1e-9 of its extent welded, then validateClosedMesh. Throws InputError naming `where`.
-Mesh prepareMeshObject(const Mesh& raw, const std::string& where);
+/// What the intake repaired in one mesh object (each count is what was removed or changed).
+struct MeshRepair {
+    std::size_t weldedVertices = 0;    ///< vertices merged into a neighbour within the weld tolerance
+    std::size_t degenerateFaces = 0;   ///< faces with a repeated vertex or no area, dropped
+    std::size_t duplicateFaces = 0;    ///< faces repeating another's vertices (either winding), dropped
+    std::size_t flippedFaces = 0;      ///< faces re-wound so each closed component is consistent and outward
+    std::size_t closedComponents = 0;  ///< edge-manifold, watertight components after repair
+    std::size_t openComponents = 0;    ///< components still open after repair (represented by their surface)
+    std::size_t openEdges = 0;         ///< edges of the open components not shared by exactly two faces
+    double weldTolerance = 0.0;
+
+    bool changedAnything() const { return weldedVertices + degenerateFaces + duplicateFaces + flippedFaces > 0; }
+    /// One line, e.g. "welded 120 vertices, dropped 4 degenerate and 384 duplicated faces, re-wound 12".
+    std::string summary() const;
+    void add(const MeshRepair& other);
+};
+
+/// Weld tolerance for a mesh: relative to its extent and above single-precision rounding of its
+/// largest coordinate (assimp stores floats), 1e-6 of the larger of the two.
+double weldToleranceFor(const Mesh& mesh);
+
+/// The intake repair of exported meshes: weld (weldToleranceFor), drop degenerate faces, drop duplicated
+/// faces (the same three vertices in either winding: double-sided exports), then orient every closed
+/// component consistently and outward (positive volume). Open components are kept as they are.
+Mesh repairMesh(const Mesh& mesh, MeshRepair* report = nullptr);
+
+/// Only the last step of repairMesh: every closed component wound consistently and outward.
+Mesh orientOutward(const Mesh& mesh);
+
+/// One object as read from a file, made usable: checked for finite coordinates and valid indices (throws
+/// InputError naming `where`), then repairMesh. An object that stays open is NOT an error: it is
+/// represented by its surface (see Decomposition.h).
+Mesh prepareMeshObject(const Mesh& raw, const std::string& where, MeshRepair* report = nullptr);
 
 }  // namespace unbolt
