@@ -43,6 +43,25 @@ ConvexPiece ConvexPiece::fromPoints(std::vector<Eigen::Vector3d> points) {
     return piece;
 }
 
+ConvexPiece ConvexPiece::fromTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    ConvexPiece piece;
+    piece.points = {a, b, c};
+    piece.triangles = {{0, 1, 2}};
+    return piece;
+}
+
+bool ConvexPiece::contains(const Eigen::Vector3d& p, double slack) const {
+    if (flat() || triangles.empty()) return false;
+    for (const auto& t : triangles) {
+        const Eigen::Vector3d& a = points[t[0]];
+        Eigen::Vector3d n = (points[t[1]] - a).cross(points[t[2]] - a);
+        const double len = n.norm();
+        if (len < 1e-300) continue;
+        if (n.dot(p - a) / len > slack) return false;  // outward normals (positive volume)
+    }
+    return true;
+}
+
 Aabb ConvexPiece::bounds() const {
     Aabb box;
     for (const auto& p : points) box.add(p);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <random>
 #include <iomanip>
 #include <sstream>
 
@@ -18,7 +19,9 @@ namespace unbolt {
 
 std::string DecompositionSettings::key() const {
     std::ostringstream out;
-    out << std::setprecision(17) << "hacd3;c=" << concavity << ";h=" << hullTolerance << ";k=" << minClusters << ";v=" << maxVerticesPerPiece;
+    out << std::setprecision(17) << "hacd4;c=" << concavity << ";h=" << hullTolerance << ";k=" << minClusters
+        << ";v=" << maxVerticesPerPiece << ";t=" << tolerance << ";d=" << coverageDensity << ";n=" << minCoverageSamples
+        << "-" << maxCoverageSamples;
     return out.str();
 }
 
@@ -60,7 +63,9 @@ double hullExcess(const ConvexPiece& hull, const MeshQueries& queries, double pu
 void refineCluster(const Mesh& mesh, const MeshQueries& queries, const std::vector<int>& triangles, double tolerance,
                    int depth, std::vector<ConvexPiece>& out) {
     ConvexPiece hull = ConvexPiece::fromPoints(clusterPoints(mesh, triangles));
-    if (hull.points.size() < 4) return;  // a flat cluster: its neighbours' hulls cover it
+    // A flat cluster is left to its neighbours' hulls, and depth 12 stops the splitting: checkPieces then
+    // decides whether the result covers the solid without leaving it; nothing is accepted unchecked.
+    if (hull.points.size() < 4) return;
     constexpr int kMaxDepth = 12;
     if (triangles.size() < 2 || depth >= kMaxDepth || hullExcess(hull, queries, 0.25 * tolerance) <= tolerance) {
         out.push_back(std::move(hull));
@@ -120,7 +125,8 @@ std::vector<ConvexPiece> hacdDecompose(const Mesh& component, const Decompositio
     const long* partition = hacd.GetPartition();
     for (std::size_t t = 0; t < component.triangles.size(); ++t) clusters[partition[t]].push_back(static_cast<int>(t));
     const MeshQueries queries(component);
-    const double tolerance = settings.hullTolerance * component.bounds().largestExtent();
+    const double tolerance =
+        settings.tolerance > 0 ? settings.tolerance : settings.hullTolerance * component.bounds().largestExtent();
     std::vector<ConvexPiece> pieces;
     for (const auto& [id, triangles] : clusters) refineCluster(component, queries, triangles, tolerance, 0, pieces);
     return pieces;
@@ -175,36 +181,120 @@ void writeCache(const std::filesystem::path& file, const std::string& key, const
 
 }  // namespace
 
+std::vector<ConvexPiece> surfacePieces(const Mesh& mesh) {
+    std::vector<ConvexPiece> pieces;
+    pieces.reserve(mesh.triangles.size());
+    for (const auto& t : mesh.triangles)
+        pieces.push_back(ConvexPiece::fromTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    return pieces;
+}
+
+std::string PieceCheck::describe() const {
+    std::ostringstream out;
+    out.precision(3);
+    out << "excess " << maxExcess << (excessOk ? "" : " (too large)") << ", " << uncovered << " of " << samples
+        << " interior samples uncovered, " << outside << " samples outside the solid, union/mesh volume "
+        << (meshVolume > 0 ? unionVolume / meshVolume : 0.0);
+    return out.str();
+}
+
+PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pieces, double tolerance,
+                       const DecompositionSettings& settings) {
+    PieceCheck check;
+    const MeshQueries queries(component);
+    for (const auto& piece : pieces) {
+        if (piece.flat()) continue;  // a triangle of the surface itself
+        check.maxExcess = std::max(check.maxExcess, hullExcess(piece, queries, 0.25 * tolerance));
+    }
+    check.excessOk = check.maxExcess <= tolerance;
+    check.meshVolume = std::abs(component.signedVolume());
+    const Aabb box = component.bounds();
+    const Eigen::Vector3d size = box.size();
+    const double boxVolume = size.prod();
+    const double extent = box.largestExtent();
+    const double cell = extent / 10.0;
+    const double wanted = settings.coverageDensity * check.meshVolume / std::max(cell * cell * cell, 1e-300);
+    const auto target = static_cast<std::size_t>(
+        std::clamp(wanted, static_cast<double>(settings.minCoverageSamples), static_cast<double>(settings.maxCoverageSamples)));
+    // Box samples from a seed fixed by the mesh: inside the solid they must be covered; inside a piece but
+    // outside the solid they must be within the tolerance of its surface.
+    std::mt19937_64 rng(component.hash());
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::size_t drawn = 0, inUnion = 0;
+    const std::size_t maxDraws = 50 * target;
+    while (check.samples < target && drawn < maxDraws) {
+        ++drawn;
+        const Eigen::Vector3d p = box.min + Eigen::Vector3d(u01(rng), u01(rng), u01(rng)).cwiseProduct(size);
+        const bool inSolid = queries.inside(p);
+        bool inPiece = false;
+        for (const auto& piece : pieces)
+            if (piece.contains(p, tolerance)) {
+                inPiece = true;
+                break;
+            }
+        inUnion += inPiece;
+        if (inSolid) {
+            ++check.samples;
+            check.uncovered += !inPiece;
+        } else if (inPiece && queries.surfaceDistance(p) > tolerance) {
+            ++check.outside;
+        }
+    }
+    check.unionVolume = drawn > 0 ? boxVolume * static_cast<double>(inUnion) / static_cast<double>(drawn) : 0.0;
+    return check;
+}
+
 PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings, const std::string& where) {
     PieceSet result;
     for (const Mesh& component : connectedComponents(object)) {
         const double extent = component.bounds().largestExtent();
-        if (countOpenEdges(component) != 0)
-            throw InputError(where, "a connected component is not watertight",
-                             "close the mesh before loading it (every edge must join exactly two triangles)");
-        if (isConvex(component, settings.convexityTolerance * extent)) {
-            result.pieces.push_back(ConvexPiece::fromMesh(component));
+        if (!isClosed(component)) {
+            // An open shell has no inside: its surface is what a part must not cross.
+            const auto pieces = surfacePieces(component);
+            result.surfacePieces += pieces.size();
+            ++result.openComponents;
+            result.pieces.insert(result.pieces.end(), pieces.begin(), pieces.end());
             continue;
         }
-        result.decomposed = true;
+        if (isConvex(component, settings.convexityTolerance * extent)) {
+            result.pieces.push_back(ConvexPiece::fromMesh(component));
+            ++result.exactPieces;
+            continue;
+        }
         std::vector<ConvexPiece> pieces;
         const bool cached = !settings.cacheDir.empty() &&
                             readCache(cacheFile(component, settings), settings.key(), pieces);
         if (cached) {
             result.fromCache = true;
         } else {
+            const double tolerance = settings.tolerance > 0 ? settings.tolerance : settings.hullTolerance * extent;
             pieces = hacdDecompose(component, settings);
-            if (pieces.empty())
-                throw InputError(where, "convex decomposition (HACD) produced no pieces",
-                                 "check the mesh, or supply convex pieces as separate OBJ objects");
+            const PieceCheck check = checkPieces(component, pieces, tolerance, settings);
+            if (pieces.empty() || !check.passed()) {
+                std::ostringstream note;
+                note << "a non-convex component of " << component.triangles.size() << " triangles: its HACD "
+                     << "decomposition (" << pieces.size() << " pieces) failed the check (" << check.describe()
+                     << "); using its " << component.triangles.size() << " triangles as surface pieces";
+                result.notes.push_back(note.str());
+                pieces = surfacePieces(component);
+            }
             if (!settings.cacheDir.empty()) {
                 std::error_code ec;
                 std::filesystem::create_directories(settings.cacheDir, ec);
                 writeCache(cacheFile(component, settings), settings.key(), pieces);
             }
         }
+        const bool surface = !pieces.empty() && pieces.front().flat() && pieces.size() == component.triangles.size();
+        if (surface) {
+            result.surfacePieces += pieces.size();
+            ++result.rejected;
+        } else {
+            result.hacdPieces += pieces.size();
+            result.decomposed = true;
+        }
         result.pieces.insert(result.pieces.end(), pieces.begin(), pieces.end());
     }
+    (void)where;
     return result;
 }
 

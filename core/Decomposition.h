@@ -20,22 +20,57 @@ struct DecompositionSettings {
     /// Convexity test slack, as a fraction of the component's extent. assimp stores coordinates in single
     /// precision (relative error ~6e-8), so exact pieces read back from a file need some slack.
     double convexityTolerance = 1e-5;
+    /// The penetration tolerance the plan uses (absolute, scene units; > 0). Every decomposition is checked
+    /// with it: no piece may leave the solid by more, and every interior sample must lie in a piece
+    /// (within it). Unset (0): hullTolerance x extent.
+    double tolerance = 0.0;
+    /// Interior samples of the coverage check: this many per (component extent / 10)^3, at least
+    /// minCoverageSamples, at most maxCoverageSamples (a fixed seed per mesh: the check is repeatable).
+    double coverageDensity = 1.0;
+    int minCoverageSamples = 1000;
+    int maxCoverageSamples = 20000;
     /// Cache folder for decompositions (keyed by mesh hash and settings). Empty: no cache.
     std::filesystem::path cacheDir;
 
     std::string key() const;
 };
 
+/// The check of one decomposition against its solid, both ways.
+struct PieceCheck {
+    double maxExcess = 0.0;          ///< largest distance by which a piece leaves the solid (probed)
+    std::size_t samples = 0;         ///< interior sample points (ray parity on the triangles)
+    std::size_t uncovered = 0;       ///< interior samples inside no piece
+    std::size_t outside = 0;         ///< box samples inside a piece but outside the solid by more than the tolerance
+    double meshVolume = 0.0;         ///< exact (divergence theorem)
+    double unionVolume = 0.0;        ///< the pieces' union, estimated from the same box samples
+    bool passed() const { return uncovered == 0 && outside == 0 && excessOk; }
+    bool excessOk = true;
+    std::string describe() const;
+};
+
+/// Checks `pieces` against the closed, outward `component`: no piece leaves it by more than `tolerance`
+/// (probes on every hull face and edge, and box samples), and seeded interior samples each lie in some
+/// piece (within `tolerance`).
+PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pieces, double tolerance,
+                       const DecompositionSettings& settings);
+
 /// What became of one mesh.
 struct PieceSet {
     std::vector<ConvexPiece> pieces;
-    bool decomposed = false;  ///< at least one component went through HACD
+    bool decomposed = false;  ///< at least one component's verified HACD pieces are used
     bool fromCache = false;
+    std::size_t exactPieces = 0, hacdPieces = 0, surfacePieces = 0, rejected = 0, openComponents = 0;
+    std::vector<std::string> notes;  ///< why a decomposition was rejected
 };
 
-/// Splits `object` into connected components; each convex one is a piece, each non-convex one is
-/// decomposed with HACD (cached). `where` names the file for errors.
+/// Splits `object` (repaired, see repairMesh) into connected components. A convex closed one is one piece;
+/// an open one becomes surface pieces (one flat piece per triangle); a non-convex closed one is decomposed
+/// with HACD and refined, then checked (checkPieces); a decomposition that fails is replaced by the
+/// component's surface pieces, never accepted quietly. Results are cached. `where` names the file.
 PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings, const std::string& where);
+
+/// One flat piece per triangle of `mesh`.
+std::vector<ConvexPiece> surfacePieces(const Mesh& mesh);
 
 /// HACD decomposition of one closed component (no cache).
 std::vector<ConvexPiece> hacdDecompose(const Mesh& component, const DecompositionSettings& settings);

@@ -37,7 +37,8 @@ double Scene::movingRadius() const {
 double Scene::thinnestPiece() const {
     double thinnest = std::numeric_limits<double>::infinity();
     for (const auto& part : parts)
-        for (const auto& piece : part.pieces) thinnest = std::min(thinnest, piece.thickness());
+        for (const auto& piece : part.pieces)
+            if (piece.points.size() >= 4) thinnest = std::min(thinnest, piece.thickness());
     return thinnest;
 }
 
@@ -45,6 +46,28 @@ std::size_t Scene::pieceCount() const {
     std::size_t n = 0;
     for (const auto& p : parts) n += p.pieces.size();
     return n;
+}
+
+std::string Scene::pieceSummary() const {
+    std::string out = "convex pieces";
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const Part& p = parts[i];
+        const PartReport& r = p.report;
+        out += (i == 0 ? " of " : "; of ") + p.name + ": ";
+        if (r.exactPieces + r.hacdPieces + r.surfacePieces == 0) {
+            out += std::to_string(p.pieces.size()) + " exact by construction";
+            continue;
+        }
+        std::string items;
+        auto item = [&](std::size_t n, const char* what) {
+            if (n) items += (items.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+        };
+        item(r.exactPieces, "exact");
+        item(r.hacdPieces, "verified HACD");
+        item(r.surfacePieces, "surface triangles");
+        out += items;
+    }
+    return out;
 }
 
 void Scene::validate() const {
@@ -57,9 +80,9 @@ void Scene::validate() const {
             throw InputError(part.source.empty() ? part.name : part.source, "part has no convex pieces",
                              "check that the mesh is closed and non-empty");
         for (const auto& piece : part.pieces)
-            if (piece.points.size() < 4)
+            if (piece.points.size() < 3)
                 throw InputError(part.source.empty() ? part.name : part.source,
-                                 "a convex piece has fewer than 4 points", "repair the mesh");
+                                 "a convex piece has fewer than 3 points", "repair the mesh");
     }
     if (!(scale() > 0) || !std::isfinite(scale()))
         throw InputError(where, "assembly has zero or non-finite size", "check the mesh coordinates");

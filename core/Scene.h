@@ -11,13 +11,26 @@
 
 namespace unbolt {
 
-/// One rigid part: a closed triangle mesh (rendering, export, goal hulls) and convex pieces (collision).
+/// How a part's pieces came about (what `info` reports).
+struct PartReport {
+    MeshRepair repair;                    ///< what the intake repaired
+    std::size_t exactPieces = 0;          ///< convex closed components, used as they are
+    std::size_t hacdPieces = 0;           ///< pieces of verified HACD decompositions
+    std::size_t surfacePieces = 0;        ///< one flat piece per triangle (open shells, rejected decompositions)
+    std::size_t rejectedDecompositions = 0;  ///< HACD results that failed the check and were replaced
+    std::vector<std::string> notes;       ///< one line per rejected decomposition or open component
+};
+
+/// One rigid part: its triangle mesh (the ground truth: rendering, export, goal hulls, the final verdict)
+/// and convex pieces (collision). A piece of 3 points is a flat surface piece (one triangle).
 struct Part {
     std::string name;    ///< e.g. "0.obj" or "socket"
     std::string source;  ///< file it came from, or "built-in"
     Mesh mesh;
+    std::vector<Mesh> objects;  ///< the mesh as read, one entry per file object (repaired); empty for built-ins
     std::vector<ConvexPiece> pieces;
-    bool decomposed = false;  ///< true when the pieces came from an approximate (HACD) decomposition
+    bool decomposed = false;  ///< true when some pieces came from an approximate (HACD) decomposition
+    PartReport report;
 
     Aabb bounds() const;
 };
@@ -36,6 +49,10 @@ struct Scene {
     std::vector<Part> parts;   ///< parts[0] is the moving part
     bool rotationAllowed = false;
     std::optional<double> penetrationTolerance;  ///< absolute, in scene units; unset = default rule
+    /// The default rule's tolerance derived from the assembly's own free travel at the start (see
+    /// deriveTolerance in AssemblyFolder.h); used when penetrationTolerance is unset.
+    std::optional<double> derivedTolerance;
+    std::string toleranceRule;  ///< how derivedTolerance was found, one line (for `info`)
 
     const Part& moving() const { return parts.at(0); }
     /// Bounding box of every fixed part together.
@@ -47,10 +64,14 @@ struct Scene {
     /// Largest distance of a moving-part point (mesh vertex or piece point) from rotationCenter(): a
     /// rotation by angle a moves no point further than a * movingRadius().
     double movingRadius() const;
-    /// Smallest thickness() over all convex pieces of all parts.
+    /// Smallest thickness() over all solid convex pieces (4 or more points) of all parts; infinity when
+    /// every piece is a flat surface piece.
     double thinnestPiece() const;
     /// Total number of convex pieces.
     std::size_t pieceCount() const;
+    /// One line: each part's pieces and how they came about, e.g. "convex pieces of 0.obj: 1 exact; of
+    /// 1.obj: 384 surface triangles" (built-in parts: exact by construction).
+    std::string pieceSummary() const;
     /// Throws InputError when the scene cannot be used (fewer than two parts, a part without pieces...).
     void validate() const;
 };
