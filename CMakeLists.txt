@@ -33,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ompl REQUIRED)
 find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)  # mesh-mesh BVH collision: the verdict on the original triangles
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

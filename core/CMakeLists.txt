@@ -9,14 +9,16 @@ add_library(unbolt_core
     Mesh.cpp
     MeshIO.cpp
     MeshQueries.cpp
+    MeshRepair.cpp
     MotionValidator.cpp
     PathCheck.cpp
     Problem.cpp
     Scene.cpp
-    TriangleOverlap.cpp
+    ToleranceRule.cpp
+    TriangleChecker.cpp
 )
 add_library(unbolt::core ALIAS unbolt_core)
 target_include_directories(unbolt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(unbolt_core
     PUBLIC unbolt::ompl Eigen3::Eigen Threads::Threads
-    PRIVATE unbolt::bullet HACD-float64 assimp::assimp spdlog::spdlog nlohmann_json::nlohmann_json)
+    PRIVATE unbolt::bullet fcl HACD-float64 assimp::assimp spdlog::spdlog nlohmann_json::nlohmann_json)

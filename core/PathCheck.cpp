@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/DisassembledGoal.h"
+#include "core/TriangleChecker.h"
 
 namespace unbolt {
 
@@ -13,7 +14,11 @@ std::vector<Pose> posesOf(const ExtractionProblem& problem, const std::vector<om
     return poses;
 }
 
-PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
+namespace {
+
+/// Walks the path in sub-steps of `step` (moving-point displacement), recording depth(pose) at each.
+template <typename Depth>
+PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step, Depth&& depth) {
     PathCheckResult result;
     if (path.empty()) {
         result.valid = false;
@@ -22,10 +27,10 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
     if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
     const double radius = problem.scene->movingRadius();
     auto check = [&](const Pose& pose, long segment) {
-        const double depth = problem.checker->penetrationDepth(pose);
+        const double d = depth(pose);
         ++result.posesChecked;
-        result.maxDepth = std::max(result.maxDepth, depth);
-        if (depth > problem.tolerance && result.valid) {
+        result.maxDepth = std::max(result.maxDepth, d);
+        if (d > problem.tolerance && result.valid) {
             result.valid = false;
             result.firstInvalidSegment = segment;
         }
@@ -47,6 +52,17 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
     result.endsInGoal = goal && goal->isDisassembled(path.back());
     return result;
+}
+
+}  // namespace
+
+PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
+    return walkPath(problem, path, step, [&](const Pose& p) { return problem.checker->penetrationDepth(p); });
+}
+
+PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
+    const TriangleChecker triangles(problem.scene, problem.tolerance);
+    return walkPath(problem, path, step, [&](const Pose& p) { return triangles.penetrationDepth(p); });
 }
 
 }  // namespace unbolt

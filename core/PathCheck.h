@@ -15,8 +15,14 @@ struct PathCheckResult {
 };
 
 /// Checks every segment at sub-steps of `step` (largest displacement of a moving point; <= 0 means the
-/// penetration tolerance, so a corner clipped between two checks shows), with the problem's tolerance.
+/// penetration tolerance, so a corner clipped between two checks shows), with the problem's tolerance,
+/// on the convex pieces (the planner's collision model).
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
+
+/// The same walk on the ORIGINAL triangle meshes (TriangleChecker), independent of the convex pieces:
+/// the verdict a path must pass to count as solved.
+PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path,
+                                     double step = 0.0);
 
 /// Poses of an OMPL path's states.
 std::vector<Pose> posesOf(const ExtractionProblem& problem, const std::vector<ompl::base::State*>& states);

@@ -11,7 +11,7 @@ fi
 
 packages=(
     build-essential cmake pkg-config git
-    libompl-dev ompl-demos
+    libompl-dev ompl-demos libfcl-dev
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libbullet-dev libbullet-extras-dev
     libeigen3-dev

@@ -1,0 +1,290 @@
+#include "core/TriangleChecker.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <limits>
+#include <unordered_map>
+
+#include "core/Errors.h"
+#include "core/MeshQueries.h"
+
+namespace unbolt {
+
+namespace {
+
+using Tri = std::array<Eigen::Vector3d, 3>;
+using Model = fcl::BVHModel<fcl::OBBRSSd>;
+
+/// Per triangle of a part's mesh: whether its component is closed, and whether it is internal (it lies
+/// inside the part itself: two touching pieces' shared faces, e.g. the wedges of a built-in tube or the
+/// objects `unbolt export` writes). Internal faces are not the part's boundary and take no part in the
+/// verdict. A face is internal when points just in front of it (its centroid and three points towards its
+/// corners, a hair along its outward normal) all lie inside another closed component of the same part.
+struct Boundary {
+    std::vector<char> closed, internal;
+};
+
+Boundary analyse(const Mesh& mesh) {
+    // (The caller passes an outward-wound mesh: "behind" a face is the inside of its component.)
+    const auto components = connectedComponents(mesh);
+    Boundary out;
+    // connectedComponents keeps the triangle order within a component; map back by walking in order.
+    struct Comp {
+        Mesh mesh;
+        bool closed;
+        Aabb box;
+    };
+    std::vector<Comp> comps;
+    for (const auto& c : components) comps.push_back({c, isClosed(c), c.bounds()});
+    // Component of each triangle: connectedComponents assigns triangles to components in first-seen order
+    // of their root, so recompute roots the same way (union-find over vertices).
+    std::vector<int> parent(mesh.vertices.size());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    auto find = [&](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    for (const auto& t : mesh.triangles) {
+        parent[find(t[1])] = find(t[0]);
+        parent[find(t[2])] = find(t[0]);
+    }
+    std::unordered_map<int, int> compOfRoot;
+    std::vector<int> compOf(mesh.triangles.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        auto [it, fresh] = compOfRoot.emplace(find(mesh.triangles[f][0]), static_cast<int>(compOfRoot.size()));
+        compOf[f] = it->second;
+    }
+    const double hair = 1e-7 * std::max(mesh.bounds().largestExtent(), 1e-300);
+    std::vector<MeshQueries> queries;
+    queries.reserve(comps.size());
+    for (const auto& c : comps) queries.emplace_back(c.mesh);
+    out.closed.resize(mesh.triangles.size());
+    out.internal.assign(mesh.triangles.size(), 0);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const int own = compOf[f];
+        out.closed[f] = comps[static_cast<std::size_t>(own)].closed;
+        if (comps.size() < 2) continue;
+        const auto& t = mesh.triangles[f];
+        const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+        Eigen::Vector3d n = (b - a).cross(c - a);
+        if (n.norm() < 1e-300) continue;
+        n.normalize();
+        const Eigen::Vector3d centroid = (a + b + c) / 3.0;
+        bool covered = true;
+        const std::array<Eigen::Vector3d, 4> probes{centroid, Eigen::Vector3d(0.8 * centroid + 0.2 * a),
+                                                    Eigen::Vector3d(0.8 * centroid + 0.2 * b),
+                                                    Eigen::Vector3d(0.8 * centroid + 0.2 * c)};
+        for (const Eigen::Vector3d& q : probes) {
+            const Eigen::Vector3d p = q + hair * n;
+            bool inside = false;
+            for (std::size_t k = 0; k < comps.size() && !inside; ++k) {
+                if (static_cast<int>(k) == own || !comps[k].closed) continue;
+                const Aabb& box = comps[k].box;
+                if ((p.array() < box.min.array() - hair).any() || (p.array() > box.max.array() + hair).any()) continue;
+                inside = queries[k].inside(p);
+            }
+            if (!inside) {
+                covered = false;
+                break;
+            }
+        }
+        out.internal[f] = covered;
+    }
+    return out;
+}
+
+/// The part's boundary triangles (internal faces removed), with their closed flags.
+Mesh boundaryOf(const Mesh& given, std::vector<char>& closed) {
+    const Mesh mesh = orientOutward(given);  // built-in parts are not repaired at load: wind them here
+    const Boundary b = analyse(mesh);
+    Mesh out;
+    out.vertices = mesh.vertices;
+    closed.clear();
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        if (b.internal[f]) continue;
+        out.triangles.push_back(mesh.triangles[f]);
+        closed.push_back(b.closed[f]);
+    }
+    return out;
+}
+
+std::shared_ptr<Model> buildModel(const Mesh& mesh) {
+    auto model = std::make_shared<Model>();
+    std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+    std::vector<fcl::Triangle> triangles;
+    triangles.reserve(mesh.triangles.size());
+    for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+    model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+    model->addSubModel(points, triangles);
+    model->endModel();
+    return model;
+}
+
+/// Deepest reach of triangle `x` behind triangle `y` within y's prism. Returns {behind, front}: the
+/// largest distance of x's clipped part on y's inner side and on its outer side.
+std::pair<double, double> reach(const Tri& x, const Tri& y) {
+    Eigen::Vector3d n = (y[1] - y[0]).cross(y[2] - y[0]);
+    const double len = n.norm();
+    if (len < 1e-300) return {0.0, 0.0};
+    n /= len;
+    // Clip x by the three side planes of y's prism (Sutherland-Hodgman).
+    std::vector<Eigen::Vector3d> poly(x.begin(), x.end()), next;
+    for (int e = 0; e < 3 && !poly.empty(); ++e) {
+        const Eigen::Vector3d& a = y[e];
+        const Eigen::Vector3d& b = y[(e + 1) % 3];
+        Eigen::Vector3d inward = n.cross(b - a);  // points into y (counter-clockwise about n)
+        auto side = [&](const Eigen::Vector3d& p) { return inward.dot(p - a); };
+        next.clear();
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const Eigen::Vector3d& p = poly[i];
+            const Eigen::Vector3d& q = poly[(i + 1) % poly.size()];
+            const double sp = side(p), sq = side(q);
+            if (sp >= 0) next.push_back(p);
+            if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
+        }
+        poly.swap(next);
+    }
+    double behind = 0.0, front = 0.0;
+    for (const auto& p : poly) {
+        const double d = n.dot(p - y[0]);
+        behind = std::max(behind, -d);
+        front = std::max(front, d);
+    }
+    return {behind, front};
+}
+
+/// The shortest translation that separates the two triangles (separating-axis theorem over the 11 axes of
+/// two triangles: both normals and the nine edge cross products). It never exceeds the penetration depth of
+/// any convex solids the triangles bound, so on an exact decomposition the verdict never reads deeper than
+/// the pieces did.
+double separationDepth(const Tri& a, const Tri& b) {
+    std::array<Eigen::Vector3d, 11> axes;
+    int n = 0;
+    axes[n++] = (a[1] - a[0]).cross(a[2] - a[0]);
+    axes[n++] = (b[1] - b[0]).cross(b[2] - b[0]);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) axes[n++] = (a[(i + 1) % 3] - a[i]).cross(b[(j + 1) % 3] - b[j]);
+    const double scale = axes[0].norm() + axes[1].norm() + 1e-300;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const auto& axis : axes) {
+        const double len = axis.norm();
+        if (len < 1e-12 * scale) continue;  // parallel edges: no axis
+        const Eigen::Vector3d u = axis / len;
+        double alo = std::numeric_limits<double>::infinity(), ahi = -alo, blo = alo, bhi = -alo;
+        for (const auto& p : a) {
+            alo = std::min(alo, u.dot(p));
+            ahi = std::max(ahi, u.dot(p));
+        }
+        for (const auto& p : b) {
+            blo = std::min(blo, u.dot(p));
+            bhi = std::max(bhi, u.dot(p));
+        }
+        smallest = std::min(smallest, std::max(0.0, std::min(ahi - blo, bhi - alo)));
+    }
+    return std::isfinite(smallest) ? smallest : 0.0;
+}
+
+}  // namespace
+
+double trianglePairDepth(const Tri& a, bool aClosed, const Tri& b, bool bClosed) {
+    // How deep a reaches into b (b's inside, or either side of an open b), and b into a; no more than the
+    // shortest translation that separates them.
+    const auto [aBehind, aFront] = reach(a, b);
+    const auto [bBehind, bFront] = reach(b, a);
+    const double aIntoB = bClosed ? aBehind : std::min(aBehind, aFront);
+    const double bIntoA = aClosed ? bBehind : std::min(bBehind, bFront);
+    return std::min({aIntoB, bIntoA, separationDepth(a, b)});
+}
+
+struct TriangleChecker::Impl {
+    Mesh moving, fixed;
+    std::vector<char> movingClosed, fixedClosed;
+    std::shared_ptr<Model> movingModel, fixedModel;
+    Eigen::Vector3d center;
+
+    fcl::Transform3d transform(const Pose& pose) const {
+        fcl::Transform3d tf = fcl::Transform3d::Identity();
+        tf.linear() = pose.rotation.toRotationMatrix();
+        tf.translation() = center + pose.translation - pose.rotation * center;
+        return tf;
+    }
+
+    /// Calls visit(movingTriangle, fixedTriangle) for every crossing pair; visit returns false to stop.
+    template <typename Visit>
+    void forEachCrossing(const Pose& pose, Visit&& visit) const {
+        const fcl::Transform3d tf = transform(pose);
+        fcl::CollisionRequestd request(std::numeric_limits<int>::max(), false);
+        fcl::CollisionResultd result;
+        fcl::collide(movingModel.get(), tf, fixedModel.get(), fcl::Transform3d::Identity(), request, result);
+        for (std::size_t i = 0; i < result.numContacts(); ++i) {
+            const auto& c = result.getContact(i);
+            const auto& tm = moving.triangles[static_cast<std::size_t>(c.b1)];
+            const auto& tfx = fixed.triangles[static_cast<std::size_t>(c.b2)];
+            const Tri a{tf * moving.vertices[tm[0]], tf * moving.vertices[tm[1]], tf * moving.vertices[tm[2]]};
+            const Tri b{fixed.vertices[tfx[0]], fixed.vertices[tfx[1]], fixed.vertices[tfx[2]]};
+            if (!visit(a, movingClosed[static_cast<std::size_t>(c.b1)], b, fixedClosed[static_cast<std::size_t>(c.b2)]))
+                return;
+        }
+    }
+};
+
+TriangleChecker::TriangleChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance)
+    : scene_(std::move(scene)), tolerance_(penetrationTolerance), impl_(std::make_unique<Impl>()) {
+    if (!scene_) throw InputError("triangle checker", "no scene given");
+    if (!(tolerance_ > 0) || !std::isfinite(tolerance_))
+        throw InputError("penetration tolerance", "must be a positive finite number, got " + std::to_string(tolerance_));
+    impl_->moving = boundaryOf(scene_->moving().mesh, impl_->movingClosed);
+    for (std::size_t i = 1; i < scene_->parts.size(); ++i) {
+        std::vector<char> closed;
+        impl_->fixed.append(boundaryOf(scene_->parts[i].mesh, closed));
+        impl_->fixedClosed.insert(impl_->fixedClosed.end(), closed.begin(), closed.end());
+    }
+    if (impl_->moving.empty() || impl_->fixed.empty())
+        throw InputError(scene_->name.empty() ? "scene" : scene_->name, "a part has no triangles",
+                         "every part needs its triangle mesh for the final check");
+    impl_->movingModel = buildModel(impl_->moving);
+    impl_->fixedModel = buildModel(impl_->fixed);
+    impl_->center = scene_->rotationCenter();
+}
+
+TriangleChecker::~TriangleChecker() = default;
+
+double TriangleChecker::penetrationDepth(const Pose& pose) const {
+    double deepest = 0.0;
+    impl_->forEachCrossing(pose, [&](const Tri& a, bool ac, const Tri& b, bool bc) {
+        const double d = trianglePairDepth(a, ac, b, bc);
+        deepest = std::max(deepest, d);
+        return true;
+    });
+    return deepest;
+}
+
+double TriangleChecker::distance(const Pose& pose, double relativeError) const {
+    fcl::DistanceRequestd request;
+    request.rel_err = relativeError;
+    fcl::DistanceResultd result;
+    const double d = fcl::distance(impl_->movingModel.get(), impl_->transform(pose), impl_->fixedModel.get(),
+                                   fcl::Transform3d::Identity(), request, result);
+    return std::max(0.0, d) / (1.0 + relativeError);
+}
+
+bool TriangleChecker::touches(const Pose& pose) const {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(impl_->movingModel.get(), impl_->transform(pose), impl_->fixedModel.get(),
+                 fcl::Transform3d::Identity(), request, result);
+    return result.isCollision();
+}
+
+std::size_t TriangleChecker::crossingPairs(const Pose& pose) const {
+    std::size_t n = 0;
+    impl_->forEachCrossing(pose, [&](const Tri&, bool, const Tri&, bool) {
+        ++n;
+        return true;
+    });
+    return n;
+}
+
+}  // namespace unbolt
