@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -14,7 +15,8 @@
 #include "core/CollisionChecker.h"
 #include "core/Errors.h"
 #include "core/MeshIO.h"
-#include "core/TriangleOverlap.h"
+#include "core/ToleranceRule.h"
+#include "core/TriangleChecker.h"
 
 namespace unbolt {
 
@@ -80,6 +82,9 @@ std::map<int, fs::path> numberedMeshes(const fs::path& folder) {
         const std::string stem = entry.path().stem().string();
         if (stem.empty() || stem.find_first_not_of("0123456789") != std::string::npos) continue;
         if (!isMeshFileExtension(entry.path().extension().string())) continue;
+        if (stem.size() > 6)
+            throw InputError(entry.path().string(), "part number " + stem + " is too large",
+                             "number the parts 0, 1, 2, ... without gaps");
         const int index = std::stoi(stem);
         auto [it, inserted] = files.emplace(index, entry.path());
         if (!inserted)
@@ -91,21 +96,66 @@ std::map<int, fs::path> numberedMeshes(const fs::path& folder) {
     return files;
 }
 
-Part loadPart(const fs::path& file, const LoadOptions& options, const fs::path& cacheDir) {
+/// Reads and repairs one part's mesh objects (no pieces yet). An object that repeats an earlier one of the
+/// same file (a double-sided export written as two objects) is dropped and counted.
+Part loadPartMesh(const fs::path& file) {
     Part part;
     part.name = file.filename().string();
     part.source = file.string();
-    const auto objects = loadMeshObjects(file);
-    DecompositionSettings settings = options.decomposition;
-    settings.cacheDir = cacheDir;
-    for (const Mesh& raw : objects) {
-        const Mesh object = prepareMeshObject(raw, part.source);
-        PieceSet set = convexPieces(object, settings, part.source);
-        part.decomposed = part.decomposed || set.decomposed;
-        part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());
+    std::vector<std::vector<std::array<double, 9>>> seen;
+    for (const Mesh& raw : loadMeshObjects(file)) {
+        MeshRepair repair;
+        Mesh object = prepareMeshObject(raw, part.source, &repair);
+        // Canonical face set (each face's corners sorted, faces sorted) to spot an object repeated in the
+        // other winding.
+        std::vector<std::array<double, 9>> faces;
+        faces.reserve(object.triangles.size());
+        for (const auto& t : object.triangles) {
+            std::array<Eigen::Vector3d, 3> c{object.vertices[t[0]], object.vertices[t[1]], object.vertices[t[2]]};
+            std::sort(c.begin(), c.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+                return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+            });
+            faces.push_back({c[0].x(), c[0].y(), c[0].z(), c[1].x(), c[1].y(), c[1].z(), c[2].x(), c[2].y(), c[2].z()});
+        }
+        std::sort(faces.begin(), faces.end());
+        const bool repeated = std::find(seen.begin(), seen.end(), faces) != seen.end();
+        if (repeated) {
+            repair.duplicateFaces += object.triangles.size();
+            part.report.repair.add(repair);
+            continue;
+        }
+        seen.push_back(std::move(faces));
+        part.report.repair.add(repair);
+        part.objects.push_back(object);
         part.mesh.append(object);
     }
     return part;
+}
+
+/// Convex pieces of every object of the part, checked with `tolerance`.
+void buildPieces(Part& part, const LoadOptions& options, const fs::path& cacheDir, double tolerance) {
+    DecompositionSettings settings = options.decomposition;
+    settings.cacheDir = cacheDir;
+    settings.tolerance = tolerance;
+    for (const Mesh& object : part.objects) {
+        PieceSet set = convexPieces(object, settings, part.source);
+        part.decomposed = part.decomposed || set.decomposed;
+        part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());
+        part.report.exactPieces += set.exactPieces;
+        part.report.hacdPieces += set.hacdPieces;
+        part.report.surfacePieces += set.surfacePieces;
+        part.report.rejectedDecompositions += set.rejected;
+        for (auto& note : set.notes) part.report.notes.push_back(std::move(note));
+        if (set.openComponents > 0)
+            part.report.notes.push_back(std::to_string(set.openComponents) +
+                                        " open component(s) kept as surface pieces (an open shell: its surface "
+                                        "is what another part must not cross)");
+    }
+    if (part.report.repair.openComponents > 0)
+        spdlog::warn("{}: {} open component(s) after repair ({} open edges): represented by their surface",
+                     part.source, part.report.repair.openComponents, part.report.repair.openEdges);
+    for (const auto& note : part.report.notes)
+        if (note.find("failed the check") != std::string::npos) spdlog::warn("{}: {}", part.source, note);
 }
 
 fs::path usableCacheDir(const fs::path& folder, bool wanted) {
@@ -117,25 +167,24 @@ fs::path usableCacheDir(const fs::path& folder, bool wanted) {
     return dir;
 }
 
-/// A decomposition must not close a gap: pieces colliding at the start while triangles do not is an error.
-void checkDecomposition(const Scene& scene) {
+/// A safety net behind the decomposition check: pieces penetrating at the assembled pose while the
+/// triangle meshes do not cross there is an error naming the decomposed parts.
+void checkDecomposition(const Scene& scene, double tol) {
     bool anyDecomposed = false;
     for (const auto& p : scene.parts) anyDecomposed = anyDecomposed || p.decomposed;
     if (!anyDecomposed) return;
-    const double tol = scene.penetrationTolerance.value_or(1e-3 * scene.scale());
-    CollisionChecker checker(std::make_shared<Scene>(scene), tol);
+    auto shared = std::make_shared<Scene>(scene);
+    CollisionChecker checker(shared, tol);
     const double pieceDepth = checker.penetrationDepth(Pose{});
     if (pieceDepth <= tol) return;
-    Mesh fixed;
-    for (std::size_t i = 1; i < scene.parts.size(); ++i) fixed.append(scene.parts[i].mesh);
-    const double triangleDepth = triangleOverlapDepth(scene.moving().mesh, fixed);
-    if (triangleDepth > tol) return;  // the meshes themselves overlap: a penetrating start, reported later
+    TriangleChecker triangles(shared, tol);
+    if (triangles.penetrationDepth(Pose{}) > tol) return;  // the meshes themselves overlap: reported later
     std::string names;
     for (const auto& p : scene.parts)
         if (p.decomposed) names += (names.empty() ? "" : ", ") + p.source;
     std::ostringstream what;
     what << "the convex decomposition closes a gap: its pieces penetrate " << pieceDepth
-         << " at the assembled pose although the triangle meshes do not touch (decomposed: " << names << ")";
+         << " at the assembled pose although the triangle meshes do not (decomposed: " << names << ")";
     throw InputError(names, what.str(),
                      "lower the HACD concavity (--hacd-concavity), or supply the part as convex pieces "
                      "(one OBJ object per piece)");
@@ -182,12 +231,29 @@ std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& o
         std::rotate(order.begin(), it, it + 1);
     }
     const fs::path cacheDir = usableCacheDir(folder, options.cacheNextToMesh);
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    auto t0 = Clock::now();
     for (const auto& path : order) {
         spdlog::debug("loading {}", path.string());
-        scene->parts.push_back(loadPart(path, options, cacheDir));
+        scene->parts.push_back(loadPartMesh(path));
     }
+    spdlog::debug("read and repaired the meshes in {:.3f} s", since(t0));
+    t0 = Clock::now();
+    // The tolerance the plan will use: the user's, else scenario.json's, else derived from the triangles.
+    if (!scene->penetrationTolerance) {
+        const DerivedTolerance derived = deriveTolerance(*scene);
+        scene->derivedTolerance = derived.tolerance;
+        scene->toleranceRule = derived.rule;
+    }
+    const double tol = options.penetrationTolerance.value_or(
+        scene->penetrationTolerance.value_or(scene->derivedTolerance.value_or(1e-3 * scene->scale())));
+    spdlog::debug("tolerance {} in {:.3f} s", tol, since(t0));
+    t0 = Clock::now();
+    for (auto& part : scene->parts) buildPieces(part, options, cacheDir, tol);
+    spdlog::debug("convex pieces in {:.3f} s", since(t0));
     scene->validate();
-    checkDecomposition(*scene);
+    checkDecomposition(*scene, tol);
     return scene;
 }
 

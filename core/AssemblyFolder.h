@@ -3,6 +3,7 @@
 // assembled pose, optional scenario.json.
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "core/Decomposition.h"
 #include "core/Scene.h"
@@ -13,6 +14,9 @@ struct LoadOptions {
     DecompositionSettings decomposition;
     /// Cache decompositions in <folder>/.unbolt-cache (falls back to no cache when not writable).
     bool cacheNextToMesh = true;
+    /// The penetration tolerance the plan will use, when the user gives one (--penetration-tolerance): the
+    /// decompositions are checked with it. Unset: scenario.json's, else the derived rule (ToleranceRule.h).
+    std::optional<double> penetrationTolerance;
 };
 
 /// Loads an assembly folder. Throws InputError (naming the file and what to do) for a missing folder,

@@ -42,6 +42,10 @@ Pose poseFromState(const ob::State* state, bool rotation) {
     return pose;
 }
 
+void ExtractionProblem::setStop(std::function<bool()> stop) const {
+    if (validator) validator->setStop(std::move(stop));
+}
+
 Pose ExtractionProblem::poseOf(const ob::State* state) const { return poseFromState(state, rotation); }
 
 void ExtractionProblem::setState(ob::State* state, const Pose& pose) const {
@@ -102,6 +106,7 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
         throw InputError("tolerance fraction", "must be > 0, got " + std::to_string(options.toleranceFraction));
 
     double tolerance = options.toleranceFraction * problem.scale;
+    if (scene->derivedTolerance) tolerance = *scene->derivedTolerance;
     if (scene->penetrationTolerance) tolerance = *scene->penetrationTolerance;
     if (options.penetrationTolerance) {
         if (!(*options.penetrationTolerance > 0) || !std::isfinite(*options.penetrationTolerance))
@@ -132,17 +137,21 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     problem.si = std::make_shared<ob::SpaceInformation>(space);
     problem.si->setStateValidityChecker(
         std::make_shared<SceneValidityChecker>(problem.si, problem.checker, problem.rotation));
-    // Longest unchecked step: half the thinnest convex piece, so no wall fits between two checks.
-    problem.motionStep = 0.5 * scene->thinnestPiece();
+    // Longest unchecked step: half the thinnest solid convex piece, so no wall fits between two checks. Flat
+    // surface pieces do not limit it: conservative advancement is exact on them (the gap of two convex sets
+    // is convex along a translation), so kSurfaceStepFraction of L bounds only the search radius.
+    constexpr double kSurfaceStepFraction = 1e-2;
+    const double thinnest = scene->thinnestPiece();
+    problem.motionStep = std::isfinite(thinnest) ? 0.5 * thinnest : kSurfaceStepFraction * problem.scale;
     const double floorStep = options.minStepFraction * problem.scale;
     if (!(problem.motionStep >= floorStep)) {
         spdlog::warn("thinnest convex piece is {:.3g}; motion step floored at {:.3g} ({} L)", 2 * problem.motionStep,
                      floorStep, options.minStepFraction);
         problem.motionStep = floorStep;
     }
-    problem.si->setMotionValidator(
-        std::make_shared<SceneMotionValidator>(problem.si, problem.checker, problem.rotation, problem.motionStep,
-                                               scene->movingRadius()));
+    problem.validator = std::make_shared<SceneMotionValidator>(problem.si, problem.checker, problem.rotation,
+                                                               problem.motionStep, scene->movingRadius());
+    problem.si->setMotionValidator(problem.validator);
     problem.si->setStateValidityCheckingResolution(
         std::min(0.5, problem.motionStep / std::max(1e-300, space->getMaximumExtent())));
     problem.si->setup();
@@ -174,13 +183,25 @@ std::string describe(const ExtractionProblem& problem) {
         const Part& p = scene.parts[i];
         const Eigen::Vector3d s = p.bounds().size();
         out << (i == 0 ? "moving       " : "fixed        ") << p.name << ": " << p.mesh.triangles.size()
-            << " triangles, " << p.pieces.size() << " convex pieces" << (p.decomposed ? " (HACD)" : "")
+            << " triangles, " << p.pieces.size() << " convex pieces" << (p.decomposed ? " (some from HACD)" : "")
             << ", size " << s.x() << " x " << s.y() << " x " << s.z() << "\n";
     }
     out << "scale L      " << problem.scale << "\n";
     out << "state space  " << (problem.rotation ? "SE(3)" : "R^3 (translation)") << "\n";
-    out << "tolerance    " << problem.tolerance << " (penetration)\n";
-    out << "motion step  " << problem.motionStep << " (half the thinnest piece)\n";
+    out << "tolerance    " << problem.tolerance << " (penetration; "
+        << (scene.penetrationTolerance ? "the scene's"
+                                       : scene.derivedTolerance ? "derived: " + scene.toleranceRule : "1e-3 L")
+        << ")\n";
+    out << "motion step  " << problem.motionStep << " (half the thinnest solid piece)\n";
+    for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+        const Part& p = scene.parts[i];
+        const PartReport& r = p.report;
+        if (r.exactPieces + r.hacdPieces + r.surfacePieces == 0) continue;  // built-in: exact by construction
+        out << "pieces       " << p.name << ": " << r.exactPieces << " exact, " << r.hacdPieces
+            << " from verified HACD, " << r.surfacePieces << " surface (one per triangle)\n";
+        out << "repair       " << p.name << ": " << r.repair.summary() << "\n";
+        for (const auto& note : r.notes) out << "note         " << p.name << ": " << note << "\n";
+    }
     out << "start        " << toString(problem.startStatus) << ", depth " << problem.startDepth << "\n";
     return out.str();
 }

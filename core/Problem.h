@@ -2,6 +2,7 @@
 // OMPL problem setup for an extraction: state space, validity, motion validation, start and goal.
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,7 +18,8 @@ const char* toString(StartStatus status);
 
 struct ProblemOptions {
     bool rotation = false;  ///< SE(3) instead of translation-only R^3
-    /// Absolute penetration tolerance (scene units, > 0). Unset: the scene's, else 1e-3 L.
+    /// Absolute penetration tolerance (scene units, > 0). Unset: the scene's, else its derived one
+    /// (ToleranceRule.h, assembly folders), else toleranceFraction x L.
     std::optional<double> penetrationTolerance;
     /// Assemble-Them-All's adaptive rule: tolerance = start depth + 1e-3 L, so a CAD start that
     /// slightly overlaps can proceed (knowingly: the depth is reported).
@@ -28,6 +30,8 @@ struct ProblemOptions {
     /// thickness says nothing about the real wall (the step is max(half the thinnest piece, floor)).
     double minStepFraction = 1e-4;
 };
+
+class SceneMotionValidator;
 
 /// Everything a planner needs, built from a scene.
 struct ExtractionProblem {
@@ -42,6 +46,10 @@ struct ExtractionProblem {
     StartStatus startStatus = StartStatus::Valid;
     double startDepth = 0.0;      ///< penetration depth at the start
 
+    std::shared_ptr<SceneMotionValidator> validator;  ///< si's motion validator
+
+    /// Sets the stop condition polled inside every motion check (see SceneMotionValidator::setStop).
+    void setStop(std::function<bool()> stop) const;
     /// Pose of an OMPL state of si's space.
     Pose poseOf(const ompl::base::State* state) const;
     /// Writes a pose into an OMPL state.
@@ -52,7 +60,8 @@ struct ExtractionProblem {
 Pose poseFromState(const ompl::base::State* state, bool rotation);
 
 /// Builds the OMPL problem. Never throws for planning outcomes: a penetrating or already separated
-/// start is reported in startStatus (and the start is not added when it penetrates beyond tolerance).
+/// start is reported in startStatus (the start state is added either way; callers check startStatus
+/// before planning, as `unbolt plan` does).
 /// Throws InputError for bad options (non-positive tolerance).
 ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemOptions& options = {});
 

@@ -15,7 +15,9 @@ const char* kSceneHelp =
     "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
     "  --hacd-concavity F           HACD concavity for non-convex meshes, fraction of the part size (0.002)\n"
     "  --rotation                   plan in SE(3) instead of translation-only R^3\n"
-    "  --penetration-tolerance T    allowed penetration depth, scene units (default: the scene's, else 1e-3 L)\n"
+    "  --penetration-tolerance T    allowed penetration depth, scene units (default: the scene's; for an assembly\n"
+    "                               without one, a tenth of its clearance: half the smallest free play of the\n"
+    "                               part at the start along 81 probed directions, in [1e-7 L, 1e-3 L]; `info` says it)\n"
     "  --adaptive-tolerance         tolerance = start depth + 1e-3 L (for CAD starts that overlap)\n";
 
 LoadedScene loadScene(const Args& args) {
@@ -37,6 +39,8 @@ LoadedScene loadScene(const Args& args) {
             throw InputError("--clearance", "applies to built-in scenarios only", "drop it, or use --scenario");
         LoadOptions options;
         options.decomposition.concavity = args.number("hacd-concavity", options.decomposition.concavity, 1e-9, 1.0);
+        if (args.has("penetration-tolerance"))  // the decompositions are checked with the plan's tolerance
+            options.penetrationTolerance = args.number("penetration-tolerance", 0.0, 1e-300, 1e300);
         out.scene = loadAssembly(*assembly, options);
         out.label = *assembly;
     }
