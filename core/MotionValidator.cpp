@@ -39,13 +39,17 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     // tolerances, double while nothing limits the advance, up to maxStep.
     double radius = std::min(maxStep_, 4.0 * tol);
     for (;;) {
+        if (stop_ && stop_()) {  // the planner's time is up: this motion is not proven valid
+            ++stopped_;
+            break;  // lastValid < 1 here: the loop ends as soon as t = 1 is validated
+        }
         const double free = translation ? checker_->freeTravel(pose, dir, radius) : checker_->clearance(pose, radius);
         if (free < -tol) break;  // deeper than the tolerance: t is not valid
         lastValid = t;
         if (t >= 1.0) break;
         const double reach = std::max(free, 0.0);
         radius = reach >= radius ? std::min(maxStep_, 2.0 * radius) : std::min(maxStep_, std::max(4.0 * tol, 2.0 * reach));
-        const double advance = std::min(maxStep_, std::max(reach + tol, kContactAdvance * tol));
+        const double advance = std::min(maxStep_, reach + tol);
         t = std::min(1.0, t + advance / total);
         si_->getStateSpace()->interpolate(s1, s2, t, test);
         pose = poseFromState(test, rotation_);

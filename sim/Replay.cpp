@@ -65,6 +65,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
                         const SimOptions& simOptions) {
     const auto t0 = std::chrono::steady_clock::now();
     ReplayResult out;
+    out.geometry = problem.scene->pieceSummary();
     out.followTolerance = options.followFactor * problem.tolerance;
     if (path.empty()) {
         out.status = "empty-path";

@@ -23,6 +23,7 @@ struct ReplayOptions {
 
 struct ReplayResult {
     std::string status = "ok";      ///< "ok", "empty-path", or the SimStatus that ended the run (blew up)
+    std::string geometry;           ///< what was simulated: the parts' convex pieces and how they came about
     bool followed = false;          ///< tracking error stayed within followTolerance the whole way
     bool separated = false;         ///< the final simulated pose satisfies the disassembled goal
     bool physical = false;          ///< followed, separated, maxPenetration <= the penetration tolerance, status ok

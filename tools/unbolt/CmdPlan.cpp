@@ -31,8 +31,10 @@ namespace {
 
 const char* kPlanHelp =
     "usage: unbolt plan (--scenario NAME | --assembly DIR) --out DIR [options]\n\n"
-    "Plans the extraction of the moving part, re-validates the path in steps of the penetration tolerance,\n"
-    "writes DIR/result.json and DIR/path.csv and prints a summary. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
+    "Plans the extraction of the moving part, then re-validates the path in steps of the penetration tolerance\n"
+    "twice: on the convex pieces (the planner's collision model) and on the ORIGINAL triangle meshes; the run\n"
+    "counts as solved only when both hold and the path ends disassembled. Writes DIR/result.json and\n"
+    "DIR/path.csv and prints a summary. Exit 0 solved, 1 not solved, 2 bad input.\n\n"
     "%s"
     "  --planner NAME               planner (default mabrrt; `unbolt scenarios --planners` lists them)\n"
     "  --time-limit S               seconds (default 30)\n"
@@ -144,7 +146,9 @@ int runPlan(const std::vector<std::string>& argv) {
                 }));
         }
         const auto t0 = std::chrono::steady_clock::now();
+        problem.setStop([&ptc] { return ptc(); });  // also polled inside every motion check
         const ompl::base::PlannerStatus st = planner->solve(ptc);
+        problem.setStop({});
         seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         status = st.asString();
         if (st == ompl::base::PlannerStatus::CRASH && physics)  // say why (the simulation blew up)
@@ -171,18 +175,31 @@ int runPlan(const std::vector<std::string>& argv) {
     result["iterations"] = iterations;
     result["time_s"] = seconds;
     result["collision_checks"] = problem.checker->queryCount() - checksBefore;
+    double validateSeconds = 0.0;
     if (!path.empty()) {
+        const auto v0 = std::chrono::steady_clock::now();
+        auto checkJson = [](const PathCheckResult& check, const char* geometry) {
+            return nlohmann::json{{"geometry", geometry},
+                                  {"valid", check.valid},
+                                  {"max_depth", check.maxDepth},
+                                  {"ends_in_goal", check.endsInGoal},
+                                  {"poses_checked", check.posesChecked},
+                                  {"first_invalid_segment", check.firstInvalidSegment}};
+        };
         const PathCheckResult check = checkPath(problem, path);
-        result["path_check"] = {{"valid", check.valid},
-                                {"max_depth", check.maxDepth},
-                                {"ends_in_goal", check.endsInGoal},
-                                {"poses_checked", check.posesChecked},
-                                {"first_invalid_segment", check.firstInvalidSegment}};
+        result["path_check"] = checkJson(check, "convex pieces");
+        const PathCheckResult triangles = checkPathOnTriangles(problem, path);
+        result["triangle_check"] = checkJson(triangles, "original triangle meshes");
+        validateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
         if (solved && !(check.valid && check.endsInGoal)) {
             solved = false;
             status = "path-failed-revalidation";
+        } else if (solved && !(triangles.valid && triangles.endsInGoal)) {
+            solved = false;  // the pieces let it through, the triangles the user gave do not
+            status = "path-failed-triangle-check";
         }
     }
+    result["validate_s"] = validateSeconds;
     std::optional<sim::ReplayResult> replay;
     if (args.flag("replay") && !path.empty()) {
         std::fprintf(stderr, "replaying the path in the simulation...\n");
@@ -203,9 +220,10 @@ int runPlan(const std::vector<std::string>& argv) {
                 status.c_str(), seconds, iterations,
                 static_cast<unsigned long long>(result["collision_checks"].get<std::uint64_t>()));
     if (!path.empty())
-        std::printf("path         %zu states, length %.6g %s, re-validated: %s\n", path.size(), lengthOf(path),
-                    loaded.scene->units.c_str(),
-                    result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
+        std::printf("path         %zu states, length %.6g %s, re-validated in %.3f s: pieces %s, triangles %s\n",
+                    path.size(), lengthOf(path), loaded.scene->units.c_str(), validateSeconds,
+                    result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDE",
+                    result["triangle_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDE");
     if (replay) std::printf("%s", replaySummary(*replay, loaded.scene->units).c_str());
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
     if (args.flag("render"))

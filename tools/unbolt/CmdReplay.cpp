@@ -36,6 +36,7 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
             {"separated", r.separated},
             {"physical", r.physical},
             {"status", r.status},
+            {"geometry", r.geometry},
             {"follow_tolerance", r.followTolerance},
             {"max_tracking_error", r.maxTrackingError},
             {"final_tracking_error", r.finalTrackingError},
@@ -51,14 +52,16 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
 }
 
 std::string replaySummary(const sim::ReplayResult& r, const std::string& units) {
-    char buf[512];
+    char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "replay       %s: %s, max penetration %.3g %s, %s (status %s)\n"
                   "             tracking error max %.3g %s (tolerance %.3g), %zu steps, %zu in contact, "
-                  "max contact impulse %.3g m L/s\n",
+                  "max contact impulse %.3g m L/s\n"
+                  "             simulated: %s\n",
                   r.physical ? "PHYSICAL" : "NOT PHYSICAL", r.followed ? "followed" : "did NOT follow",
                   r.maxPenetration, units.c_str(), r.separated ? "separated" : "NOT separated", r.status.c_str(),
-                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse);
+                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse,
+                  r.geometry.c_str());
     return buf;
 }
 
