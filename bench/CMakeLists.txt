@@ -11,3 +11,7 @@ target_link_libraries(bench_collision PRIVATE unbolt::assets unbolt::core unbolt
 # sim: Bullet steps per second on gear-reducer, frames, replay
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE unbolt::sim unbolt::assets unbolt::core benchmark::benchmark)
+
+# core: the geometry checks of issue 13 (surface pieces, the triangle verdict, tori motions vs FCL discrete)
+add_executable(bench_geometry bench_geometry.cpp)
+target_link_libraries(bench_geometry PRIVATE unbolt::assets unbolt::core fcl benchmark::benchmark)

@@ -183,13 +183,18 @@ TEST(AssemblyFolderErrors, EachBadInputGetsOneClearError) {
     const std::string nanError = loadError(nan);
     EXPECT_TRUE(nanError.find("NaN") != std::string::npos || nanError.find("cannot read") != std::string::npos)
         << nanError;
-    // Open mesh.
+    // An open mesh is not an error: it loads as its surface (tests/core/test_trust.cpp).
     const fs::path open = freshDir("err-open");
     writeBasicAssembly(open);
     Mesh holed = boxMesh({-3, -3, 0}, {3, 3, 1});
     holed.triangles.pop_back();
     writeText(open / "1.obj", objText(holed));
-    EXPECT_NE(loadError(open).find("not watertight"), std::string::npos);
+    EXPECT_EQ(loadError(open), "");
+    // A part number too long for an int is named, not an internal error.
+    const fs::path big = freshDir("err-bignumber");
+    writeBasicAssembly(big);
+    writeText(big / "99999999999999999999.obj", objText(boxMesh({-3, -3, 0}, {3, 3, 1})));
+    EXPECT_NE(loadError(big).find("too large"), std::string::npos);
     // Two files for one part.
     const fs::path twice = freshDir("err-twice");
     writeBasicAssembly(twice);

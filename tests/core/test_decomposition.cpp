@@ -26,7 +26,9 @@ TEST(Decomposition, PipeKeepsItsBoreOpen) {
     const fs::path dir = writePegInPipe("pipe");
     auto scene = loadAssembly(dir);
     const Part& pipe = scene->parts[1];
-    EXPECT_TRUE(pipe.decomposed);
+    // Verified HACD pieces, or (when HACD's pieces leave gaps, as they do here) the pipe's own triangles.
+    EXPECT_EQ(pipe.report.exactPieces, 0u);
+    EXPECT_EQ(pipe.report.hacdPieces + pipe.report.surfacePieces, pipe.pieces.size());
     EXPECT_GT(pipe.pieces.size(), 2u);
     EXPECT_FALSE(scene->parts[0].decomposed);  // the peg is convex
     ExtractionProblem p = makeProblem(scene);
@@ -56,19 +58,22 @@ TEST(Decomposition, CacheIsWrittenAndReused) {
     EXPECT_EQ(files, 2u);
 }
 
-TEST(Decomposition, ADecompositionThatClosesTheBoreIsReportedNamingThePart) {
+TEST(Decomposition, ADecompositionThatFillsTheBoreIsRejectedAndReplacedBySurfacePieces) {
     const fs::path dir = writePegInPipe("pipe-closed");
     LoadOptions crude;
     crude.decomposition.minClusters = 1;
     crude.decomposition.concavity = 100.0;     // HACD merges everything into one hull: the bore is filled
     crude.decomposition.hullTolerance = 10.0;  // and no refinement is allowed to split it again
     crude.cacheNextToMesh = false;
-    try {
-        loadAssembly(dir, crude);
-        FAIL() << "a decomposition that fills the bore was accepted";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_NE(msg.find("closes a gap"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("1.obj"), std::string::npos) << msg;
-    }
+    auto scene = loadAssembly(dir, crude);
+    const Part& pipe = scene->parts[1];
+    // The check saw the hull leave the solid: the pipe is its triangles, never the filled hull.
+    EXPECT_EQ(pipe.report.rejectedDecompositions, 1u);
+    EXPECT_EQ(pipe.report.surfacePieces, pipe.mesh.triangles.size());
+    ASSERT_EQ(pipe.report.notes.size(), 1u);
+    EXPECT_NE(pipe.report.notes[0].find("failed the check"), std::string::npos) << pipe.report.notes[0];
+    ExtractionProblem p = makeProblem(scene);
+    EXPECT_EQ(p.startStatus, StartStatus::Valid) << describe(p);
+    EXPECT_TRUE(p.checker->isValid(at(0, 0, 3)));
+    EXPECT_FALSE(p.checker->isValid(at(0.5, 0, 0)));
 }

@@ -33,3 +33,8 @@ unbolt_add_test(test_determinism
     SOURCES test_determinism.cpp
     LIBS unbolt::baselines nlohmann_json::nlohmann_json)
 add_dependencies(test_determinism unbolt)
+
+unbolt_add_test(test_time_limit
+    SOURCES test_time_limit.cpp
+    LIBS unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_time_limit unbolt)
