@@ -38,17 +38,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
-# OMPL's CMake config exports variables, not targets: wrap it once.
+# OMPL's CMake config exports variables, not targets: wrap it once (the installed package config fills in
+# the wrapper from the client's own find_package(ompl): cmake/unbolt-config.cmake.in).
 add_library(unbolt_ompl INTERFACE)
-target_include_directories(unbolt_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(unbolt_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
+target_include_directories(unbolt_ompl SYSTEM INTERFACE "$<BUILD_INTERFACE:${OMPL_INCLUDE_DIRS}>")
+target_link_libraries(unbolt_ompl INTERFACE "$<BUILD_INTERFACE:${OMPL_LIBRARIES}>" Eigen3::Eigen)
 add_library(unbolt::ompl ALIAS unbolt_ompl)
 
 # Bullet in double precision, plus the extras (HACD) built for it.
 add_library(unbolt_bullet INTERFACE)
-target_link_libraries(unbolt_bullet INTERFACE PkgConfig::BULLET)
+target_link_libraries(unbolt_bullet INTERFACE $<BUILD_INTERFACE:PkgConfig::BULLET>)
 target_compile_definitions(unbolt_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
 add_library(unbolt::bullet ALIAS unbolt_bullet)
+
+# The version of `unbolt --version`, result.json and the package: <unbolt/Version.h>.
+configure_file(cmake/Version.h.in ${PROJECT_BINARY_DIR}/include/unbolt/Version.h @ONLY)
 
 add_subdirectory(core)
 add_subdirectory(planners)
@@ -56,6 +60,8 @@ add_subdirectory(assets)
 add_subdirectory(sim)
 add_subdirectory(baselines)
 add_subdirectory(tools)
+include(cmake/UnboltInstall.cmake)
+include(cmake/UnboltPackage.cmake)
 
 if(UNBOLT_BUILD_TESTS)
     enable_testing()

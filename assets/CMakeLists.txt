@@ -15,5 +15,5 @@ add_library(unbolt_assets
     Environments2D.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)
-target_include_directories(unbolt_assets PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(unbolt_assets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(unbolt_assets PUBLIC unbolt::core PRIVATE PNG::PNG)

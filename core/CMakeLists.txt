@@ -16,7 +16,7 @@ add_library(unbolt_core
     TriangleOverlap.cpp
 )
 add_library(unbolt::core ALIAS unbolt_core)
-target_include_directories(unbolt_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(unbolt_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(unbolt_core
     PUBLIC unbolt::ompl Eigen3::Eigen Threads::Threads
     PRIVATE unbolt::bullet HACD-float64 assimp::assimp spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@ unbolt_add_test(test_cli
     SOURCES test_cli.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli unbolt)
+target_compile_definitions(test_cli PRIVATE UNBOLT_PROJECT_VERSION="${PROJECT_VERSION}")
 
 # bench / bench-merge end to end: runs the real ompl_benchmark_statistics (ompl-demos) and sqlite3.
 unbolt_add_test(test_bench

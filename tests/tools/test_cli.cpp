@@ -54,6 +54,13 @@ TEST(Cli, EveryCommandHasHelp) {
     EXPECT_EQ(runUnbolt("").code, 2);
 }
 
+// The root project(unbolt VERSION ...), passed by CMake: what --version, the package and result.json show.
+TEST(Cli, VersionIsTheProjectVersion) {
+    const CliRun r = runUnbolt("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.output, std::string("unbolt ") + UNBOLT_PROJECT_VERSION + "\n");
+}
+
 TEST(Cli, ScenariosListsAllEight) {
     const CliRun r = runUnbolt("scenarios");
     ASSERT_EQ(r.code, 0);
@@ -114,6 +121,7 @@ TEST(Cli, PlanWritesAValidPathAndTheSeedReproducesIt) {
     EXPECT_TRUE(ja["solved"].get<bool>());
     EXPECT_EQ(ja["planner"], "mabrrt");
     EXPECT_EQ(ja["seed"], 5);
+    EXPECT_EQ(ja["version"], UNBOLT_PROJECT_VERSION);
     EXPECT_EQ(ja["path"], jb["path"]);  // same seed, same path
     EXPECT_EQ(ja["iterations"], jb["iterations"]);
     // Independent check of the written path with a fresh problem.

@@ -343,8 +343,18 @@ std::string shardScript(const BenchGrid& g, const SlurmOptions& o, const fs::pat
            " --shard \"$shard/" + n + "\" --out " + shQuote((out / "shards").string() + "/") + "\"$shard\"\n";
 }
 
+// The plot scripts: installed next to the executable (<prefix>/bin/unbolt -> <prefix>/share/unbolt/plots), else
+// the source tree's tools/plots that this build was configured from.
+std::string plotsDir(const std::string& exe) {
+    const fs::path installed = fs::path(exe).parent_path().parent_path() / "share" / "unbolt" / "plots";
+    std::error_code ec;
+    if (fs::is_directory(installed, ec)) return installed.string();
+    return UNBOLT_PLOTS_DIR;
+}
+
 std::string mergeScript(const BenchGrid& g, const SlurmOptions& o, const fs::path& out, const std::string& exe) {
-    const std::string plot = fs::path(UNBOLT_PLOTS_DIR).empty() ? "" : std::string(UNBOLT_PLOTS_DIR) + "/success_rate.py";
+    const std::string dir = plotsDir(exe);
+    const std::string plot = dir.empty() ? "" : dir + "/success_rate.py";
     const std::string q = shQuote(out.string());
     return "#!/bin/bash\n"
            "# Written by `unbolt bench --slurm` for the sweep in " + out.string() + ":\n"

@@ -24,6 +24,7 @@
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
+#include "unbolt/Version.h"
 
 namespace unbolt::cli {
 
@@ -104,6 +105,7 @@ int runPlan(const std::vector<std::string>& argv) {
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
 
     nlohmann::json result;
+    result["version"] = UNBOLT_VERSION;
     result["planner"] = plannerName;
     result["scenario"] = loaded.label;
     result["seed"] = seed;

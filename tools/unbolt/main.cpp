@@ -9,6 +9,7 @@
 
 #include "core/Errors.h"
 #include "tools/unbolt/Commands.h"
+#include "unbolt/Version.h"
 
 namespace {
 const char* kUsage =
@@ -23,7 +24,8 @@ const char* kUsage =
     "  bench-merge combine the outputs of sharded benches\n"
     "  render      headless PNG renders of the start and end states (and frames along a path)\n"
     "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n\n"
-    "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n";
+    "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n"
+    "unbolt --version prints the version\n";
 }
 
 int main(int argc, char** argv) {
@@ -47,6 +49,10 @@ int main(int argc, char** argv) {
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         std::printf("%s", kUsage);
         return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version") {
+        std::printf("unbolt %s\n", UNBOLT_VERSION);
+        return 0;
     }
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# Checks unbolt as an installed library and as a Debian package (issue 19); .ci/run runs it after the build.
+#   tools/check-install.sh [--build DIR] [--deb] [--apt-install]
+# 1. cmake --install DIR into a temporary prefix; the files are where the README says; bin/unbolt --version
+#    prints the root project's version.
+# 2. examples/ (a client of unbolt::planners alone) configured against that prefix with Bullet, assimp,
+#    spdlog, nlohmann-json, libpng and pkg-config hidden from find_package, built (its compile and link lines
+#    must name neither Bullet nor assimp, nor must its binary load them) and run: it must solve.
+# 3. tests/install (a client of every component) configured, built and run against the same prefix.
+# --deb: cpack -G DEB in DIR; every shared library the unbolt binary links must come from a Debian package
+#    that unbolt_*.deb declares in Depends (dpkg-deb -I), and the package holds /usr/bin/unbolt and the plots.
+# --apt-install (root; implies --deb): apt-get install ./unbolt_*.deb, run /usr/bin/unbolt --version and
+#    plan a built-in scenario with it (must solve, result.json names the version), then remove the package.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+src=$PWD
+build=build deb=0 apt=0
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --build) build="$2"; shift 2 ;;
+        --deb) deb=1; shift ;;
+        --apt-install) deb=1 apt=1; shift ;;
+        -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        *) echo "check-install.sh: unknown option \"$1\" (see --help)" >&2; exit 2 ;;
+    esac
+done
+[ -f "$build/CMakeCache.txt" ] || { echo "check-install.sh: $build is not a configured build folder (--build DIR)" >&2; exit 2; }
+build=$(cd "$build" && pwd)
+version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
+fail() { echo "check-install.sh: FAILED: $*" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+t0=$SECONDS
+
+echo "-- cmake --install $build --prefix $prefix"
+cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
+for f in bin/unbolt bin/unbolt-figure-data share/unbolt/plots/success_rate.py lib/cmake/unbolt/unbolt-config.cmake \
+         lib/cmake/unbolt/unbolt-config-version.cmake lib/libunbolt_planners.a include/unbolt/planners/MabRrt.h \
+         include/unbolt/core/Problem.h include/unbolt/Version.h; do
+    [ -e "$prefix/$f" ] || fail "cmake --install did not install $f"
+done
+[ ! -e "$prefix/include/unbolt/core/BulletShapes.h" ] || fail "the private core/BulletShapes.h was installed"
+[ -x "$prefix/share/unbolt/plots/success_rate.py" ] || fail "the plot scripts are not executable"
+got=$("$prefix/bin/unbolt" --version)
+[ "$got" = "unbolt $version" ] || fail "installed unbolt --version printed \"$got\", expected \"unbolt $version\""
+echo "   installed $(grep -c '^-- Installing' "$tmp/install.log") files; $got"
+
+echo "-- examples/: unbolt::planners alone, without Bullet, assimp, spdlog, nlohmann-json, libpng, pkg-config"
+hidden=()
+for p in assimp spdlog nlohmann_json PNG PkgConfig Threads; do hidden+=("-DCMAKE_DISABLE_FIND_PACKAGE_$p=ON"); done
+cmake -S examples -B "$tmp/example" --no-warn-unused-cli -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release "${hidden[@]}" \
+    > "$tmp/example-configure.log" || { cat "$tmp/example-configure.log"; fail "examples/ does not configure"; }
+cmake --build "$tmp/example" -j2 > "$tmp/example-build.log" || { cat "$tmp/example-build.log"; fail "examples/ does not build"; }
+if grep -il "bullet\|assimp\|HACD" "$tmp/example/CMakeFiles/slot_escape.dir/flags.make" \
+        "$tmp/example/CMakeFiles/slot_escape.dir/link.txt"; then
+    fail "the compile or link line of a unbolt::planners client names Bullet or assimp"
+fi
+if ldd "$tmp/example/slot_escape" | grep -i "bullet\|assimp\|HACD"; then
+    fail "a unbolt::planners client loads Bullet or assimp"
+fi
+"$tmp/example/slot_escape" || fail "examples/slot_escape did not solve"
+
+echo "-- tests/install: every component (planners core assets sim baselines)"
+cmake -S tests/install -B "$tmp/all" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+    > "$tmp/all-configure.log" || { cat "$tmp/all-configure.log"; fail "tests/install does not configure"; }
+cmake --build "$tmp/all" -j2 > "$tmp/all-build.log" || { cat "$tmp/all-build.log"; fail "tests/install does not build"; }
+"$tmp/all/all_components" || fail "tests/install/all_components failed"
+echo "   install checks: $((SECONDS - t0)) s"
+
+[ "$deb" = 1 ] || exit 0
+t1=$SECONDS
+echo "-- cpack -G DEB in $build"
+rm -f "$build"/unbolt_*.deb "$build"/unbolt-dev_*.deb
+(cd "$build" && cpack -G DEB > "$tmp/cpack.log") || { cat "$tmp/cpack.log"; fail "cpack -G DEB"; }
+debs=("$build"/unbolt_*.deb)
+[ -f "${debs[0]}" ] || fail "cpack wrote no unbolt_*.deb"
+[ -f "$(echo "$build"/unbolt-dev_*.deb)" ] || fail "cpack wrote no unbolt-dev_*.deb"
+deb_file=${debs[0]}
+dpkg-deb -I "$deb_file"
+[ "$(dpkg-deb -f "$deb_file" Version)" = "$version-1" ] || fail "the package's version is not $version-1"
+depends=$(dpkg-deb -f "$deb_file" Depends)
+dpkg-deb -c "$deb_file" | grep -q ' ./usr/bin/unbolt$' || fail "the package does not hold /usr/bin/unbolt"
+dpkg-deb -c "$deb_file" | grep -q ' ./usr/share/unbolt/plots/success_rate.py$' || fail "the package holds no plot scripts"
+# Each shared library the binary links directly (NEEDED) -> its Debian package, which Depends must name.
+missing=()
+ldd "$build/tools/unbolt" > "$tmp/ldd.txt"
+for soname in $(objdump -p "$build/tools/unbolt" | awk '$1 == "NEEDED" {print $2}'); do
+    lib=$(awk -v s="$soname" '$1 == s && $2 == "=>" {print $3}' "$tmp/ldd.txt")
+    [ -n "$lib" ] || fail "ldd does not resolve $soname"
+    pkg=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1) || true
+    [ -n "$pkg" ] || pkg=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1) || true
+    [ -n "$pkg" ] || fail "no Debian package holds $lib"
+    echo "$depends" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep -qx "$pkg" || missing+=("$pkg ($lib)")
+done
+[ ${#missing[@]} -eq 0 ] || fail "Depends of $(basename "$deb_file") lacks: ${missing[*]}"
+echo "   Depends names the package of each of the $(objdump -p "$build/tools/unbolt" | grep -c NEEDED) libraries unbolt links; .deb checks: $((SECONDS - t1)) s"
+
+[ "$apt" = 1 ] || exit 0
+t2=$SECONDS
+[ "$(id -u)" -eq 0 ] || fail "--apt-install needs root"
+echo "-- apt-get install $deb_file"
+dpkg -s unbolt > /dev/null 2>&1 && fail "a package unbolt is installed already; remove it first"
+DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb_file" > "$tmp/apt.log" || { cat "$tmp/apt.log"; fail "apt-get install"; }
+trap 'DEBIAN_FRONTEND=noninteractive apt-get remove -y -q unbolt > /dev/null; rm -rf "$tmp"' EXIT
+[ "$(command -v unbolt)" = /usr/bin/unbolt ] || fail "unbolt on PATH is $(command -v unbolt), not /usr/bin/unbolt"
+got=$(unbolt --version)
+[ "$got" = "unbolt $version" ] || fail "/usr/bin/unbolt --version printed \"$got\""
+(cd "$tmp" && unbolt plan --scenario socket --planner mabrrt --time-limit 60 --seed 1 --out plan) \
+    || fail "/usr/bin/unbolt plan --scenario socket did not solve"
+grep -q "\"version\": *\"$version\"" "$tmp/plan/result.json" || fail "result.json does not record version $version"
+echo "   /usr/bin/unbolt plans; apt install checks: $((SECONDS - t2)) s"
