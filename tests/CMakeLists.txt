@@ -29,3 +29,10 @@ unbolt_add_test(test_core
 unbolt_add_test(test_core_peg
     SOURCES core/test_peg_in_bore.cpp
     LIBS unbolt::assets unbolt::core)
+
+# Issue 19: cmake --install into a temporary prefix, then build and run examples/ (unbolt::planners alone, must
+# solve) and tests/install (every component) against it. Not under sanitizers: the clients are built without them.
+if(NOT UNBOLT_SANITIZE AND NOT UNBOLT_FUZZ)
+    add_test(NAME install_and_examples COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-install.sh --build ${PROJECT_BINARY_DIR})
+    set_tests_properties(install_and_examples PROPERTIES TIMEOUT 600)
+endif()

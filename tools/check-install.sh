@@ -2,7 +2,7 @@
 # Checks unbolt as an installed library and as a Debian package (issue 19); .ci/run runs it after the build.
 #   tools/check-install.sh [--build DIR] [--deb] [--apt-install]
 # 1. cmake --install DIR into a temporary prefix; the files are where the README says; bin/unbolt --version
-#    prints the root project's version.
+#    prints the root project's version; its `bench --slurm` merge job plots with the installed scripts.
 # 2. examples/ (a client of unbolt::planners alone) configured against that prefix with Bullet, assimp,
 #    spdlog, nlohmann-json, libpng and pkg-config hidden from find_package, built (its compile and link lines
 #    must name neither Bullet nor assimp, nor must its binary load them) and run: it must solve.
@@ -13,14 +13,13 @@
 #    plan a built-in scenario with it (must solve, result.json names the version), then remove the package.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-src=$PWD
 build=build deb=0 apt=0
 while [ $# -gt 0 ]; do
     case "$1" in
         --build) build="$2"; shift 2 ;;
         --deb) deb=1; shift ;;
         --apt-install) deb=1 apt=1; shift ;;
-        -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; exit 0 ;;
         *) echo "check-install.sh: unknown option \"$1\" (see --help)" >&2; exit 2 ;;
     esac
 done
@@ -45,6 +44,11 @@ done
 got=$("$prefix/bin/unbolt" --version)
 [ "$got" = "unbolt $version" ] || fail "installed unbolt --version printed \"$got\", expected \"unbolt $version\""
 echo "   installed $(grep -c '^-- Installing' "$tmp/install.log") files; $got"
+# The Slurm merge job of an installed unbolt plots with the installed scripts (not the source tree's).
+"$prefix/bin/unbolt" bench --scenarios socket --planners mabrrt --runs 1 --time-limit 1 --out "$tmp/slurm" \
+    --slurm --dry-run > /dev/null || fail "installed unbolt bench --slurm --dry-run"
+grep -q "$prefix/share/unbolt/plots/success_rate.py" "$tmp/slurm/slurm/merge.sbatch" \
+    || fail "the merge job of an installed unbolt does not use $prefix/share/unbolt/plots"
 
 echo "-- examples/: unbolt::planners alone, without Bullet, assimp, spdlog, nlohmann-json, libpng, pkg-config"
 hidden=()
@@ -82,6 +86,9 @@ dpkg-deb -I "$deb_file"
 depends=$(dpkg-deb -f "$deb_file" Depends)
 dpkg-deb -c "$deb_file" | grep -q ' ./usr/bin/unbolt$' || fail "the package does not hold /usr/bin/unbolt"
 dpkg-deb -c "$deb_file" | grep -q ' ./usr/share/unbolt/plots/success_rate.py$' || fail "the package holds no plot scripts"
+dpkg-deb -c "$build"/unbolt-dev_*.deb | grep -q ' ./usr/lib/cmake/unbolt/unbolt-config.cmake$' \
+    || fail "unbolt-dev holds no CMake package"
+dpkg-deb -f "$build"/unbolt-dev_*.deb Depends | grep -q 'libompl-dev' || fail "unbolt-dev does not depend on libompl-dev"
 # Each shared library the binary links directly (NEEDED) -> its Debian package, which Depends must name.
 missing=()
 ldd "$build/tools/unbolt" > "$tmp/ldd.txt"

@@ -11,6 +11,7 @@ fi
 
 packages=(
     build-essential cmake pkg-config git
+    file  # CPack's .deb (cpack -G DEB) finds the binaries for dpkg-shlibdeps with it
     libompl-dev ompl-demos
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libbullet-dev libbullet-extras-dev
