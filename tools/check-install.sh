@@ -84,21 +84,25 @@ deb_file=${debs[0]}
 dpkg-deb -I "$deb_file"
 [ "$(dpkg-deb -f "$deb_file" Version)" = "$version-1" ] || fail "the package's version is not $version-1"
 depends=$(dpkg-deb -f "$deb_file" Depends)
-dpkg-deb -c "$deb_file" | grep -q ' ./usr/bin/unbolt$' || fail "the package does not hold /usr/bin/unbolt"
-dpkg-deb -c "$deb_file" | grep -q ' ./usr/share/unbolt/plots/success_rate.py$' || fail "the package holds no plot scripts"
-dpkg-deb -c "$build"/unbolt-dev_*.deb | grep -q ' ./usr/lib/cmake/unbolt/unbolt-config.cmake$' \
-    || fail "unbolt-dev holds no CMake package"
+dpkg-deb -c "$deb_file" > "$tmp/deb.txt"
+dpkg-deb -c "$build"/unbolt-dev_*.deb > "$tmp/deb-dev.txt"
+grep -q ' ./usr/bin/unbolt$' "$tmp/deb.txt" || fail "the package does not hold /usr/bin/unbolt"
+grep -q ' ./usr/share/unbolt/plots/success_rate.py$' "$tmp/deb.txt" || fail "the package holds no plot scripts"
+grep -q ' ./usr/lib/cmake/unbolt/unbolt-config.cmake$' "$tmp/deb-dev.txt" || fail "unbolt-dev holds no CMake package"
 dpkg-deb -f "$build"/unbolt-dev_*.deb Depends | grep -q 'libompl-dev' || fail "unbolt-dev does not depend on libompl-dev"
 # Each shared library the binary links directly (NEEDED) -> its Debian package, which Depends must name.
 missing=()
 ldd "$build/tools/unbolt" > "$tmp/ldd.txt"
 for soname in $(objdump -p "$build/tools/unbolt" | awk '$1 == "NEEDED" {print $2}'); do
-    lib=$(awk -v s="$soname" '$1 == s && $2 == "=>" {print $3}' "$tmp/ldd.txt")
+    # "libX.so.N => /path (addr)", or "/path/ld-linux-x86-64.so.2 (addr)" for the dynamic loader.
+    lib=$(awk -v s="$soname" '$1 == s && $2 == "=>" {print $3; exit} {n = split($1, p, "/"); if (n > 1 && p[n] == s) {print $1; exit}}' "$tmp/ldd.txt")
     [ -n "$lib" ] || fail "ldd does not resolve $soname"
     pkg=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1) || true
     [ -n "$pkg" ] || pkg=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1) || true
     [ -n "$pkg" ] || fail "no Debian package holds $lib"
-    echo "$depends" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep -qx "$pkg" || missing+=("$pkg ($lib)")
+    # The package itself or a virtual package it provides (libspdlog1.10 provides libspdlog1.10-fmt9).
+    names=$(echo "$pkg, $(dpkg-query -W -f='${Provides}' "$pkg")" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep .)
+    echo "$depends" | tr ',|' '\n\n' | sed 's/^ *//; s/ .*//' | grep -qxF "$names" || missing+=("$pkg ($lib)")
 done
 [ ${#missing[@]} -eq 0 ] || fail "Depends of $(basename "$deb_file") lacks: ${missing[*]}"
 echo "   Depends names the package of each of the $(objdump -p "$build/tools/unbolt" | grep -c NEEDED) libraries unbolt links; .deb checks: $((SECONDS - t1)) s"
