@@ -22,9 +22,10 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "plans how to pull a part out of an assembly through sub-millimetre clearances
 The unbolt command line: MAB-RRT and the baselines of the paper, physical replay in Bullet, renders,
 benchmarks (also as a Slurm job array), and the plot scripts in /usr/share/unbolt/plots.")
-# The plot scripts and the Slurm merge job's plot run /usr/bin/python3 with matplotlib; `bench --slurm` needs Slurm.
+# The plot scripts and the Slurm merge job's plot run /usr/bin/python3 with matplotlib; `bench --slurm` needs
+# Slurm's sbatch; bench's OMPL logs turn into Planner Arena's database with ompl-demos' ompl_benchmark_statistics.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib")
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "slurm-client")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "slurm-client, ompl-demos")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME unbolt-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
