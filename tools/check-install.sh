@@ -9,8 +9,9 @@
 # 3. tests/install (a client of every component) configured, built and run against the same prefix.
 # --deb: cpack -G DEB in DIR; every shared library the unbolt binary links must come from a Debian package
 #    that unbolt_*.deb declares in Depends (dpkg-deb -I), and the package holds /usr/bin/unbolt and the plots.
-# --apt-install (root; implies --deb): apt-get install ./unbolt_*.deb, run /usr/bin/unbolt --version and
-#    plan a built-in scenario with it (must solve, result.json names the version), then remove the package.
+# --apt-install (root; implies --deb): apt-get install both packages, run /usr/bin/unbolt --version, plan a
+#    built-in scenario with it (must solve, result.json names the version), build and run examples/ against
+#    /usr/lib/cmake/unbolt, then remove the packages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build deb=0 apt=0
@@ -110,14 +111,25 @@ echo "   Depends names the package of each of the $(objdump -p "$build/tools/unb
 [ "$apt" = 1 ] || exit 0
 t2=$SECONDS
 [ "$(id -u)" -eq 0 ] || fail "--apt-install needs root"
-echo "-- apt-get install $deb_file"
-dpkg -s unbolt > /dev/null 2>&1 && fail "a package unbolt is installed already; remove it first"
-DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb_file" > "$tmp/apt.log" || { cat "$tmp/apt.log"; fail "apt-get install"; }
-trap 'DEBIAN_FRONTEND=noninteractive apt-get remove -y -q unbolt > /dev/null; rm -rf "$tmp"' EXIT
+dev_file=$(echo "$build"/unbolt-dev_*.deb)
+echo "-- apt-get install $deb_file $dev_file"
+for p in unbolt unbolt-dev; do
+    dpkg -s $p > /dev/null 2>&1 && fail "a package $p is installed already; remove it first"
+done
+DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb_file" "$dev_file" > "$tmp/apt.log" \
+    || { cat "$tmp/apt.log"; fail "apt-get install"; }
+trap 'DEBIAN_FRONTEND=noninteractive apt-get remove -y -q unbolt unbolt-dev > /dev/null; rm -rf "$tmp"' EXIT
 [ "$(command -v unbolt)" = /usr/bin/unbolt ] || fail "unbolt on PATH is $(command -v unbolt), not /usr/bin/unbolt"
 got=$(unbolt --version)
 [ "$got" = "unbolt $version" ] || fail "/usr/bin/unbolt --version printed \"$got\""
 (cd "$tmp" && unbolt plan --scenario socket --planner mabrrt --time-limit 60 --seed 1 --out plan) \
     || fail "/usr/bin/unbolt plan --scenario socket did not solve"
 grep -q "\"version\": *\"$version\"" "$tmp/plan/result.json" || fail "result.json does not record version $version"
-echo "   /usr/bin/unbolt plans; apt install checks: $((SECONDS - t2)) s"
+# unbolt-dev: examples/ finds the package in /usr without any prefix path.
+cmake -S examples -B "$tmp/example-usr" -DCMAKE_BUILD_TYPE=Release > "$tmp/example-usr.log" \
+    && cmake --build "$tmp/example-usr" -j2 >> "$tmp/example-usr.log" \
+    || { cat "$tmp/example-usr.log"; fail "examples/ does not build against unbolt-dev in /usr"; }
+grep -q "unbolt_DIR:PATH=/usr/lib/cmake/unbolt" "$tmp/example-usr/CMakeCache.txt" \
+    || fail "examples/ did not use /usr/lib/cmake/unbolt"
+"$tmp/example-usr/slot_escape" || fail "examples/slot_escape against unbolt-dev did not solve"
+echo "   /usr/bin/unbolt plans, examples/ builds against unbolt-dev; apt install checks: $((SECONDS - t2)) s"
