@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package unbolt needs to build, test, benchmark and plot (and Slurm, for
-# `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own).
+# `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own). The plots and the
+# Python package (python/, pybind11) use Debian's /usr/bin/python3 with these python3-* packages.
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
@@ -24,6 +25,7 @@ packages=(
     libbenchmark-dev
     clang libclang-rt-14-dev
     python3 python3-matplotlib
+    python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
     sqlite3
     slurmctld slurmd slurm-client munge
 )
