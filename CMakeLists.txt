@@ -13,6 +13,7 @@ option(UNBOLT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UNBOLT_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(UNBOLT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(UNBOLT_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang only; tools/fuzz.sh)" OFF)
+option(UNBOLT_BUILD_PYTHON "Build the unbolt Python package (pybind11) into build/python (python/)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(UNBOLT_SANITIZE)
@@ -68,3 +69,9 @@ if(UNBOLT_BUILD_BENCHMARKS)
 endif()
 # After tests: the replay of each fuzz corpus is a CTest test.
 add_subdirectory(fuzz)
+if(UNBOLT_BUILD_PYTHON AND (UNBOLT_SANITIZE OR UNBOLT_FUZZ))
+    # python3 would load an ASan-instrumented extension only with the ASan runtime preloaded.
+    message(STATUS "unbolt: Python module not built (UNBOLT_SANITIZE or UNBOLT_FUZZ is on: python3 would need the ASan runtime preloaded)")
+elseif(UNBOLT_BUILD_PYTHON)
+    add_subdirectory(python)
+endif()

@@ -1,0 +1,216 @@
+"""unbolt from Python: plan how to pull a part out of an assembly through sub-millimetre clearances.
+
+plan(), replay(), render() and export() run the unbolt CLI's own commands in this process (the GIL is
+released while they run) and read back the files they write, so they return exactly what the CLI
+writes: plan() gives result.json as a dict, with "path" as a numpy array of shape (N, 3), or (N, 7)
+(x, y, z, qx, qy, qz, qw) with rotation. Keyword arguments are the CLI's options with "_" for "-"
+(time_limit=5 is --time-limit 5; True is a flag; None or False leaves it out), so every option of
+`unbolt COMMAND --help` can be passed, also ones this file does not name.
+
+Bad input raises unbolt.InputError (a ValueError) with the CLI's one-line error text and .where, the
+file, folder or option at fault. One command runs at a time in a process: calls from several threads
+wait for each other; for parallel runs use processes.
+
+Seeds: plan(seed=s) reproduces a run within one Python process too (OMPL's seed is set again before
+each run and every random generator of a run is created after it), as it does across processes.
+"""
+
+import contextlib
+import json
+import os
+import tempfile
+
+import numpy as np
+
+from . import _core
+from ._core import InputError
+
+__all__ = ["InputError", "Scene", "export", "load", "planners", "plan", "render", "replay", "scenarios"]
+
+# Options that make a command write files of its own: they need an output folder the caller keeps.
+_FILE_OPTIONS = ("render", "trace", "animate")
+
+
+def scenarios():
+    """The built-in scenarios: a list of dicts with name, default_clearance, max_clearance (mm), summary."""
+    return _core.scenarios()
+
+
+def planners():
+    """The registered planners: a list of dicts with name, description."""
+    return _core.planners()
+
+
+def _text(value):
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    if isinstance(value, float):
+        return repr(value)  # shortest text that reads back as the same double
+    if isinstance(value, (list, tuple)):
+        return ",".join(_text(v) for v in value)
+    return str(value)
+
+
+def _argv(**options):
+    """CLI arguments of keyword options: key_name=v is --key-name v, True a flag, None and False nothing."""
+    argv = []
+    for key, value in options.items():
+        if value is None or value is False:
+            continue
+        flag = "--" + key.replace("_", "-")
+        argv += [flag] if value is True else [flag, _text(value)]
+    return argv
+
+
+def _run(command, **options):
+    code = _core.run(command, _argv(**options))
+    if code not in (0, 1):
+        raise RuntimeError(f"unbolt {command} exited with code {code}")
+    return code
+
+
+@contextlib.contextmanager
+def _folder(out, command, options):
+    """`out`, or a temporary folder (removed afterwards) when out is None."""
+    if out is not None:
+        yield os.fspath(out)
+        return
+    for key in _FILE_OPTIONS:
+        if options.get(key):
+            raise ValueError(f"{command}({key}=...) writes files: pass out=FOLDER to keep them")
+    with tempfile.TemporaryDirectory(prefix=f"unbolt-{command}-") as folder:
+        yield folder
+
+
+def _read_json(file):
+    with open(file, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def _states(rows, width):
+    """A list of states as an (N, width) float array ((0, width) when empty)."""
+    return np.asarray(rows, dtype=float).reshape(-1, width)
+
+
+@contextlib.contextmanager
+def _path_file(path):
+    """A path.csv file name for `path`: a file name as it is, a plan() result's path, or an (N, 3|7) array."""
+    if path is None or isinstance(path, (str, os.PathLike)):
+        yield None if path is None else os.fspath(path)
+        return
+    if isinstance(path, dict):
+        path = path["path"]
+    text = _core.path_csv(np.asarray(path, dtype=float))
+    with tempfile.TemporaryDirectory(prefix="unbolt-path-") as folder:
+        file = os.path.join(folder, "path.csv")
+        with open(file, "w", encoding="utf-8") as f:
+            f.write(text)
+        yield file
+
+
+def _columns(path):
+    """7 or 3 when `path` (dict or array) says so, None for a file."""
+    if path is None or isinstance(path, (str, os.PathLike)):
+        return None
+    states = np.asarray(path["path"] if isinstance(path, dict) else path, dtype=float)
+    return states.shape[-1] if states.ndim == 2 else None
+
+
+def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=30, rotation=False, clearance=None,
+         penetration_tolerance=None, replay=False, max_checks=None, out=None, **options):
+    """Plans the extraction (`unbolt plan`) and returns result.json as a dict, "path" as a numpy array.
+
+    out=None writes into a temporary folder that is removed afterwards (render=True or trace=True need
+    out). Not solved is not an error: see result["solved"] and result["status"].
+    """
+    with _folder(out, "plan", options) as folder:
+        _run("plan", scenario=scenario, assembly=assembly, planner=planner, seed=seed, time_limit=time_limit,
+             rotation=rotation, clearance=clearance, penetration_tolerance=penetration_tolerance, replay=replay,
+             max_checks=max_checks, out=folder, **options)
+        result = _read_json(os.path.join(folder, "result.json"))
+    result["path"] = _states(result["path"], 7 if result["state_space"] == "SE3" else 3)
+    return result
+
+
+def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None, penetration_tolerance=None,
+           follow_factor=None, speed_fraction=None, out=None, **options):
+    """Drives `path` in the Bullet simulation (`unbolt replay`); returns replay.json as a dict, with
+    "trajectory" (the simulated poses) and "final_pose" as numpy arrays.
+
+    path: a path.csv or result.json file name, a plan() result, or an (N, 3) or (N, 7) array.
+    rotation=None: SE(3) when the path has 7 columns, as the scene says otherwise.
+    """
+    if rotation is None:
+        rotation = _columns(path) == 7
+    with _folder(out, "replay", options) as folder, _path_file(path) as file:
+        _run("replay", scenario=scenario, assembly=assembly, path=file, clearance=clearance, rotation=rotation,
+             penetration_tolerance=penetration_tolerance, follow_factor=follow_factor,
+             speed_fraction=speed_fraction, out=folder, **options)
+        result = _read_json(os.path.join(folder, "replay.json"))
+        trajectory = np.loadtxt(os.path.join(folder, "replay_path.csv"), delimiter=",", skiprows=1, ndmin=2)
+    result["trajectory"] = trajectory
+    result["final_pose"] = np.asarray(result["final_pose"], dtype=float)
+    return result
+
+
+def render(scenario=None, *, assembly=None, out, path=None, clearance=None, **options):
+    """Renders the start and end states (`unbolt render`: frames=K, width=, height=, cutaway=True ...) into
+    `out`; returns the files it wrote, sorted. path: as for replay(); a built-in scenario without a path
+    uses its reference path."""
+    out = os.fspath(out)
+
+    def stamps():
+        if not os.path.isdir(out):
+            return {}
+        return {e.name: e.stat().st_mtime_ns for e in os.scandir(out) if e.is_file()}
+
+    before = stamps()
+    with _path_file(path) as file:
+        _run("render", scenario=scenario, assembly=assembly, path=file, clearance=clearance, out=out, **options)
+    return sorted(os.path.join(out, n) for n, t in stamps().items() if before.get(n) != t)
+
+
+def export(scenario, *, out, clearance=None, **options):
+    """Writes a built-in scenario as an Assemble-Them-All folder (`unbolt export`); returns `out`."""
+    _run("export", scenario=scenario, clearance=clearance, out=out, **options)
+    return os.fspath(out)
+
+
+class Scene:
+    """A loaded assembly and its extraction problem (load()). plan(), replay() and render() run on the
+    same source with the same options."""
+
+    def __init__(self, source, problem, core):
+        self._source = source  # scenario/assembly/clearance/hacd_concavity
+        self._problem = problem  # rotation/penetration_tolerance/adaptive_tolerance
+        self._core = core
+
+    def info(self):
+        """dict: name, source, units, parts (name, source, moving, triangles, pieces, decomposed, size),
+        triangles, pieces, L, state_space, tolerance, motion_step, start_status, start_depth."""
+        return self._core.info()
+
+    def __str__(self):
+        return self._core.describe()
+
+    def __repr__(self):
+        return f"unbolt.Scene({', '.join(f'{k}={v!r}' for k, v in {**self._source, **self._problem}.items())})"
+
+    def plan(self, **options):
+        return plan(**self._source, **self._problem, **options)
+
+    def replay(self, **options):
+        return replay(**self._source, **self._problem, **options)
+
+    def render(self, **options):
+        return render(**self._source, **options)
+
+
+def load(scenario=None, *, assembly=None, clearance=None, rotation=False, penetration_tolerance=None, **options):
+    """Loads a built-in scenario or an assembly folder as `unbolt info` does (hacd_concavity=,
+    adaptive_tolerance=True ...); returns a Scene."""
+    source = {k: v for k, v in dict(scenario=scenario, assembly=assembly, clearance=clearance,
+                                    hacd_concavity=options.pop("hacd_concavity", None)).items() if v is not None}
+    problem = {k: v for k, v in dict(rotation=rotation, penetration_tolerance=penetration_tolerance,
+                                     **options).items() if v is not None and v is not False}
+    return Scene(source, problem, _core.LoadedScene(_argv(**source, **problem)))
