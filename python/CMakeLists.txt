@@ -46,7 +46,8 @@ if(UNBOLT_BUILD_TESTS)
     # One CTest test per pytest file, so ctest -j runs them side by side.
     foreach(suite test_plan test_scenes test_errors test_install test_quickstart)
         add_test(NAME python.${suite}
-                 COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)
+                 COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${suite}
+                         ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)
         set_tests_properties(python.${suite} PROPERTIES TIMEOUT 300
             ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};UNBOLT_CLI=$<TARGET_FILE:unbolt>;UNBOLT_BUILD_DIR=${PROJECT_BINARY_DIR}")
     endforeach()
