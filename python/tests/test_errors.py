@@ -54,6 +54,13 @@ def test_scene_and_option_mistakes_name_the_option():
         unbolt.plan(scenario="t-bolt", no_such_option=3)
 
 
+def test_seed_zero_is_refused():
+    # OMPL would take it as seed 1 in a fresh process and ignore it in a used one (not reproducible).
+    with pytest.raises(unbolt.InputError, match="seed >= 1") as e:
+        unbolt.plan(scenario="t-bolt", seed=0)
+    assert e.value.where == "seed"
+
+
 def test_paths_of_the_wrong_shape_are_refused():
     with pytest.raises(unbolt.InputError, match=r"\(N, 3\) or \(N, 7\)"):
         unbolt.replay(scenario="t-bolt", path=np.zeros((4, 5)))

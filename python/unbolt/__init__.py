@@ -12,7 +12,8 @@ file, folder or option at fault. One command runs at a time in a process: calls 
 wait for each other; for parallel runs use processes.
 
 Seeds: plan(seed=s) reproduces a run within one Python process too (OMPL's seed is set again before
-each run and every random generator of a run is created after it), as it does across processes.
+each run and every random generator of a run is created after it), as it does across processes; seeds
+start at 1 (OMPL does not take 0).
 """
 
 import contextlib
@@ -123,6 +124,11 @@ def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=3
     out=None writes into a temporary folder that is removed afterwards (render=True or trace=True need
     out). Not solved is not an error: see result["solved"] and result["status"].
     """
+    if seed is not None and int(seed) == 0:
+        # OMPL takes seed 0 as 1 in a fresh process and ignores it after the first run: not reproducible here.
+        error = InputError("seed: OMPL does not take 0 (a later run would not be reproducible); pass a seed >= 1")
+        error.where = "seed"
+        raise error
     with _folder(out, "plan", options) as folder:
         _run("plan", scenario=scenario, assembly=assembly, planner=planner, seed=seed, time_limit=time_limit,
              rotation=rotation, clearance=clearance, penetration_tolerance=penetration_tolerance, replay=replay,
