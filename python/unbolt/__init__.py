@@ -9,7 +9,8 @@ writes: plan() gives result.json as a dict, with "path" as a numpy array of shap
 
 Bad input raises unbolt.InputError (a ValueError) with the CLI's one-line error text and .where, the
 file, folder or option at fault. One command runs at a time in a process: calls from several threads
-wait for each other; for parallel runs use processes.
+wait for each other; for parallel runs use processes. Ctrl-C is seen when the running command returns
+(time_limit and max_checks bound it). The commands print the CLI's summary lines to stdout, progress to stderr.
 
 Seeds: plan(seed=s) reproduces a run within one Python process too (OMPL's seed is set again before
 each run and every random generator of a run is created after it), as it does across processes; seeds
