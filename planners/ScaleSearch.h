@@ -20,7 +20,7 @@ struct ScaleSearchParams {
     double rmax{25.0};
     unsigned int batchSize{64};
     /// Too valid -> r <- r * growth. The paper's table prints g = e^-0.7, which would shrink
-    /// on both branches; DESIGN.md: grow by e^0.7.
+    /// on both branches; docs/design.md (MAB-RRT, `growth`): grow by e^0.7.
     double growth{std::exp(0.7)};
     /// Too invalid -> r <- r / shrink.
     double shrink{std::exp(0.9)};

@@ -1,4 +1,4 @@
-// The planner contract every registered planner honours (DESIGN.md: OMPL's planner contract).
+// The planner contract every registered planner honours (docs/design.md, "The planners": OMPL's planner contract).
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerData.h>
