@@ -13,6 +13,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdBenchSlurm.cpp
     unbolt/CmdRender.cpp
+    unbolt/ImageOptions.cpp
     unbolt/CmdReplay.cpp
 )
 target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package unbolt needs to build, test, benchmark and plot (and Slurm, for
 # `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own).
+# ffmpeg (89 packages, 156 MB installed) is only run by `--animate FILE.mp4`; it is here so that CI tests
+# the MP4 path too. Without it unbolt builds and writes GIFs (libgif-dev); MP4 then exits 2 saying so.
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
@@ -19,11 +21,12 @@ packages=(
     libosmesa6-dev
     libspdlog-dev libfmt-dev
     nlohmann-json3-dev
-    libpng-dev
+    libpng-dev libgif-dev
     libgtest-dev libgmock-dev googletest
     libbenchmark-dev
     clang libclang-rt-14-dev
     python3 python3-matplotlib
+    ffmpeg
     sqlite3
     slurmctld slurmd slurm-client munge
 )

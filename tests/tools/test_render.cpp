@@ -1,8 +1,12 @@
 // End-to-end tests of `unbolt render` and `unbolt plan --render`: PNGs that exist, decode, and show the
-// moving part's and a fixed part's colours.
+// moving part's and a fixed part's colours; animations (GIF decoded back with giflib, MP4 through ffmpeg or a
+// stand-in that records the raw frames) whose first frame is the start state, seen by a camera that does not move.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/tools/CliTestUtil.h"
+#include "tools/render/Animation.h"
 #include "tools/render/Image.h"
 #include "tools/render/Renderer.h"
 
@@ -11,20 +15,20 @@ using namespace unbolt::test;
 
 namespace {
 
-// Pixels whose dominant channel is the dominant channel of `colour` by a clear margin (the renderer
+// Whether a pixel's dominant channel is the dominant channel of `colour` by a clear margin (the renderer
 // shades and blends, so compare which channel leads rather than exact values).
-std::size_t pixelsLike(const unbolt::render::Image& img, const Eigen::Vector3f& colour) {
+bool looksLike(const std::uint8_t* p, const Eigen::Vector3f& colour) {
     int lead = 0;
     colour.maxCoeff(&lead);
+    for (int c = 0; c < 3; ++c)
+        if (c != lead && p[lead] < p[c] + 40) return false;
+    return true;
+}
+
+std::size_t pixelsLike(const unbolt::render::Image& img, const Eigen::Vector3f& colour) {
     std::size_t n = 0;
     for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            const auto* p = img.pixel(x, y);
-            bool leads = true;
-            for (int c = 0; c < 3; ++c)
-                if (c != lead && p[lead] < p[c] + 40) leads = false;
-            if (leads) ++n;
-        }
+        for (int x = 0; x < img.width; ++x) n += looksLike(img.pixel(x, y), colour) ? 1 : 0;
     return n;
 }
 
@@ -39,7 +43,152 @@ void expectBothColours(const fs::path& png) {
     EXPECT_GT(fixed, total / 200) << png << ": fixed part colour on " << fixed << " of " << total << " pixels";
 }
 
+// Mean absolute difference per channel (0..255) of two images of the same size.
+double meanDifference(const unbolt::render::Image& a, const unbolt::render::Image& b) {
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    double sum = 0;
+    for (int y = 0; y < std::min(a.height, b.height); ++y)
+        for (int x = 0; x < std::min(a.width, b.width); ++x)
+            for (int c = 0; c < 3; ++c) sum += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c]));
+    return sum / (3.0 * a.width * a.height);
+}
+
+// Of the pixels where `a` shows the fixed part's colour (part 1, by leading channel), the fraction that `b`
+// shows with exactly the same value. A still camera keeps nearly all of them (only where the moving part
+// passes do they change); a camera that moves or zooms between a and b shifts the fixed part's edges and
+// shading, and keeps fewer.
+double fixedPixelsKept(const unbolt::render::Image& a, const unbolt::render::Image& b) {
+    std::size_t fixed = 0, kept = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const auto* p = a.pixel(x, y);
+            if (!looksLike(p, unbolt::render::partColor(1))) continue;
+            ++fixed;
+            const auto* q = b.pixel(x, y);
+            if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) ++kept;
+        }
+    EXPECT_GT(fixed, static_cast<std::size_t>(a.width) * a.height / 50) << "too few fixed-part pixels to judge";
+    return fixed ? static_cast<double>(kept) / fixed : 0.0;
+}
+
+// One frame of raw RGB24 video (what ffmpeg reads on its stdin) as an Image.
+unbolt::render::Image rawFrame(const std::string& raw, int width, int height, std::size_t frame) {
+    unbolt::render::Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.assign(static_cast<std::size_t>(width) * height * 4, 255);
+    const std::size_t bytes = static_cast<std::size_t>(width) * height * 3;
+    for (std::size_t i = 0; i < bytes / 3; ++i)
+        for (int c = 0; c < 3; ++c) img.rgba[i * 4 + c] = static_cast<std::uint8_t>(raw[frame * bytes + i * 3 + c]);
+    return img;
+}
+
 }  // namespace
+
+TEST(Render, StartAndEndShareOneFixedCamera) {
+    // t-bolt slides sideways 56 mm: a framing of its own for start and end would move the block between them.
+    const fs::path out = tempDir("render-fixed");
+    const CliRun r = runUnbolt("render --scenario t-bolt --width 200 --height 150 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto start = unbolt::render::readPng(out / "start.png");
+    const auto end = unbolt::render::readPng(out / "end.png");
+    EXPECT_GT(fixedPixelsKept(start, end), 0.9);  // measured 97.5 %; framed each on its own (before): 76 %
+    fs::remove_all(out);
+}
+
+TEST(Render, AnimateWritesAGifStartingAtTheStartWithAStillCamera) {
+    const fs::path out = tempDir("render-gif");
+    const fs::path gif = out / "t-bolt.gif";
+    fs::create_directories(out);
+    const CliRun r = runUnbolt("render --scenario t-bolt --width 200 --height 150 --animate " + gif.string() +
+                               " --animate-frames 16 --fps 25 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(gif.string()), std::string::npos) << r.output;
+    const auto anim = unbolt::render::readGif(gif);
+    ASSERT_EQ(anim.frames.size(), 16u);
+    ASSERT_EQ(anim.frames[0].width, 200);
+    ASSERT_EQ(anim.frames[0].height, 150);
+    // 25 fps = 4/100 s a frame; the first and last are held 0.5 s (13 frames).
+    EXPECT_EQ(anim.delays[0], 52);
+    EXPECT_EQ(anim.delays[1], 4);
+    EXPECT_EQ(anim.delays[15], 52);
+    // The first frame is start.png (same framing, same size) up to the 256-colour palette; the last is end.png.
+    const auto start = unbolt::render::readPng(out / "start.png");
+    const auto end = unbolt::render::readPng(out / "end.png");
+    const double toStart = meanDifference(anim.frames[0], start), toEnd = meanDifference(anim.frames[0], end);
+    EXPECT_LT(toStart, 2.0);
+    EXPECT_GT(toEnd, 4 * toStart + 1.0) << "the first frame is not the start state";
+    EXPECT_LT(meanDifference(anim.frames[15], end), 2.0);
+    // The camera does not move: the fixed part keeps its exact pixels (palette indices) from frame to frame,
+    // except where the bolt passes in front of or behind it (measured: 91-97 % kept; start.png against end.png
+    // framed each on its own, as before the fixed camera: 76 %).
+    for (std::size_t f = 1; f < anim.frames.size(); ++f)
+        EXPECT_GT(fixedPixelsKept(anim.frames[0], anim.frames[f]), 0.85) << "frame " << f;
+    fs::remove_all(out);
+}
+
+TEST(Render, AnimateMp4PipesRawFramesToFfmpeg) {
+    // A stand-in ffmpeg on the PATH records its arguments and the raw RGB frames it is sent.
+    const fs::path out = tempDir("render-mp4-pipe");
+    const fs::path bin = out / "bin";
+    fs::create_directories(bin);
+    {
+        std::ofstream sh(bin / "ffmpeg");
+        sh << "#!/bin/sh\nfor a; do last=$a; done\necho \"$@\" > " << (out / "args.txt").string() << "\ncat > "
+           << (out / "frames.raw").string() << "\necho mp4 > \"$last\"\n";
+    }
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    const CliRun r = runShell("PATH=" + bin.string() + ":/usr/bin:/bin " + unboltBinary() +
+                              " render --scenario t-bolt --width 120 --height 90 --animate " + (out / "a.mp4").string() +
+                              " --animate-frames 12 --fps 10 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out / "a.mp4"));
+    EXPECT_NE(readText(out / "args.txt").find("-pix_fmt rgb24 -s 120x90 -framerate 10"), std::string::npos)
+        << readText(out / "args.txt");
+    const std::string raw = readText(out / "frames.raw");
+    const std::size_t frameBytes = 120 * 90 * 3;
+    // 12 frames, the first and last held 0.5 s at 10 fps (5 periods each): 20 periods.
+    ASSERT_EQ(raw.size(), 20 * frameBytes);
+    const auto start = unbolt::render::readPng(out / "start.png");
+    const auto end = unbolt::render::readPng(out / "end.png");
+    EXPECT_EQ(meanDifference(rawFrame(raw, 120, 90, 0), start), 0.0) << "frame 0 is not start.png";
+    EXPECT_EQ(meanDifference(rawFrame(raw, 120, 90, 19), end), 0.0) << "the last frame is not end.png";
+    for (std::size_t f = 5; f < 15; ++f) EXPECT_GT(fixedPixelsKept(start, rawFrame(raw, 120, 90, f)), 0.85) << f;
+    fs::remove_all(out);
+}
+
+TEST(Render, AnimateMp4WithTheRealFfmpeg) {
+    if (!unbolt::render::findOnPath("ffmpeg") || !unbolt::render::findOnPath("ffprobe"))
+        GTEST_SKIP() << "ffmpeg is not installed (tools/install-deps.sh installs it)";
+    const fs::path out = tempDir("render-mp4");
+    const CliRun r = runUnbolt("render --scenario u-bolt --width 121 --height 91 --animate " + (out / "u.mp4").string() +
+                               " --animate-frames 12 --fps 10 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const CliRun probe = runShell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                  "stream=nb_read_frames,width,height -of csv=p=0 " + (out / "u.mp4").string());
+    ASSERT_EQ(probe.code, 0) << probe.output;
+    EXPECT_EQ(probe.output, "122,92,20\n");  // padded to even sizes; 12 frames + 2 x 4 held
+    EXPECT_FALSE(fs::exists(out / "u.mp4.tmp"));
+    fs::remove_all(out);
+}
+
+TEST(Render, AnimateMp4WithoutFfmpegExitsTwoSayingSo) {
+    const fs::path empty = tempDir("render-no-ffmpeg");
+    fs::create_directories(empty);
+    for (const std::string& cmd : {"render --scenario socket --out " + (empty / "o").string(),
+                                  "plan --scenario socket --time-limit 10 --out " + (empty / "p").string()}) {
+        const CliRun r = runShell("PATH=" + empty.string() + " " + unboltBinary() + " " + cmd + " --animate " +
+                                  (empty / "a.mp4").string());
+        EXPECT_EQ(r.code, 2) << cmd << "\n" << r.output;
+        EXPECT_NE(r.output.find("--animate"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("install"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("planning"), std::string::npos) << "refused before planning:\n" << r.output;
+    }
+    EXPECT_FALSE(fs::exists(empty / "p" / "result.json"));
+    fs::remove_all(empty);
+}
 
 TEST(Render, ScenarioStartAndEndShowBothPartColours) {
     const fs::path out = tempDir("render");
@@ -78,6 +227,30 @@ TEST(Render, PlanWithRenderWritesStartAndEnd) {
     fs::remove_all(out);
 }
 
+TEST(Render, PlanWithAnimateAddsTheAnimationAfterPlanning) {
+    const fs::path out = tempDir("plan-animate");
+    const CliRun r = runUnbolt("plan --scenario socket --time-limit 10 --animate " + (out / "socket.gif").string() +
+                               " --width 160 --height 120 --animate-frames 14 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out / "result.json"));
+    const auto start = unbolt::render::readPng(out / "start.png");  // --animate implies --render
+    EXPECT_EQ(start.width, 160);
+    const auto anim = unbolt::render::readGif(out / "socket.gif");
+    EXPECT_EQ(anim.frames.size(), 14u);
+    EXPECT_LT(meanDifference(anim.frames[0], start), 2.0);
+    EXPECT_LT(meanDifference(anim.frames.back(), unbolt::render::readPng(out / "end.png")), 2.0);
+    fs::remove_all(out);
+}
+
+TEST(Render, HelpNamesTheAnimationOptions) {
+    for (const char* cmd : {"render --help", "plan --help"}) {
+        const CliRun r = runUnbolt(cmd);
+        EXPECT_EQ(r.code, 0) << cmd;
+        for (const char* option : {"--animate FILE", "--animate-frames N", "--fps F", "--width W", "ffmpeg"})
+            EXPECT_NE(r.output.find(option), std::string::npos) << cmd << " lacks " << option << "\n" << r.output;
+    }
+}
+
 TEST(Render, BadArgumentsExitTwoNamingTheArgument) {
     struct Case {
         std::string args, mention;
@@ -93,6 +266,11 @@ TEST(Render, BadArgumentsExitTwoNamingTheArgument) {
         {"render --scenario socket --out /tmp/x --bogus", "--bogus"},
         {"render --scenario socket --out /tmp/x --cutaway=1", "--cutaway"},
         {"plan --scenario socket --out /tmp/x --render=yes", "--render"},
+        {"render --scenario socket --out /tmp/x --animate /tmp/x/a.avi", "--animate /tmp/x/a.avi"},
+        {"render --scenario socket --out /tmp/x --animate /tmp/x/a.gif --animate-frames 1", "--animate-frames"},
+        {"render --scenario socket --out /tmp/x --animate /tmp/x/a.gif --fps 0", "--fps"},
+        {"render --scenario socket --out /tmp/x --animate /nonexistent-dir/a.gif", "/nonexistent-dir/a.gif"},
+        {"plan --scenario socket --out /tmp/x --animate /tmp/x/a.webm", "--animate /tmp/x/a.webm"},
     };
     for (const auto& c : cases) {
         const CliRun r = runUnbolt(c.args);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/Errors.h"
+#include "tools/render/Animation.h"
+
 namespace unbolt::render {
 
 namespace fs = std::filesystem;
@@ -39,13 +42,30 @@ Aabb movingBox(const Scene& scene, const Pose& pose) {
 }
 }  // namespace
 
+Aabb pathBounds(const Scene& scene, const std::vector<Pose>& path) {
+    Aabb box;
+    for (const auto& part : scene.parts) box.add(part.bounds());
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        box.add(movingBox(scene, path[i]));
+        if (i == 0 || path[i].rotation.angularDistance(path[i - 1].rotation) == 0) continue;
+        for (int k = 1; k < 16; ++k) {
+            Pose p;
+            p.translation = path[i - 1].translation + (k / 16.0) * (path[i].translation - path[i - 1].translation);
+            p.rotation = path[i - 1].rotation.slerp(k / 16.0, path[i].rotation);
+            box.add(movingBox(scene, p));
+        }
+    }
+    return box;
+}
+
 std::vector<fs::path> renderPathImages(const Scene& scene, const std::vector<Pose>& path, const fs::path& dir,
                                        const ImageSettings& settings) {
     fs::create_directories(dir);
-    Aabb assembly;
-    for (const auto& part : scene.parts) assembly.add(part.bounds());
     const Pose end = path.empty() ? Pose{} : path.back();
     const bool moves = path.size() >= 2 && (end.translation.norm() > 0 || end.rotation.angularDistance(Pose{}.rotation) > 0);
+    if (!moves && !settings.animation.empty())
+        throw InputError("--animate " + settings.animation.string(), "no path moves the part",
+                         "pass --path path.csv (or result.json) of a solved plan");
     Eigen::Vector3d extraction = end.translation;
     if (extraction.norm() == 0 && path.size() >= 2) extraction = path[1].translation;
     const double aspect = static_cast<double>(settings.width) / settings.height;
@@ -55,23 +75,36 @@ std::vector<fs::path> renderPathImages(const Scene& scene, const std::vector<Pos
     style.cutaway = settings.cutaway;
     style.cutawayAxis = extraction;
     std::vector<fs::path> written;
+    // One camera for every image, so the fixed parts do not jump between start, end, frames and animation.
+    const Camera camera = Camera::framing(pathBounds(scene, moves ? path : std::vector<Pose>{}), extraction, aspect);
+    const auto write = [&](const std::string& name, const Image& image) {
+        writePng(dir / name, image);
+        written.push_back(dir / name);
+    };
 
-    const Camera startCamera = Camera::framing(assembly, extraction, aspect);
-    writePng(dir / "start.png", renderer.render(scene, Pose{}, startCamera, style));
-    written.push_back(dir / "start.png");
+    const Image start = renderer.render(scene, Pose{}, camera, style);
+    write("start.png", start);
     if (!moves) return written;
-
-    Aabb swept = assembly;
-    for (int i = 0; i <= 32; ++i) swept.add(movingBox(scene, poseAlong(path, i / 32.0)));
-    const Camera sweptCamera = Camera::framing(swept, extraction, aspect);
-    writePng(dir / "end.png", renderer.render(scene, end, sweptCamera, style));
-    written.push_back(dir / "end.png");
+    const Image last = renderer.render(scene, end, camera, style);
+    write("end.png", last);
     for (int f = 0; f < settings.frames; ++f) {
         const double s = settings.frames == 1 ? 1.0 : static_cast<double>(f) / (settings.frames - 1);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%03d.png", f);
-        writePng(dir / name, renderer.render(scene, poseAlong(path, s), sweptCamera, style));
-        written.push_back(dir / name);
+        write(name, renderer.render(scene, poseAlong(path, s), camera, style));
+    }
+    if (!settings.animation.empty()) {
+        const int n = std::max(2, settings.animationFrames);
+        std::fprintf(stderr, "rendering %d frames of %s...\n", n, settings.animation.c_str());
+        const Image middle = renderer.render(scene, poseAlong(path, 0.5), camera, style);
+        const auto writer = openAnimation(settings.animation, settings.width, settings.height, settings.fps,
+                                          {&start, &middle, &last});
+        const int hold = std::max(1, static_cast<int>(settings.holdSeconds * settings.fps + 0.5));
+        for (int f = 0; f < n; ++f)
+            writer->add(renderer.render(scene, poseAlong(path, static_cast<double>(f) / (n - 1)), camera, style),
+                        f == 0 || f == n - 1 ? hold : 1);
+        writer->finish();
+        written.push_back(settings.animation);
     }
     return written;
 }

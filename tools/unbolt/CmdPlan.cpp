@@ -22,6 +22,7 @@
 #include "tools/render/SceneImages.h"
 #include "sim/PathFile.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
 
@@ -40,7 +41,9 @@ const char* kPlanHelp =
     "                               a run ended by it is reproducible whatever the machine's speed (default: no limit)\n"
     "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
-    "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders)\n"
+    "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders;\n"
+    "                               --animate implies it), with these options of `unbolt render`:\n"
+    "%s"
     "  --replay                     replay the path in the Bullet simulation; verdict in result.json \"replay\"\n"
     "  --out DIR                    output folder (created)\n";
 
@@ -82,13 +85,15 @@ double lengthOf(const std::vector<Pose>& path) {
 int runPlan(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kSceneOptions;
     valued.insert({"planner", "time-limit", "max-checks", "seed", "out"});
+    valued.insert(kImageOptions.begin(), kImageOptions.end());
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
     flags.insert("render");
+    flags.insert(kImageFlags.begin(), kImageFlags.end());
     flags.insert("replay");
     Args args(argv, valued, flags);
     if (args.help()) {
-        std::printf(kPlanHelp, kSceneHelp);
+        std::printf(kPlanHelp, kSceneHelp, kImageHelp);
         return 0;
     }
     const auto outDir = args.get("out");
@@ -98,6 +103,7 @@ int runPlan(const std::vector<std::string>& argv) {
     const long seed = args.integer("seed", 1, 0, 4294967295L);
     const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
     if (!plannerRegistry().find(plannerName)) plannerRegistry().create(plannerName, {});  // throws, naming the known
+    render::ImageSettings images = imageSettings(args);  // before planning: --animate's format, ffmpeg
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 
     const LoadedScene loaded = loadScene(args);
@@ -208,8 +214,9 @@ int runPlan(const std::vector<std::string>& argv) {
                     result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
     if (replay) std::printf("%s", replaySummary(*replay, loaded.scene->units).c_str());
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
-    if (args.flag("render"))
-        for (const auto& f : render::renderPathImages(*loaded.scene, solved ? path : std::vector<Pose>{}, *outDir, {}))
+    if (!solved || path.size() < 2) images.animation.clear();  // nothing moves: no animation
+    if (args.flag("render") || args.has("animate"))
+        for (const auto& f : render::renderPathImages(*loaded.scene, solved ? path : std::vector<Pose>{}, *outDir, images))
             std::printf("wrote        %s\n", f.c_str());
     return solved ? 0 : 1;
 }

@@ -1,4 +1,5 @@
-// unbolt render: headless OSMesa renders of the start and end states (and frames along a path), PNG.
+// unbolt render: headless OSMesa renders of the start and end states (and frames along a path), PNG, and
+// the extraction as an animated GIF or MP4.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "tools/render/SceneImages.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/SceneSource.h"
 
 namespace unbolt::cli {
@@ -21,17 +23,15 @@ const char* kRenderHelp =
     "usage: unbolt render (--scenario NAME | --assembly DIR) [--path FILE] --out DIR [options]\n\n"
     "Renders the assembly headlessly (OSMesa: no display, no GPU) to DIR/start.png and, when a path moves\n"
     "the part, DIR/end.png (its last pose): moving part orange, fixed parts translucent blue/green/...,\n"
-    "seen across the extraction direction. A built-in scenario without --path uses its reference path.\n\n"
-    "  --scenario NAME      a built-in scenario (see `unbolt scenarios`)\n"
-    "  --clearance MM       its clearance (default: the scenario's)\n"
-    "  --assembly DIR       an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
-    "  --hacd-concavity F   HACD concavity for non-convex meshes (0.002)\n"
-    "  --path FILE          path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`\n"
-    "  --frames K           also K frames along the path: DIR/frame_000.png ... (default 0)\n"
-    "  --width W            image width in pixels (default 1024)\n"
-    "  --height H           image height in pixels (default 768)\n"
-    "  --cutaway            section view: cut the fixed parts open along the passage instead of translucency\n"
-    "  --out DIR            output folder (created)\n";
+    "seen across the extraction direction. A built-in scenario without --path uses its reference path.\n"
+    "One fixed camera frames the parts over the whole path, so every image shows the fixed parts alike.\n\n"
+    "  --scenario NAME              a built-in scenario (see `unbolt scenarios`)\n"
+    "  --clearance MM               its clearance (default: the scenario's)\n"
+    "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
+    "  --hacd-concavity F           HACD concavity for non-convex meshes (0.002)\n"
+    "  --path FILE                  path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`\n"
+    "%s"
+    "  --out DIR                    output folder (created)\n";
 
 std::vector<Pose> readPathCsv(const std::string& file, std::istream& in) {
     std::vector<Pose> path;
@@ -98,19 +98,16 @@ std::vector<Pose> readPath(const std::string& file) {
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv) {
-    Args args(argv, {"scenario", "assembly", "clearance", "hacd-concavity", "path", "frames", "width", "height", "out"},
-              {"cutaway"});
+    std::set<std::string> valued = kImageOptions;
+    valued.insert({"scenario", "assembly", "clearance", "hacd-concavity", "path", "out"});
+    Args args(argv, valued, kImageFlags);
     if (args.help()) {
-        std::printf("%s", kRenderHelp);
+        std::printf(kRenderHelp, kImageHelp);
         return 0;
     }
     const auto outDir = args.get("out");
     if (!outDir) throw InputError("--out", "missing", "name the folder for the PNG files");
-    render::ImageSettings settings;
-    settings.width = static_cast<int>(args.integer("width", 1024, 16, 4096));
-    settings.height = static_cast<int>(args.integer("height", 768, 16, 4096));
-    settings.frames = static_cast<int>(args.integer("frames", 0, 0, 10000));
-    settings.cutaway = args.flag("cutaway");
+    const render::ImageSettings settings = imageSettings(args);
     std::vector<Pose> path;
     if (const auto file = args.get("path")) path = readPath(*file);
 

@@ -1,0 +1,34 @@
+#include "tools/unbolt/ImageOptions.h"
+
+#include "tools/render/Animation.h"
+
+namespace unbolt::cli {
+
+const std::set<std::string> kImageOptions = {"width", "height", "frames", "animate", "animate-frames", "fps"};
+const std::set<std::string> kImageFlags = {"cutaway"};
+const char* kImageHelp =
+    "  --width W                    image width in pixels (default 1024)\n"
+    "  --height H                   image height in pixels (default 768)\n"
+    "  --cutaway                    section view: cut the fixed parts open along the passage instead of translucency\n"
+    "  --frames K                   also K frames along the path: DIR/frame_000.png ... (default 0)\n"
+    "  --animate FILE               also the extraction as an animation: FILE.gif (256 colours) or FILE.mp4 (H.264,\n"
+    "                               needs the ffmpeg binary: apt-get install ffmpeg); first and last frame held 0.5 s\n"
+    "  --animate-frames N           frames of the animation, evenly spaced along the path (default 60, at least 2)\n"
+    "  --fps F                      frames per second of the animation (default 20; a GIF rounds to 1/100 s steps)\n";
+
+render::ImageSettings imageSettings(const Args& args) {
+    render::ImageSettings settings;
+    settings.width = static_cast<int>(args.integer("width", 1024, 16, 4096));
+    settings.height = static_cast<int>(args.integer("height", 768, 16, 4096));
+    settings.frames = static_cast<int>(args.integer("frames", 0, 0, 10000));
+    settings.cutaway = args.flag("cutaway");
+    if (const auto file = args.get("animate")) {
+        settings.animation = *file;
+        render::checkAnimationFile(settings.animation);
+    }
+    settings.animationFrames = static_cast<int>(args.integer("animate-frames", 60, 2, 100000));
+    settings.fps = args.number("fps", 20.0, 0.1, 100.0);
+    return settings;
+}
+
+}  // namespace unbolt::cli

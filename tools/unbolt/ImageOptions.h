@@ -1,0 +1,21 @@
+#pragma once
+// The image and animation options that `unbolt render` and `unbolt plan --render` share.
+#include <set>
+#include <string>
+
+#include "tools/render/SceneImages.h"
+#include "tools/unbolt/Args.h"
+
+namespace unbolt::cli {
+
+/// --width, --height, --frames, --animate, --animate-frames, --fps (valued) and --cutaway (flag).
+extern const std::set<std::string> kImageOptions;
+extern const std::set<std::string> kImageFlags;
+/// Their --help lines.
+extern const char* kImageHelp;
+
+/// Parses them (InputError naming the option). --animate's format, and ffmpeg for .mp4, are checked here,
+/// so call it before any long work.
+render::ImageSettings imageSettings(const Args& args);
+
+}  // namespace unbolt::cli
