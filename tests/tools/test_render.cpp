@@ -158,6 +158,26 @@ TEST(Render, AnimateMp4PipesRawFramesToFfmpeg) {
     fs::remove_all(out);
 }
 
+TEST(Render, AnimateMp4WhenFfmpegFailsExitsTwoAndLeavesNoFile) {
+    const fs::path out = tempDir("render-mp4-fail");
+    const fs::path bin = out / "bin";
+    fs::create_directories(bin);
+    {
+        std::ofstream sh(bin / "ffmpeg");
+        sh << "#!/bin/sh\necho 'stand-in ffmpeg: refusing' >&2\nexit 3\n";
+    }
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    const CliRun r = runShell("PATH=" + bin.string() + ":/usr/bin:/bin " + unboltBinary() +
+                              " render --scenario t-bolt --width 120 --height 90 --animate " + (out / "a.mp4").string() +
+                              " --animate-frames 12 --out " + out.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("exit status 3"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out / "a.mp4"));
+    EXPECT_FALSE(fs::exists(out / "a.mp4.tmp"));
+    fs::remove_all(out);
+}
+
 TEST(Render, AnimateMp4WithTheRealFfmpeg) {
     if (!unbolt::render::findOnPath("ffmpeg") || !unbolt::render::findOnPath("ffprobe"))
         GTEST_SKIP() << "ffmpeg is not installed (tools/install-deps.sh installs it)";
@@ -288,5 +308,15 @@ TEST(Render, BadArgumentsExitTwoNamingTheArgument) {
                                (dir / "o").string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("bad.csv:3"), std::string::npos) << r.output;
+    // An animation of a path that does not move the part.
+    {
+        std::ofstream csv(dir / "still.csv");
+        csv << "x,y,z\n0,0,0\n";
+    }
+    const CliRun still = runUnbolt("render --scenario socket --path " + (dir / "still.csv").string() + " --animate " +
+                                   (dir / "a.gif").string() + " --out " + (dir / "o").string());
+    EXPECT_EQ(still.code, 2) << still.output;
+    EXPECT_NE(still.output.find("--animate"), std::string::npos) << still.output;
+    EXPECT_NE(still.output.find("no path moves the part"), std::string::npos) << still.output;
     fs::remove_all(dir);
 }
