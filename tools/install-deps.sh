@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package unbolt needs to build, test, benchmark and plot (and Slurm, for
 # `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own).
-# ffmpeg (89 packages, 156 MB installed) is only run by `--animate FILE.mp4`; it is here so that CI tests
-# the MP4 path too. Without it unbolt builds and writes GIFs (libgif-dev); MP4 then exits 2 saying so.
+# ffmpeg is only run by `--animate FILE.mp4` (on top of the rest it adds 89 packages, 156 MB); it is here so
+# that CI tests the MP4 path too. Without it unbolt builds and writes GIFs (libgif-dev); MP4 exits 2 saying so.
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
