@@ -84,6 +84,20 @@ unbolt::render::Image rawFrame(const std::string& raw, int width, int height, st
     return img;
 }
 
+// Runs `unbolt render --scenario t-bolt --width 120 --height 90 ARGS` with a stand-in `ffmpeg` (a shell
+// script of `body`) first on the PATH.
+CliRun renderWithStandInFfmpeg(const fs::path& dir, const std::string& body, const std::string& args) {
+    const fs::path bin = dir / "bin";
+    fs::create_directories(bin);
+    {
+        std::ofstream sh(bin / "ffmpeg");
+        sh << "#!/bin/sh\n" << body;
+    }
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    return runShell("PATH=" + bin.string() + ":/usr/bin:/bin " + unboltBinary() +
+                    " render --scenario t-bolt --width 120 --height 90 " + args);
+}
+
 }  // namespace
 
 TEST(Render, StartAndEndShareOneFixedCamera) {
@@ -131,17 +145,11 @@ TEST(Render, AnimateWritesAGifStartingAtTheStartWithAStillCamera) {
 TEST(Render, AnimateMp4PipesRawFramesToFfmpeg) {
     // A stand-in ffmpeg on the PATH records its arguments and the raw RGB frames it is sent.
     const fs::path out = tempDir("render-mp4-pipe");
-    const fs::path bin = out / "bin";
-    fs::create_directories(bin);
-    {
-        std::ofstream sh(bin / "ffmpeg");
-        sh << "#!/bin/sh\nfor a; do last=$a; done\necho \"$@\" > " << (out / "args.txt").string() << "\ncat > "
-           << (out / "frames.raw").string() << "\necho mp4 > \"$last\"\n";
-    }
-    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
-    const CliRun r = runShell("PATH=" + bin.string() + ":/usr/bin:/bin " + unboltBinary() +
-                              " render --scenario t-bolt --width 120 --height 90 --animate " + (out / "a.mp4").string() +
-                              " --animate-frames 12 --fps 10 --out " + out.string());
+    const CliRun r = renderWithStandInFfmpeg(
+        out,
+        "for a; do last=$a; done\necho \"$@\" > " + (out / "args.txt").string() + "\ncat > " +
+            (out / "frames.raw").string() + "\necho mp4 > \"$last\"\n",
+        "--animate " + (out / "a.mp4").string() + " --animate-frames 12 --fps 10 --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(fs::exists(out / "a.mp4"));
     EXPECT_NE(readText(out / "args.txt").find("-pix_fmt rgb24 -s 120x90 -framerate 10"), std::string::npos)
@@ -160,16 +168,9 @@ TEST(Render, AnimateMp4PipesRawFramesToFfmpeg) {
 
 TEST(Render, AnimateMp4WhenFfmpegFailsExitsTwoAndLeavesNoFile) {
     const fs::path out = tempDir("render-mp4-fail");
-    const fs::path bin = out / "bin";
-    fs::create_directories(bin);
-    {
-        std::ofstream sh(bin / "ffmpeg");
-        sh << "#!/bin/sh\necho 'stand-in ffmpeg: refusing' >&2\nexit 3\n";
-    }
-    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
-    const CliRun r = runShell("PATH=" + bin.string() + ":/usr/bin:/bin " + unboltBinary() +
-                              " render --scenario t-bolt --width 120 --height 90 --animate " + (out / "a.mp4").string() +
-                              " --animate-frames 12 --out " + out.string());
+    const CliRun r = renderWithStandInFfmpeg(out, "echo 'stand-in ffmpeg: refusing' >&2\nexit 3\n",
+                                             "--animate " + (out / "a.mp4").string() + " --animate-frames 12 --out " +
+                                                 out.string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("exit status 3"), std::string::npos) << r.output;
