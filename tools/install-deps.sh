@@ -2,6 +2,8 @@
 # Installs every Debian package unbolt needs to build, test, benchmark and plot (and Slurm, for
 # `unbolt bench --slurm` and its test, which configures and starts a single-node Slurm of its own). The plots and the
 # Python package (python/, pybind11) use Debian's /usr/bin/python3 with these python3-* packages.
+# ffmpeg is only run by `--animate FILE.mp4` (on top of the rest it adds 89 packages, 156 MB); it is here so
+# that CI tests the MP4 path too. Without it unbolt builds and writes GIFs (libgif-dev); MP4 exits 2 saying so.
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
@@ -21,12 +23,13 @@ packages=(
     libosmesa6-dev
     libspdlog-dev libfmt-dev
     nlohmann-json3-dev
-    libpng-dev
+    libpng-dev libgif-dev
     libgtest-dev libgmock-dev googletest
     libbenchmark-dev
     clang libclang-rt-14-dev
     python3 python3-matplotlib
     python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+    ffmpeg
     sqlite3
     slurmctld slurmd slurm-client munge
 )
