@@ -12,6 +12,7 @@ add_library(unbolt_assets
     t_bolt.cpp
     ring_bolt.cpp
     cross_pin.cpp
+    bent_passages.cpp
     Environments2D.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)

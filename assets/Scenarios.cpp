@@ -58,6 +58,18 @@ const std::vector<ScenarioInfo>& builtinScenarios() {
         {"cross-pin", "pin 5 x 40 through the cross-bore (5 + 2c) of a 20/14 tube with a fused inner rod: 20 mm of "
                       "cross-bore, open both ways",
          0.05, 0.5, detail::makeCrossPin},
+        {"slide-lift", "slider (head 10 x 10 x 6, stem 4 x 4) in a closed channel under an 8 mm lip: slide 30 mm to "
+                       "the shaft, then lift 15 mm out (an L passage, c on every wall)",
+         0.1, 1.0, detail::makeSlideLift},
+        {"dog-leg", "stud (head 10 x 8 x 8, stem 4 x 4 out of a front slot) through a dog-leg channel: 50 mm along x, "
+                    "a 16 mm jog, 26 mm out through the end face",
+         0.1, 1.0, detail::makeDogLeg},
+        {"snap-fit", "latch (head 12 x 10 x 6) held under a catch: press 3 mm in, slide 30 mm, lift 18 mm out "
+                     "(the undercut forbids sliding before pressing)",
+         0.1, 1.0, detail::makeSnapFit},
+        {"s-bore", "shoe (10 x 8 x 6, stem 4 x 4 out of a front slot) through an S-shaped guide of five straight legs: "
+                   "40 along x, 14 up, 40 back, 14 up, 61 out (169 mm of bore)",
+         0.1, 1.0, detail::makeSBore},
     };
     return list;
 }

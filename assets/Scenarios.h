@@ -1,5 +1,6 @@
 #pragma once
-// The eight built-in disassembly scenarios (all in mm, translation-only extractable), by name.
+// The built-in disassembly scenarios (all in mm, translation-only extractable), by name: eight straight
+// pulls and four whose passage bends (no straight translation extracts the part).
 //
 // Every part is a union of exact convex pieces. Each generator takes the scenario's clearance (the
 // radial gap of its narrowest passage) and returns the scene in assembled pose with a reference
@@ -34,7 +35,8 @@ struct ScenarioInfo {
     std::function<Scenario(double clearance)> make;
 };
 
-/// socket, eye-bolt, u-bolt, motor-flange, gear-reducer, t-bolt, ring-bolt, cross-pin.
+/// socket, eye-bolt, u-bolt, motor-flange, gear-reducer, t-bolt, ring-bolt, cross-pin (straight pulls);
+/// slide-lift, dog-leg, snap-fit, s-bore (bending passages, assets/bent_passages.cpp).
 const std::vector<ScenarioInfo>& builtinScenarios();
 
 /// Finds a scenario by name; unset clearance = its default. Throws InputError for an unknown name

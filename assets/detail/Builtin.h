@@ -16,6 +16,10 @@ Scenario makeGearReducer(double clearance);
 Scenario makeTBolt(double clearance);
 Scenario makeRingBolt(double clearance);
 Scenario makeCrossPin(double clearance);
+Scenario makeSlideLift(double clearance);
+Scenario makeDogLeg(double clearance);
+Scenario makeSnapFit(double clearance);
+Scenario makeSBore(double clearance);
 
 /// Scene named `name` from built parts (parts[0] moves), tolerance clearance / 10.
 std::shared_ptr<Scene> makeScene(const std::string& name, std::vector<Part> parts, double clearance);

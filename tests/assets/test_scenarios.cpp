@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -8,6 +9,7 @@
 
 #include "assets/Scenarios.h"
 #include "core/CollisionChecker.h"
+#include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 #include "core/Mesh.h"
 #include "core/Problem.h"
@@ -55,6 +57,19 @@ std::optional<Eigen::Vector3d> firstCollision(const CollisionChecker& checker, c
     return std::nullopt;
 }
 
+/// Halfway through the narrow passage: the point at arc length passageLength / 2 along the reference
+/// path, and the direction of the segment it lies on.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> passageMiddle(const Scenario& s) {
+    double left = 0.5 * s.passageLength;
+    const auto& path = s.referencePath;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Eigen::Vector3d d = path[i + 1] - path[i];
+        if (left <= d.norm() || i + 2 == path.size()) return {path[i] + d.normalized() * left, d.normalized()};
+        left -= d.norm();
+    }
+    return {path.front(), Eigen::Vector3d::UnitX()};
+}
+
 std::vector<std::string> names() {
     std::vector<std::string> out;
     for (const auto& info : builtinScenarios()) out.push_back(info.name);
@@ -65,9 +80,10 @@ class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST(Scenarios, RegistryHasTheEightScenarios) {
-    const std::vector<std::string> expected = {"socket",       "eye-bolt", "u-bolt",    "motor-flange",
-                                               "gear-reducer", "t-bolt",   "ring-bolt", "cross-pin"};
+TEST(Scenarios, RegistryHasTheStraightAndTheBendingScenarios) {
+    const std::vector<std::string> expected = {"socket",     "eye-bolt",  "u-bolt",   "motor-flange",
+                                               "gear-reducer", "t-bolt",  "ring-bolt", "cross-pin",
+                                               "slide-lift",  "dog-leg",  "snap-fit", "s-bore"};
     EXPECT_EQ(names(), expected);
     for (const auto& info : builtinScenarios()) {
         EXPECT_GT(info.defaultClearance, 0.0);
@@ -177,11 +193,10 @@ TEST_P(BuiltinScenario, NarrowestGapAtTheStartIsTheStatedClearance) {
 
 TEST_P(BuiltinScenario, HalfTheClearanceSidewaysIsStillFree) {
     const Fixture& f = fixture(GetParam());
-    const auto& path = f.scenario.referencePath;
-    const Eigen::Vector3d d = (path[1] - path[0]).normalized();
+    const auto [middle, d] = passageMiddle(f.scenario);
     const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);
     for (const Eigen::Vector3d& side : {u, Eigen::Vector3d(-u), v, Eigen::Vector3d(-v), Eigen::Vector3d((u + v).normalized())}) {
-        const Eigen::Vector3d mid = d * (0.5 * f.scenario.passageLength) + 0.5 * f.scenario.clearance * side;
+        const Eigen::Vector3d mid = middle + 0.5 * f.scenario.clearance * side;
         EXPECT_TRUE(f.problem.checker->isValid(at(mid))) << "shift " << side.transpose();
     }
 }
@@ -208,12 +223,12 @@ TEST_P(BuiltinScenario, ExtremeClearancesKeepTheGeometrySound) {
 TEST_P(BuiltinScenario, ShiftedSidewaysByTwiceTheClearanceCollides) {
     const Fixture& f = fixture(GetParam());
     const auto& path = f.scenario.referencePath;
-    const Eigen::Vector3d d = (path[1] - path[0]).normalized();
+    const auto [middle, d] = passageMiddle(f.scenario);
     const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);
     const double c = f.scenario.clearance;
     for (const Eigen::Vector3d& side : {u, Eigen::Vector3d(-u), v, Eigen::Vector3d(-v)}) {
         // Halfway through the narrow passage, shifted sideways: in collision.
-        const Eigen::Vector3d mid = d * (0.5 * f.scenario.passageLength) + 2.0 * c * side;
+        const Eigen::Vector3d mid = middle + 2.0 * c * side;
         EXPECT_FALSE(f.problem.checker->isValid(at(mid))) << "shift " << side.transpose();
         // And the whole shifted path is not collision-free.
         std::vector<Eigen::Vector3d> shifted;
@@ -350,4 +365,113 @@ TEST(ScenarioSemantics, EyeAndRingStopTheBoltGoingDown) {
         CollisionChecker checker(s.scene, *s.scene->penetrationTolerance);
         EXPECT_FALSE(checker.isValid(at(Eigen::Vector3d(0, 0, -2 * s.clearance)))) << name;
     }
+}
+
+// ---- the bending scenarios: no straight translation extracts the part ------------------------
+
+namespace {
+
+const std::vector<std::string> kBending = {"slide-lift", "dog-leg", "snap-fit", "s-bore"};
+
+/// Whether the straight translation from the start along `dir` reaches the disassembled goal with every
+/// pose on the way (checked every `step`) collision-free, within `maxDistance`.
+bool straightProbeExtracts(const ExtractionProblem& p, const Eigen::Vector3d& dir, double maxDistance, double step) {
+    const auto goal = std::dynamic_pointer_cast<DisassembledGoal>(p.pdef->getGoal());
+    if (!goal) throw std::logic_error("goal is not a DisassembledGoal");
+    for (double t = step; t <= maxDistance; t += step) {
+        const Pose pose = at(dir * t);
+        if (!p.checker->isValid(pose)) return false;
+        if (goal->isDisassembled(pose)) return true;
+    }
+    return false;
+}
+
+/// The probe directions: 500 on a Fibonacci sphere (turned by a seeded random rotation) and, as
+/// MateVec-TRRT's mating vectors, both signs of every face normal of every part.
+std::vector<Eigen::Vector3d> probeDirections(const Scene& scene, unsigned seed) {
+    std::vector<Eigen::Vector3d> dirs;
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> gauss;
+    const Eigen::Quaterniond turn = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const int n = 500;
+    const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));  // the golden angle
+    for (int i = 0; i < n; ++i) {
+        const double z = 1.0 - (i + 0.5) * 2.0 / n, r = std::sqrt(1.0 - z * z);
+        dirs.push_back(turn * Eigen::Vector3d(r * std::cos(golden * i), r * std::sin(golden * i), z));
+    }
+    for (const auto& part : scene.parts)
+        for (const auto& tri : part.mesh.triangles) {
+            const auto& v = part.mesh.vertices;
+            const Eigen::Vector3d nrm = (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]);
+            if (nrm.norm() < 1e-12) continue;
+            for (const Eigen::Vector3d& d : {Eigen::Vector3d(nrm.normalized()), Eigen::Vector3d(-nrm.normalized())})
+                if (std::none_of(dirs.begin(), dirs.end(), [&](const Eigen::Vector3d& e) { return (e - d).norm() < 1e-9; }))
+                    dirs.push_back(d);
+        }
+    return dirs;
+}
+
+class BendingScenario : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST(BendingScenarios, AreRegistered) {
+    const auto all = names();
+    for (const auto& n : kBending) EXPECT_NE(std::find(all.begin(), all.end(), n), all.end()) << n;
+}
+
+TEST_P(BendingScenario, NoStraightProbeExtractsThePart) {
+    const Fixture& f = fixture(GetParam());
+    const Scene& scene = *f.scenario.scene;
+    const auto dirs = probeDirections(scene, 20261215u);
+    ASSERT_GE(dirs.size(), 506u);  // the sphere plus at least the six box normals
+    const double reach = 2.0 * scene.scale();
+    for (const auto& d : dirs)
+        ASSERT_FALSE(straightProbeExtracts(f.problem, d, reach, 0.25 * f.scenario.clearance))
+            << "a straight translation along " << d.transpose() << " extracts the part";
+    // The reference path's first leg is free, and it ends against a wall before the part is out.
+    const Eigen::Vector3d leg = f.scenario.referencePath[1] - f.scenario.referencePath[0];
+    EXPECT_FALSE(firstCollision(*f.problem.checker, f.scenario.referencePath, 0.25 * f.scenario.clearance).has_value());
+    EXPECT_TRUE(firstCollision(*f.problem.checker, {Eigen::Vector3d::Zero(), leg.normalized() * reach}, 0.05).has_value());
+}
+
+TEST(BendingScenarios, TheProbeExtractsFromAStraightPull) {
+    // Control: on straight pulls the same probe along the reference direction succeeds.
+    for (const char* name : {"t-bolt", "socket", "cross-pin"}) {
+        const Fixture& f = fixture(name);
+        const Eigen::Vector3d d = (f.scenario.referencePath[1] - f.scenario.referencePath[0]).normalized();
+        EXPECT_TRUE(straightProbeExtracts(f.problem, d, 2.0 * f.scenario.scene->scale(), 0.25 * f.scenario.clearance))
+            << name;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bending, BendingScenario, ::testing::ValuesIn(kBending),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = info.param;
+                             for (auto& ch : n)
+                                 if (ch == '-') ch = '_';
+                             return n;
+                         });
+
+TEST(ScenarioSemantics, SnapFitSlidesOnlyWhenPressedIn) {
+    const Scenario s = makeScenario("snap-fit");
+    ExtractionProblem p = makeProblem(s.scene);
+    // Sliding at the assembled height, or pressed only 2 mm, jams the head under the catch.
+    EXPECT_TRUE(firstCollision(*p.checker, {Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 0, 0)}, 0.05).has_value());
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(3, 0, -2))));
+    // Pressed the full 3 mm it slides; pulling straight out is blocked by the catch.
+    EXPECT_TRUE(p.checker->isValid(at(Eigen::Vector3d(3, 0, -3))));
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(0, 0, 0.3))));
+}
+
+TEST(ScenarioSemantics, DogLegAndSBoreTurnBackOnlyThroughTheirBends) {
+    // s-bore: the second leg runs back above the first one; the wall between is solid.
+    const Scenario s = makeScenario("s-bore");
+    ExtractionProblem p = makeProblem(s.scene);
+    EXPECT_TRUE(p.checker->isValid(at(Eigen::Vector3d(20, 0, 14))));
+    EXPECT_FALSE(p.checker->isValid(at(Eigen::Vector3d(20, 0, 7))));
+    const Scenario d = makeScenario("dog-leg");
+    ExtractionProblem q = makeProblem(d.scene);
+    EXPECT_TRUE(q.checker->isValid(at(Eigen::Vector3d(60, 0, 16))));
+    EXPECT_FALSE(q.checker->isValid(at(Eigen::Vector3d(60, 0, 0))));
 }
