@@ -9,6 +9,12 @@ unbolt_add_test(test_bench
     LIBS unbolt::core)
 add_dependencies(test_bench unbolt)
 
+# bench --clearances (sweeps) and bench --assemblies DIR (a folder of assemblies), end to end.
+unbolt_add_test(test_bench_sweep
+    SOURCES test_bench_sweep.cpp
+    LIBS unbolt::core)
+add_dependencies(test_bench_sweep unbolt)
+
 # render / plan --render end to end; reads the PNGs back with the renderer's libpng reader.
 unbolt_add_test(test_render
     SOURCES test_render.cpp

@@ -16,6 +16,8 @@
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
+#include "core/AssemblyFolder.h"
+#include "core/MeshIO.h"
 #include "core/Problem.h"
 
 namespace unbolt::cli::bench {
@@ -46,8 +48,13 @@ const std::vector<std::string>& extraStatuses() {
 
 }  // namespace
 
+std::string cellName(const std::string& scenario, double clearance) {
+    return clearance > 0.0 ? scenario + "@" + num(clearance) : scenario;
+}
+
 std::uint32_t runSeed(const RunKey& key) {
-    const std::string s = key.scenario + "\n" + key.planner + "\n" + std::to_string(key.run);
+    const std::string s = key.scenario + "\n" + (key.clearance > 0.0 ? "c=" + num(key.clearance) + "\n" : "") +
+                          key.planner + "\n" + std::to_string(key.run);
     std::uint32_t h = 2166136261u;  // FNV-1a
     for (unsigned char c : s) {
         h ^= c;
@@ -57,7 +64,74 @@ std::uint32_t runSeed(const RunKey& key) {
     return h == 0 ? 1u : h;  // OMPL ignores seed 0
 }
 
-std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+std::vector<BenchScenario> selectScenarios(const std::vector<std::string>& builtins, const std::vector<double>& clearances,
+                                           const std::filesystem::path& assemblies, std::vector<std::string>* notes) {
+    namespace fs = std::filesystem;
+    std::vector<BenchScenario> out;
+    for (const auto& name : builtins) {
+        if (clearances.empty()) {
+            out.push_back({name, 0.0, {}});
+            continue;
+        }
+        double maxClearance = 0.0;
+        for (const auto& info : assets::builtinScenarios())
+            if (info.name == name) maxClearance = info.maxClearance;
+        std::string skipped;
+        for (double c : clearances) {
+            if (c > maxClearance)
+                skipped += (skipped.empty() ? "" : ", ") + num(c);
+            else
+                out.push_back({name, c, {}});
+        }
+        if (!skipped.empty() && notes)
+            notes->push_back(name + ": clearance " + skipped + " mm skipped (above its maximum of " + num(maxClearance) +
+                             " mm)");
+    }
+    if (assemblies.empty()) return out;
+    std::error_code ec;
+    if (!fs::is_directory(assemblies, ec))
+        throw InputError("--assemblies " + assemblies.string(), "is not a folder",
+                         "give a folder whose subfolders are assembly folders (0.obj, 1.obj, ...)");
+    std::vector<std::string> names;
+    std::size_t ignored = 0;
+    for (const auto& entry : fs::directory_iterator(assemblies, ec)) {
+        if (!entry.is_directory()) continue;
+        bool meshes = false;
+        for (const auto& f : fs::directory_iterator(entry.path(), ec)) {
+            const std::string stem = f.path().stem().string();
+            meshes = meshes || (f.is_regular_file() && !stem.empty() &&
+                                stem.find_first_not_of("0123456789") == std::string::npos &&
+                                isMeshFileExtension(f.path().extension().string()));
+        }
+        const std::string name = entry.path().filename().string();
+        if (!meshes || name.empty() || name[0] == '.') {
+            ++ignored;
+            continue;
+        }
+        if (name.find_first_of(",\n\"") != std::string::npos)
+            throw InputError("--assemblies " + entry.path().string(), "the folder name holds a comma or quote, which "
+                             "runs.csv cannot carry", "rename the folder");
+        if (std::find(builtins.begin(), builtins.end(), name) != builtins.end())
+            throw InputError("--assemblies " + entry.path().string(),
+                             "has the name of a built-in scenario of this bench (the runs would mix)",
+                             "rename the folder, or drop " + name + " from --scenarios");
+        names.push_back(name);
+    }
+    if (ec) throw InputError("--assemblies " + assemblies.string(), "cannot be read: " + ec.message());
+    if (names.empty())
+        throw InputError("--assemblies " + assemblies.string(), "holds no assembly folder",
+                         "each subfolder needs its parts as 0.obj, 1.obj, ... (see `unbolt export`)");
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) out.push_back({n, 0.0, fs::absolute(assemblies / n).lexically_normal()});
+    if (notes && !clearances.empty())
+        notes->push_back("assemblies run as they are: --clearances applies to built-in scenarios only");
+    if (notes && ignored)
+        notes->push_back(std::to_string(ignored) + " subfolder" + (ignored > 1 ? "s" : "") + " of " +
+                         assemblies.string() + " without numbered mesh files ignored");
+    return out;
+}
+
+std::vector<RunKey> runList(const std::vector<BenchScenario>& scenarios, const std::vector<std::string>& planners,
                             int runs, int shardIndex, int shardCount) {
     std::vector<RunKey> out;
     std::size_t index = 0;
@@ -65,10 +139,17 @@ std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std
         for (const auto& s : scenarios)
             for (const auto& p : planners) {
                 if (static_cast<int>(index % static_cast<std::size_t>(shardCount)) == shardIndex - 1)
-                    out.push_back({s, p, r});
+                    out.push_back({s.name, p, r, s.clearance});
                 ++index;
             }
     return out;
+}
+
+std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                            int runs, int shardIndex, int shardCount) {
+    std::vector<BenchScenario> cells;
+    for (const auto& s : scenarios) cells.push_back({s, 0.0, {}});
+    return runList(cells, planners, runs, shardIndex, shardCount);
 }
 
 double runWallBound(double timeLimit) { return 1.5 * timeLimit + 60.0; }
@@ -91,7 +172,7 @@ std::string nowIso() {
 
 const char* kRunsCsvHeader =
     "scenario,planner,run,seed,solved,status,time_s,iterations,collision_checks,path_length,path_valid,exit_code,"
-    "max_rss_kb,wall_s,end";
+    "max_rss_kb,wall_s,clearance,end";
 
 std::string toCsvLine(const RunRow& r) {
     std::string status = r.status;
@@ -101,18 +182,22 @@ std::string toCsvLine(const RunRow& r) {
     o << r.key.scenario << "," << r.key.planner << "," << r.key.run << "," << r.seed << "," << (r.solved ? 1 : 0)
       << "," << status << "," << num(r.timeS) << "," << r.iterations << "," << r.collisionChecks << ","
       << num(r.pathLength) << "," << (r.pathValid ? 1 : 0) << "," << r.exitCode << "," << r.maxRssKb << ","
-      << num(r.wallS) << ",end";
+      << num(r.wallS) << "," << (r.key.clearance > 0.0 ? num(r.key.clearance) : std::string()) << ",end";
     return o.str();
 }
 
 std::optional<RunRow> parseCsvLine(const std::string& line) {
     // The trailing "end" field marks a line written in full (a kill can cut the last line short).
-    const auto f = split(line, ',');
-    if (f.size() != 15 || f[0] == "scenario" || f[14] != "end") return std::nullopt;
+    // Lines of benches from before the clearance column have 15 fields: no clearance.
+    auto f = split(line, ',');
+    if (f.size() == 15) f.insert(f.begin() + 14, std::string());
+    if (f.size() != 16 || f[0] == "scenario" || f[15] != "end") return std::nullopt;
     try {
         RunRow r;
         std::size_t pos = 0;
         r.key.scenario = f[0];
+        r.key.clearance = f[14].empty() ? 0.0 : std::stod(f[14]);
+        if (!(r.key.clearance >= 0.0) || !std::isfinite(r.key.clearance)) return std::nullopt;
         r.key.planner = f[1];
         r.key.run = std::stoi(f[2], &pos);
         r.seed = static_cast<std::uint32_t>(std::stoul(f[3]));
@@ -196,14 +281,40 @@ void writeSettings(const std::filesystem::path& file, const Settings& s) {
     writeFileAtomic(file, j.dump(1) + "\n");
 }
 
-void completeSettings(Settings& settings, const std::vector<std::string>& scenarios,
+namespace {
+const std::string kLoadFailed = "failed to load: ";
+}
+
+std::map<std::string, std::string> loadFailures(const Settings& settings) {
+    std::map<std::string, std::string> out;
+    for (const auto& [cell, setup] : settings.setup)
+        if (setup.rfind(kLoadFailed, 0) == 0) out[cell] = setup.substr(kLoadFailed.size());
+    return out;
+}
+
+void completeSettings(Settings& settings, const std::vector<BenchScenario>& scenarios,
                       const std::vector<std::string>& planners) {
-    for (const auto& name : scenarios) {
-        bool missing = !settings.setup.count(name);
+    for (const auto& s : scenarios) {
+        const std::string name = s.cell();
+        bool missing = !settings.setup.count(name) || settings.setup[name].rfind(kLoadFailed, 0) == 0;
         for (const auto& p : planners) missing = missing || !settings.params[name].count(p);
         if (!missing) continue;
-        const auto scenario = assets::makeScenario(name);
-        const ExtractionProblem problem = makeProblem(scenario.scene);
+        std::shared_ptr<const Scene> scene;
+        try {
+            if (!s.assembly.empty())
+                scene = loadAssembly(s.assembly);
+            else
+                scene = assets::makeScenario(s.name, s.clearance > 0.0 ? std::optional<double>(s.clearance)
+                                                                       : std::nullopt)
+                            .scene;
+        } catch (const std::exception& e) {
+            if (s.assembly.empty()) throw;
+            std::string why = e.what();
+            std::replace(why.begin(), why.end(), '\n', ' ');
+            settings.setup[name] = kLoadFailed + why;
+            continue;
+        }
+        const ExtractionProblem problem = makeProblem(scene);
         settings.setup[name] = describe(problem);
         for (const auto& p : planners) {
             if (settings.params[name].count(p)) continue;
@@ -227,9 +338,9 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
     std::map<std::string, std::vector<std::string>> plannerOrder;
     std::map<std::string, std::map<std::string, std::vector<RunRow>>> grouped;
     for (const auto& r : rows) {
-        auto& order = plannerOrder[r.key.scenario];
+        auto& order = plannerOrder[r.key.cell()];
         if (std::find(order.begin(), order.end(), r.key.planner) == order.end()) order.push_back(r.key.planner);
-        grouped[r.key.scenario][r.key.planner].push_back(r);
+        grouped[r.key.cell()][r.key.planner].push_back(r);
     }
     static const char* kProperties[] = {"approximate solution BOOLEAN", "collision checks INTEGER",
                                         "correct solution BOOLEAN",     "iterations INTEGER",
@@ -298,13 +409,15 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
     std::map<std::string, std::map<std::string, std::vector<const RunRow*>>> g;
     std::vector<std::string> planners;
     for (const auto& r : rows) {
-        g[r.key.scenario][r.key.planner].push_back(&r);
+        g[r.key.cell()][r.key.planner].push_back(&r);
         if (std::find(planners.begin(), planners.end(), r.key.planner) == planners.end())
             planners.push_back(r.key.planner);
     }
+    int width = 14;
+    for (const auto& [s, byPlanner] : g) width = std::max(width, static_cast<int>(s.size()) + 1);
     std::ostringstream o;
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%-14s", "solved/runs");
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%-*s", width, "solved/runs");
     o << buf;
     for (const auto& p : planners) {
         std::snprintf(buf, sizeof buf, " %16s", p.c_str());
@@ -312,7 +425,7 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
     }
     o << "\n";
     for (const auto& [s, byPlanner] : g) {
-        std::snprintf(buf, sizeof buf, "%-14s", s.c_str());
+        std::snprintf(buf, sizeof buf, "%-*s", width, s.c_str());
         o << buf;
         for (const auto& p : planners) {
             auto it = byPlanner.find(p);

@@ -1,6 +1,6 @@
 #pragma once
 // The data of `unbolt bench` and `unbolt bench-merge`: the run list, runs.csv (one durable line per
-// finished run; the resume key is scenario,planner,run), bench.json (the configuration), settings.json
+// finished run; the resume key is scenario,clearance,planner,run), bench.json (the configuration), settings.json
 // (every planner's declared parameters per scenario) and the OMPL benchmark logs regenerated from them.
 //
 // OMPL log format: what ompl::tools::Benchmark::saveResultsToStream writes (OMPL 1.5) and
@@ -15,22 +15,52 @@
 
 namespace unbolt::cli::bench {
 
+/// The name of a scenario at a swept clearance: "t-bolt@0.05", or the scenario's name when clearance is 0.
+std::string cellName(const std::string& scenario, double clearance);
+
 /// One run of the grid.
 struct RunKey {
     std::string scenario, planner;
     int run = 0;
+    /// The --clearances value the run's scenario was built with (mm); 0: none (the built-in scenario's
+    /// default clearance, or an assembly as it is).
+    double clearance = 0.0;
     bool operator<(const RunKey& o) const {
-        return std::tie(scenario, planner, run) < std::tie(o.scenario, o.planner, o.run);
+        return std::tie(scenario, clearance, planner, run) < std::tie(o.scenario, o.clearance, o.planner, o.run);
     }
-    bool operator==(const RunKey& o) const { return scenario == o.scenario && planner == o.planner && run == o.run; }
-    std::string str() const { return scenario + "/" + planner + "/" + std::to_string(run); }
+    bool operator==(const RunKey& o) const {
+        return scenario == o.scenario && clearance == o.clearance && planner == o.planner && run == o.run;
+    }
+    /// Scenario and clearance: the name of its OMPL log, settings, summary row and runs/ folder.
+    std::string cell() const { return cellName(scenario, clearance); }
+    std::string str() const { return cell() + "/" + planner + "/" + std::to_string(run); }
 };
 
-/// The seed of a run: a hash of (scenario, planner, run), the same on every machine, shard and --jobs.
+/// The seed of a run: a hash of (scenario, clearance, planner, run), the same on every machine, shard and
+/// --jobs. Without a clearance it is the hash of (scenario, planner, run) benches had before --clearances.
 std::uint32_t runSeed(const RunKey& key);
+
+/// One scenario of a bench: a built-in scenario (at a clearance, or its default), or an assembly folder.
+struct BenchScenario {
+    std::string name;                ///< built-in scenario name, or the assembly's subfolder name
+    double clearance = 0.0;          ///< mm; 0: the default (always 0 for an assembly)
+    std::filesystem::path assembly;  ///< the assembly folder; empty for a built-in scenario
+    std::string cell() const { return cellName(name, clearance); }
+};
+
+/// The scenarios of a bench: every built-in of `builtins` at every clearance of `clearances` (or at its
+/// default when the list is empty; a clearance above a scenario's maximum is skipped and named in
+/// `notes`), then, when `assemblies` is not empty, every subfolder of it holding a numbered mesh file
+/// (0.obj, 1.stl, ... : the Assemble-Them-All layout), sorted by name. Throws InputError for a missing
+/// folder, one without assembly subfolders, or an assembly named like one of `builtins`.
+std::vector<BenchScenario> selectScenarios(const std::vector<std::string>& builtins, const std::vector<double>& clearances,
+                                           const std::filesystem::path& assemblies, std::vector<std::string>* notes);
 
 /// The full grid, run-major (run 0 of every scenario x planner first, then run 1, ...), so an interrupted
 /// bench has early results in every cell. A shard i of n (1-based) takes the runs whose index % n == i - 1.
+std::vector<RunKey> runList(const std::vector<BenchScenario>& scenarios, const std::vector<std::string>& planners,
+                            int runs, int shardIndex = 1, int shardCount = 1);
+/// The same for built-in scenarios at their default clearance.
 std::vector<RunKey> runList(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
                             int runs, int shardIndex = 1, int shardCount = 1);
 
@@ -82,9 +112,12 @@ struct Settings {
 };
 Settings readSettings(const std::filesystem::path& file);
 void writeSettings(const std::filesystem::path& file, const Settings& settings);
-/// Adds the settings of the scenarios and planners not present yet (builds each problem once).
-void completeSettings(Settings& settings, const std::vector<std::string>& scenarios,
+/// Adds the settings of the scenarios and planners not present yet (builds each problem once), keyed by
+/// cell(). A scenario that fails to load gets the setup "failed to load: <why>" (retried next time).
+void completeSettings(Settings& settings, const std::vector<BenchScenario>& scenarios,
                       const std::vector<std::string>& planners);
+/// The scenarios whose settings say they failed to load: cell -> why.
+std::map<std::string, std::string> loadFailures(const Settings& settings);
 
 /// Experiment-wide facts for the log header.
 struct LogMeta {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tools/unbolt/Args.h"
+#include "tools/unbolt/BenchData.h"
 
 namespace unbolt::cli {
 
@@ -16,6 +17,9 @@ struct BenchGrid {
     int runs = 1;
     double timeLimit = 1.0;
     long maxChecks = 0;  ///< plan --max-checks of every run; 0: none
+    std::vector<double> clearances;       ///< --clearances (empty: none)
+    std::string assemblies;               ///< --assemblies folder, absolute (empty: none)
+    std::vector<bench::BenchScenario> cells;  ///< what scenarios, clearances and assemblies expand to
 };
 
 /// The --help text of the Slurm options.

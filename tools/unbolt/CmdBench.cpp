@@ -40,17 +40,27 @@ using namespace bench;
 namespace {
 
 const char* kBenchHelp =
-    "usage: unbolt bench --scenarios a,b|all --planners x,y|all --runs N --time-limit S --out DIR\n"
+    "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR]\n"
+    "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
     "                    [--partition P] [--sbatch-args=\"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: all x all x 10 x 100 s), each run an `unbolt plan`\n"
-    "child process with a seed derived from (scenario, planner, run), so shards and --jobs give the same runs.\n"
+    "child process with a seed derived from (scenario, clearance, planner, run), so shards and --jobs give the\n"
+    "same runs.\n"
     "Every finished run is appended durably to DIR/runs.csv; running the same command again resumes an\n"
     "interrupted bench without losing or repeating a run. Writes DIR/<scenario>.log, OMPL benchmark logs\n"
     "(`ompl_benchmark_statistics DIR/*.log -d bench.db` gives Planner Arena's database), DIR/bench.json,\n"
-    "DIR/settings.json and each run's plan output in DIR/runs/<scenario>/<planner>/<run>/.\n\n"
+    "DIR/settings.json and each run's plan output in DIR/runs/<scenario>/<planner>/<run>/. A scenario at a\n"
+    "swept clearance is named <scenario>@<clearance> in the logs, the summary and runs/.\n\n"
     "  --scenarios LIST     comma-separated built-in scenarios, or all (`unbolt scenarios` lists them)\n"
+    "  --clearances LIST    comma-separated clearances (mm): every built-in scenario runs at each of them\n"
+    "                       (one above a scenario's maximum is skipped for it); runs.csv's clearance column\n"
+    "                       says which. Without it: each scenario's default, the clearance column empty\n"
+    "  --assemblies DIR     every subfolder of DIR holding an assembly (0.obj moves, 1.obj ... fixed: the\n"
+    "                       Assemble-Them-All layout, e.g. written by `unbolt export`) is a scenario named\n"
+    "                       by the subfolder; with or without --scenarios. One that fails to load is named\n"
+    "                       in the summary (its runs are recorded as failed) and the others go on\n"
     "  --planners LIST      comma-separated planners, or all (`unbolt scenarios --planners`)\n"
     "  --runs N             runs per scenario and planner\n"
     "  --time-limit S       seconds per run (must match when resuming)\n"
@@ -97,6 +107,23 @@ std::vector<std::string> pickList(const Args& args, const std::string& option, c
     return out;
 }
 
+/// --clearances: distinct positive numbers (mm).
+std::vector<double> parseClearances(const std::optional<std::string>& v) {
+    std::vector<double> out;
+    if (!v) return out;
+    for (const auto& item : splitList(*v)) {
+        char* end = nullptr;
+        const double c = std::strtod(item.c_str(), &end);
+        if (end == item.c_str() || *end != '\0' || !(c > 0.0) || !std::isfinite(c))
+            throw InputError("--clearances " + item, "is not a positive number", "e.g. --clearances 0.5,0.1,0.02 (mm)");
+        if (std::find(out.begin(), out.end(), c) != out.end())
+            throw InputError("--clearances " + item, "listed twice");
+        out.push_back(c);
+    }
+    if (out.empty()) throw InputError("--clearances", "empty list", "e.g. --clearances 0.5,0.1,0.02 (mm)");
+    return out;
+}
+
 std::pair<int, int> parseShard(const std::optional<std::string>& v) {
     if (!v) return {1, 1};
     int i = 0, n = 0;
@@ -134,18 +161,29 @@ struct Child {
     bool killedByWatchdog = false;
 };
 
-Child launch(const std::string& exe, const RunKey& key, double timeLimit, long maxChecks, const fs::path& outDir) {
+Child launch(const std::string& exe, const RunKey& key, const BenchScenario& source, double timeLimit, long maxChecks,
+             const fs::path& outDir) {
     Child c;
     c.key = key;
     c.seed = runSeed(key);
-    c.dir = outDir / "runs" / key.scenario / key.planner / std::to_string(key.run);
+    c.dir = outDir / "runs" / key.cell() / key.planner / std::to_string(key.run);
     fs::create_directories(c.dir);
     fs::remove(c.dir / "result.json");
     char limit[64];
     std::snprintf(limit, sizeof limit, "%.17g", timeLimit);
-    std::vector<std::string> argv = {exe,           "plan",  "--scenario", key.scenario, "--planner",
-                                     key.planner,   "--time-limit", limit,  "--seed",     std::to_string(c.seed),
-                                     "--out",       c.dir.string()};
+    std::vector<std::string> argv = {exe, "plan"};
+    if (!source.assembly.empty()) {
+        argv.insert(argv.end(), {"--assembly", source.assembly.string()});
+    } else {
+        argv.insert(argv.end(), {"--scenario", key.scenario});
+        if (key.clearance > 0.0) {
+            char c17[64];
+            std::snprintf(c17, sizeof c17, "%.17g", key.clearance);
+            argv.insert(argv.end(), {"--clearance", c17});
+        }
+    }
+    argv.insert(argv.end(), {"--planner", key.planner, "--time-limit", limit, "--seed", std::to_string(c.seed), "--out",
+                             c.dir.string()});
     if (maxChecks > 0) argv.insert(argv.end(), {"--max-checks", std::to_string(maxChecks)});
     const std::string log = (c.dir / "plan.log").string();
     std::vector<char*> cargv;
@@ -224,7 +262,8 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "planners", "runs", "time-limit", "max-checks", "out", "jobs", "shard"};
+    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
+                                    "max-checks", "out", "jobs", "shard"};
     valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
     Args args(argv, valued, slurmFlagOptions());
     if (args.help()) {
@@ -233,7 +272,19 @@ int runBench(const std::vector<std::string>& argv) {
     }
     std::vector<std::string> scenarioNames;
     for (const auto& s : assets::builtinScenarios()) scenarioNames.push_back(s.name);
-    const auto scenarios = pickList(args, "scenarios", scenarioNames, "scenarios");
+    const auto assemblies = args.get("assemblies");
+    if (!args.has("scenarios") && !assemblies)
+        throw InputError("--scenarios", "missing",
+                         "give a comma-separated list of scenarios, or all, or --assemblies DIR");
+    const auto scenarios =
+        args.has("scenarios") ? pickList(args, "scenarios", scenarioNames, "scenarios") : std::vector<std::string>{};
+    const auto clearances = parseClearances(args.get("clearances"));
+    std::vector<std::string> notes;
+    const auto cells = selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
+    if (cells.empty())
+        throw InputError("--clearances", "leaves no scenario to run (every clearance is above every scenario's maximum)",
+                         "give smaller clearances (`unbolt scenarios` lists each maximum)");
     const auto planners = pickList(args, "planners", plannerRegistry().names(), "planners");
     if (!args.has("runs")) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
     const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
@@ -247,7 +298,10 @@ int runBench(const std::vector<std::string>& argv) {
             throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
         if (args.has("shard"))
             throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
-        return runBenchSlurm(args, BenchGrid{scenarios, planners, runs, timeLimit, maxChecks}, *outOpt);
+        return runBenchSlurm(args,
+                             BenchGrid{scenarios, planners, runs, timeLimit, maxChecks, clearances,
+                                       assemblies ? fs::absolute(*assemblies).lexically_normal().string() : "", cells},
+                             *outOpt);
     }
     for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
         for (const auto& o : *options)
@@ -291,13 +345,26 @@ int runBench(const std::vector<std::string>& argv) {
     config["time_limit"] = timeLimit;
     config["max_checks"] = maxChecks;
     config["runs"] = std::max(runs, config.value("runs", 0));
-    config["scenarios"] = scenarios;
+    std::vector<std::string> scenarioList;
+    nlohmann::json cellList = nlohmann::json::array();
+    for (const auto& c : cells) {
+        if (std::find(scenarioList.begin(), scenarioList.end(), c.name) == scenarioList.end())
+            scenarioList.push_back(c.name);
+        nlohmann::json cell = {{"scenario", c.name}};
+        if (c.clearance > 0.0) cell["clearance"] = c.clearance;
+        if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
+        cellList.push_back(cell);
+    }
+    config["scenarios"] = scenarioList;
+    config["cells"] = cellList;
+    if (!clearances.empty()) config["clearances"] = clearances;
+    if (assemblies) config["assemblies"] = fs::absolute(*assemblies).lexically_normal().string();
     config["planners"] = planners;
     config["shard"] = std::to_string(shardIndex) + "/" + std::to_string(shardCount);
     writeFileAtomic(benchJson, config.dump(2) + "\n");
 
     Settings settings = readSettings(out / "settings.json");
-    completeSettings(settings, scenarios, planners);
+    completeSettings(settings, cells, planners);
     writeSettings(out / "settings.json", settings);
 
     // Resume: keep every complete row, drop lines cut short by a kill, rewrite the file cleanly.
@@ -307,14 +374,16 @@ int runBench(const std::vector<std::string>& argv) {
     writeRunsCsv(runsCsv, rows);
     std::set<RunKey> done;
     for (const auto& r : rows) done.insert(r.key);
-    const auto list = runList(scenarios, planners, runs, shardIndex, shardCount);
+    const auto list = runList(cells, planners, runs, shardIndex, shardCount);
+    std::map<std::string, BenchScenario> sources;  // cell -> where its scene comes from
+    for (const auto& c : cells) sources[c.cell()] = c;
     std::vector<RunKey> todo;
     for (const auto& k : list)
         if (!done.count(k)) todo.push_back(k);
     const std::size_t already = list.size() - todo.size();
     std::fprintf(stderr, "bench: %zu runs (%zu scenarios x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
                  "%d at a time, %.3g s each\n",
-                 list.size(), scenarios.size(), planners.size(), runs,
+                 list.size(), cells.size(), planners.size(), runs,
                  shardCount > 1 ? (", shard " + config["shard"].get<std::string>()).c_str() : "", already,
                  runsCsv.c_str(), dropped ? (" (" + std::to_string(dropped) + " incomplete lines dropped)").c_str() : "",
                  todo.size(), jobs, timeLimit);
@@ -377,7 +446,10 @@ int runBench(const std::vector<std::string>& argv) {
     try {
         while ((next < todo.size() || !running.empty()) && !gInterrupted) {
             while (next < todo.size() && static_cast<int>(running.size()) < jobs && !gInterrupted)
-                running.push_back(launch(exe, todo[next++], timeLimit, maxChecks, out));
+            {
+                const RunKey& key = todo[next++];
+                running.push_back(launch(exe, key, sources.at(key.cell()), timeLimit, maxChecks, out));
+            }
             int status = 0;
             rusage usage{};
             const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);
@@ -395,7 +467,7 @@ int runBench(const std::vector<std::string>& argv) {
                 success[row.key.planner].second++;
                 success[row.key.planner].first += row.solved;
                 char line[512];
-                std::snprintf(line, sizeof line, "%-14s %-14s run %-3d %-10s %8.3f s  %s", row.key.scenario.c_str(),
+                std::snprintf(line, sizeof line, "%-14s %-14s run %-3d %-10s %8.3f s  %s", row.key.cell().c_str(),
                               row.key.planner.c_str(), row.key.run, row.solved ? "solved" : "not solved", row.timeS,
                               row.status.c_str());
                 if (tty)
@@ -453,7 +525,9 @@ int runBench(const std::vector<std::string>& argv) {
     std::printf("%s", summaryTable(mine).c_str());
     std::printf("bench        %zu runs done (%zu this time) in %.1f s wall, %.1f s of run time, %d at a time\n",
                 mine.size(), finished, elapsed, wallSum, jobs);
-    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), scenarios.size());
+    for (const auto& [cell, why] : loadFailures(settings))
+        if (sources.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
+    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), cells.size());
     return 0;
 }
 

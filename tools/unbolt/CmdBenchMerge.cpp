@@ -26,8 +26,8 @@ namespace {
 const char* kMergeHelp =
     "usage: unbolt bench-merge --from DIR1,DIR2[,...] --out DIR\n\n"
     "Combines benches (typically the shards of one `unbolt bench --shard I/N` grid, run on different\n"
-    "machines) into DIR: runs.csv (each scenario,planner,run once), bench.json, settings.json and the OMPL\n"
-    "benchmark logs DIR/<scenario>.log. The inputs must share their time limit. Reports runs of the grid\n"
+    "machines) into DIR: runs.csv (each scenario,clearance,planner,run once), bench.json, settings.json\n"
+    "and the OMPL benchmark logs DIR/<scenario>.log. The inputs must share their time limit. Reports runs\n"
     "that no input holds.\n\n"
     "  --from LIST          comma-separated bench output folders\n"
     "  --out DIR            output folder (created; may be one of the inputs)\n";
@@ -70,6 +70,7 @@ int runBenchMerge(const std::vector<std::string>& argv) {
     Settings settings;
     nlohmann::json merged;
     std::vector<std::string> scenarios, planners;
+    std::vector<BenchScenario> cells;  // the grid's scenarios and clearances, for the missing-run count
     std::optional<double> timeLimit;
     int runs = 0;
     for (const auto& d : inputs) {
@@ -89,6 +90,16 @@ int runBenchMerge(const std::vector<std::string>& argv) {
         runs = std::max(runs, config.value("runs", 0));
         for (const auto& s : config.value("scenarios", std::vector<std::string>{}))
             if (std::find(scenarios.begin(), scenarios.end(), s) == scenarios.end()) scenarios.push_back(s);
+        std::vector<BenchScenario> mine;
+        if (config.contains("cells") && config["cells"].is_array()) {
+            for (const auto& c : config["cells"])
+                mine.push_back({c.value("scenario", ""), c.value("clearance", 0.0), c.value("assembly", "")});
+        } else {
+            for (const auto& s : config.value("scenarios", std::vector<std::string>{})) mine.push_back({s, 0.0, {}});
+        }
+        for (const auto& c : mine)
+            if (std::none_of(cells.begin(), cells.end(), [&](const BenchScenario& x) { return x.cell() == c.cell(); }))
+                cells.push_back(c);
         for (const auto& p : config.value("planners", std::vector<std::string>{}))
             if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
         const Settings s = readSettings(d / "settings.json");
@@ -110,6 +121,13 @@ int runBenchMerge(const std::vector<std::string>& argv) {
     merged["time_limit"] = *timeLimit;
     merged["runs"] = runs;
     merged["scenarios"] = scenarios;
+    merged["cells"] = nlohmann::json::array();
+    for (const auto& c : cells) {
+        nlohmann::json cell = {{"scenario", c.name}};
+        if (c.clearance > 0.0) cell["clearance"] = c.clearance;
+        if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
+        merged["cells"].push_back(cell);
+    }
     merged["planners"] = planners;
     merged["shard"] = "1/1";
     merged["merged_from"] = nlohmann::json::array();
@@ -126,9 +144,10 @@ int runBenchMerge(const std::vector<std::string>& argv) {
                                     LogMeta{merged["host"].get<std::string>(), merged["started"].get<std::string>(),
                                             *timeLimit, runs});
     std::size_t missing = 0;
-    for (const auto& k : runList(scenarios, planners, runs))
+    for (const auto& k : runList(cells, planners, runs))
         if (!seen.count(k)) ++missing;
     std::printf("%s", summaryTable(rows).c_str());
+    for (const auto& [cell, why] : loadFailures(settings)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
     std::printf("merged       %zu runs from %zu folders into %s (%zu logs)\n", rows.size(), inputs.size(), out.c_str(),
                 logs.size());
     if (duplicates)
@@ -136,7 +155,7 @@ int runBenchMerge(const std::vector<std::string>& argv) {
                     conflicting ? (", " + std::to_string(conflicting) + " of them differ").c_str() : "");
     if (missing)
         std::printf("missing      %zu of the %zu runs of the grid (%zu scenarios x %zu planners x %d runs)\n", missing,
-                    scenarios.size() * planners.size() * static_cast<std::size_t>(runs), scenarios.size(),
+                    cells.size() * planners.size() * static_cast<std::size_t>(runs), cells.size(),
                     planners.size(), runs);
     else
         std::printf("complete     every run of the grid is present\n");

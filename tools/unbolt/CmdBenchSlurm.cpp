@@ -99,9 +99,13 @@ std::string shQuote(const std::string& s) {
     return out + "'";
 }
 
+/// The shortest decimal that reads back as exactly v (0.3, not 0.29999999999999999).
 std::string exact(double v) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
     return buf;
 }
 
@@ -227,7 +231,7 @@ struct SlurmOptions {
 
 SlurmOptions parseOptions(const Args& args, const BenchGrid& grid) {
     SlurmOptions o;
-    const long total = static_cast<long>(grid.scenarios.size() * grid.planners.size()) * grid.runs;
+    const long total = static_cast<long>(grid.cells.size() * grid.planners.size()) * grid.runs;
     o.shards = static_cast<int>(args.integer("shards", (total + kRunsPerShard - 1) / kRunsPerShard, 1, total));
     o.cpus = static_cast<int>(args.integer("cpus-per-task", kDefaultCpus, 1, 1024));
     if (const auto t = args.get("slurm-time")) {
@@ -271,7 +275,7 @@ std::vector<ShardState> shardStates(const BenchGrid& g, int shards, const fs::pa
         s.index = i;
         std::set<RunKey> have;
         for (const auto& r : readRunsCsv(shardDir(out, i) / "runs.csv")) have.insert(r.key);
-        for (const auto& k : runList(g.scenarios, g.planners, g.runs, i, shards)) {
+        for (const auto& k : runList(g.cells, g.planners, g.runs, i, shards)) {
             ++s.expected;
             s.done += have.count(k);
         }
@@ -307,18 +311,23 @@ void checkSweep(const fs::path& file, const nlohmann::json& now, const fs::path&
     }
     const std::pair<const char*, const char*> fields[] = {{"scenarios", "--scenarios"}, {"planners", "--planners"},
                                                           {"runs", "--runs"},           {"time_limit", "--time-limit"},
-                                                          {"max_checks", "--max-checks"}, {"shards", "--shards"}};
+                                                          {"max_checks", "--max-checks"}, {"shards", "--shards"},
+                                                          {"clearances", "--clearances"}, {"assemblies", "--assemblies"}};
     for (const auto& [key, option] : fields)
-        if (before.value(key, nlohmann::json()) != now[key])
+        if (before.value(key, nlohmann::json()) != now.value(key, nlohmann::json()))
             throw InputError(option, "differs from the sweep already in " + out.string() + " (" +
                                          before.value(key, nlohmann::json()).dump() + ")",
                              "give the same grid to resume it, or use another --out");
 }
 
 std::string gridArgs(const BenchGrid& g) {
-    return "--scenarios " + shQuote(join(g.scenarios, ",")) + " --planners " + shQuote(join(g.planners, ",")) +
-           " --runs " + std::to_string(g.runs) + " --time-limit " + exact(g.timeLimit) +
-           (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string());
+    std::vector<std::string> clearances;
+    for (double c : g.clearances) clearances.push_back(exact(c));
+    return (g.scenarios.empty() ? std::string() : "--scenarios " + shQuote(join(g.scenarios, ",")) + " ") +
+           (clearances.empty() ? std::string() : "--clearances " + join(clearances, ",") + " ") +
+           (g.assemblies.empty() ? std::string() : "--assemblies " + shQuote(g.assemblies) + " ") +
+           "--planners " + shQuote(join(g.planners, ",")) + " --runs " + std::to_string(g.runs) + " --time-limit " +
+           exact(g.timeLimit) + (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string());
 }
 
 std::string sbatchHeader(const std::string& name, const fs::path& log, int cpus, const std::string& time,
@@ -446,8 +455,10 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
         throw InputError("--out " + out.string(), "another `unbolt bench --slurm` is submitting or merging this sweep",
                          "wait for it to finish");
 
-    const nlohmann::json sweep = {{"scenarios", grid.scenarios}, {"planners", grid.planners}, {"runs", grid.runs},
-                                  {"time_limit", grid.timeLimit}, {"max_checks", grid.maxChecks}, {"shards", o.shards}};
+    nlohmann::json sweep = {{"scenarios", grid.scenarios}, {"planners", grid.planners}, {"runs", grid.runs},
+                            {"time_limit", grid.timeLimit}, {"max_checks", grid.maxChecks}, {"shards", o.shards}};
+    if (!grid.clearances.empty()) sweep["clearances"] = grid.clearances;
+    if (!grid.assemblies.empty()) sweep["assemblies"] = grid.assemblies;
     const fs::path sweepJson = slurmDir / "sweep.json";
     checkSweep(sweepJson, sweep, out);
     const auto states = shardStates(grid, o.shards, out);
@@ -463,10 +474,10 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
             incomplete.push_back(s);
         }
     }
-    const std::size_t total = grid.scenarios.size() * grid.planners.size() * static_cast<std::size_t>(grid.runs);
+    const std::size_t total = grid.cells.size() * grid.planners.size() * static_cast<std::size_t>(grid.runs);
     std::printf("sweep        %zu runs (%zu scenarios x %zu planners x %d runs, %s s each) in %d shards of up to %zu "
                 "runs, %s\n",
-                total, grid.scenarios.size(), grid.planners.size(), grid.runs, exact(grid.timeLimit).c_str(),
+                total, grid.cells.size(), grid.planners.size(), grid.runs, exact(grid.timeLimit).c_str(),
                 o.shards, maxRuns, out.c_str());
     const bool noneStarted = std::all_of(states.begin(), states.end(), [](const ShardState& s) { return !s.done; });
     if (missing.empty())
