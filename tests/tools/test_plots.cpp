@@ -52,6 +52,35 @@ TEST(Plots, SuccessRateFromABench) {
     fs::remove_all(out);
 }
 
+TEST(Plots, ClearanceSweepFromABench) {
+    const fs::path out = tempDir("plots-sweep");
+    // rrt ends on the check budget unsolved: the plot marks those cells.
+    const CliRun b = runUnbolt("bench --scenarios socket,t-bolt --clearances 0.5,0.1 --planners bfs,rrt --runs 1 "
+                               "--time-limit 5 --max-checks 2000 --jobs 2 --out " + out.string());
+    ASSERT_EQ(b.code, 0) << b.output;
+    const std::string script = "/usr/bin/python3 " + kPlots + "clearance_sweep.py ";
+    const CliRun r = runShell(script + out.string() + " --out " + (out / "sweep.png").string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    expectImage(out / "sweep.png");
+    EXPECT_EQ(runShell(script + "--help").code, 0);
+    // A bench without --clearances has nothing to sweep: a clear message, no image.
+    const fs::path plain = tempDir("plots-sweep-plain");
+    ASSERT_EQ(runUnbolt("bench --scenarios socket --planners bfs --runs 1 --time-limit 5 --max-checks 2000 --out " +
+                        plain.string()).code,
+              0);
+    const CliRun none = runShell(script + plain.string() + " --out " + (plain / "sweep.png").string());
+    EXPECT_NE(none.code, 0);
+    EXPECT_NE(none.output.find("--clearances"), std::string::npos) << none.output;
+    EXPECT_FALSE(fs::exists(plain / "sweep.png"));
+    // success_rate.py draws a panel per scenario and clearance.
+    const CliRun success = runShell("/usr/bin/python3 " + kPlots + "success_rate.py " + out.string() + " --out " +
+                                    (out / "success.png").string());
+    EXPECT_EQ(success.code, 0) << success.output;
+    expectImage(out / "success.png");
+    fs::remove_all(out);
+    fs::remove_all(plain);
+}
+
 TEST(Plots, FigureDataBadArgumentExitsTwo) {
     const CliRun r = runShell(std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt-figure-data --out /tmp/x --seed abc");
     EXPECT_EQ(r.code, 2) << r.output;

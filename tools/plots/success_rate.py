@@ -49,6 +49,8 @@ def main():
     args = ap.parse_args()
     runs, limit = load(args.bench_dirs)
 
+    for r in runs:  # a scenario at a swept clearance (bench --clearances) is its own panel
+        r["scenario"] = f'{r["scenario"]}@{r["clearance"]}' if r.get("clearance") else r["scenario"]
     scenarios = sorted({r["scenario"] for r in runs})
     planners = []
     for r in runs:

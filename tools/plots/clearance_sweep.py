@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""Median planning time against clearance, one line per planner, one panel per scenario.
+
+Reads the runs.csv of one or more `unbolt bench --clearances ...` (or `unbolt bench-merge`) folders; runs
+without a clearance (benches without --clearances, assemblies) are left out. Each point is the median time
+of all runs of a (scenario, clearance, planner), an unsolved run counting as the time limit. A point whose
+median run is unsolved is drawn as an open marker on the dashed time-limit line; a point with unsolved
+runs carries their count ("2/5 unsolved").
+
+  tools/plots/clearance_sweep.py BENCH_DIR [BENCH_DIR ...] --out sweep.png
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(dirs):
+    runs, limit = [], 0.0
+    for d in dirs:
+        path = os.path.join(d, "runs.csv")
+        if not os.path.exists(path):
+            sys.exit(f"clearance_sweep.py: {path}: missing; pass the --out folder of `unbolt bench`")
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                if row.get("end") != "end" or not row.get("clearance"):
+                    continue  # a line cut short by a kill, or a run without a swept clearance
+                runs.append(row)
+        try:
+            with open(os.path.join(d, "bench.json")) as f:
+                limit = max(limit, float(json.load(f)["time_limit"]))
+        except (OSError, KeyError, ValueError):
+            pass
+    if not runs:
+        sys.exit("clearance_sweep.py: no runs with a clearance found; run `unbolt bench --clearances ...`")
+    if limit <= 0:
+        limit = max(float(r["time_s"]) for r in runs)
+    return runs, limit
+
+
+def cells(runs):
+    """(scenario, planner) -> sorted [(clearance, median time, unsolved, runs)]."""
+    grouped = {}
+    for r in runs:
+        key = (r["scenario"], r["planner"], float(r["clearance"]))
+        grouped.setdefault(key, []).append(r)
+    out = {}
+    for (scenario, planner, c), rs in grouped.items():
+        times = sorted(float(r["time_s"]) if r["solved"] == "1" else math.inf for r in rs)
+        unsolved = sum(1 for t in times if t == math.inf)
+        half = len(times) // 2
+        if len(times) % 2:
+            median = times[half]
+        else:  # the mean of the two middle runs, unsolved if one of them is
+            a, b = times[half - 1], times[half]
+            median = math.inf if math.inf in (a, b) else 0.5 * (a + b)
+        out.setdefault((scenario, planner), []).append((c, median, unsolved, len(rs)))
+    for v in out.values():
+        v.sort()
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("bench_dirs", nargs="+")
+    ap.add_argument("--out", required=True, help="image file (.png, .pdf, .svg)")
+    args = ap.parse_args()
+    runs, limit = load(args.bench_dirs)
+    data = cells(runs)
+
+    scenarios = sorted({s for s, _ in data})
+    planners = []
+    for r in runs:
+        if r["planner"] not in planners:
+            planners.append(r["planner"])
+    n = len(scenarios)
+    cols = min(4, n)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False, sharey=True)
+    colours = plt.get_cmap("tab10")
+    t_min = min([m for v in data.values() for _, m, _, _ in v if m != math.inf] + [limit]) / 2
+    for k, scenario in enumerate(scenarios):
+        ax = axes[k // cols][k % cols]
+        for j, planner in enumerate(planners):
+            points = data.get((scenario, planner))
+            if not points:
+                continue
+            colour = colours(j % 10)
+            xs = [c for c, _, _, _ in points]
+            ys = [min(m, limit) for _, m, _, _ in points]
+            ax.plot(xs, ys, "-", color=colour, lw=2 if planner == "mabrrt" else 1.2, label=planner)
+            for c, m, unsolved, total in points:
+                if m == math.inf:  # most runs unsolved: an open marker on the time limit
+                    ax.plot([c], [limit], "o", mfc="white", mec=colour, ms=7, mew=1.5)
+                else:
+                    ax.plot([c], [m], "o", color=colour, ms=4)
+                if unsolved:
+                    ax.annotate(f"{unsolved}/{total} unsolved", (c, min(m, limit)), textcoords="offset points",
+                                xytext=(3, 4), fontsize=6, color=colour)
+        ax.axhline(limit, color="grey", ls="--", lw=0.8)
+        ax.text(0.02, 0.97, f"time limit {limit:g} s", transform=ax.transAxes, fontsize=6, va="top", color="grey")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(t_min, limit * 2)
+        ax.invert_xaxis()  # tighter to the right
+        ax.set_title(scenario)
+        ax.grid(True, which="both", alpha=0.3)
+        if k % cols == 0:
+            ax.set_ylabel("median time (s)")
+        if k // cols == rows - 1:
+            ax.set_xlabel("clearance (mm)")
+        ax.legend(fontsize=6, loc="lower left")
+    for k in range(n, rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    fig.suptitle(f"Median planning time against clearance ({len(runs)} runs; open marker: median run unsolved)")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=130)
+    print(f"wrote        {args.out}")
+
+
+if __name__ == "__main__":
+    main()
