@@ -5,7 +5,7 @@ Reads the runs.csv of one or more `unbolt bench --clearances ...` (or `unbolt be
 without a clearance (benches without --clearances, assemblies) are left out. Each point is the median time
 of all runs of a (scenario, clearance, planner), an unsolved run counting as the time limit. A point whose
 median run is unsolved is drawn as an open marker on the dashed time-limit line; a point with unsolved
-runs carries their count ("2/5 unsolved").
+runs carries their count ("2/5": 2 of 5 runs unsolved).
 
   tools/plots/clearance_sweep.py BENCH_DIR [BENCH_DIR ...] --out sweep.png
 """
@@ -83,7 +83,7 @@ def main():
     n = len(scenarios)
     cols = min(4, n)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows + 0.4), squeeze=False, sharey=True)
     colours = plt.get_cmap("tab10")
     t_min = min([m for v in data.values() for _, m, _, _ in v if m != math.inf] + [limit]) / 2
     for k, scenario in enumerate(scenarios):
@@ -102,12 +102,16 @@ def main():
                 else:
                     ax.plot([c], [m], "o", color=colour, ms=4)
                 if unsolved:
-                    ax.annotate(f"{unsolved}/{total} unsolved", (c, min(m, limit)), textcoords="offset points",
-                                xytext=(3, 4), fontsize=6, color=colour)
+                    ax.annotate(f"{unsolved}/{total}", (c, min(m, limit)), textcoords="offset points",
+                                xytext=(3, -10 - 8 * j), fontsize=6, color=colour)
         ax.axhline(limit, color="grey", ls="--", lw=0.8)
         ax.text(0.02, 0.97, f"time limit {limit:g} s", transform=ax.transAxes, fontsize=6, va="top", color="grey")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        swept = sorted({c for (s, _), v in data.items() if s == scenario for c, _, _, _ in v})
+        ax.set_xticks(swept)
+        ax.set_xticklabels([f"{c:g}" for c in swept], fontsize=7)
+        ax.minorticks_off()
         ax.set_ylim(t_min, limit * 2)
         ax.invert_xaxis()  # tighter to the right
         ax.set_title(scenario)
@@ -119,7 +123,9 @@ def main():
         ax.legend(fontsize=6, loc="lower left")
     for k in range(n, rows * cols):
         axes[k // cols][k % cols].axis("off")
-    fig.suptitle(f"Median planning time against clearance ({len(runs)} runs; open marker: median run unsolved)")
+    fig.suptitle(f"Median time against clearance ({len(runs)} runs)\n"
+                 "open marker: the median run is unsolved\nn/N: n of N runs unsolved",
+                 fontsize=8)
     fig.tight_layout()
     fig.savefig(args.out, dpi=130)
     print(f"wrote        {args.out}")
