@@ -10,12 +10,9 @@ runs carries their count ("2/5": 2 of 5 runs unsolved).
   tools/plots/clearance_sweep.py BENCH_DIR [BENCH_DIR ...] --out sweep.png
 """
 import argparse
-import csv
-import json
 import math
-import os
-import sys
 
+import bench_runs  # tools/plots/bench_runs.py, next to this script
 import matplotlib
 
 matplotlib.use("Agg")
@@ -23,26 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def load(dirs):
-    runs, limit = [], 0.0
-    for d in dirs:
-        path = os.path.join(d, "runs.csv")
-        if not os.path.exists(path):
-            sys.exit(f"clearance_sweep.py: {path}: missing; pass the --out folder of `unbolt bench`")
-        with open(path, newline="") as f:
-            for row in csv.DictReader(f):
-                if row.get("end") != "end" or not row.get("clearance"):
-                    continue  # a line cut short by a kill, or a run without a swept clearance
-                runs.append(row)
-        try:
-            with open(os.path.join(d, "bench.json")) as f:
-                limit = max(limit, float(json.load(f)["time_limit"]))
-        except (OSError, KeyError, ValueError):
-            pass
-    if not runs:
-        sys.exit("clearance_sweep.py: no runs with a clearance found; run `unbolt bench --clearances ...`")
-    if limit <= 0:
-        limit = max(float(r["time_s"]) for r in runs)
-    return runs, limit
+    return bench_runs.load(dirs, "clearance_sweep.py", keep=lambda row: bool(row.get("clearance")),
+                           empty="no runs with a clearance found; run `unbolt bench --clearances ...`")
 
 
 def cells(runs):
@@ -80,14 +59,11 @@ def main():
     for r in runs:
         if r["planner"] not in planners:
             planners.append(r["planner"])
-    n = len(scenarios)
-    cols = min(4, n)
-    rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows + 0.4), squeeze=False, sharey=True)
+    fig, axes = bench_runs.panels(len(scenarios), "clearance (mm)", "median time (s)", size=(4.2, 3.5), sharey=True)
     colours = plt.get_cmap("tab10")
     t_min = min([m for v in data.values() for _, m, _, _ in v if m != math.inf] + [limit]) / 2
     for k, scenario in enumerate(scenarios):
-        ax = axes[k // cols][k % cols]
+        ax = axes[k]
         for j, planner in enumerate(planners):
             points = data.get((scenario, planner))
             if not points:
@@ -116,13 +92,7 @@ def main():
         ax.invert_xaxis()  # tighter to the right
         ax.set_title(scenario)
         ax.grid(True, which="both", alpha=0.3)
-        if k % cols == 0:
-            ax.set_ylabel("median time (s)")
-        if k // cols == rows - 1:
-            ax.set_xlabel("clearance (mm)")
         ax.legend(fontsize=6, loc="lower left")
-    for k in range(n, rows * cols):
-        axes[k // cols][k % cols].axis("off")
     fig.suptitle(f"Median time against clearance ({len(runs)} runs)\n"
                  "open marker: the median run is unsolved\nn/N: n of N runs unsolved",
                  fontsize=8)
