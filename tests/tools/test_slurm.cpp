@@ -187,7 +187,9 @@ TEST(SlurmBench, SubmitsAnArrayOfTheIncompleteShardsAndAMergeAfterIt) {
 
 TEST(SlurmBench, DefaultsFitThePapersProtocol) {
     const fs::path out = tempDir("slurm-paper");
-    const CliRun r = runUnbolt("bench --scenarios all --planners mabrrt,rrt-bridge,rrt-gaussian,rrt-obstacle,"
+    // The paper's eight scenarios (`all` also holds the four bent passages).
+    const CliRun r = runUnbolt("bench --scenarios socket,eye-bolt,u-bolt,motor-flange,gear-reducer,t-bolt,ring-bolt,"
+                               "cross-pin --planners mabrrt,rrt-bridge,rrt-gaussian,rrt-obstacle,"
                                "matevec-trrt,bk-rrt,bfs --runs 10 --time-limit 100 --out " + q(out) +
                                " --slurm --dry-run");
     ASSERT_EQ(r.code, 0) << r.output;
