@@ -299,22 +299,21 @@ void completeSettings(Settings& settings, const std::vector<BenchScenario>& scen
         bool missing = !settings.setup.count(name) || settings.setup[name].rfind(kLoadFailed, 0) == 0;
         for (const auto& p : planners) missing = missing || !settings.params[name].count(p);
         if (!missing) continue;
-        std::shared_ptr<const Scene> scene;
+        ExtractionProblem problem;
         try {
             if (!s.assembly.empty())
-                scene = loadAssembly(s.assembly);
+                problem = makeProblem(loadAssembly(s.assembly));
             else
-                scene = assets::makeScenario(s.name, s.clearance > 0.0 ? std::optional<double>(s.clearance)
-                                                                       : std::nullopt)
-                            .scene;
+                problem = makeProblem(assets::makeScenario(s.name, s.clearance > 0.0 ? std::optional<double>(s.clearance)
+                                                                                     : std::nullopt)
+                                          .scene);
         } catch (const std::exception& e) {
-            if (s.assembly.empty()) throw;
+            if (s.assembly.empty()) throw;  // a built-in scenario that does not build is a bug, not a user's folder
             std::string why = e.what();
             std::replace(why.begin(), why.end(), '\n', ' ');
             settings.setup[name] = kLoadFailed + why;
             continue;
         }
-        const ExtractionProblem problem = makeProblem(scene);
         settings.setup[name] = describe(problem);
         for (const auto& p : planners) {
             if (settings.params[name].count(p)) continue;
