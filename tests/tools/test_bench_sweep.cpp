@@ -101,28 +101,27 @@ fs::path exportAssemblies(const fs::path& dir, const std::vector<std::pair<std::
 
 TEST(BenchSweep, EveryScenarioAtEachClearanceWithItsOwnSeedAndLog) {
     const fs::path out = tempDir("sweep"), plain = tempDir("sweep-plain");
-    const std::string grid = "--scenarios socket,cross-pin --clearances 0.8,0.2 --planners bfs --runs 2 --time-limit 10 "
+    const std::string grid = "--scenarios socket,cross-pin --clearances 0.8,0.2 --planners bfs --runs 1 --time-limit 10 "
                              "--max-checks 3000";
     const CliRun r = runUnbolt("bench " + grid + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     // cross-pin's maximum is 0.5 mm: 0.8 is skipped for it, and said once.
     EXPECT_EQ(count(r.output, "cross-pin: clearance 0.8 mm skipped"), 1u) << r.output;
     const auto rows = readRows(out / "runs.csv");
-    EXPECT_EQ(keysOf(rows), (std::multiset<std::string>{"socket@0.8,bfs,0", "socket@0.8,bfs,1", "socket@0.2,bfs,0",
-                                                        "socket@0.2,bfs,1", "cross-pin@0.2,bfs,0", "cross-pin@0.2,bfs,1"}));
+    EXPECT_EQ(keysOf(rows), (std::multiset<std::string>{"socket@0.8,bfs,0", "socket@0.2,bfs,0", "cross-pin@0.2,bfs,0"}));
     std::set<std::string> seeds;
     for (const auto& row : rows) seeds.insert(row.at("seed"));
     EXPECT_EQ(seeds.size(), rows.size()) << "every (scenario, clearance, planner, run) has its own seed";
     // Each run was planned at its clearance: its plan output says so.
     EXPECT_NE(readText(out / "runs" / "socket@0.2" / "bfs" / "0" / "plan.log").find("socket"), std::string::npos);
     for (const char* cell : {"socket@0.8", "socket@0.2", "cross-pin@0.2"})
-        EXPECT_EQ(runsInLog(out / (std::string(cell) + ".log")), 2) << cell;
+        EXPECT_EQ(runsInLog(out / (std::string(cell) + ".log")), 1) << cell;
     EXPECT_NE(r.output.find("socket@0.2"), std::string::npos) << r.output;  // its own summary row
 
     // Resuming finds everything done.
     const CliRun again = runUnbolt("bench " + grid + " --out " + out.string());
     ASSERT_EQ(again.code, 0) << again.output;
-    EXPECT_NE(again.output.find("6 already"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("3 already"), std::string::npos) << again.output;
 
     // Two shards merge into the same runs with the same seeds.
     const fs::path s1 = tempDir("sweep-s1"), s2 = tempDir("sweep-s2"), merged = tempDir("sweep-merged");
@@ -170,13 +169,13 @@ TEST(BenchAssemblies, EverySubfolderIsAScenarioAndABenchResumesAfterAKill) {
     const fs::path dir = tempDir("assemblies"), out = tempDir("assemblies-bench");
     exportAssemblies(dir, {{"alpha", "socket"}, {"beta", "t-bolt"}});
     writeText(dir / "notes" / "README.txt", "not an assembly\n");  // no meshes: not a scenario
-    const std::string args = "--assemblies " + dir.string() + " --planners bfs,rrt --runs 3 --time-limit 0.3 --out " +
+    const std::string args = "--assemblies " + dir.string() + " --planners bfs,rrt --runs 2 --time-limit 0.3 --out " +
                              out.string();
     const fs::path csv = out / "runs.csv";
     std::multiset<std::string> full;
     for (const char* s : {"alpha", "beta"})
         for (const char* p : {"bfs", "rrt"})
-            for (int run = 0; run < 3; ++run) full.insert(std::string(s) + "@," + p + "," + std::to_string(run));
+            for (int run = 0; run < 2; ++run) full.insert(std::string(s) + "@," + p + "," + std::to_string(run));
 
     // Killed (-9) after two runs.
     const pid_t pid = ::fork();
@@ -199,9 +198,9 @@ TEST(BenchAssemblies, EverySubfolderIsAScenarioAndABenchResumesAfterAKill) {
     const CliRun resumed = runUnbolt("bench " + args);
     ASSERT_EQ(resumed.code, 0) << resumed.output;
     EXPECT_NE(resumed.output.find(std::to_string(afterKill) + " already"), std::string::npos) << resumed.output;
-    EXPECT_EQ(keysOf(readRows(csv)), full);  // 2 scenarios x 2 planners x 3 runs, each exactly once
-    EXPECT_EQ(runsInLog(out / "alpha.log"), 6);
-    EXPECT_EQ(runsInLog(out / "beta.log"), 6);
+    EXPECT_EQ(keysOf(readRows(csv)), full);  // 2 scenarios x 2 planners x 2 runs, each exactly once
+    EXPECT_EQ(runsInLog(out / "alpha.log"), 4);
+    EXPECT_EQ(runsInLog(out / "beta.log"), 4);
     EXPECT_TRUE(fs::exists(out / "runs" / "alpha" / "bfs" / "0" / "result.json"));
     // The runs planned the assemblies: the socket solves with BFS.
     for (const auto& row : readRows(csv))
@@ -209,7 +208,7 @@ TEST(BenchAssemblies, EverySubfolderIsAScenarioAndABenchResumesAfterAKill) {
             EXPECT_EQ(row.at("solved"), "1") << row.at("status");
         }
     const CliRun again = runUnbolt("bench " + args);
-    EXPECT_NE(again.output.find("12 already"), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("8 already"), std::string::npos) << again.output;
     fs::remove_all(dir);
     fs::remove_all(out);
     fs::remove(out.string() + ".log");

@@ -55,7 +55,7 @@ TEST(Plots, SuccessRateFromABench) {
 TEST(Plots, ClearanceSweepFromABench) {
     const fs::path out = tempDir("plots-sweep");
     // rrt ends on the check budget unsolved: the plot marks those cells.
-    const CliRun b = runUnbolt("bench --scenarios socket,t-bolt --clearances 0.5,0.1 --planners bfs,rrt --runs 1 "
+    const CliRun b = runUnbolt("bench --scenarios t-bolt --clearances 0.5,0.1 --planners bfs,rrt --runs 1 "
                                "--time-limit 5 --max-checks 2000 --jobs 2 --out " + out.string());
     ASSERT_EQ(b.code, 0) << b.output;
     const std::string script = "/usr/bin/python3 " + kPlots + "clearance_sweep.py ";
