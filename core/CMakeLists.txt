@@ -11,6 +11,7 @@ add_library(unbolt_core
     MeshQueries.cpp
     MotionValidator.cpp
     PathCheck.cpp
+    PathQuality.cpp
     Problem.cpp
     Scene.cpp
     TriangleOverlap.cpp

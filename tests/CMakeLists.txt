@@ -29,3 +29,8 @@ unbolt_add_test(test_core
 unbolt_add_test(test_core_peg
     SOURCES core/test_peg_in_bore.cpp
     LIBS unbolt::assets unbolt::core)
+
+# core/PathQuality: simplification on the 2-D tunnel (MAB-RRT's raw path), clearance, trajectory export.
+unbolt_add_test(test_path_quality
+    SOURCES core/test_path_quality.cpp
+    LIBS unbolt_test_geometry unbolt::assets unbolt::planners unbolt::core)

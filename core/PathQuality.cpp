@@ -1,0 +1,209 @@
+#include "core/PathQuality.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/Errors.h"
+
+namespace unbolt {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+/// Cuts the path at its first state satisfying the goal (the states are sampled along each segment at
+/// the space's validity resolution). Returns true when something was cut.
+bool truncateAtGoal(const ob::SpaceInformationPtr& si, const ob::Goal& goal, og::PathGeometric& path) {
+    auto& states = path.getStates();
+    if (states.size() < 2 || goal.isSatisfied(states.front())) return false;
+    const auto& space = si->getStateSpace();
+    ob::State* probe = si->allocState();
+    bool cut = false;
+    for (std::size_t i = 0; i + 1 < states.size(); ++i) {
+        const unsigned int n = std::max(1u, space->validSegmentCount(states[i], states[i + 1]));
+        unsigned int k = 1;
+        for (; k < n; ++k) {
+            space->interpolate(states[i], states[i + 1], static_cast<double>(k) / n, probe);
+            if (goal.isSatisfied(probe)) break;
+        }
+        if (k == n && !goal.isSatisfied(states[i + 1])) continue;
+        if (k < n) si->copyState(states[i + 1], probe);  // the first goal pose inside the segment
+        cut = k < n || i + 2 < states.size();
+        for (std::size_t j = i + 2; j < states.size(); ++j) si->freeState(states[j]);
+        states.resize(i + 2);
+        break;
+    }
+    si->freeState(probe);
+    return cut;
+}
+
+/// Delegates to the problem's motion validator until `over()` says the budget is spent, then refuses.
+class BudgetedMotionValidator : public ob::MotionValidator {
+public:
+    BudgetedMotionValidator(const ob::SpaceInformationPtr& si, ob::MotionValidatorPtr inner, std::function<bool()> over)
+        : ob::MotionValidator(si), inner_(std::move(inner)), over_(std::move(over)) {}
+    bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+        const bool ok = !over_() && inner_->checkMotion(s1, s2);
+        (ok ? valid_ : invalid_)++;
+        return ok;
+    }
+    bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+        if (over_()) {
+            invalid_++;
+            lastValid.second = 0.0;
+            if (lastValid.first) si_->copyState(lastValid.first, s1);
+            return false;
+        }
+        const bool ok = inner_->checkMotion(s1, s2, lastValid);
+        (ok ? valid_ : invalid_)++;
+        return ok;
+    }
+
+private:
+    ob::MotionValidatorPtr inner_;
+    std::function<bool()> over_;
+};
+
+}  // namespace
+
+SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal, og::PathGeometric& path,
+                           const SimplifyOptions& options) {
+    SimplifyStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto deadline = t0 + std::chrono::duration<double>(std::max(0.0, options.timeLimit));
+    auto over = [&]() -> bool {
+        if (!stats.stoppedBy.empty()) return true;
+        if (std::chrono::steady_clock::now() >= deadline)
+            stats.stoppedBy = "time";
+        else if (options.stop && options.stop())
+            stats.stoppedBy = "budget";
+        return !stats.stoppedBy.empty();
+    };
+    if (goal) stats.truncated = truncateAtGoal(si, *goal, path);
+    // The simplifier works on a copy of si whose motion validator refuses every motion once the budget is
+    // over: one OMPL pass can try as many shortcuts as the path has states, and refusing one never makes
+    // the path invalid.
+    auto budgeted = std::make_shared<ob::SpaceInformation>(si->getStateSpace());
+    budgeted->setStateValidityChecker(si->getStateValidityChecker());
+    budgeted->setMotionValidator(std::make_shared<BudgetedMotionValidator>(budgeted, si->getMotionValidator(), over));
+    budgeted->setup();
+    og::PathSimplifier simplifier(budgeted);
+    bool done = path.getStateCount() < 3;
+    while (!done && stats.rounds < kSimplifyMaxRounds && !over()) {
+        ++stats.rounds;
+        bool changed = simplifier.reduceVertices(path);
+        changed = simplifier.shortcutPath(path) || changed;
+        changed = simplifier.collapseCloseVertices(path) || changed;
+        done = !changed || path.getStateCount() < 3;
+    }
+    if (options.smooth && path.getStateCount() >= 3 && !over())
+        simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+    if (stats.stoppedBy.empty()) stats.stoppedBy = "converged";
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return stats;
+}
+
+void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
+                      const std::function<void(const Pose&, std::size_t, double)>& visit) {
+    if (path.empty()) return;
+    visit(path.front(), 0, 0.0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
+        for (int k = 1; k <= n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            visit(p, i, t);
+        }
+    }
+}
+
+ClearanceResult minimumClearance(const ExtractionProblem& problem, const std::vector<Pose>& path, double step,
+                                 double searchRadius) {
+    ClearanceResult result;
+    if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
+    if (!(searchRadius > 0)) searchRadius = 0.1 * problem.scale;
+    result.minimum = searchRadius;
+    result.bounded = true;
+    if (!path.empty()) result.pose = path.front();
+    forEachPoseAlong(path, step, problem.scene->movingRadius(), [&](const Pose& pose, std::size_t segment, double t) {
+        ++result.posesSampled;
+        // Only pairs closer than the best so far can lower it: the query need not look further.
+        const double d = problem.checker->signedDistance(pose, std::max(result.minimum, 0.0));
+        if (d < result.minimum) {
+            result.minimum = d;
+            result.segment = segment;
+            result.t = t;
+            result.pose = pose;
+            result.bounded = false;
+        }
+    });
+    return result;
+}
+
+std::string trajectoryCsv(const std::vector<Pose>& path, bool rotation, double radius, double speed, double step) {
+    if (!(speed > 0) || !std::isfinite(speed))
+        throw InputError("--speed", "must be a positive number of scene units per second", "e.g. --speed 10");
+    if (!(step > 0) || !std::isfinite(step))
+        throw InputError("--trajectory-step", "must be a positive length in scene units", "e.g. --trajectory-step 0.5");
+    std::ostringstream out;
+    out << (rotation ? "t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz\n" : "t,x,y,z,vx,vy,vz\n");
+    char buf[512];
+    double time = 0.0;
+    auto row = [&](double t, const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+        const auto& x = p.translation;
+        if (rotation)
+            std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                          t, x.x(), x.y(), x.z(), p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w(),
+                          v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
+        else
+            std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, x.x(), x.y(), x.z(), v.x(),
+                          v.y(), v.z());
+        out << buf;
+    };
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double angle = a.rotation.angularDistance(b.rotation);
+        const double bound = (b.translation - a.translation).norm() + angle * radius;
+        const double duration = bound / speed;
+        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
+        Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+        if (duration > 0) {
+            v = (b.translation - a.translation) / duration;
+            // World-frame angular velocity of the slerp from a to b: axis of b a^-1 times angle / duration.
+            const Eigen::AngleAxisd delta(b.rotation * a.rotation.conjugate());
+            const double signedAngle = delta.angle() > M_PI ? delta.angle() - 2 * M_PI : delta.angle();
+            w = delta.axis() * (signedAngle / duration);
+        }
+        for (int k = 0; k < n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            row(time + t * duration, p, v, w);
+        }
+        time += duration;
+    }
+    if (!path.empty()) row(time, path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    return out.str();
+}
+
+double translationLength(const std::vector<Pose>& path) {
+    double l = 0;
+    for (std::size_t i = 1; i < path.size(); ++i) l += (path[i].translation - path[i - 1].translation).norm();
+    return l;
+}
+
+}  // namespace unbolt
