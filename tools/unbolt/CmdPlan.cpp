@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "baselines/PhysicsPlanner.h"
 #include "baselines/PlannerRegistry.h"
@@ -17,6 +18,7 @@
 #include "core/Errors.h"
 #include "core/Fnv1a.h"
 #include "core/PathCheck.h"
+#include "core/PathQuality.h"
 #include "planners/MabRrt.h"
 #include "sim/Replay.h"
 #include "tools/render/SceneImages.h"
@@ -42,6 +44,18 @@ const char* kPlanHelp =
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
     "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders)\n"
     "  --replay                     replay the path in the Bullet simulation; verdict in result.json \"replay\"\n"
+    "  --simplify-time S            budget of the path simplification (OMPL's PathSimplifier: reduce vertices,\n"
+    "                               shortcut, collapse close vertices, under the sound motion validator; with\n"
+    "                               --max-checks it also stops after that many collision checks)\n"
+    "                               (default %g x --time-limit); the simplified path is kept only if it passes\n"
+    "                               the same final check as the raw one; time_s stays the planning time\n"
+    "  --no-simplify                keep the planner's raw path\n"
+    "  --smooth                     also smooth the simplified path with B-splines (adds states)\n"
+    "  --export-trajectory FILE     write FILE (CSV): t, pose (x y z [qx qy qz qw]) and velocity (vx vy vz\n"
+    "                               [wx wy wz rad/s]) along the final path at constant speed\n"
+    "  --speed V                    trajectory speed, scene units/s: no point of the part moves faster\n"
+    "                               (default %g L per second)\n"
+    "  --trajectory-step D          trajectory rows at most D apart (default %g L)\n"
     "  --out DIR                    output folder (created)\n";
 
 nlohmann::json poseJson(const Pose& p, bool rotation) {
@@ -71,24 +85,71 @@ std::string treeFingerprint(const ompl::base::PlannerData& data, const ompl::bas
     return hex;
 }
 
-double lengthOf(const std::vector<Pose>& path) {
-    double l = 0;
-    for (std::size_t i = 1; i < path.size(); ++i) l += (path[i].translation - path[i - 1].translation).norm();
-    return l;
+double lengthOf(const std::vector<Pose>& path) { return translationLength(path); }
+
+/// THE final check of a path, raw or simplified: a path is reported solved only if it passes this.
+PathCheckResult finalCheck(const ExtractionProblem& problem, const std::vector<Pose>& path) {
+    return checkPath(problem, path);
+}
+bool passes(const PathCheckResult& check) { return check.valid && check.endsInGoal; }
+
+nlohmann::json checkJson(const PathCheckResult& check) {
+    return {{"valid", check.valid},
+            {"max_depth", check.maxDepth},
+            {"ends_in_goal", check.endsInGoal},
+            {"poses_checked", check.posesChecked},
+            {"first_invalid_segment", check.firstInvalidSegment}};
+}
+
+/// Simplifies a raw path that passed the final check; keeps the simplified one only if it passes it too
+/// and is no longer. Writes result["simplification"]; returns the path to keep and its check.
+std::pair<std::vector<Pose>, PathCheckResult> simplifyChecked(const ExtractionProblem& problem,
+                                                              const ompl::geometric::PathGeometric& raw,
+                                                              const std::vector<Pose>& rawPoses,
+                                                              const PathCheckResult& rawCheck,
+                                                              const SimplifyOptions& options, nlohmann::json& result) {
+    ompl::geometric::PathGeometric path(raw);
+    const std::uint64_t checks0 = problem.checker->queryCount();
+    const SimplifyStats stats = simplifyPath(problem.si, problem.pdef->getGoal(), path, options);
+    std::vector<Pose> poses = posesOf(problem, path.getStates());
+    nlohmann::json& j = result["simplification"];
+    j = {{"time_s", stats.seconds},   {"budget_s", options.timeLimit}, {"rounds", stats.rounds},
+         {"stopped_by", stats.stoppedBy}, {"cut_at_goal", stats.truncated},
+         {"collision_checks", problem.checker->queryCount() - checks0},
+         {"length", lengthOf(poses)},  {"states", poses.size()}};
+    const PathCheckResult check = finalCheck(problem, poses);
+    j["path_check"] = checkJson(check);
+    if (!passes(check)) {
+        j["kept"] = "raw";
+        j["reason"] = check.valid ? "the simplified path does not end in the goal"
+                                  : "the simplified path failed the final check at segment " +
+                                        std::to_string(check.firstInvalidSegment);
+        return {rawPoses, rawCheck};
+    }
+    if (lengthOf(poses) > lengthOf(rawPoses)) {
+        j["kept"] = "raw";
+        j["reason"] = "the simplified path is longer (in translation)";
+        return {rawPoses, rawCheck};
+    }
+    j["kept"] = "simplified";
+    return {std::move(poses), check};
 }
 
 }  // namespace
 
 int runPlan(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kSceneOptions;
-    valued.insert({"planner", "time-limit", "max-checks", "seed", "out"});
+    valued.insert({"planner", "time-limit", "max-checks", "seed", "out", "simplify-time", "export-trajectory", "speed",
+                   "trajectory-step"});
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
     flags.insert("render");
     flags.insert("replay");
+    flags.insert("no-simplify");
+    flags.insert("smooth");
     Args args(argv, valued, flags);
     if (args.help()) {
-        std::printf(kPlanHelp, kSceneHelp);
+        std::printf(kPlanHelp, kSceneHelp, kSimplifyTimeFraction, kTrajectorySpeedFraction, kTrajectoryStepFraction);
         return 0;
     }
     const auto outDir = args.get("out");
@@ -97,11 +158,23 @@ int runPlan(const std::vector<std::string>& argv) {
     const double timeLimit = args.number("time-limit", 30.0, 1e-3, 1e7);
     const long seed = args.integer("seed", 1, 0, 4294967295L);
     const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
+    const bool simplify = !args.flag("no-simplify");
+    if (!simplify && (args.has("simplify-time") || args.flag("smooth")))
+        throw InputError(args.has("smooth") ? "--smooth" : "--simplify-time", "does not go with --no-simplify",
+                         "drop one of them");
+    const double simplifyTime = args.number("simplify-time", kSimplifyTimeFraction * timeLimit, 0.0, 1e7);
+    const auto trajectoryFile = args.get("export-trajectory");
+    for (const char* o : {"speed", "trajectory-step"})
+        if (args.has(o) && !trajectoryFile)
+            throw InputError(std::string("--") + o, "goes with --export-trajectory", "add --export-trajectory FILE.csv");
     if (!plannerRegistry().find(plannerName)) plannerRegistry().create(plannerName, {});  // throws, naming the known
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 
     const LoadedScene loaded = loadScene(args);
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    const double tiny = std::numeric_limits<double>::min();
+    const double speed = args.number("speed", kTrajectorySpeedFraction * problem.scale, tiny, 1e300);
+    const double trajectoryStep = args.number("trajectory-step", kTrajectoryStepFraction * problem.scale, tiny, 1e300);
 
     nlohmann::json result;
     result["planner"] = plannerName;
@@ -113,6 +186,7 @@ int runPlan(const std::vector<std::string>& argv) {
     result["start_depth"] = problem.startDepth;
 
     std::vector<Pose> path;
+    std::optional<ompl::geometric::PathGeometric> rawPath;
     std::string status;
     bool solved = false;
     double seconds = 0.0;
@@ -159,6 +233,7 @@ int runPlan(const std::vector<std::string>& argv) {
         if (st == ompl::base::PlannerStatus::EXACT_SOLUTION) {
             auto geometric = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
             path = posesOf(problem, geometric->getStates());
+            rawPath.emplace(*geometric);
             solved = true;
         }
         if (mab && args.flag("trace")) {  // written like every other output: whole or not at all
@@ -171,16 +246,41 @@ int runPlan(const std::vector<std::string>& argv) {
     result["iterations"] = iterations;
     result["time_s"] = seconds;
     result["collision_checks"] = problem.checker->queryCount() - checksBefore;
+    result["raw_path_length"] = lengthOf(path);
+    result["raw_path_states"] = path.size();
+    std::optional<ClearanceResult> clearance;
     if (!path.empty()) {
-        const PathCheckResult check = checkPath(problem, path);
-        result["path_check"] = {{"valid", check.valid},
-                                {"max_depth", check.maxDepth},
-                                {"ends_in_goal", check.endsInGoal},
-                                {"poses_checked", check.posesChecked},
-                                {"first_invalid_segment", check.firstInvalidSegment}};
-        if (solved && !(check.valid && check.endsInGoal)) {
+        PathCheckResult check = finalCheck(problem, path);
+        if (solved && !passes(check)) {
             solved = false;
             status = "path-failed-revalidation";
+        }
+        if (!simplify) {
+            result["simplification"] = {{"kept", "raw"}, {"reason", "--no-simplify"}};
+        } else if (solved && rawPath && path.size() > 2) {
+            std::fprintf(stderr, "simplifying the path (%zu states, up to %.3g s)...\n", path.size(), simplifyTime);
+            SimplifyOptions options;
+            options.timeLimit = simplifyTime;
+            options.smooth = args.flag("smooth");
+            if (maxChecks > 0) {  // reproducible under any load, like the planning
+                const std::uint64_t from = problem.checker->queryCount(), budget = static_cast<std::uint64_t>(maxChecks);
+                const auto* checker = problem.checker.get();
+                options.stop = [=] { return checker->queryCount() - from >= budget; };
+            }
+            std::tie(path, check) = simplifyChecked(problem, *rawPath, path, check, options, result);
+        } else {
+            result["simplification"] = {{"kept", "raw"},
+                                        {"reason", solved ? "nothing to simplify (at most 2 states)" : "not solved"}};
+        }
+        result["path_check"] = checkJson(check);
+        if (solved) {
+            clearance = minimumClearance(problem, path);
+            result["min_clearance"] = {{"distance", clearance->minimum},
+                                       {"segment", clearance->segment},
+                                       {"t", clearance->t},
+                                       {"pose", poseJson(clearance->pose, problem.rotation)},
+                                       {"poses_sampled", clearance->posesSampled},
+                                       {"at_least", clearance->bounded}};
         }
     }
     std::optional<sim::ReplayResult> replay;
@@ -192,11 +292,17 @@ int runPlan(const std::vector<std::string>& argv) {
     result["solved"] = solved;
     result["status"] = status;
     result["path_length"] = lengthOf(path);
+    result["path_states"] = path.size();
     result["path"] = nlohmann::json::array();
     for (const auto& p : path) result["path"].push_back(poseJson(p, problem.rotation));
 
     writeFileAtomic(*outDir + "/result.json", result.dump(2) + "\n");
     writeFileAtomic(*outDir + "/path.csv", sim::formatPathCsv(path, problem.rotation));
+    if (trajectoryFile && solved)
+        writeFileAtomic(*trajectoryFile,
+                        trajectoryCsv(path, problem.rotation, problem.scene->movingRadius(), speed, trajectoryStep));
+    else if (trajectoryFile)
+        std::fprintf(stderr, "no trajectory written to %s: not solved\n", trajectoryFile->c_str());
     std::printf("%s", describe(problem).c_str());
     std::printf("planner      %s, seed %ld\n", plannerName.c_str(), seed);
     std::printf("result       %s (%s) in %.3f s, %zu iterations, %llu collision checks\n", solved ? "SOLVED" : "not solved",
@@ -206,8 +312,25 @@ int runPlan(const std::vector<std::string>& argv) {
         std::printf("path         %zu states, length %.6g %s, re-validated: %s\n", path.size(), lengthOf(path),
                     loaded.scene->units.c_str(),
                     result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDES");
+    if (result.contains("simplification")) {
+        const auto& s = result["simplification"];
+        if (s.contains("time_s"))
+            std::printf("simplified   raw %zu states, length %.6g -> %zu states, length %.6g in %.3f s: kept %s%s\n",
+                        result["raw_path_states"].get<std::size_t>(), result["raw_path_length"].get<double>(),
+                        s["states"].get<std::size_t>(), s["length"].get<double>(), s["time_s"].get<double>(),
+                        s["kept"].get<std::string>().c_str(),
+                        s.contains("reason") ? (" (" + s["reason"].get<std::string>() + ")").c_str() : "");
+        else
+            std::printf("simplified   no, kept the raw path (%s)\n", s["reason"].get<std::string>().c_str());
+    }
+    if (clearance)
+        std::printf("clearance    %s%.6g %s, segment %zu at t %.3f, position (%.6g, %.6g, %.6g)\n",
+                    clearance->bounded ? "at least " : "", clearance->minimum, loaded.scene->units.c_str(),
+                    clearance->segment, clearance->t, clearance->pose.translation.x(), clearance->pose.translation.y(),
+                    clearance->pose.translation.z());
     if (replay) std::printf("%s", replaySummary(*replay, loaded.scene->units).c_str());
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
+    if (trajectoryFile && solved) std::printf("wrote        %s\n", trajectoryFile->c_str());
     if (args.flag("render"))
         for (const auto& f : render::renderPathImages(*loaded.scene, solved ? path : std::vector<Pose>{}, *outDir, {}))
             std::printf("wrote        %s\n", f.c_str());
