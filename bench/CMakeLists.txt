@@ -11,3 +11,7 @@ target_link_libraries(bench_collision PRIVATE unbolt::assets unbolt::core unbolt
 # sim: Bullet steps per second on gear-reducer, frames, replay
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE unbolt::sim unbolt::assets unbolt::core benchmark::benchmark)
+
+# core/PathQuality on the 8 scenarios: final path length vs the reference path, simplification vs planning time
+add_executable(bench_simplify bench_simplify.cpp)
+target_link_libraries(bench_simplify PRIVATE unbolt::baselines unbolt::assets unbolt::core)

@@ -33,3 +33,9 @@ unbolt_add_test(test_determinism
     SOURCES test_determinism.cpp
     LIBS unbolt::baselines nlohmann_json::nlohmann_json)
 add_dependencies(test_determinism unbolt)
+
+# Issue 17: plan simplifies by default (kept only if it passes the final check), path quality, trajectory.
+unbolt_add_test(test_simplify
+    SOURCES test_simplify.cpp
+    LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_simplify unbolt)
