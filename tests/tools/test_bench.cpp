@@ -95,6 +95,34 @@ TEST(Bench, LogIsAcceptedByOmplBenchmarkStatisticsWithEveryRun) {
     fs::remove_all(out);
 }
 
+TEST(Bench, SimplifiedLengthAndTimeFillOmplsColumnsAndRunsCsv) {
+    // Runs that solve (socket, 1 mm clearance, a check budget so the result is the same under any load).
+    const fs::path out = tempDir("bench-simplified");
+    const CliRun r = runUnbolt("bench --scenarios socket --planners mabrrt --runs 2 --time-limit 600 "
+                               "--max-checks 2000000 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string csv = readText(out / "runs.csv");
+    EXPECT_NE(csv.find(",simplified_length,simplification_time_s,end\n"), std::string::npos) << csv;
+    EXPECT_EQ(runsInDatabase(out), 2);
+    // OMPL's own column names: "simplified solution length REAL", "simplification time REAL".
+    const CliRun q = runShell("sqlite3 -separator ' ' " + (out / "bench.db").string() +
+                              " 'SELECT solved, solution_length, simplified_solution_length, simplification_time, time "
+                              "FROM runs'");
+    ASSERT_EQ(q.code, 0) << q.output;
+    std::istringstream rows(q.output);
+    int n = 0, solved = 0;
+    double raw = 0, simplified = -1, simplifyTime = -1, time = 0;
+    while (rows >> solved >> raw >> simplified >> simplifyTime >> time) {
+        ++n;
+        EXPECT_EQ(solved, 1);
+        EXPECT_GT(simplified, 0.0);
+        EXPECT_LE(simplified, raw);
+        EXPECT_GE(simplifyTime, 0.0);
+    }
+    EXPECT_EQ(n, 2) << q.output;  // both rows have every column filled (an empty one stops the parse)
+    fs::remove_all(out);
+}
+
 TEST(Bench, KilledMidwayAndRestartedEndsWithExactlyTheFullSetOfRuns) {
     const fs::path out = tempDir("bench-kill");
     const std::string args = kGrid + " --runs 4 --out " + out.string();

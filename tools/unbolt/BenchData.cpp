@@ -38,6 +38,9 @@ std::string num(double v) {
     return buf;
 }
 
+/// An empty log field (NULL in the database) for a value that is not there.
+std::string optionalNum(double v) { return std::isfinite(v) ? num(v) : std::string(); }
+
 // unbolt's statuses that OMPL's enum has no word for come after OMPL's own values.
 const std::vector<std::string>& extraStatuses() {
     static const std::vector<std::string> s = {"Path failed revalidation", "Already separated"};
@@ -91,7 +94,7 @@ std::string nowIso() {
 
 const char* kRunsCsvHeader =
     "scenario,planner,run,seed,solved,status,time_s,iterations,collision_checks,path_length,path_valid,exit_code,"
-    "max_rss_kb,wall_s,end";
+    "max_rss_kb,wall_s,simplified_length,simplification_time_s,end";
 
 std::string toCsvLine(const RunRow& r) {
     std::string status = r.status;
@@ -101,14 +104,14 @@ std::string toCsvLine(const RunRow& r) {
     o << r.key.scenario << "," << r.key.planner << "," << r.key.run << "," << r.seed << "," << (r.solved ? 1 : 0)
       << "," << status << "," << num(r.timeS) << "," << r.iterations << "," << r.collisionChecks << ","
       << num(r.pathLength) << "," << (r.pathValid ? 1 : 0) << "," << r.exitCode << "," << r.maxRssKb << ","
-      << num(r.wallS) << ",end";
+      << num(r.wallS) << "," << num(r.simplifiedLength) << "," << num(r.simplificationTimeS) << ",end";
     return o.str();
 }
 
 std::optional<RunRow> parseCsvLine(const std::string& line) {
     // The trailing "end" field marks a line written in full (a kill can cut the last line short).
     const auto f = split(line, ',');
-    if (f.size() != 15 || f[0] == "scenario" || f[14] != "end") return std::nullopt;
+    if (f.size() != 17 || f[0] == "scenario" || f[16] != "end") return std::nullopt;
     try {
         RunRow r;
         std::size_t pos = 0;
@@ -126,6 +129,8 @@ std::optional<RunRow> parseCsvLine(const std::string& line) {
         r.exitCode = std::stoi(f[11]);
         r.maxRssKb = std::stoll(f[12]);
         r.wallS = std::stod(f[13]);
+        r.simplifiedLength = std::stod(f[14]);
+        r.simplificationTimeS = std::stod(f[15]);
         if (r.key.scenario.empty() || r.key.planner.empty() || r.key.run < 0) return std::nullopt;
         return r;
     } catch (const std::exception&) {
@@ -234,7 +239,8 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
     static const char* kProperties[] = {"approximate solution BOOLEAN", "collision checks INTEGER",
                                         "correct solution BOOLEAN",     "iterations INTEGER",
                                         "memory REAL",                  "run INTEGER",
-                                        "seed INTEGER",                 "solution length REAL",
+                                        "seed INTEGER",                 "simplification time REAL",
+                                        "simplified solution length REAL", "solution length REAL",
                                         "solved BOOLEAN",               "status ENUM",
                                         "time REAL",                    "wall time REAL"};
     std::vector<std::filesystem::path> written;
@@ -282,6 +288,8 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
             for (const auto& r : rs) {
                 o << 0 << "; " << r.collisionChecks << "; " << (r.solved && r.pathValid ? 1 : 0) << "; " << r.iterations
                   << "; " << num(static_cast<double>(r.maxRssKb) / 1024.0) << "; " << r.key.run << "; " << r.seed
+                  << "; " << optionalNum(r.simplificationTimeS) << "; "
+                  << (r.solved ? optionalNum(r.simplifiedLength) : std::string())
                   << "; " << (r.solved ? num(r.pathLength) : std::string()) << "; " << (r.solved ? 1 : 0) << "; "
                   << statusEnumValue(r) << "; " << num(r.timeS) << "; " << num(r.wallS) << "; \n";
             }

@@ -5,6 +5,7 @@
 //
 // OMPL log format: what ompl::tools::Benchmark::saveResultsToStream writes (OMPL 1.5) and
 // ompl_benchmark_statistics parses into the SQLite database Planner Arena reads.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -53,7 +54,11 @@ struct RunRow {
     double timeS = 0.0;     ///< planning time reported by the plan (wall time of the child for a crash)
     long long iterations = 0;
     long long collisionChecks = 0;
-    double pathLength = 0.0;
+    double pathLength = 0.0;  ///< the planner's (raw) path, OMPL's "solution length"
+    /// The final path after `plan`'s simplification ("simplified solution length") and the time it took
+    /// ("simplification time"); NaN when no simplification ran.
+    double simplifiedLength = std::nan("");
+    double simplificationTimeS = std::nan("");
     bool pathValid = false;  ///< the plan's re-validation passed (false when no path)
     int exitCode = 0;        ///< the child's exit code, or 128 + signal
     long long maxRssKb = 0;  ///< peak resident memory of the child

@@ -206,7 +206,11 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
             r.timeS = j.at("time_s").get<double>();
             r.iterations = j.value("iterations", 0LL);
             r.collisionChecks = j.value("collision_checks", 0LL);
-            r.pathLength = j.value("path_length", 0.0);
+            r.pathLength = j.value("raw_path_length", j.value("path_length", 0.0));
+            if (j.contains("simplification") && j["simplification"].contains("time_s")) {
+                r.simplificationTimeS = j["simplification"]["time_s"].get<double>();
+                r.simplifiedLength = j.value("path_length", 0.0);  // the final path: simplified, or raw if kept
+            }
             r.pathValid = j.contains("path_check") && j["path_check"].value("valid", false) &&
                           j["path_check"].value("ends_in_goal", false);
             return r;
