@@ -1,6 +1,6 @@
 // Path simplification on the 8 built-in scenarios (issue 17's targets): per scenario, the median final
 // path length against the scenario's reference path, and the median simplification time against the
-// planning time. Each run plans with a fixed seed under a collision-check budget, simplifies as
+// planning time. The runs follow one seeded random sequence, each under a collision-check budget, simplifies as
 // `unbolt plan` does (core/PathQuality, budget 0.1 x the time limit) and keeps the simplified path only
 // if it passes checkPath and is no longer.
 //
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
         }
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);  // once per process (OMPL refuses later changes): the runs are one fixed sequence
     std::printf("%-14s %6s %9s %9s %9s %9s %7s %9s %9s %7s %6s\n", "scenario", "solved", "reference", "raw", "final",
                 "final/ref", "states", "plan_s", "simpl_s", "simp/pl", "kept");
     for (const auto& info : assets::builtinScenarios()) {
@@ -60,7 +61,6 @@ int main(int argc, char** argv) {
         std::vector<double> raw, final, planS, simplifyS, ratioTime, states;
         int solved = 0, kept = 0;
         for (int run = 0; run < runs; ++run) {
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(run + 1));
             const ExtractionProblem problem = makeProblem(scenario.scene);
             PlannerContext context{problem.si, problem.scale, &problem};
             auto planner = plannerRegistry().create(plannerName, context);

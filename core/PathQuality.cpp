@@ -160,7 +160,6 @@ std::string trajectoryCsv(const std::vector<Pose>& path, bool rotation, double r
     std::ostringstream out;
     out << (rotation ? "t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz\n" : "t,x,y,z,vx,vy,vz\n");
     char buf[512];
-    double time = 0.0;
     auto row = [&](double t, const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
         const auto& x = p.translation;
         if (rotation)
@@ -172,31 +171,27 @@ std::string trajectoryCsv(const std::vector<Pose>& path, bool rotation, double r
                           v.y(), v.z());
         out << buf;
     };
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    // Per segment: start time, duration, linear and (world-frame) angular velocity.
+    const std::size_t segments = path.empty() ? 0 : path.size() - 1;
+    std::vector<double> start(segments + 1, 0.0), duration(segments, 0.0);
+    std::vector<Eigen::Vector3d> v(segments + 1, Eigen::Vector3d::Zero()), w(segments + 1, Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < segments; ++i) {
         const Pose& a = path[i];
         const Pose& b = path[i + 1];
-        const double angle = a.rotation.angularDistance(b.rotation);
-        const double bound = (b.translation - a.translation).norm() + angle * radius;
-        const double duration = bound / speed;
-        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
-        Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
-        if (duration > 0) {
-            v = (b.translation - a.translation) / duration;
-            // World-frame angular velocity of the slerp from a to b: axis of b a^-1 times angle / duration.
-            const Eigen::AngleAxisd delta(b.rotation * a.rotation.conjugate());
-            const double signedAngle = delta.angle() > M_PI ? delta.angle() - 2 * M_PI : delta.angle();
-            w = delta.axis() * (signedAngle / duration);
-        }
-        for (int k = 0; k < n; ++k) {
-            const double t = static_cast<double>(k) / n;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            row(time + t * duration, p, v, w);
-        }
-        time += duration;
+        duration[i] = ((b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius) / speed;
+        start[i + 1] = start[i] + duration[i];
+        if (!(duration[i] > 0)) continue;
+        v[i] = (b.translation - a.translation) / duration[i];
+        // The slerp from a to b turns about the axis of b a^-1 (the short way) at angle / duration.
+        const Eigen::AngleAxisd delta(b.rotation * a.rotation.conjugate());
+        const double angle = delta.angle() > M_PI ? delta.angle() - 2 * M_PI : delta.angle();
+        w[i] = delta.axis() * (angle / duration[i]);
     }
-    if (!path.empty()) row(time, path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    // A row at the end of a segment starts the next one (the last row: at rest).
+    forEachPoseAlong(path, step, radius, [&](const Pose& p, std::size_t i, double t) {
+        if (t >= 1.0) row(start[i + 1], p, v[i + 1], w[i + 1]);
+        else row(start[i] + t * duration[i], p, v[i], w[i]);
+    });
     return out.str();
 }
 

@@ -47,6 +47,13 @@ inline std::string readText(const std::filesystem::path& f) {
     return ss.str();
 }
 
+/// A GoogleTest parameter name for a scenario or planner name ('-' is not allowed there).
+inline std::string paramName(std::string name) {
+    for (char& c : name)
+        if (c == '-') c = '_';
+    return name;
+}
+
 /// The data lines of a runs.csv (no header, no empty lines).
 inline std::vector<std::string> dataLines(const std::filesystem::path& csv) {
     std::vector<std::string> out;

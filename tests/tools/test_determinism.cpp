@@ -59,12 +59,7 @@ TEST_P(SameSeed, RepeatedRunsGrowTheSameTreeAndPath) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRegisteredPlanner, SameSeed, ::testing::ValuesIn(plannerRegistry().names()),
-                         [](const auto& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (c == '-') c = '_';
-                             return n;
-                         });
+                         [](const auto& info) { return test::paramName(info.param); });
 
 TEST(SameSeedAcrossJobs, BenchWithOneAndTwoJobsRecordsTheSameRuns) {
     // Every planner, two runs each, under one budget for all: with --jobs 2 two runs share the machine,

@@ -15,8 +15,7 @@ namespace unbolt {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
-using test::readText;
+using json = nlohmann::json;
 using test::runUnbolt;
 
 std::vector<Pose> posesOfJson(const json& path) {
@@ -49,7 +48,7 @@ TEST_P(EveryScenario, SimplifiedPathIsNoLongerAndPassesTheFinalCheck) {
     const auto run = runUnbolt("plan --scenario " + name + " --clearance " + std::to_string(clearance) +
                                " --planner mabrrt --seed 3 --time-limit 600 --max-checks 2000000 --out " + out.string());
     ASSERT_EQ(run.code, 0) << run.output;
-    const json j = json::parse(readText(out / "result.json"));
+    const json j = json::parse(test::readText(out / "result.json"));
     ASSERT_TRUE(j.at("solved").get<bool>());
     const json& s = j.at("simplification");
     EXPECT_EQ(s.at("kept"), "simplified") << s.dump();
@@ -90,19 +89,15 @@ std::vector<std::string> scenarioNames() {
     return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtin, EveryScenario, ::testing::ValuesIn(scenarioNames()), [](const auto& info) {
-    std::string n = info.param;
-    for (char& ch : n)
-        if (ch == '-') ch = '_';
-    return n;
-});
+INSTANTIATE_TEST_SUITE_P(Builtin, EveryScenario, ::testing::ValuesIn(scenarioNames()),
+                         [](const auto& info) { return test::paramName(info.param); });
 
 TEST(PlanSimplify, NoSimplifyKeepsTheRawPathAndTrajectoryFollowsTheFinalPath) {
     const fs::path out = test::tempDir("simplify-raw");
     const std::string common = "plan --scenario socket --planner mabrrt --seed 3 --time-limit 600 --max-checks 2000000 ";
     const auto raw = runUnbolt(common + "--no-simplify --out " + (out / "raw").string());
     ASSERT_EQ(raw.code, 0) << raw.output;
-    const json r = json::parse(readText(out / "raw" / "result.json"));
+    const json r = json::parse(test::readText(out / "raw" / "result.json"));
     EXPECT_EQ(r.at("simplification").at("kept"), "raw");
     EXPECT_EQ(r.at("path_states"), r.at("raw_path_states"));
     EXPECT_EQ(r.at("path_length"), r.at("raw_path_length"));
@@ -111,9 +106,9 @@ TEST(PlanSimplify, NoSimplifyKeepsTheRawPathAndTrajectoryFollowsTheFinalPath) {
     const auto simp = runUnbolt(common + "--export-trajectory " + csv.string() +
                                 " --speed 4 --trajectory-step 0.5 --out " + (out / "simp").string());
     ASSERT_EQ(simp.code, 0) << simp.output;
-    const json s = json::parse(readText(out / "simp" / "result.json"));
+    const json s = json::parse(test::readText(out / "simp" / "result.json"));
     EXPECT_EQ(s.at("raw_path_length"), r.at("path_length")) << "same seed, same raw path";
-    std::istringstream in(readText(csv));
+    std::istringstream in(test::readText(csv));
     std::string line, last;
     std::getline(in, line);
     EXPECT_EQ(line, "t,x,y,z,vx,vy,vz");
