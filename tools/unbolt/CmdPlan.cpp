@@ -257,7 +257,7 @@ int runPlan(const std::vector<std::string>& argv) {
         }
         if (!simplify) {
             result["simplification"] = {{"kept", "raw"}, {"reason", "--no-simplify"}};
-        } else if (solved && rawPath && path.size() > 2) {
+        } else if (solved && rawPath && path.size() >= 2) {  // even 2 states: the end may be cut at the goal
             std::fprintf(stderr, "simplifying the path (%zu states, up to %.3g s)...\n", path.size(), simplifyTime);
             SimplifyOptions options;
             options.timeLimit = simplifyTime;
@@ -270,7 +270,7 @@ int runPlan(const std::vector<std::string>& argv) {
             std::tie(path, check) = simplifyChecked(problem, *rawPath, path, check, options, result);
         } else {
             result["simplification"] = {{"kept", "raw"},
-                                        {"reason", solved ? "nothing to simplify (at most 2 states)" : "not solved"}};
+                                        {"reason", solved ? "nothing to simplify (one state)" : "not solved"}};
         }
         result["path_check"] = checkJson(check);
         if (solved) {
