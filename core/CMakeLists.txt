@@ -12,6 +12,7 @@ add_library(unbolt_core
     MeshRepair.cpp
     MotionValidator.cpp
     PathCheck.cpp
+    PathQuality.cpp
     Problem.cpp
     Scene.cpp
     ToleranceRule.cpp

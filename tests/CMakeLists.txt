@@ -37,3 +37,7 @@ if(NOT UNBOLT_SANITIZE AND NOT UNBOLT_FUZZ)
     add_test(NAME install_and_examples COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-install.sh --build ${PROJECT_BINARY_DIR})
     set_tests_properties(install_and_examples PROPERTIES TIMEOUT 600)
 endif()
+# core/PathQuality: simplification on the 2-D tunnel (MAB-RRT's raw path), clearance, trajectory export.
+unbolt_add_test(test_path_quality
+    SOURCES core/test_path_quality.cpp
+    LIBS unbolt_test_geometry unbolt::assets unbolt::planners unbolt::core)

@@ -45,3 +45,8 @@ unbolt_add_test(test_time_limit
     SOURCES test_time_limit.cpp
     LIBS unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_time_limit unbolt)
+# Issue 17: plan simplifies by default (kept only if it passes the final check), path quality, trajectory.
+unbolt_add_test(test_simplify
+    SOURCES test_simplify.cpp
+    LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_simplify unbolt)

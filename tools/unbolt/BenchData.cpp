@@ -40,6 +40,9 @@ std::string num(double v) {
     return buf;
 }
 
+/// An empty log field (NULL in the database) for a value that is not there.
+std::string optionalNum(double v) { return std::isfinite(v) ? num(v) : std::string(); }
+
 // unbolt's statuses that OMPL's enum has no word for come after OMPL's own values.
 const std::vector<std::string>& extraStatuses() {
     static const std::vector<std::string> s = {"Path failed revalidation", "Already separated"};
@@ -172,7 +175,7 @@ std::string nowIso() {
 
 const char* kRunsCsvHeader =
     "scenario,planner,run,seed,solved,status,time_s,iterations,collision_checks,path_length,path_valid,exit_code,"
-    "max_rss_kb,wall_s,clearance,end";
+    "max_rss_kb,wall_s,simplified_length,simplification_time_s,clearance,end";
 
 std::string toCsvLine(const RunRow& r) {
     std::string status = r.status;
@@ -182,21 +185,23 @@ std::string toCsvLine(const RunRow& r) {
     o << r.key.scenario << "," << r.key.planner << "," << r.key.run << "," << r.seed << "," << (r.solved ? 1 : 0)
       << "," << status << "," << num(r.timeS) << "," << r.iterations << "," << r.collisionChecks << ","
       << num(r.pathLength) << "," << (r.pathValid ? 1 : 0) << "," << r.exitCode << "," << r.maxRssKb << ","
-      << num(r.wallS) << "," << (r.key.clearance > 0.0 ? num(r.key.clearance) : std::string()) << ",end";
+      << num(r.wallS) << "," << num(r.simplifiedLength) << "," << num(r.simplificationTimeS) << ","
+      << (r.key.clearance > 0.0 ? num(r.key.clearance) : std::string()) << ",end";
     return o.str();
 }
 
 std::optional<RunRow> parseCsvLine(const std::string& line) {
     // The trailing "end" field marks a line written in full (a kill can cut the last line short).
-    // Lines of benches from before the clearance column have 15 fields: no clearance.
+    // Older benches: 15 fields (no simplification, no clearance), 16 (clearance only), 17 (simplification only).
     auto f = split(line, ',');
-    if (f.size() == 15) f.insert(f.begin() + 14, std::string());
-    if (f.size() != 16 || f[0] == "scenario" || f[15] != "end") return std::nullopt;
+    if (f.size() == 15 || f.size() == 16) f.insert(f.begin() + 14, 2, std::string());
+    if (f.size() == 17) f.insert(f.begin() + 16, std::string());
+    if (f.size() != 18 || f[0] == "scenario" || f[17] != "end") return std::nullopt;
     try {
         RunRow r;
         std::size_t pos = 0;
         r.key.scenario = f[0];
-        r.key.clearance = f[14].empty() ? 0.0 : std::stod(f[14]);
+        r.key.clearance = f[16].empty() ? 0.0 : std::stod(f[16]);
         if (!(r.key.clearance >= 0.0) || !std::isfinite(r.key.clearance)) return std::nullopt;
         r.key.planner = f[1];
         r.key.run = std::stoi(f[2], &pos);
@@ -211,6 +216,8 @@ std::optional<RunRow> parseCsvLine(const std::string& line) {
         r.exitCode = std::stoi(f[11]);
         r.maxRssKb = std::stoll(f[12]);
         r.wallS = std::stod(f[13]);
+        r.simplifiedLength = f[14].empty() ? 0.0 : std::stod(f[14]);
+        r.simplificationTimeS = f[15].empty() ? 0.0 : std::stod(f[15]);
         if (r.key.scenario.empty() || r.key.planner.empty() || r.key.run < 0) return std::nullopt;
         return r;
     } catch (const std::exception&) {
@@ -344,7 +351,8 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
     static const char* kProperties[] = {"approximate solution BOOLEAN", "collision checks INTEGER",
                                         "correct solution BOOLEAN",     "iterations INTEGER",
                                         "memory REAL",                  "run INTEGER",
-                                        "seed INTEGER",                 "solution length REAL",
+                                        "seed INTEGER",                 "simplification time REAL",
+                                        "simplified solution length REAL", "solution length REAL",
                                         "solved BOOLEAN",               "status ENUM",
                                         "time REAL",                    "wall time REAL"};
     std::vector<std::filesystem::path> written;
@@ -392,6 +400,8 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
             for (const auto& r : rs) {
                 o << 0 << "; " << r.collisionChecks << "; " << (r.solved && r.pathValid ? 1 : 0) << "; " << r.iterations
                   << "; " << num(static_cast<double>(r.maxRssKb) / 1024.0) << "; " << r.key.run << "; " << r.seed
+                  << "; " << optionalNum(r.simplificationTimeS) << "; "
+                  << (r.solved ? optionalNum(r.simplifiedLength) : std::string())
                   << "; " << (r.solved ? num(r.pathLength) : std::string()) << "; " << (r.solved ? 1 : 0) << "; "
                   << statusEnumValue(r) << "; " << num(r.timeS) << "; " << num(r.wallS) << "; \n";
             }
