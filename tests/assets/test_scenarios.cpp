@@ -240,7 +240,7 @@ double validFraction(const CollisionChecker& checker, double radius, int samples
 /// passage's length and the moving part's smallest extent. (A ball of a whole part length reaches the
 /// free space above or beside most of these assemblies: the eye bolt moved sideways by 24 mm stands
 /// beside its block, the cross pin moved 13 mm along y is beside the tube; those states are valid but
-/// unreachable except through the passage. The Report test prints that fraction too.)
+/// unreachable except through the passage.)
 double engagedRadius(const Scenario& s) {
     return 0.5 * std::min(s.passageLength, s.scene->moving().bounds().size().minCoeff());
 }
@@ -252,23 +252,6 @@ TEST_P(BuiltinScenario, FewUniformSamplesNearTheStartAreValid) {
     const double fraction = validFraction(*f.problem.checker, radius, 20000, 20240611u);
     RecordProperty("valid_fraction", std::to_string(fraction));
     EXPECT_LT(fraction, 0.01) << fraction << " valid within " << radius << " mm";
-}
-
-TEST_P(BuiltinScenario, Report) {
-    const Fixture& f = fixture(GetParam());
-    const Scene& scene = *f.scenario.scene;
-    std::cout << "[report] " << scene.name << ": clearance " << f.scenario.clearance << " mm, L " << scene.scale()
-              << ", thinnest piece " << scene.thinnestPiece() << " mm, reference path "
-              << pathLength(f.scenario.referencePath) << " mm, passage " << f.scenario.passageLength << " mm, pieces";
-    for (const auto& part : scene.parts) {
-        double thinnest = std::numeric_limits<double>::infinity();
-        for (const auto& piece : part.pieces) thinnest = std::min(thinnest, piece.thickness());
-        std::cout << " " << part.name << "=" << part.pieces.size() << " (thinnest " << thinnest << ")";
-    }
-    const double extent = scene.moving().bounds().largestExtent();
-    std::cout << "; valid fraction within " << engagedRadius(f.scenario) << " mm: "
-              << validFraction(*f.problem.checker, engagedRadius(f.scenario), 20000, 20240611u) << ", within "
-              << extent << " mm (part length): " << validFraction(*f.problem.checker, extent, 5000, 7u) << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(names()),
