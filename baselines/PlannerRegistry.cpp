@@ -45,8 +45,15 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string& name, const Pl
 namespace {
 PlannerRegistry makeRegistry() {
     PlannerRegistry r;
-    r.add({"mabrrt", "scale-invariant MAB-RRT (the paper's planner)", [](const PlannerContext& c) {
+    r.add({"mabrrt", "scale-invariant MAB-RRT with probes along the escape axis and re-anchoring (fastest)",
+           [](const PlannerContext& c) {
                auto p = std::make_shared<planners::MabRrt>(c.si);
+               p->setSceneScale(c.sceneScale);
+               return ompl::base::PlannerPtr(p);
+           }});
+    r.add({"mabrrt-paper", "scale-invariant MAB-RRT exactly as published (Alg. 1-3, the paper's parameters)",
+           [](const PlannerContext& c) {
+               auto p = std::make_shared<planners::MabRrt>(c.si, planners::MabRrtParams::paper(), "MabRrtPaper");
                p->setSceneScale(c.sceneScale);
                return ompl::base::PlannerPtr(p);
            }});

@@ -1,7 +1,9 @@
 #include "planners/MabRrt.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -14,8 +16,13 @@ namespace unbolt::planners {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-MabRrt::MabRrt(const ob::SpaceInformationPtr& si)
-    : ob::Planner(si, "MabRrt"), view_(si->getStateSpace().get()), bandit_(kArms, SlidingWindowUcb::kDefaultWindow) {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, const std::string& name)
+    : ob::Planner(si, name), p_(params), view_(si->getStateSpace().get()), bandit_(3, params.window) {
     specs_.approximateSolutions = false;
     specs_.directed = true;
 
@@ -45,11 +52,33 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si)
                                &MabRrt::getBurnInMinSamples, "0:1:4096");
     declareParam<double>("pca_isotropy_ratio", this, &MabRrt::setPcaIsotropyRatio, &MabRrt::getPcaIsotropyRatio,
                          "1.:0.1:10.");
+    declareParam<bool>("connect_arms", this, &MabRrt::setConnectArms, &MabRrt::getConnectArms, "0,1");
+    declareParam<bool>("reanchor", this, &MabRrt::setReanchor, &MabRrt::getReanchor, "0,1");
+    declareParam<double>("reanchor_backward_cos", this, &MabRrt::setReanchorBackwardCos,
+                         &MabRrt::getReanchorBackwardCos, "-1.:0.1:1.");
+    declareParam<unsigned int>("reanchor_batches", this, &MabRrt::setReanchorBatches, &MabRrt::getReanchorBatches,
+                               "1:1:64");
+    declareParam<double>("reward_connect", this, &MabRrt::setRewardConnect, &MabRrt::getRewardConnect);
+    declareParam<double>("connect_min_progress", this, &MabRrt::setConnectMinProgress,
+                         &MabRrt::getConnectMinProgress, "0.:0.1:10.");
+    declareParam<bool>("axis_probes", this, &MabRrt::setAxisProbes, &MabRrt::getAxisProbes, "0,1");
+    declareParam<unsigned int>("axis_probe_depth", this, &MabRrt::setAxisProbeDepth, &MabRrt::getAxisProbeDepth,
+                               "1:1:10");
+    declareParam<unsigned int>("axis_probe_budget", this, &MabRrt::setAxisProbeBudget, &MabRrt::getAxisProbeBudget,
+                               "0:1:1000");
+    declareParam<double>("axis_probe_min_travel", this, &MabRrt::setAxisProbeMinTravel,
+                         &MabRrt::getAxisProbeMinTravel);
+    declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
     addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(motionChecks_); });
     addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(rStar_); });
+    addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(stats_.goalTests); });
+    addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(stats_.reanchors); });
+    addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(stats_.scaleSearchSeconds); });
+    addPlannerProgressProperty("motion check time REAL", [this] { return ompl::toString(stats_.motionSeconds); });
+    addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(stats_.goalSeconds); });
 }
 
 MabRrt::~MabRrt() { freeMemory(); }
@@ -62,6 +91,9 @@ void MabRrt::freeMemory() {
     motions_.clear();
     root_ = nullptr;
     goalMotion_ = nullptr;
+    anchor_ = nullptr;
+    head_.fill(nullptr);
+    headDead_.fill(false);
 }
 
 void MabRrt::clear() {
@@ -76,24 +108,47 @@ void MabRrt::clear() {
     startTranslation_.resize(0);
     rStar_ = 0.0;
     initialised_ = false;
+    probed_ = false;
     iterations_ = 0;
     motionChecks_ = 0;
     armPulls_.fill(0);
     armValid_.fill(0);
+    stats_ = Stats{};
+    search_.reset();
+    anchorTranslation_.resize(0);
 }
 
 void MabRrt::setup() {
     Planner::setup();
     ompl::tools::SelfConfig sc(si_, getName());
-    sc.configurePlannerRange(range_);
+    sc.configurePlannerRange(p_.range);
     if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
     view_ = TranslationView(si_->getStateSpace().get());
     if (!view_.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
-    if (!(goalBias_ >= 0.0 && goalBias_ <= 1.0)) throw ompl::Exception(getName() + ": goal_bias must be in [0, 1]");
-    if (!(delta_ >= 0.0)) throw ompl::Exception(getName() + ": delta must be >= 0");
+    const auto fail = [this](const std::string& what) { throw ompl::Exception(getName() + ": " + what); };
+    if (!(p_.goalBias >= 0.0 && p_.goalBias <= 1.0)) fail("goal_bias must be in [0, 1]");
+    if (!(p_.delta >= 0.0)) fail("delta must be >= 0");
+    // The scale search's parameters, checked here rather than thrown from inside solve(): its lengths
+    // are fractions of L > 0, so checking them with L = 1 checks every scene.
+    ScaleSearchParams sp = p_.search;
+    sp.r0 = p_.r0Fraction;
+    sp.rmin = p_.rminFraction;
+    sp.rmax = p_.rmaxFraction;
+    try {
+        ScaleSearch::validate(sp);
+    } catch (const std::invalid_argument& e) {
+        fail(std::string(e.what()) + " (the parameters rmin_fraction, rmax_fraction, batch_size, growth, shrink, "
+                                     "alpha_min, alpha_max)");
+    }
+    if (!(p_.r0Fraction > 0.0)) fail("r0_fraction must be > 0");
+    if (p_.window == 0) fail("window must be positive");
+    if (!(p_.sceneScale >= 0.0)) fail("scene_scale must be >= 0 (0 = automatic)");
+    if (!(p_.radiusQuantile >= 0.0 && p_.radiusQuantile <= 1.0)) fail("cylinder_radius_quantile must be in [0, 1]");
+    if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
+    armCount_ = p_.connectArms ? kArms : 3;
 }
 
 Eigen::VectorXd MabRrt::axis() const { return pca_ ? pca_->axis() : Eigen::VectorXd(); }
@@ -109,44 +164,57 @@ MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int ta
     return m;
 }
 
+bool MabRrt::timedCheckMotion(const ob::State* a, const ob::State* b) {
+    const auto t0 = Clock::now();
+    ++motionChecks_;
+    ++stats_.growthChecks;
+    const bool ok = si_->checkMotion(a, b);
+    stats_.motionSeconds += since(t0);
+    return ok;
+}
+
 bool MabRrt::checkGoal(Motion* motion) {
-    double distance = 0.0;
-    if (!pdef_->getGoal()->isSatisfied(motion->state, &distance)) return false;
+    const auto t0 = Clock::now();
+    ++stats_.goalTests;
+    const bool ok = pdef_->getGoal()->isSatisfied(motion->state);
+    stats_.goalSeconds += since(t0);
+    if (!ok) return false;
     if (goalMotion_ == nullptr) goalMotion_ = motion;
     return true;
 }
 
 bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
-    double scale = sceneScale_ > 0.0 ? sceneScale_ : view_.largestExtent();
+    const auto t0 = Clock::now();
+    double scale = p_.sceneScale > 0.0 ? p_.sceneScale : view_.largestExtent();
     if (!(scale > 0.0) || !std::isfinite(scale)) scale = si_->getMaximumExtent();
     sceneScaleUsed_ = scale;
-    rmin_ = rminFraction_ * scale;
-    rmax_ = rmaxFraction_ * scale;
+    rmin_ = p_.rminFraction * scale;
+    rmax_ = p_.rmaxFraction * scale;
 
-    ScaleSearchParams p;
-    p.r0 = r0Fraction_ * scale;
-    p.rmin = rmin_;
-    p.rmax = rmax_;
-    p.batchSize = batchSize_;
-    p.growth = growth_;
-    p.shrink = shrink_;
-    p.maxSteps = maxSteps_;
-    p.alphaMin = alphaMin_;
-    p.alphaMax = alphaMax_;
-    p.fiboJitter = fiboJitter_;
-    p.minValidSamples = burnInMinSamples_;
-    ScaleSearch search(si_, p);
-    ScaleSearchResult result = search.run(root_->state, &ptc);
+    ScaleSearchParams sp = p_.search;
+    sp.r0 = p_.r0Fraction * scale;
+    sp.rmin = rmin_;
+    sp.rmax = rmax_;
+    search_ = std::make_unique<ScaleSearch>(si_, sp);
+    ScaleSearchResult result = search_->run(root_->state, &ptc);
     motionChecks_ += result.motionChecks;
-    if (result.interrupted) return false;  // discarded; the next solve() searches again
+    stats_.scaleSearchChecks += result.motionChecks;
+    if (result.interrupted) {  // discarded; the next solve() searches again
+        stats_.scaleSearchSeconds += since(t0);
+        return false;
+    }
 
     scaleResult_ = std::move(result);
     rStar_ = scaleResult_.radius;
     startTranslation_ = view_.get(root_->state);
+    anchor_ = root_;
+    anchorTranslation_ = startTranslation_;
+    head_.fill(root_);
+    headDead_.fill(false);
     pca_ = std::make_unique<PcaCylinderSampler>(view_.dimension());
-    pca_->setRadiusQuantile(radiusQuantile_);
-    pca_->setIsotropyRatio(isotropyRatio_);
-    pca_->setRadiusFloor(radiusFloor_ * rStar_);  // floor relative to the scale-search r*
+    pca_->setRadiusQuantile(p_.radiusQuantile);
+    pca_->setIsotropyRatio(p_.isotropyRatio);
+    pca_->setRadiusFloor(p_.radiusFloor * rStar_);  // floor relative to the scale-search r*
     ob::State* tmp = si_->allocState();
     for (const auto& point : scaleResult_.validPoints) {
         si_->copyState(tmp, root_->state);
@@ -157,12 +225,142 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     }
     si_->freeState(tmp);
     pca_->recompute();
-    bandit_.configure(kArms, window_, beta_);
+    bandit_.configure(armCount_, p_.window, p_.beta);
     initialised_ = true;
+    stats_.scaleSearchSeconds += since(t0);
     OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), rStar_, scale,
                scaleResult_.converged ? "converged" : "not converged", scaleResult_.validPoints.size(),
                scaleResult_.history.size());
     return true;
+}
+
+bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
+    const auto t0 = Clock::now();
+    const Eigen::VectorXd centre = view_.get(node->state);
+    const std::size_t wanted = 4 * view_.dimension();  // enough for a principal axis of a forward cap
+    std::vector<Eigen::VectorXd> valid, ahead;
+    std::size_t checks = 0;
+    for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
+        valid.clear();
+        search_->validityRate(node->state, scaleResult_.radius, &valid, &checks);
+        for (const auto& q : valid) {
+            const Eigen::VectorXd o = q - centre;
+            const double n = o.norm();
+            if (n > 0.0 && o.dot(incoming) >= p_.backwardCos * n * incoming.norm()) ahead.push_back(q);
+        }
+    }
+    motionChecks_ += checks;
+    stats_.growthChecks += checks;
+    stats_.reanchorChecks += checks;
+    bool moved = false;
+    if (!ahead.empty()) {
+        auto pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
+        pca->setRadiusQuantile(p_.radiusQuantile);
+        pca->setIsotropyRatio(p_.isotropyRatio);
+        pca->setRadiusFloor(p_.radiusFloor * scaleResult_.radius);
+        ob::State* tmp = si_->allocState();
+        for (const auto& q : ahead) {
+            si_->copyState(tmp, node->state);
+            view_.set(tmp, q);
+            Motion* m = addMotion(tmp, node, kTagBurnIn);  // valid motions: tree edges, as the burn-in's
+            pca->addSample(q - centre);
+            checkGoal(m);
+        }
+        si_->freeState(tmp);
+        pca->recompute();
+        pca_ = std::move(pca);
+        anchor_ = node;
+        anchorTranslation_ = centre;
+        head_.fill(node);
+        headDead_.fill(false);
+        rStar_ = scaleResult_.radius;  // heights count from the new anchor
+        ++stats_.reanchors;
+        moved = true;
+    }
+    stats_.reanchorSeconds += since(t0);
+    return moved;
+}
+
+double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached) {
+    const Eigen::VectorXd x = view_.get(from->state);
+    const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
+    double reach = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < dir.size(); ++k) {
+        if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
+        if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
+    }
+    reach *= 1.0 - 1e-9;  // just inside the bounds
+    if (!std::isfinite(reach) || !(reach > 0.0)) return 0.0;
+    si_->copyState(target, from->state);
+    view_.set(target, x + reach * dir);
+    const auto t0 = Clock::now();
+    std::pair<ob::State*, double> last{reached, 0.0};
+    ++motionChecks_;
+    ++stats_.growthChecks;
+    ++stats_.connectChecks;
+    const bool clear = si_->checkMotion(from->state, target, last);
+    stats_.motionSeconds += since(t0);
+    if (clear) si_->copyState(reached, target);
+    return clear ? reach : last.second * reach;
+}
+
+bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
+    const auto t0 = Clock::now();
+    const unsigned int n = view_.dimension();
+    const double scale = view_.largestExtent() > 0.0 ? view_.largestExtent() : si_->getMaximumExtent();
+    const double minTravel = p_.axisProbeMinFraction * (p_.sceneScale > 0.0 ? p_.sceneScale : scale);
+    struct Node {
+        Motion* motion;
+        int axis;  // coordinate axis of the probe that ended here, -1 at the start
+        unsigned int depth;
+    };
+    std::vector<Node> queue{{root_, -1, 0}};
+    ob::State* target = si_->allocState();
+    ob::State* reached = si_->allocState();
+    Eigen::VectorXd dir = Eigen::VectorXd::Zero(n);
+    for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
+        const Node node = queue[q];
+        for (unsigned int k = 0; k < 2 * n && goalMotion_ == nullptr; ++k) {
+            const int axis = static_cast<int>(k / 2);
+            if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
+            if (stats_.axisProbes >= p_.axisProbeBudget || ptc()) goto done;
+            dir.setZero();
+            dir[axis] = k % 2 == 0 ? 1.0 : -1.0;
+            ++stats_.axisProbes;
+            const double travel = probe(node.motion, dir, target, reached);
+            if (travel < minTravel) continue;
+            Motion* m = addMotion(reached, node.motion, kTagAxisProbe);
+            checkGoal(m);
+            if (node.depth + 1 < p_.axisProbeDepth) queue.push_back({m, axis, node.depth + 1});
+        }
+    }
+done:
+    si_->freeState(target);
+    si_->freeState(reached);
+    stats_.axisProbeSeconds += since(t0);
+    return goalMotion_ != nullptr;
+}
+
+double MabRrt::connect(int direction, ob::State* target, ob::State* reached, bool* valid) {
+    *valid = false;
+    const std::size_t h = direction > 0 ? 0 : 1;
+    if (headDead_[h]) return 0.0;
+    Motion* from = head_[h];
+    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
+    const double minProgress = p_.minProgressFraction * rStar_;
+    const double travel = probe(from, a, target, reached);
+    if (travel < minProgress) {
+        // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
+        if (p_.reanchor && from != anchor_ && reanchorAt(from, a)) return 0.0;
+        if (from == anchor_) headDead_[h] = true;
+        else head_[h] = anchor_;  // back to the anchor: the axis may have been recalibrated since
+        return 0.0;
+    }
+    *valid = true;
+    Motion* m = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
+    head_[h] = m;
+    checkGoal(m);
+    return p_.rewardConnect * travel / sceneScaleUsed_;
 }
 
 ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -182,70 +380,80 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     if (!sampler_) sampler_ = si_->allocStateSampler();
 
     const bool useArms = view_.supported();
+    if (useArms && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
+        probed_ = true;
+        probeAxes(ptc);
+    }
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
 
+    const auto tLoop = Clock::now();
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
     ob::State* rstate = rmotion->state;
     ob::State* xstate = si_->allocState();
     const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
+    const double range = p_.range;
 
     while (goalMotion_ == nullptr && !ptc()) {
         ++iterations_;
         MabRrtTraceRow row;
         if (traceEnabled_ && useArms) row.scores = bandit_.scores();
-        const int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
+        int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
+        if (useArms && armCount_ > 3 && p_.connectFirst && armPulls_[kConnectPositive] + armPulls_[kConnectNegative] < 2)
+            arm = armPulls_[kConnectPositive] == 0 ? kConnectPositive : kConnectNegative;
         double rSample = 0.0;
-
-        // Sample(s, h_ext)
-        if (arm == kUniform) {
-            if (goalSampler != nullptr && goalBias_ > 0.0 && rng_.uniform01() < goalBias_ && goalSampler->canSample())
-                goalSampler->sampleGoal(rstate);
-            else
-                sampler_->sampleUniform(rstate);
-        } else {
-            const double hExt = delta_ * rStar_;
-            const Eigen::VectorXd offset = pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
-            si_->copyState(rstate, root_->state);  // translation only; rotation etc. of the start
-            view_.set(rstate, startTranslation_ + offset);
-        }
-
-        // Nearest, Steer
-        Motion* near = nn_->nearest(rmotion);
-        ob::State* dstate = rstate;
-        const double d = si_->distance(near->state, rstate);
-        if (d > range_) {
-            si_->getStateSpace()->interpolate(near->state, rstate, range_ / d, xstate);
-            dstate = xstate;
-        }
-
-        // CollisionFree
         bool valid = false;
-        if (d > 0.0 && si_->satisfiesBounds(dstate)) {
-            ++motionChecks_;
-            valid = si_->checkMotion(near->state, dstate);
-        }
-
         double reward = 0.0;
-        if (valid) {
-            Motion* m = addMotion(dstate, near, arm);
-            if (useArms) {
-                const Eigen::VectorXd offset = view_.get(m->state) - startTranslation_;
-                const double dist = offset.norm();
-                if (arm == kUniform) {
-                    reward = rewardUniform_ * dist / scale;
-                } else {
-                    reward = rewardPca_ / (std::max(dist, rmin_) / scale);
-                    pca_->addSample(offset);
-                    pca_->recompute();  // sign kept consistent inside
-                    rStar_ = std::min(std::max(rStar_, rSample), rmax_);
-                }
+
+        if (arm == kConnectPositive || arm == kConnectNegative) {
+            reward = connect(arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
+        } else {
+            // Sample(s, h_ext)
+            if (arm == kUniform) {
+                if (goalSampler != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias &&
+                    goalSampler->canSample())
+                    goalSampler->sampleGoal(rstate);
+                else
+                    sampler_->sampleUniform(rstate);
+            } else {
+                const double hExt = p_.delta * rStar_;
+                const Eigen::VectorXd offset =
+                    pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
+                si_->copyState(rstate, anchor_->state);  // translation only; rotation etc. of the anchor
+                view_.set(rstate, anchorTranslation_ + offset);
             }
-            checkGoal(m);
+
+            // Nearest, Steer
+            Motion* near = nn_->nearest(rmotion);
+            ob::State* dstate = rstate;
+            const double d = si_->distance(near->state, rstate);
+            if (d > range) {
+                si_->getStateSpace()->interpolate(near->state, rstate, range / d, xstate);
+                dstate = xstate;
+            }
+
+            // CollisionFree
+            if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = timedCheckMotion(near->state, dstate);
+
+            if (valid) {
+                Motion* m = addMotion(dstate, near, arm);
+                if (useArms) {
+                    if (arm == kUniform) {
+                        reward = p_.rewardUniform * (view_.get(m->state) - startTranslation_).norm() / scale;
+                    } else {
+                        const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
+                        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
+                        pca_->addSample(offset);
+                        pca_->recompute();  // sign kept consistent inside
+                        rStar_ = std::min(std::max(rStar_, rSample), rmax_);
+                    }
+                }
+                checkGoal(m);
+            }
         }
         if (useArms) {
             bandit_.update(static_cast<std::size_t>(arm), reward);
@@ -266,8 +474,15 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(xstate);
     si_->freeState(rmotion->state);
     delete rmotion;
+    stats_.growthSeconds += since(tLoop);
 
     OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
+    OMPL_INFORM("%s: axis probes: %zu in %.4f s", getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds);
+    OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
+                "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
+                getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,
+                stats_.growthChecks, stats_.connectChecks, stats_.reanchorChecks, stats_.motionSeconds,
+                stats_.goalTests, stats_.goalSeconds, stats_.reanchors, stats_.reanchorSeconds);
     if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
 
     std::vector<const Motion*> chain;

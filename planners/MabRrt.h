@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -12,6 +13,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "planners/MabRrtParams.h"
 #include "planners/MabRrtTrace.h"
 #include "planners/PcaCylinderSampler.h"
 #include "planners/ScaleSearch.h"
@@ -47,18 +49,49 @@ namespace unbolt::planners {
 /// - goal_bias (default 0, the paper has none): the uniform arm draws a goal sample with
 ///   this probability when the goal is a GoalSampleableRegion.
 /// - No approximate solutions: a run that does not reach the goal returns TIMEOUT.
+/// Beyond the paper (issue 14; MabRrtParams::paper() turns them off, see MabRrtParams.h):
+/// - connect_arms: arms 3 / 4 probe in one straight motion from their head (the last probe's end,
+///   first the anchor) along +axis / -axis up to the translation bounds; the motion validator's
+///   last valid state is kept when blocked (RRT-Connect's CONNECT on the escape axis).
+/// - axis_probes: before Alg. 1, straight probes along +-x, +-y, ... from the start and, breadth
+///   first, from where each one stopped (an L passage, a dog-leg, a push-in-then-slide); mating
+///   directions of CAD assemblies are mostly axis-aligned, as the BFS baseline also assumes.
+/// - connect_first: each connect arm is pulled once before the bandit decides (UCB's first pulls).
+/// - reanchor: a probe blocked at once after its head has moved re-anchors there: sphere batches at
+///   the scale-search r* around the head, samples pointing back along the probe dropped, PCA of
+///   the rest is the new axis; cylinders and probes then start from that anchor (follows bends).
 /// - A scale search cut short by the termination condition is discarded; the next
 ///   solve() starts it again.
 /// - Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 class MabRrt : public ompl::base::Planner {
 public:
-    enum Arm : int { kUniform = 0, kPcPositive = 1, kPcNegative = 2 };
-    static constexpr std::size_t kArms = 3;
+    enum Arm : int { kUniform = 0, kPcPositive = 1, kPcNegative = 2, kConnectPositive = 3, kConnectNegative = 4 };
+    /// Arms at most (3 when connect_arms is off).
+    static constexpr std::size_t kArms = 5;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
-    static constexpr int kTagBurnIn = 3;
-    static constexpr int kTagStart = 4;
+    static constexpr int kTagBurnIn = 5;  ///< scale-search or re-anchoring sample
+    static constexpr int kTagStart = 6;
+    static constexpr int kTagAxisProbe = 7;  ///< end of an axis probe (before the scale search)
 
-    explicit MabRrt(const ompl::base::SpaceInformationPtr& si);
+    /// Where the time of the last solve() calls went (accumulated since clear()).
+    struct Stats {
+        double scaleSearchSeconds{0.0};  ///< Alg. 1 with its extra burn-in batches
+        double growthSeconds{0.0};       ///< the RRT loop, goal tests and re-anchoring included
+        double motionSeconds{0.0};       ///< inside checkMotion during the loop (re-anchoring included)
+        double goalSeconds{0.0};         ///< inside Goal::isSatisfied
+        double reanchorSeconds{0.0};
+        double axisProbeSeconds{0.0};    ///< the axis probes before Alg. 1
+        std::size_t axisProbes{0};
+        std::size_t scaleSearchChecks{0};
+        std::size_t growthChecks{0};     ///< motion checks of the loop (probes and re-anchoring included)
+        std::size_t connectChecks{0};
+        std::size_t reanchorChecks{0};
+        std::size_t reanchors{0};
+        std::size_t goalTests{0};
+    };
+
+    explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
+                    const std::string& name = "MabRrt");
     ~MabRrt() override;
 
     using ompl::base::Planner::solve;  // keep solve(double seconds) visible
@@ -67,52 +100,75 @@ public:
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    // --- parameters (declared with declareParam under the names in quotes) ---
-    void setFiboJitter(double v) { fiboJitter_ = v; }                    ///< "fibo_jitter", pi/8
-    double getFiboJitter() const { return fiboJitter_; }
-    void setR0Fraction(double v) { r0Fraction_ = v; }                    ///< "r0_fraction", 0.1 (r0 = 0.1 L)
-    double getR0Fraction() const { return r0Fraction_; }
-    void setRminFraction(double v) { rminFraction_ = v; }                ///< "rmin_fraction", 1e-7
-    double getRminFraction() const { return rminFraction_; }
-    void setRmaxFraction(double v) { rmaxFraction_ = v; }                ///< "rmax_fraction", 2.5
-    double getRmaxFraction() const { return rmaxFraction_; }
-    void setBatchSize(unsigned int v) { batchSize_ = v; }                ///< "batch_size", 64
-    unsigned int getBatchSize() const { return batchSize_; }
-    void setGrowth(double v) { growth_ = v; }                            ///< "growth", e^0.7
-    double getGrowth() const { return growth_; }
-    void setShrink(double v) { shrink_ = v; }                            ///< "shrink", e^0.9
-    double getShrink() const { return shrink_; }
-    void setMaxSteps(unsigned int v) { maxSteps_ = v; }                  ///< "max_steps", 50
-    unsigned int getMaxSteps() const { return maxSteps_; }
-    void setAlphaMin(double v) { alphaMin_ = v; }                        ///< "alpha_min", 0.1
-    double getAlphaMin() const { return alphaMin_; }
-    void setAlphaMax(double v) { alphaMax_ = v; }                        ///< "alpha_max", 0.5
-    double getAlphaMax() const { return alphaMax_; }
-    void setWindow(unsigned int v) { window_ = v; }                      ///< "window", 256
-    unsigned int getWindow() const { return window_; }
-    void setBeta(double v) { beta_ = v; }                                ///< "beta", sqrt(2)
-    double getBeta() const { return beta_; }
-    void setRewardUniform(double v) { rewardUniform_ = v; }              ///< "reward_uniform", 1e8
-    double getRewardUniform() const { return rewardUniform_; }
-    void setRewardPca(double v) { rewardPca_ = v; }                      ///< "reward_pca", 5
-    double getRewardPca() const { return rewardPca_; }
-    void setDelta(double v) { delta_ = v; }                              ///< "delta", 1
-    double getDelta() const { return delta_; }
-    void setRange(double v) { range_ = v; }                              ///< "range", 0 = auto
-    double getRange() const { return range_; }
-    void setGoalBias(double v) { goalBias_ = v; }                        ///< "goal_bias", 0
-    double getGoalBias() const { return goalBias_; }
-    void setSceneScale(double v) { sceneScale_ = v; }                    ///< "scene_scale", 0 = auto
-    double getSceneScale() const { return sceneScale_; }
-    void setCylinderRadiusQuantile(double v) { radiusQuantile_ = v; }    ///< "cylinder_radius_quantile", 0.9
-    double getCylinderRadiusQuantile() const { return radiusQuantile_; }
-    void setCylinderRadiusFloor(double v) { radiusFloor_ = v; }          ///< "cylinder_radius_floor", 0.05
-    double getCylinderRadiusFloor() const { return radiusFloor_; }
-    void setBurnInMinSamples(unsigned int v) { burnInMinSamples_ = v; }   ///< "burn_in_min_samples", 64
-    unsigned int getBurnInMinSamples() const { return burnInMinSamples_; }
-    void setPcaIsotropyRatio(double v) { isotropyRatio_ = v; }           ///< "pca_isotropy_ratio", 1.5
-    double getPcaIsotropyRatio() const { return isotropyRatio_; }
-    void setTrace(bool v) { traceEnabled_ = v; }                              ///< "trace", false
+    // --- parameters: declared with declareParam under the names of MabRrtParams (one copy of the defaults) ---
+    const MabRrtParams& params() const { return p_; }
+    void setFiboJitter(double v) { p_.search.fiboJitter = v; }
+    double getFiboJitter() const { return p_.search.fiboJitter; }
+    void setR0Fraction(double v) { p_.r0Fraction = v; }
+    double getR0Fraction() const { return p_.r0Fraction; }
+    void setRminFraction(double v) { p_.rminFraction = v; }
+    double getRminFraction() const { return p_.rminFraction; }
+    void setRmaxFraction(double v) { p_.rmaxFraction = v; }
+    double getRmaxFraction() const { return p_.rmaxFraction; }
+    void setBatchSize(unsigned int v) { p_.search.batchSize = v; }
+    unsigned int getBatchSize() const { return p_.search.batchSize; }
+    void setGrowth(double v) { p_.search.growth = v; }
+    double getGrowth() const { return p_.search.growth; }
+    void setShrink(double v) { p_.search.shrink = v; }
+    double getShrink() const { return p_.search.shrink; }
+    void setMaxSteps(unsigned int v) { p_.search.maxSteps = v; }
+    unsigned int getMaxSteps() const { return p_.search.maxSteps; }
+    void setAlphaMin(double v) { p_.search.alphaMin = v; }
+    double getAlphaMin() const { return p_.search.alphaMin; }
+    void setAlphaMax(double v) { p_.search.alphaMax = v; }
+    double getAlphaMax() const { return p_.search.alphaMax; }
+    void setWindow(unsigned int v) { p_.window = v; }
+    unsigned int getWindow() const { return p_.window; }
+    void setBeta(double v) { p_.beta = v; }
+    double getBeta() const { return p_.beta; }
+    void setRewardUniform(double v) { p_.rewardUniform = v; }
+    double getRewardUniform() const { return p_.rewardUniform; }
+    void setRewardPca(double v) { p_.rewardPca = v; }
+    double getRewardPca() const { return p_.rewardPca; }
+    void setDelta(double v) { p_.delta = v; }
+    double getDelta() const { return p_.delta; }
+    void setRange(double v) { p_.range = v; }
+    double getRange() const { return p_.range; }
+    void setGoalBias(double v) { p_.goalBias = v; }
+    double getGoalBias() const { return p_.goalBias; }
+    void setSceneScale(double v) { p_.sceneScale = v; }
+    double getSceneScale() const { return p_.sceneScale; }
+    void setCylinderRadiusQuantile(double v) { p_.radiusQuantile = v; }
+    double getCylinderRadiusQuantile() const { return p_.radiusQuantile; }
+    void setCylinderRadiusFloor(double v) { p_.radiusFloor = v; }
+    double getCylinderRadiusFloor() const { return p_.radiusFloor; }
+    void setBurnInMinSamples(unsigned int v) { p_.search.minValidSamples = v; }
+    unsigned int getBurnInMinSamples() const { return p_.search.minValidSamples; }
+    void setPcaIsotropyRatio(double v) { p_.isotropyRatio = v; }
+    double getPcaIsotropyRatio() const { return p_.isotropyRatio; }
+    void setConnectArms(bool v) { p_.connectArms = v; }
+    bool getConnectArms() const { return p_.connectArms; }
+    void setReanchor(bool v) { p_.reanchor = v; }
+    bool getReanchor() const { return p_.reanchor; }
+    void setReanchorBackwardCos(double v) { p_.backwardCos = v; }
+    double getReanchorBackwardCos() const { return p_.backwardCos; }
+    void setReanchorBatches(unsigned int v) { p_.reanchorBatches = v; }
+    unsigned int getReanchorBatches() const { return p_.reanchorBatches; }
+    void setRewardConnect(double v) { p_.rewardConnect = v; }
+    double getRewardConnect() const { return p_.rewardConnect; }
+    void setConnectMinProgress(double v) { p_.minProgressFraction = v; }
+    double getConnectMinProgress() const { return p_.minProgressFraction; }
+    void setAxisProbes(bool v) { p_.axisProbes = v; }
+    bool getAxisProbes() const { return p_.axisProbes; }
+    void setAxisProbeDepth(unsigned int v) { p_.axisProbeDepth = v; }
+    unsigned int getAxisProbeDepth() const { return p_.axisProbeDepth; }
+    void setAxisProbeBudget(unsigned int v) { p_.axisProbeBudget = v; }
+    unsigned int getAxisProbeBudget() const { return p_.axisProbeBudget; }
+    void setAxisProbeMinTravel(double v) { p_.axisProbeMinFraction = v; }
+    double getAxisProbeMinTravel() const { return p_.axisProbeMinFraction; }
+    void setConnectFirst(bool v) { p_.connectFirst = v; }
+    bool getConnectFirst() const { return p_.connectFirst; }
+    void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
     // --- state of the search, for diagnostics, plots and tests ---
@@ -129,6 +185,9 @@ public:
     /// checkMotion calls made by this planner (scale search included) since clear().
     std::size_t motionChecks() const { return motionChecks_; }
     std::size_t treeSize() const { return motions_.size(); }
+    const Stats& stats() const { return stats_; }
+    /// Arms in use: 5 with connect_arms, else 3.
+    std::size_t armCount() const { return armCount_; }
     const std::array<std::size_t, kArms>& armPulls() const { return armPulls_; }
     const std::array<std::size_t, kArms>& armValid() const { return armValid_; }
 
@@ -141,33 +200,22 @@ private:
 
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
     bool initialise(const ompl::base::PlannerTerminationCondition& ptc);
+    /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
+    double connect(int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
+    /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
+    /// ahead is valid (the anchor is kept).
+    bool reanchorAt(Motion* node, const Eigen::VectorXd& incoming);
+    /// The axis probes (breadth first); true if one reached the goal.
+    bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
+    /// valid state when blocked) goes to `reached`; returns the distance travelled.
+    double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached);
+    bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);
     void freeMemory();
 
-    // parameters
-    double fiboJitter_{SphereSampler::kDefaultJitter};
-    double r0Fraction_{0.1};
-    double rminFraction_{1e-7};
-    double rmaxFraction_{2.5};
-    unsigned int batchSize_{64};
-    double growth_{std::exp(0.7)};
-    double shrink_{std::exp(0.9)};
-    unsigned int maxSteps_{50};
-    double alphaMin_{0.1};
-    double alphaMax_{0.5};
-    unsigned int window_{256};
-    double beta_{SlidingWindowUcb::kDefaultBeta};
-    double rewardUniform_{1e8};
-    double rewardPca_{5.0};
-    double delta_{1.0};
-    double range_{0.0};
-    double goalBias_{0.0};
-    double sceneScale_{0.0};
-    double radiusQuantile_{0.9};
-    double radiusFloor_{0.05};
-    unsigned int burnInMinSamples_{64};
-    double isotropyRatio_{1.5};
+    MabRrtParams p_;
     bool traceEnabled_{false};
 
     // search state
@@ -182,11 +230,19 @@ private:
     ScaleSearchResult scaleResult_;
     MabRrtTrace trace_;
     Eigen::VectorXd startTranslation_;
+    Motion* anchor_{nullptr};          // cylinders and probes start here (the start until re-anchored)
+    Eigen::VectorXd anchorTranslation_;
+    std::array<Motion*, 2> head_{};    // where the next +/- probe starts
+    std::array<bool, 2> headDead_{};   // blocked at the anchor itself: no probe until re-anchored
+    std::unique_ptr<ScaleSearch> search_;
+    Stats stats_;
+    std::size_t armCount_{3};
     double sceneScaleUsed_{0.0};
     double rStar_{0.0};
     double rmin_{0.0};
     double rmax_{0.0};
     bool initialised_{false};
+    bool probed_{false};
     std::size_t iterations_{0};
     std::size_t motionChecks_{0};
     std::array<std::size_t, kArms> armPulls_{};

@@ -16,6 +16,10 @@ const char* MabRrtTrace::armName(int arm) {
             return "pc_positive";
         case 2:
             return "pc_negative";
+        case 3:
+            return "connect_positive";
+        case 4:
+            return "connect_negative";
         default:
             return "unknown";
     }

@@ -11,7 +11,7 @@ namespace unbolt::planners {
 /// One MabRrt iteration, for the paper's bandit-dynamics figure.
 struct MabRrtTraceRow {
     std::size_t iteration{0};
-    int arm{0};                  ///< 0 uniform, 1 pc-positive, 2 pc-negative
+    int arm{0};                  ///< 0 uniform, 1 pc-positive, 2 pc-negative, 3 / 4 connect +/-
     bool valid{false};           ///< the steered motion was collision-free and added
     double reward{0.0};
     std::vector<double> scores;  ///< UCB score of every arm before the selection

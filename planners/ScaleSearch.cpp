@@ -7,8 +7,7 @@ namespace unbolt::planners {
 
 namespace ob = ompl::base;
 
-namespace {
-void validate(const ScaleSearchParams& p) {
+void ScaleSearch::validate(const ScaleSearchParams& p) {
     if (!(p.rmin > 0.0) || !(p.rmax >= p.rmin))
         throw std::invalid_argument("ScaleSearch: need 0 < rmin <= rmax");
     if (p.batchSize == 0) throw std::invalid_argument("ScaleSearch: batch size must be positive");
@@ -16,7 +15,6 @@ void validate(const ScaleSearchParams& p) {
         throw std::invalid_argument("ScaleSearch: growth and shrink factors must be > 1 (r*g grows, r/s shrinks)");
     if (!(p.alphaMin <= p.alphaMax)) throw std::invalid_argument("ScaleSearch: need alphaMin <= alphaMax");
 }
-}  // namespace
 
 ScaleSearch::ScaleSearch(ob::SpaceInformationPtr si, const ScaleSearchParams& params)
     : si_(std::move(si)),

@@ -69,6 +69,9 @@ class ScaleSearch {
 public:
     ScaleSearch(ompl::base::SpaceInformationPtr si, const ScaleSearchParams& params);
 
+    /// Throws std::invalid_argument naming the first bad parameter.
+    static void validate(const ScaleSearchParams& params);
+
     const ScaleSearchParams& params() const { return params_; }
     void setParams(const ScaleSearchParams& params);
 

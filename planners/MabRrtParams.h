@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cmath>
+
+#include "planners/ScaleSearch.h"
+#include "planners/SlidingWindowUcb.h"
+
+namespace unbolt::planners {
+
+/// Every MabRrt parameter and its default, in one place (the OMPL parameter names in quotes).
+/// Lengths are fractions of the scene scale L. The Alg. 1 parameters (batch, growth, shrink,
+/// steps, validity interval, jitter) live in `search`, with ScaleSearchParams' defaults; its
+/// absolute lengths r0 / rmin / rmax are derived from the fractions below at solve time.
+/// The default-constructed value is `mabrrt` (the best version); paper() is `mabrrt-paper`.
+struct MabRrtParams {
+    ScaleSearchParams search{withBurnIn()};  ///< "batch_size", "growth", "shrink", "max_steps", "alpha_min",
+                                             ///< "alpha_max", "fibo_jitter", "burn_in_min_samples"
+    double r0Fraction{0.1};                  ///< "r0_fraction": r0 = 0.1 L
+    double rminFraction{1e-7};               ///< "rmin_fraction"
+    double rmaxFraction{2.5};                ///< "rmax_fraction"
+    unsigned int window{static_cast<unsigned int>(SlidingWindowUcb::kDefaultWindow)};  ///< "window", 256
+    double beta{SlidingWindowUcb::kDefaultBeta};  ///< "beta", sqrt(2)
+    double rewardUniform{1e8};                    ///< "reward_uniform", c_u
+    double rewardPca{5.0};                        ///< "reward_pca", c_s
+    double delta{1.0};                            ///< "delta": h_ext = delta r* (the paper gives no value)
+    double range{0.0};                            ///< "range": steering distance, 0 = OMPL's RRT default
+    double goalBias{0.0};                         ///< "goal_bias": uniform arm draws a goal sample (paper: none)
+    double sceneScale{0.0};                       ///< "scene_scale": L, 0 = largest side of the translation bounds
+    double radiusQuantile{0.9};                   ///< "cylinder_radius_quantile": R = this quantile of lateral spread
+    double radiusFloor{0.05};                     ///< "cylinder_radius_floor": R >= floor x r*
+    double isotropyRatio{1.5};                    ///< "pca_isotropy_ratio": 1 = off (the paper)
+    // --- beyond the paper (issue 14); paper() turns each off ---
+    bool axisProbes{true};         ///< "axis_probes": before Alg. 1, straight probes along the +-coordinate axes
+                                   ///< from the start and, breadth first, from each probe's end (kept as tree edges)
+    unsigned int axisProbeDepth{3};    ///< "axis_probe_depth": probes in a row (bends) at most
+    unsigned int axisProbeBudget{48};  ///< "axis_probe_budget": probes in all, at most
+    double axisProbeMinFraction{1e-3}; ///< "axis_probe_min_travel": a shorter probe (x L) is not a new node
+    bool connectArms{true};        ///< "connect_arms": two more arms, a straight probe along +-axis until blocked
+    bool reanchor{true};           ///< "reanchor": a blocked probe re-anchors axis and cylinders at its end
+    double backwardCos{-0.5};      ///< "reanchor_backward_cos": re-anchor drops samples with cos(offset, incoming) below
+    unsigned int reanchorBatches{2};  ///< "reanchor_batches": sphere batches at r* drawn per re-anchoring, at most
+    bool connectFirst{true};       ///< "connect_first": pull each connect arm once before the bandit decides
+    double rewardConnect{1e8};     ///< "reward_connect": a probe earns this x its travel / L (as c_u x distance)
+    double minProgressFraction{0.5};  ///< "connect_min_progress": a probe shorter than this x r* counts as blocked
+
+    /// The paper's algorithm as published: Alg. 1 without extra burn-in batches, no isotropy fallback,
+    /// three arms.
+    static MabRrtParams paper() {
+        MabRrtParams p;
+        p.search.minValidSamples = 0;
+        p.axisProbes = false;
+        p.connectFirst = false;
+        p.isotropyRatio = 1.0;
+        p.connectArms = false;
+        p.reanchor = false;
+        return p;
+    }
+
+private:
+    static ScaleSearchParams withBurnIn() {
+        ScaleSearchParams s;
+        s.minValidSamples = 64;  // a 6-sample principal axis is not stable (see ScaleSearchParams)
+        return s;
+    }
+};
+
+}  // namespace unbolt::planners
