@@ -68,6 +68,9 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
                                "0:1:1000");
     declareParam<double>("axis_probe_min_travel", this, &MabRrt::setAxisProbeMinTravel,
                          &MabRrt::getAxisProbeMinTravel);
+    declareParam<bool>("rstar_from_tree", this, &MabRrt::setRStarFromTree, &MabRrt::getRStarFromTree, "0,1");
+    declareParam<unsigned int>("rstar_shrink_after", this, &MabRrt::setRStarShrinkAfter, &MabRrt::getRStarShrinkAfter,
+                               "0:1:100000");
     declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
@@ -109,6 +112,7 @@ void MabRrt::clear() {
     rStar_ = 0.0;
     initialised_ = false;
     probed_ = false;
+    cylinderMisses_ = 0;
     iterations_ = 0;
     motionChecks_ = 0;
     armPulls_.fill(0);
@@ -262,7 +266,7 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
         for (const auto& q : ahead) {
             si_->copyState(tmp, node->state);
             view_.set(tmp, q);
-            Motion* m = addMotion(tmp, node, kTagBurnIn);  // valid motions: tree edges, as the burn-in's
+            Motion* m = addMotion(tmp, node, kTagReanchor);  // valid motions: tree edges, as the burn-in's
             pca->addSample(q - centre);
             checkGoal(m);
         }
@@ -341,10 +345,20 @@ done:
     return goalMotion_ != nullptr;
 }
 
+bool MabRrt::connectAvailable(std::size_t h) {
+    if (!headDead_[h]) return true;
+    // A dead probe would repeat the same blocked motion; it comes back once the axis rests on twice the data.
+    const std::size_t n = pca_->sampleCount();
+    if (n < 2 * deadAtSamples_[h] || n < deadAtSamples_[h] + 8) return false;
+    headDead_[h] = false;
+    head_[h] = anchor_;
+    return true;
+}
+
 double MabRrt::connect(int direction, ob::State* target, ob::State* reached, bool* valid) {
     *valid = false;
     const std::size_t h = direction > 0 ? 0 : 1;
-    if (headDead_[h]) return 0.0;
+    if (!connectAvailable(h)) return 0.0;
     Motion* from = head_[h];
     const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
     const double minProgress = p_.minProgressFraction * rStar_;
@@ -352,8 +366,8 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
     if (travel < minProgress) {
         // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
         if (p_.reanchor && from != anchor_ && reanchorAt(from, a)) return 0.0;
-        if (from == anchor_) headDead_[h] = true;
-        else head_[h] = anchor_;  // back to the anchor: the axis may have been recalibrated since
+        headDead_[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
+        deadAtSamples_[h] = pca_->sampleCount();
         return 0.0;
     }
     *valid = true;
@@ -403,6 +417,15 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
         MabRrtTraceRow row;
         if (traceEnabled_ && useArms) row.scores = bandit_.scores();
         int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
+        if (arm >= kConnectPositive && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
+            // A dead connect arm is not pulled: the best of the others (lowest index on ties).
+            const std::vector<double> scores = bandit_.scores();
+            arm = kUniform;
+            for (int b = 1; b < static_cast<int>(armCount_); ++b)
+                if ((b < kConnectPositive || connectAvailable(static_cast<std::size_t>(b - kConnectPositive))) &&
+                    scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)])
+                    arm = b;
+        }
         if (useArms && armCount_ > 3 && p_.connectFirst && armPulls_[kConnectPositive] + armPulls_[kConnectNegative] < 2)
             arm = armPulls_[kConnectPositive] == 0 ? kConnectPositive : kConnectNegative;
         double rSample = 0.0;
@@ -438,6 +461,13 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
             // CollisionFree
             if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = timedCheckMotion(near->state, dstate);
+            if (arm != kUniform) {
+                cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
+                if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
+                    rStar_ = std::max(scaleResult_.radius, rStar_ / p_.search.shrink);
+                    cylinderMisses_ = 0;
+                }
+            }
 
             if (valid) {
                 Motion* m = addMotion(dstate, near, arm);
@@ -449,7 +479,8 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
                         reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
                         pca_->addSample(offset);
                         pca_->recompute();  // sign kept consistent inside
-                        rStar_ = std::min(std::max(rStar_, rSample), rmax_);
+                        const double reached = p_.rStarFromTree ? std::abs(offset.dot(pca_->axis())) : rSample;
+                        rStar_ = std::min(std::max(rStar_, reached), rmax_);
                     }
                 }
                 checkGoal(m);

@@ -56,6 +56,10 @@ namespace unbolt::planners {
 /// - axis_probes: before Alg. 1, straight probes along +-x, +-y, ... from the start and, breadth
 ///   first, from where each one stopped (an L passage, a dog-leg, a push-in-then-slide); mating
 ///   directions of CAD assemblies are mostly axis-aligned, as the BFS baseline also assumes.
+/// - rstar_from_tree / rstar_shrink_after: the heavy tail of the paper's version (t-bolt seed 3:
+///   r* doubled to 68 mm in 18 valid samples, past the 50 mm channel, and never came back; every
+///   cylinder sample then failed for millions of iterations) is cut by growing r* only as far as
+///   the tree reached and shrinking it after a run of misses.
 /// - connect_first: each connect arm is pulled once before the bandit decides (UCB's first pulls).
 /// - reanchor: a probe blocked at once after its head has moved re-anchors there: sphere batches at
 ///   the scale-search r* around the head, samples pointing back along the probe dropped, PCA of
@@ -69,9 +73,10 @@ public:
     /// Arms at most (3 when connect_arms is off).
     static constexpr std::size_t kArms = 5;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
-    static constexpr int kTagBurnIn = 5;  ///< scale-search or re-anchoring sample
+    static constexpr int kTagBurnIn = 5;  ///< scale-search sample (a child of the start)
     static constexpr int kTagStart = 6;
     static constexpr int kTagAxisProbe = 7;  ///< end of an axis probe (before the scale search)
+    static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
 
     /// Where the time of the last solve() calls went (accumulated since clear()).
     struct Stats {
@@ -101,7 +106,7 @@ public:
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
     // --- parameters: declared with declareParam under the names of MabRrtParams (one copy of the defaults) ---
-    const MabRrtParams& params() const { return p_; }
+    const MabRrtParams& settings() const { return p_; }
     void setFiboJitter(double v) { p_.search.fiboJitter = v; }
     double getFiboJitter() const { return p_.search.fiboJitter; }
     void setR0Fraction(double v) { p_.r0Fraction = v; }
@@ -166,6 +171,10 @@ public:
     unsigned int getAxisProbeBudget() const { return p_.axisProbeBudget; }
     void setAxisProbeMinTravel(double v) { p_.axisProbeMinFraction = v; }
     double getAxisProbeMinTravel() const { return p_.axisProbeMinFraction; }
+    void setRStarFromTree(bool v) { p_.rStarFromTree = v; }
+    bool getRStarFromTree() const { return p_.rStarFromTree; }
+    void setRStarShrinkAfter(unsigned int v) { p_.rStarShrinkAfter = v; }
+    unsigned int getRStarShrinkAfter() const { return p_.rStarShrinkAfter; }
     void setConnectFirst(bool v) { p_.connectFirst = v; }
     bool getConnectFirst() const { return p_.connectFirst; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
@@ -200,6 +209,8 @@ private:
 
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
     bool initialise(const ompl::base::PlannerTerminationCondition& ptc);
+    /// False for a connect arm that is dead (blocked, axis not re-estimated since); revives it if it was.
+    bool connectAvailable(std::size_t h);
     /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
     double connect(int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
@@ -233,7 +244,8 @@ private:
     Motion* anchor_{nullptr};          // cylinders and probes start here (the start until re-anchored)
     Eigen::VectorXd anchorTranslation_;
     std::array<Motion*, 2> head_{};    // where the next +/- probe starts
-    std::array<bool, 2> headDead_{};   // blocked at the anchor itself: no probe until re-anchored
+    std::array<bool, 2> headDead_{};   // blocked: no probe until re-anchored or the axis is re-estimated
+    std::array<std::size_t, 2> deadAtSamples_{};  // PCA sample count when the arm died
     std::unique_ptr<ScaleSearch> search_;
     Stats stats_;
     std::size_t armCount_{3};
@@ -243,6 +255,7 @@ private:
     double rmax_{0.0};
     bool initialised_{false};
     bool probed_{false};
+    std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
     std::size_t iterations_{0};
     std::size_t motionChecks_{0};
     std::array<std::size_t, kArms> armPulls_{};

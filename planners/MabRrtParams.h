@@ -36,9 +36,14 @@ struct MabRrtParams {
     unsigned int axisProbeBudget{48};  ///< "axis_probe_budget": probes in all, at most
     double axisProbeMinFraction{1e-3}; ///< "axis_probe_min_travel": a shorter probe (x L) is not a new node
     bool connectArms{true};        ///< "connect_arms": two more arms, a straight probe along +-axis until blocked
-    bool reanchor{true};           ///< "reanchor": a blocked probe re-anchors axis and cylinders at its end
+    bool reanchor{false};          ///< "reanchor": a blocked probe re-anchors axis and cylinders at its end (off:
+                                   ///< measured 10-100x slower on cross-pin, u-bolt, t-bolt without axis probes)
     double backwardCos{-0.5};      ///< "reanchor_backward_cos": re-anchor drops samples with cos(offset, incoming) below
     unsigned int reanchorBatches{2};  ///< "reanchor_batches": sphere batches at r* drawn per re-anchoring, at most
+    bool rStarFromTree{true};      ///< "rstar_from_tree": r* grows to the axial height of the node added, not to
+                                   ///< r_sample (a steered-short motion no longer throws the cylinders past the tree)
+    unsigned int rStarShrinkAfter{64};  ///< "rstar_shrink_after": this many invalid cylinder samples in a row divide
+                                        ///< r* by `shrink` (not below the scale search's r*); 0 = never (the paper)
     bool connectFirst{true};       ///< "connect_first": pull each connect arm once before the bandit decides
     double rewardConnect{1e8};     ///< "reward_connect": a probe earns this x its travel / L (as c_u x distance)
     double minProgressFraction{0.5};  ///< "connect_min_progress": a probe shorter than this x r* counts as blocked
@@ -50,6 +55,8 @@ struct MabRrtParams {
         p.search.minValidSamples = 0;
         p.axisProbes = false;
         p.connectFirst = false;
+        p.rStarFromTree = false;
+        p.rStarShrinkAfter = 0;
         p.isotropyRatio = 1.0;
         p.connectArms = false;
         p.reanchor = false;

@@ -1,6 +1,9 @@
 #include "AnalyticProblems.h"
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -146,6 +149,74 @@ AnalyticProblem makeBoreSE3(const BoreSpec& spec) {
     auto space = std::make_shared<ob::SE3StateSpace>();
     space->setBounds(boreBounds(spec));
     return boreProblem(spec, space, "bore_se3");
+}
+
+namespace {
+class FunctionGoal : public ob::GoalRegion {
+public:
+    FunctionGoal(const ob::SpaceInformationPtr& si, std::function<double(const double*)> distance)
+        : ob::GoalRegion(si), distance_(std::move(distance)) {
+        setThreshold(1e-12);
+    }
+    double distanceGoal(const ob::State* st) const override { return distance_(translation(st)); }
+
+private:
+    std::function<double(const double*)> distance_;
+};
+
+AnalyticProblem pointProblem(const std::string& name, const ob::RealVectorBounds& bounds,
+                             std::function<bool(const double*)> free, std::function<double(const double*)> goal,
+                             double step) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([free](const ob::State* s) { return free(translation(s)); });
+    finish(si, step / space->getMaximumExtent());
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    start = std::vector<double>(3, 0.0);
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<FunctionGoal>(si, std::move(goal)));
+    return {name, si, pdef};
+}
+}  // namespace
+
+AnalyticProblem makeLPassage(double c, double length, double height) {
+    ob::RealVectorBounds b(3);
+    b.setLow(-40.0);
+    b.setHigh(40.0);
+    b.setHigh(2, 60.0);
+    auto free = [=](const double* v) {
+        if (v[2] >= height) return true;
+        const bool slot = v[0] >= 0.0 && v[0] <= length + c && std::abs(v[1]) <= c && std::abs(v[2]) <= c;
+        const bool shaft = std::abs(v[0] - length) <= c && std::abs(v[1]) <= c && v[2] >= -c;
+        return slot || shaft;
+    };
+    return pointProblem("l_passage", b, free, [=](const double* v) { return std::max(0.0, height - v[2]); }, 0.2 * c);
+}
+
+AnalyticProblem makeTiltedBore(double angle, const BoreSpec& spec) {
+    ob::RealVectorBounds b(3);
+    b.setLow(-40.0);
+    b.setHigh(40.0);
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    // Bore frame: z' along (0, -sin a, cos a), y' along (0, cos a, sin a).
+    auto local = [=](const double* v, double* out) {
+        out[0] = v[0];
+        out[1] = ca * v[1] + sa * v[2];
+        out[2] = -sa * v[1] + ca * v[2];
+    };
+    auto free = [=](const double* v) {
+        double l[3];
+        local(v, l);
+        return boreFree(spec, l[0], l[1], l[2]);
+    };
+    auto goal = [=](const double* v) {
+        double l[3];
+        local(v, l);
+        return std::max(0.0, spec.depth - l[2]);
+    };
+    return pointProblem("tilted_bore", b, free, goal, spec.stepFraction * spec.clearance);
 }
 
 AnalyticProblem makeFreeBox(unsigned int dimension) {

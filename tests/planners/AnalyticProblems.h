@@ -53,6 +53,14 @@ AnalyticProblem makeBore(const BoreSpec& spec = BoreSpec{});
 /// SE(3) version: the same translation validity, rotation free (a point peg).
 AnalyticProblem makeBoreSE3(const BoreSpec& spec = BoreSpec{});
 
+/// An L passage (millimetres) for a point in R^3: a slot along +x (0 <= x <= length + c, |y|, |z| <= c),
+/// then a shaft up +z at x = length (|x - length|, |y| <= c, z >= -c) to the free half-space z >= height.
+/// Goal: z >= height. No single straight motion from the start reaches it.
+AnalyticProblem makeLPassage(double clearance = 0.05, double length = 20.0, double height = 30.0);
+/// The analytic bore of makeBore() tilted by `angle` (radians) about the x axis, in a [-40, 40]^3 box:
+/// its axis is (0, -sin a, cos a); the goal is the peg past `depth` along that axis.
+AnalyticProblem makeTiltedBore(double angle, const BoreSpec& spec = BoreSpec{});
+
 /// Free R^N box [-10, 10]^N, goal = the far corner region x_0 >= 9.
 AnalyticProblem makeFreeBox(unsigned int dimension);
 

@@ -11,9 +11,11 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "AnalyticProblems.h"
 #include "planners/MabRrt.h"
@@ -22,6 +24,7 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace test = unbolt::planners::test;
 using unbolt::planners::MabRrt;
+using unbolt::planners::MabRrtParams;
 
 namespace {
 
@@ -32,26 +35,39 @@ const auto* const kQuiet = ::testing::AddGlobalTestEnvironment(new Quiet);
 
 using Builder = test::AnalyticProblem (*)();
 
-std::shared_ptr<MabRrt> makePlanner(const test::AnalyticProblem& p) {
-    auto planner = std::make_shared<MabRrt>(p.si);
+std::shared_ptr<MabRrt> makePlanner(const test::AnalyticProblem& p, const MabRrtParams& params = MabRrtParams()) {
+    auto planner = std::make_shared<MabRrt>(p.si, params);
     planner->setProblemDefinition(p.pdef);
     planner->setup();
     return planner;
 }
 
 // Solves, then checks the path: starts at the start, ends in the goal, every motion valid.
-void expectSolves(const test::AnalyticProblem& p, std::uint_fast32_t seed, double budget = 10.0) {
+std::shared_ptr<MabRrt> expectSolves(const test::AnalyticProblem& p, std::uint_fast32_t seed, double budget = 10.0,
+                                     const MabRrtParams& params = MabRrtParams()) {
     SCOPED_TRACE(p.name + " seed " + std::to_string(seed));
-    auto planner = makePlanner(p);
+    auto planner = makePlanner(p, params);
     const auto status = planner->solve(budget);
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_TRUE(p.pdef->hasExactSolution());
+    EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    if (!p.pdef->hasExactSolution()) {
+        ADD_FAILURE() << "not solved";
+        return planner;
+    }
     auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
-    ASSERT_GE(path->getStateCount(), 2u);
+    EXPECT_GE(path->getStateCount(), 2u);
     EXPECT_TRUE(p.si->equalStates(path->getState(0), p.pdef->getStartState(0)));
     EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(path->getStates().back()));
     for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
-        ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1))) << "segment " << i;
+        EXPECT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1))) << "segment " << i;
+    return planner;
+}
+
+// mabrrt without its axis probes: what is left when no coordinate axis is the way out.
+MabRrtParams withoutAxisProbes(bool reanchor = false) {
+    MabRrtParams params;
+    params.axisProbes = false;
+    params.reanchor = reanchor;
+    return params;
 }
 
 std::vector<double> vertexCoordinates(const test::AnalyticProblem& p, const MabRrt& planner) {
@@ -103,10 +119,19 @@ TEST(MabRrt, SolvesTheAnalyticBoreInSE3) {
     }
 }
 
+TEST(MabRrt, PaperVersionSolvesTheTunnelsAndTheBore) {
+    for (std::uint_fast32_t seed = 1; seed <= 5; ++seed) {
+        test::seed(400 + seed);
+        expectSolves(test::makeTunnel(5.0), seed, 10.0, MabRrtParams::paper());
+        test::seed(500 + seed);
+        expectSolves(test::makeBore(), seed, 10.0, MabRrtParams::paper());
+    }
+}
+
 TEST(MabRrt, BoreSearchFindsTheClearanceScaleAndTheBoreAxis) {
     test::seed(300);
     auto p = test::makeBore();
-    auto planner = makePlanner(p);
+    auto planner = makePlanner(p, MabRrtParams::paper());
     ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_DOUBLE_EQ(planner->sceneScaleInUse(), 70.0);  // largest side of [-20,20]^2 x [-10,60]
     const auto& search = planner->scaleSearchResult();
@@ -160,7 +185,7 @@ TEST(MabRrt, BurnInSamplesAreChildrenOfTheStart) {
 TEST(MabRrt, ClearThenSolveAgain) {
     test::seed(44);
     auto p = test::makeTunnel(5.0);
-    auto planner = makePlanner(p);
+    auto planner = makePlanner(p, MabRrtParams::paper());  // the scale search runs (no axis probe solves it first)
     ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     planner->clear();
     EXPECT_EQ(planner->treeSize(), 0u);
@@ -191,7 +216,7 @@ TEST(MabRrt, RepeatedSolveContinuesTheTree) {
 TEST(MabRrt, TinyBudgetReturnsPromptlyWithoutSolution) {
     test::seed(46);
     auto p = test::makeBore();
-    auto planner = makePlanner(p);
+    auto planner = makePlanner(p, MabRrtParams::paper());  // mabrrt's axis probes can solve the bore in 10 us
     const auto t0 = std::chrono::steady_clock::now();
     const auto status = planner->solve(1e-5);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -266,8 +291,10 @@ TEST(MabRrt, DeclaresThePaperParametersWithTheirDefaults) {
     EXPECT_DOUBLE_EQ(planner.getShrink(), std::exp(0.9));
     EXPECT_DOUBLE_EQ(planner.getBeta(), std::sqrt(2.0));
     EXPECT_DOUBLE_EQ(planner.getFiboJitter(), M_PI / 8);
-    for (const char* name : {"range", "goal_bias", "scene_scale", "cylinder_radius_quantile",
-                             "cylinder_radius_floor", "trace"})
+    for (const char* name : {"rstar_from_tree", "rstar_shrink_after", "range", "goal_bias", "scene_scale", "cylinder_radius_quantile", "cylinder_radius_floor",
+                             "trace", "axis_probes", "axis_probe_depth", "axis_probe_budget", "axis_probe_min_travel",
+                             "connect_arms", "connect_first", "connect_min_progress", "reward_connect", "reanchor",
+                             "reanchor_backward_cos", "reanchor_batches"})
         EXPECT_TRUE(params.hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("window", "64"));
     EXPECT_EQ(planner.getWindow(), 64u);
@@ -276,7 +303,7 @@ TEST(MabRrt, DeclaresThePaperParametersWithTheirDefaults) {
 TEST(MabRrt, TraceRecordsEveryIterationAndWritesCsv) {
     test::seed(50);
     auto p = test::makeTunnel(5.0);
-    auto planner = makePlanner(p);
+    auto planner = makePlanner(p, MabRrtParams::paper());
     planner->setTrace(true);
     ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     const auto& rows = planner->trace().rows();
@@ -322,11 +349,11 @@ TEST(MabRrt, SceneScaleIsUnitInvariant) {
     m.zHigh *= k;
     test::seed(51);
     auto a = test::makeBore(mm);
-    auto pa = makePlanner(a);
+    auto pa = makePlanner(a, MabRrtParams::paper());  // the scale search runs
     ASSERT_EQ(pa->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     test::seed(51);
     auto b = test::makeBore(m);
-    auto pb = makePlanner(b);
+    auto pb = makePlanner(b, MabRrtParams::paper());
     ASSERT_EQ(pb->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_NEAR(pb->scaleSearchResult().radius, k * pa->scaleSearchResult().radius, 1e-9 * k);
     EXPECT_EQ(pa->scaleSearchResult().history.size(), pb->scaleSearchResult().history.size());
@@ -348,4 +375,131 @@ TEST(MabRrt, SpaceWithoutTranslationFallsBackToUniformRrt) {
     planner->setup();
     EXPECT_EQ(planner->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner->armPulls()[MabRrt::kPcPositive], 0u);
+}
+
+TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
+    const MabRrtParams paper = MabRrtParams::paper(), best;
+    EXPECT_EQ(paper.search.minValidSamples, 0u);  // Alg. 1 exactly
+    EXPECT_EQ(paper.isotropyRatio, 1.0);
+    EXPECT_FALSE(paper.axisProbes);
+    EXPECT_FALSE(paper.connectArms);
+    EXPECT_FALSE(paper.connectFirst);
+    EXPECT_FALSE(paper.reanchor);
+    EXPECT_EQ(best.search.minValidSamples, 64u);
+    EXPECT_TRUE(best.axisProbes && best.connectArms && best.rStarFromTree && best.rStarShrinkAfter > 0);
+    EXPECT_FALSE(paper.rStarFromTree);
+    EXPECT_EQ(paper.rStarShrinkAfter, 0u);
+    // Everything else is the same value in both (one copy of the defaults).
+    EXPECT_EQ(paper.search.batchSize, best.search.batchSize);
+    EXPECT_EQ(paper.search.growth, best.search.growth);
+    EXPECT_EQ(paper.rewardPca, best.rewardPca);
+    EXPECT_EQ(paper.window, best.window);
+
+    test::seed(53);
+    auto p = test::makeBore();
+    auto planner = makePlanner(p, paper);
+    ASSERT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->armCount(), 3u);
+    EXPECT_EQ(planner->stats().axisProbes, 0u);
+    EXPECT_EQ(planner->stats().connectChecks, 0u);
+    EXPECT_EQ(planner->armPulls()[MabRrt::kConnectPositive] + planner->armPulls()[MabRrt::kConnectNegative], 0u);
+    EXPECT_GT(planner->iterations(), 0u);
+}
+
+TEST(MabRrt, SetupRejectsBadScaleSearchParameters) {
+    auto p = test::makeBore();
+    auto bad = [&](const char* name, const char* value) {
+        MabRrt planner(p.si);
+        planner.setProblemDefinition(p.pdef);
+        ASSERT_TRUE(planner.params().setParam(name, value)) << name;
+        EXPECT_THROW(planner.setup(), ompl::Exception) << name << " = " << value;
+    };
+    bad("batch_size", "0");
+    bad("growth", "0.9");
+    bad("shrink", "1");
+    bad("alpha_min", "0.6");
+    bad("rmin_fraction", "0");
+    bad("r0_fraction", "0");
+    MabRrt good(p.si);
+    good.setProblemDefinition(p.pdef);
+    EXPECT_NO_THROW(good.setup());
+}
+
+TEST(MabRrt, AxisProbesSolveTheStraightBoreWithoutTheScaleSearch) {
+    for (std::uint_fast32_t seed = 1; seed <= 3; ++seed) {
+        test::seed(600 + seed);
+        auto p = test::makeBore();
+        auto planner = expectSolves(p, seed);
+        // +-x and +-y are blocked at once, +z is the way out: 5 probes, no RRT iteration, no scale search.
+        EXPECT_EQ(planner->stats().axisProbes, 5u);
+        EXPECT_EQ(planner->iterations(), 0u);
+        EXPECT_TRUE(planner->scaleSearchResult().history.empty());
+    }
+}
+
+TEST(MabRrt, AxisProbesFollowAnLPassage) {
+    test::seed(61);
+    auto p = test::makeLPassage();
+    auto planner = expectSolves(p, 61);
+    EXPECT_EQ(planner->iterations(), 0u);  // the probes alone: +x to the corner, then +z
+    EXPECT_LE(planner->stats().axisProbes, 12u);
+    auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+    EXPECT_EQ(path->getStateCount(), 3u);
+    // One probe in a row cannot solve it: with depth 1 the RRT loop has to run.
+    test::seed(61);
+    auto q = test::makeLPassage();
+    MabRrtParams shallow;
+    shallow.axisProbeDepth = 1;
+    auto one = makePlanner(q, shallow);
+    one->solve(0.05);
+    EXPECT_EQ(one->stats().axisProbes, 6u);
+    EXPECT_GT(one->iterations(), 0u);
+}
+
+TEST(MabRrt, ConnectArmsSolveATiltedBoreTheAxisProbesMiss) {
+    for (std::uint_fast32_t seed = 1; seed <= 3; ++seed) {
+        test::seed(700 + seed);
+        auto p = test::makeTiltedBore(0.5);
+        auto planner = expectSolves(p, seed, 10.0, withoutAxisProbes());
+        EXPECT_GT(planner->armValid()[MabRrt::kConnectPositive], 0u) << "seed " << seed;
+        EXPECT_GT(planner->stats().connectChecks, 0u);
+    }
+}
+
+TEST(MabRrt, SameSeedSameTreeWithConnectArmsAndReanchoring) {
+    for (Builder build : {+[] { return test::makeTiltedBore(0.5); }, +[] { return test::makeLPassage(); }}) {
+        test::seed(77);
+        auto a = build();
+        // Stopped by an iteration count, not a clock: both runs make the same iterations.
+        auto pa = makePlanner(a, withoutAxisProbes(true));
+        pa->solve(ob::PlannerTerminationCondition([&] { return pa->iterations() >= 1500; }));
+        test::seed(77);
+        auto b = build();
+        auto pb = makePlanner(b, withoutAxisProbes(true));
+        pb->solve(ob::PlannerTerminationCondition([&] { return pb->iterations() >= 1500; }));
+        const auto first = vertexCoordinates(a, *pa), second = vertexCoordinates(b, *pb);
+        ASSERT_GT(first.size(), 3u);
+        EXPECT_EQ(first, second);
+        EXPECT_EQ(pa->iterations(), pb->iterations());
+        EXPECT_EQ(pa->stats().reanchors, pb->stats().reanchors);
+    }
+}
+
+TEST(MabRrt, RStarNeverRunsAheadOfTheTree) {
+    // The heavy tail of the paper's version: r* follows r_sample, runs past where the tree is, and every
+    // later cylinder sample fails. mabrrt's r* stays within the tree's reach along the axis.
+    MabRrtParams params = withoutAxisProbes();
+    params.connectArms = false;  // only the paper's three arms, with rstar_from_tree / rstar_shrink_after
+    test::seed(81);
+    auto p = unreachableBore();
+    auto planner = makePlanner(p, params);
+    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 3000; }));
+    ob::PlannerData data(p.si);
+    planner->getPlannerData(data);
+    double reach = 0.0;
+    for (unsigned int i = 0; i < data.numVertices(); ++i)
+        reach = std::max(reach, std::abs(data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values[2]));
+    EXPECT_GT(planner->armValid()[MabRrt::kPcPositive], 0u);
+    EXPECT_LE(planner->rStar(), reach + 1e-9);
+    EXPECT_GE(planner->rStar(), planner->scaleSearchResult().radius);
 }
