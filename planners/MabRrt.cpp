@@ -71,6 +71,8 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<bool>("rstar_from_tree", this, &MabRrt::setRStarFromTree, &MabRrt::getRStarFromTree, "0,1");
     declareParam<unsigned int>("rstar_shrink_after", this, &MabRrt::setRStarShrinkAfter, &MabRrt::getRStarShrinkAfter,
                                "0:1:100000");
+    declareParam<double>("probe_refine", this, &MabRrt::setProbeRefine, &MabRrt::getProbeRefine);
+    declareParam<double>("axis_probe_backoff", this, &MabRrt::setAxisProbeBackoff, &MabRrt::getAxisProbeBackoff);
     declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
@@ -189,8 +191,7 @@ bool MabRrt::checkGoal(Motion* motion) {
 
 bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     const auto t0 = Clock::now();
-    double scale = p_.sceneScale > 0.0 ? p_.sceneScale : view_.largestExtent();
-    if (!(scale > 0.0) || !std::isfinite(scale)) scale = si_->getMaximumExtent();
+    const double scale = sceneScaleOrExtent();
     sceneScaleUsed_ = scale;
     rmin_ = p_.rminFraction * scale;
     rmax_ = p_.rmaxFraction * scale;
@@ -285,7 +286,8 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
     return moved;
 }
 
-double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached) {
+double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
+                     double backoff) {
     const Eigen::VectorXd x = view_.get(from->state);
     const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
     double reach = std::numeric_limits<double>::infinity();
@@ -304,15 +306,53 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     ++stats_.connectChecks;
     const bool clear = si_->checkMotion(from->state, target, last);
     stats_.motionSeconds += since(t0);
-    if (clear) si_->copyState(reached, target);
-    return clear ? reach : last.second * reach;
+    if (clear) {
+        si_->copyState(reached, target);
+        return reach;
+    }
+    double travel = last.second * reach;
+    const double res = p_.probeRefine * sceneScaleOrExtent();
+    if (res > 0.0 && travel > 0.0) {
+        // Creep on to the contact: doubling steps, back to the smallest after each blocked one.
+        si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
+        double step = res;
+        while (travel + step < reach) {
+            si_->copyState(target, reached);
+            view_.set(target, x + (travel + step) * dir);
+            ++motionChecks_;
+            ++stats_.growthChecks;
+            const auto t1 = Clock::now();
+            const bool ok = si_->checkMotion(reached, target);
+            stats_.motionSeconds += since(t1);
+            if (ok) {
+                si_->copyState(reached, target);
+                travel += step;
+                step *= 2.0;
+            } else if (step > res) {
+                step = res;
+            } else {
+                break;
+            }
+        }
+        si_->copyState(target, from->state);
+        view_.set(target, x + reach * dir);
+    }
+    const double back = std::min(backoff, 0.5 * travel);
+    si_->getStateSpace()->interpolate(from->state, target, (travel - back) / reach, reached);
+    return travel - back;
+}
+
+double MabRrt::sceneScaleOrExtent() const {
+    if (p_.sceneScale > 0.0) return p_.sceneScale;
+    const double e = view_.largestExtent();
+    return e > 0.0 && std::isfinite(e) ? e : si_->getMaximumExtent();
 }
 
 bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
     const auto t0 = Clock::now();
     const unsigned int n = view_.dimension();
-    const double scale = view_.largestExtent() > 0.0 ? view_.largestExtent() : si_->getMaximumExtent();
-    const double minTravel = p_.axisProbeMinFraction * (p_.sceneScale > 0.0 ? p_.sceneScale : scale);
+    const double scaleOf = sceneScaleOrExtent();
+    const double minTravel = p_.axisProbeMinFraction * scaleOf;
     struct Node {
         Motion* motion;
         int axis;  // coordinate axis of the probe that ended here, -1 at the start
@@ -331,7 +371,9 @@ bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
             dir.setZero();
             dir[axis] = k % 2 == 0 ? 1.0 : -1.0;
             ++stats_.axisProbes;
-            const double travel = probe(node.motion, dir, target, reached);
+            const double travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf);
+            OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
+                       node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
             if (travel < minTravel) continue;
             Motion* m = addMotion(reached, node.motion, kTagAxisProbe);
             checkGoal(m);

@@ -175,6 +175,10 @@ public:
     bool getRStarFromTree() const { return p_.rStarFromTree; }
     void setRStarShrinkAfter(unsigned int v) { p_.rStarShrinkAfter = v; }
     unsigned int getRStarShrinkAfter() const { return p_.rStarShrinkAfter; }
+    void setProbeRefine(double v) { p_.probeRefine = v; }
+    double getProbeRefine() const { return p_.probeRefine; }
+    void setAxisProbeBackoff(double v) { p_.axisProbeBackoff = v; }
+    double getAxisProbeBackoff() const { return p_.axisProbeBackoff; }
     void setConnectFirst(bool v) { p_.connectFirst = v; }
     bool getConnectFirst() const { return p_.connectFirst; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
@@ -220,7 +224,11 @@ private:
     bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
     /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
-    double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached);
+    /// `backoff` (length): a blocked probe's end is moved back by that much (at most half the travel).
+    double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
+                 double backoff = 0.0);
+    /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
+    double sceneScaleOrExtent() const;
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);

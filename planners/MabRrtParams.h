@@ -32,9 +32,15 @@ struct MabRrtParams {
     // --- beyond the paper (issue 14); paper() turns each off ---
     bool axisProbes{true};         ///< "axis_probes": before Alg. 1, straight probes along the +-coordinate axes
                                    ///< from the start and, breadth first, from each probe's end (kept as tree edges)
-    unsigned int axisProbeDepth{3};    ///< "axis_probe_depth": probes in a row (bends) at most
-    unsigned int axisProbeBudget{48};  ///< "axis_probe_budget": probes in all, at most
-    double axisProbeMinFraction{1e-3}; ///< "axis_probe_min_travel": a shorter probe (x L) is not a new node
+    unsigned int axisProbeDepth{6};    ///< "axis_probe_depth": probes in a row (bends) at most
+    unsigned int axisProbeBudget{96};  ///< "axis_probe_budget": probes in all, at most
+    double axisProbeMinFraction{0.02}; ///< "axis_probe_min_travel": a shorter probe (x L) is not a new node (so
+                                       ///< play inside the clearance does not branch the search)
+    double probeRefine{1e-4};          ///< "probe_refine": a blocked probe creeps on from where the validator stopped
+                                       ///< (up to one validator step short of the contact) in doubling steps from
+                                       ///< this x L, to within it of the contact; 0 = off
+    double axisProbeBackoff{1e-4};     ///< "axis_probe_backoff": a blocked probe's node is this x L short of where
+                                       ///< it stopped (out of the contact it stopped in, for the next probe)
     bool connectArms{true};        ///< "connect_arms": two more arms, a straight probe along +-axis until blocked
     bool reanchor{false};          ///< "reanchor": a blocked probe re-anchors axis and cylinders at its end (off:
                                    ///< measured 10-100x slower on cross-pin, u-bolt, t-bolt without axis probes)
