@@ -1,4 +1,5 @@
-// MabRrt vs OMPL's RRT on the analytic peg-in-bore (clearance 0.05 mm, bore 30 mm).
+// MabRrt (mabrrt), MabRrt with the paper's settings (mabrrt-paper) and OMPL's RRT on the analytic
+// peg-in-bore (clearance 0.05 mm, bore 30 mm).
 // Each repetition is one seed; Google Benchmark's median aggregate is the median time to
 // solve (unsolved runs count the full time limit). Counters: solved share, state validity
 // checks, and the share of MabRrt's time spent outside collision checking (state checks
@@ -27,6 +28,12 @@
 namespace ob = ompl::base;
 
 namespace {
+
+// The published algorithm, constructible from a SpaceInformation like the others.
+struct MabRrtPaper : unbolt::planners::MabRrt {
+    explicit MabRrtPaper(const ob::SpaceInformationPtr& si)
+        : MabRrt(si, unbolt::planners::MabRrtParams::paper(), "MabRrtPaper") {}
+};
 
 double gTimeLimit = 10.0;
 constexpr double kClearance = 0.05;
@@ -126,6 +133,8 @@ int main(int argc, char** argv) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     benchmark::Initialize(&argc, argv);
     benchmark::RegisterBenchmark("bore/MabRrt", solveBore<unbolt::planners::MabRrt>)
+        ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("bore/MabRrtPaper", solveBore<MabRrtPaper>)
         ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("bore/RRT", solveBore<ompl::geometric::RRT>)
         ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);

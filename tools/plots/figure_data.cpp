@@ -67,7 +67,8 @@ std::string scaleSearchCsv(const std::vector<assets::Environment2D>& environment
 
 nlohmann::json tunnelRun(const assets::Environment2D& env, double seconds, const fs::path& tracePath) {
     const auto problem = assets::makeProblem2D(env);
-    auto planner = std::make_shared<planners::MabRrt>(problem.si);
+    // The paper's figure: the algorithm as published (mabrrt's axis probes would solve a tunnel in one probe).
+    auto planner = std::make_shared<planners::MabRrt>(problem.si, planners::MabRrtParams::paper(), "MabRrtPaper");
     planner->setTrace(true);
     planner->setProblemDefinition(problem.pdef);
     planner->setup();
