@@ -287,7 +287,7 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
 }
 
 double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
-                     double backoff) {
+                     double backoff, double refineFrom) {
     const Eigen::VectorXd x = view_.get(from->state);
     const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
     double reach = std::numeric_limits<double>::infinity();
@@ -312,7 +312,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     }
     double travel = last.second * reach;
     const double res = p_.probeRefine * sceneScaleOrExtent();
-    if (res > 0.0 && travel > 0.0) {
+    if (res > 0.0 && travel > 0.0 && travel >= refineFrom) {
         // Creep on to the contact: doubling steps, back to the smallest after each blocked one.
         si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
         double step = res;
@@ -371,7 +371,9 @@ bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
             dir.setZero();
             dir[axis] = k % 2 == 0 ? 1.0 : -1.0;
             ++stats_.axisProbes;
-            const double travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf);
+            // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
+            const double travel =
+                probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
             OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
                        node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
             if (travel < minTravel) continue;

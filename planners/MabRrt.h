@@ -224,9 +224,10 @@ private:
     bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
     /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
-    /// `backoff` (length): a blocked probe's end is moved back by that much (at most half the travel).
+    /// `backoff` (length): a blocked probe's end is moved back by that much (at most half the travel);
+    /// `refineFrom`: a blocked probe creeps on to the contact (probe_refine) only if it travelled this far.
     double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
-                 double backoff = 0.0);
+                 double backoff = 0.0, double refineFrom = 0.0);
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
