@@ -58,7 +58,11 @@ TEST_P(PlannerContract, HonoursATinyTimeBudget) {
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus st = planner->solve(0.001);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_NE(st, ob::PlannerStatus::EXACT_SOLUTION);
+    // Not solvable in a millisecond by sampling; mabrrt's axis probes may solve it inside the budget, which
+    // is fine as long as it is inside the budget.
+    if (st == ob::PlannerStatus::EXACT_SOLUTION) {
+        EXPECT_LT(seconds, 0.05) << "solved, but long after the budget";
+    }
     EXPECT_LT(seconds, 2.0);  // generous: the point is that the termination condition is checked at all
 }
 
