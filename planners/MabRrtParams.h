@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cmath>
+
+#include "planners/ScaleSearch.h"
+#include "planners/SlidingWindowUcb.h"
+
+namespace unbolt::planners {
+
+/// Every MabRrt parameter and its default, in one place (the OMPL parameter names in quotes).
+/// Lengths are fractions of the scene scale L. The Alg. 1 parameters (batch, growth, shrink,
+/// steps, validity interval, jitter) live in `search`, with ScaleSearchParams' defaults; its
+/// absolute lengths r0 / rmin / rmax are derived from the fractions below at solve time.
+/// The default-constructed value is `mabrrt` (the best version); paper() is `mabrrt-paper`.
+struct MabRrtParams {
+    ScaleSearchParams search{withBurnIn()};  ///< "batch_size", "growth", "shrink", "max_steps", "alpha_min",
+                                             ///< "alpha_max", "fibo_jitter", "burn_in_min_samples"
+    double r0Fraction{0.1};                  ///< "r0_fraction": r0 = 0.1 L
+    double rminFraction{1e-7};               ///< "rmin_fraction"
+    double rmaxFraction{2.5};                ///< "rmax_fraction"
+    unsigned int window{static_cast<unsigned int>(SlidingWindowUcb::kDefaultWindow)};  ///< "window", 256
+    double beta{SlidingWindowUcb::kDefaultBeta};  ///< "beta", sqrt(2)
+    double rewardUniform{1e8};                    ///< "reward_uniform", c_u
+    double rewardPca{5.0};                        ///< "reward_pca", c_s
+    double delta{1.0};                            ///< "delta": h_ext = delta r* (the paper gives no value)
+    double range{0.0};                            ///< "range": steering distance, 0 = OMPL's RRT default
+    double goalBias{0.0};                         ///< "goal_bias": uniform arm draws a goal sample (paper: none)
+    double sceneScale{0.0};                       ///< "scene_scale": L, 0 = largest side of the translation bounds
+    double radiusQuantile{0.9};                   ///< "cylinder_radius_quantile": R = this quantile of lateral spread
+    double radiusFloor{0.05};                     ///< "cylinder_radius_floor": R >= floor x r*
+    double isotropyRatio{1.5};                    ///< "pca_isotropy_ratio": 1 = off (the paper)
+    // --- beyond the paper (issue 14); paper() turns each off ---
+    bool axisProbes{true};         ///< "axis_probes": before Alg. 1, straight probes along the +-coordinate axes
+                                   ///< from the start and, breadth first, from each probe's end (kept as tree edges)
+    unsigned int axisProbeDepth{6};    ///< "axis_probe_depth": probes in a row (bends) at most
+    unsigned int axisProbeBudget{96};  ///< "axis_probe_budget": probes in all, at most
+    double axisProbeMinFraction{0.02}; ///< "axis_probe_min_travel": a shorter probe (x L) is not a new node (so
+                                       ///< play inside the clearance does not branch the search)
+    double probeRefine{1e-4};          ///< "probe_refine": a blocked probe creeps on from where the validator stopped
+                                       ///< (up to one validator step short of the contact) in doubling steps from
+                                       ///< this x L, to within it of the contact; 0 = off
+    double axisProbeBackoff{1e-4};     ///< "axis_probe_backoff": a blocked probe's node is this x L short of where
+                                       ///< it stopped (out of the contact it stopped in, for the next probe)
+    bool connectArms{true};        ///< "connect_arms": two more arms, a straight probe along +-axis until blocked
+    bool reanchor{false};          ///< "reanchor": a blocked probe re-anchors axis and cylinders at its end (off:
+                                   ///< measured 10-100x slower on cross-pin, u-bolt, t-bolt without axis probes)
+    double backwardCos{-0.5};      ///< "reanchor_backward_cos": re-anchor drops samples with cos(offset, incoming) below
+    unsigned int reanchorBatches{2};  ///< "reanchor_batches": sphere batches at r* drawn per re-anchoring, at most
+    bool rStarFromTree{true};      ///< "rstar_from_tree": r* grows to the axial height of the node added, not to
+                                   ///< r_sample (a steered-short motion no longer throws the cylinders past the tree)
+    unsigned int rStarShrinkAfter{64};  ///< "rstar_shrink_after": this many invalid cylinder samples in a row divide
+                                        ///< r* by `shrink` (not below the scale search's r*); 0 = never (the paper)
+    bool connectFirst{true};       ///< "connect_first": pull each connect arm once before the bandit decides
+    double rewardConnect{1e8};     ///< "reward_connect": a probe earns this x its travel / L (as c_u x distance)
+    double minProgressFraction{0.5};  ///< "connect_min_progress": a probe shorter than this x r* counts as blocked
+
+    /// The paper's algorithm as published: Alg. 1 without extra burn-in batches, no isotropy fallback,
+    /// three arms.
+    static MabRrtParams paper() {
+        MabRrtParams p;
+        p.search.minValidSamples = 0;
+        p.axisProbes = false;
+        p.connectFirst = false;
+        p.rStarFromTree = false;
+        p.rStarShrinkAfter = 0;
+        p.isotropyRatio = 1.0;
+        p.connectArms = false;
+        p.reanchor = false;
+        return p;
+    }
+
+private:
+    static ScaleSearchParams withBurnIn() {
+        ScaleSearchParams s;
+        s.minValidSamples = 64;  // a 6-sample principal axis is not stable (see ScaleSearchParams)
+        return s;
+    }
+};
+
+}  // namespace unbolt::planners
