@@ -38,7 +38,8 @@ def test_plan_with_rotation_gives_seven_columns():
 
 
 def test_unsolved_plan_is_a_result_not_an_error():
-    r = unbolt.plan(scenario="t-bolt", max_checks=50, time_limit=60)
+    # the published algorithm: its scale search alone takes more than 50 checks (mabrrt probes out in fewer)
+    r = unbolt.plan(scenario="t-bolt", planner="mabrrt-paper", max_checks=50, time_limit=60)
     assert r["solved"] is False
     assert r["collision_checks"] >= 50
     assert r["path"].shape == (0, 3)

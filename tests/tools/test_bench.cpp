@@ -102,7 +102,7 @@ TEST(Bench, SimplifiedLengthAndTimeFillOmplsColumnsAndRunsCsv) {
                                "--max-checks 2000000 --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string csv = readText(out / "runs.csv");
-    EXPECT_NE(csv.find(",simplified_length,simplification_time_s,end\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find(",simplified_length,simplification_time_s,clearance,end\n"), std::string::npos) << csv;
     EXPECT_EQ(runsInDatabase(out), 2);
     // OMPL's own column names: "simplified solution length REAL", "simplification time REAL".
     const CliRun q = runShell("sqlite3 -separator ' ' " + (out / "bench.db").string() +

@@ -53,8 +53,9 @@ TEST_P(SameSeed, RepeatedRunsGrowTheSameTreeAndPath) {
     // A different seed is a different run, or equal fingerprints would prove nothing. Exempt: runs that
     // involve no randomness (breadth-first search; MateVec-TRRT's straight probe, a tree of 2 vertices).
     const json third = planOnce(planner, 8, dir / "c");
-    if (planner != "bfs" && first.at("tree").at("vertices").get<int>() > 2)
+    if (planner != "bfs" && first.at("tree").at("vertices").get<int>() > 2) {
         EXPECT_NE(first.at("tree").at("fingerprint"), third.at("tree").at("fingerprint")) << planner;
+    }
     fs::remove_all(dir);
 }
 
