@@ -45,17 +45,6 @@ Mesh torus(double R, double r, int n, int m, const Eigen::Matrix3d& rot, const E
     return t;
 }
 
-Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    Mesh m;
-    for (int i = 0; i < 8; ++i)
-        m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-        m.triangles.push_back({q[0], q[1], q[2]});
-        m.triangles.push_back({q[0], q[2], q[3]});
-    }
-    return m;
-}
 
 std::shared_ptr<Scene> loadFolder(const std::string& name, const std::vector<Mesh>& moving, const std::vector<Mesh>& fixed) {
     const fs::path dir = fs::temp_directory_path() / ("unbolt-bench-" + name);
@@ -83,7 +72,7 @@ void SurfacePieces(benchmark::State& state) {
                 shell.triangles.push_back({a, b, d});
                 shell.triangles.push_back({a, d, c});
             }
-        return loadFolder("surface", {box({-2, -2, -8}, {2, 2, -4})}, {shell});
+        return loadFolder("surface", {boxMesh({-2, -2, -8}, {2, 2, -4})}, {shell});
     }();
     CollisionChecker checker(scene, 1e-3);
     std::mt19937 rng(5);

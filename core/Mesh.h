@@ -50,6 +50,9 @@ struct Mesh {
     std::uint64_t hash() const;
 };
 
+/// Closed axis-aligned box from `lo` to `hi`, 12 triangles wound outward.
+Mesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
 /// Merges vertices closer than `tolerance` (exporters often duplicate vertices per face). Vertices in
 /// neighbouring grid cells are merged too, so two copies straddling a cell boundary are joined.
 Mesh weldVertices(const Mesh& mesh, double tolerance);

@@ -14,6 +14,25 @@ std::vector<Pose> posesOf(const ExtractionProblem& problem, const std::vector<om
     return poses;
 }
 
+void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
+                      const std::function<void(const Pose&, std::size_t, double)>& visit) {
+    if (path.empty()) return;
+    visit(path.front(), 0, 0.0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
+        for (int k = 1; k <= n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            visit(p, i, t);
+        }
+    }
+}
+
 namespace {
 
 /// Walks the path in sub-steps of `step` (moving-point displacement), recording depth(pose) at each.
@@ -35,20 +54,8 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
             result.firstInvalidSegment = segment;
         }
     };
-    check(path.front(), 0);
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const Pose& a = path[i];
-        const Pose& b = path[i + 1];
-        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
-        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
-        for (int k = 1; k <= n; ++k) {
-            const double t = static_cast<double>(k) / n;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            check(p, static_cast<long>(i));
-        }
-    }
+    forEachPoseAlong(path, step, radius,
+                     [&](const Pose& p, std::size_t segment, double) { check(p, static_cast<long>(segment)); });
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
     result.endsInGoal = goal && goal->isDisassembled(path.back());
     return result;

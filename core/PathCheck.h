@@ -1,5 +1,6 @@
 #pragma once
 // Independent re-validation of a finished path at fine resolution.
+#include <functional>
 #include <vector>
 
 #include "core/Problem.h"
@@ -13,6 +14,12 @@ struct PathCheckResult {
     bool endsInGoal = false;            ///< the last pose satisfies the disassembled goal
     std::size_t posesChecked = 0;
 };
+
+/// Calls visit(pose, segment, t) for the first pose of `path` (segment 0, t 0) and then, per segment
+/// i, at sub-steps t = k/n, k = 1..n, with n chosen so that no point of the moving part (radius `radius`
+/// about its rotation centre) moves more than `step` between two visits (linear translation, slerp).
+void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
+                      const std::function<void(const Pose&, std::size_t, double)>& visit);
 
 /// Checks every segment at sub-steps of `step` (largest displacement of a moving point; <= 0 means the
 /// penetration tolerance, so a corner clipped between two checks shows), with the problem's tolerance,

@@ -110,25 +110,6 @@ SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr&
     return stats;
 }
 
-void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
-                      const std::function<void(const Pose&, std::size_t, double)>& visit) {
-    if (path.empty()) return;
-    visit(path.front(), 0, 0.0);
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const Pose& a = path[i];
-        const Pose& b = path[i + 1];
-        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
-        const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
-        for (int k = 1; k <= n; ++k) {
-            const double t = static_cast<double>(k) / n;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            visit(p, i, t);
-        }
-    }
-}
-
 ClearanceResult minimumClearance(const ExtractionProblem& problem, const std::vector<Pose>& path, double step,
                                  double searchRadius) {
     ClearanceResult result;

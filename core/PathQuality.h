@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/PathCheck.h"  // forEachPoseAlong
 #include "core/Problem.h"
 
 namespace unbolt {
@@ -41,11 +42,6 @@ struct SimplifyStats {
 SimplifyStats simplifyPath(const ompl::base::SpaceInformationPtr& si, const ompl::base::GoalPtr& goal,
                            ompl::geometric::PathGeometric& path, const SimplifyOptions& options);
 
-/// Calls visit(pose, segment, t) for the first pose of `path` (segment 0, t 0) and then, per segment
-/// i, at sub-steps t = k/n, k = 1..n, with n chosen so that no point of the moving part (radius `radius`
-/// about its rotation centre) moves more than `step` between two visits (linear translation, slerp).
-void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
-                      const std::function<void(const Pose&, std::size_t, double)>& visit);
 
 /// The smallest distance to the fixed parts along a path, and where it occurs.
 struct ClearanceResult {

@@ -14,8 +14,7 @@ inline Pose at(double x, double y, double z) {
     p.translation = {x, y, z};
     return p;
 }
-/// Closed box mesh, CCW outward.
-Mesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+using unbolt::boxMesh;  // closed box mesh, CCW outward (core/Mesh.h)
 /// A part made of one box piece.
 Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 /// One watertight non-convex shell: a pipe along z with `segments` sides (inner radius is the apothem).

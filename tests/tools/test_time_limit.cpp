@@ -10,20 +10,6 @@
 using namespace unbolt;
 namespace fs = std::filesystem;
 
-namespace {
-Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    Mesh m;
-    for (int i = 0; i < 8; ++i)
-        m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& q : quads) {
-        m.triangles.push_back({q[0], q[1], q[2]});
-        m.triangles.push_back({q[0], q[2], q[3]});
-    }
-    return m;
-}
-}  // namespace
-
 TEST(TimeLimit, PlanOnTwoThousandPieceAssemblyReturnsWithinTheLimit) {
     const fs::path dir = test::tempDir("time-limit");
     fs::create_directories(dir);
@@ -32,7 +18,7 @@ TEST(TimeLimit, PlanOnTwoThousandPieceAssemblyReturnsWithinTheLimit) {
     std::vector<Mesh> cubes, tiles;
     for (int i = 0; i < 10; ++i)
         for (int j = 0; j < 10; ++j)
-            for (int k = 0; k < 10; ++k) cubes.push_back(box({1.0 * i, 1.0 * j, 1.0 * k}, {i + 1.0, j + 1.0, k + 1.0}));
+            for (int k = 0; k < 10; ++k) cubes.push_back(boxMesh({1.0 * i, 1.0 * j, 1.0 * k}, {i + 1.0, j + 1.0, k + 1.0}));
     const double lo = -1.0, hi = 11.0, step = (hi - lo) / 13.0;
     for (int axis = 0; axis < 3; ++axis)
         for (int side = 0; side < 2; ++side)
@@ -46,7 +32,7 @@ TEST(TimeLimit, PlanOnTwoThousandPieceAssemblyReturnsWithinTheLimit) {
                     h[u] = lo - 1.0 + (hi - lo + 2.0) * (a + 1) / 13.0;
                     l[v] = lo - 1.0 + (hi - lo + 2.0) * b / 13.0;
                     h[v] = lo - 1.0 + (hi - lo + 2.0) * (b + 1) / 13.0;
-                    tiles.push_back(box(l, h));
+                    tiles.push_back(boxMesh(l, h));
                 }
     (void)step;
     writeObj(cubes, dir / "0.obj");
