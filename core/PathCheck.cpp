@@ -68,8 +68,47 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
 }
 
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
+    // The same verdict as a walk in steps of `step`, with fewer poses: where the triangles are a distance d
+    // apart, no pose within d + tolerance of displacement can cross deeper than the tolerance (depth grows
+    // no faster than displacement), so the walk skips that far and measures the depth only where they meet.
+    PathCheckResult result;
+    if (path.empty()) {
+        result.valid = false;
+        return result;
+    }
+    if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
     const TriangleChecker triangles(problem.scene, problem.tolerance);
-    return walkPath(problem, path, step, [&](const Pose& p) { return triangles.penetrationDepth(p); });
+    const double radius = problem.scene->movingRadius();
+    auto measure = [&](const Pose& pose, long segment) {
+        ++result.posesChecked;
+        const double apart = triangles.distance(pose);
+        double depth = 0.0;
+        if (!(apart > 0)) depth = triangles.penetrationDepth(pose);
+        result.maxDepth = std::max(result.maxDepth, depth);
+        if (depth > problem.tolerance && result.valid) {
+            result.valid = false;
+            result.firstInvalidSegment = segment;
+        }
+        return apart;
+    };
+    double apart = measure(path.front(), 0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        double t = 0.0;
+        while (t < 1.0) {
+            const double advance = apart > 0 ? apart + problem.tolerance : step;
+            t = bound > 0 ? std::min(1.0, t + advance / bound) : 1.0;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            apart = measure(p, static_cast<long>(i));
+        }
+    }
+    const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
+    result.endsInGoal = goal && goal->isDisassembled(path.back());
+    return result;
 }
 
 }  // namespace unbolt

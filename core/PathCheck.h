@@ -26,8 +26,9 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
 /// on the convex pieces (the planner's collision model).
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
 
-/// The same walk on the ORIGINAL triangle meshes (TriangleChecker), independent of the convex pieces:
-/// the verdict a path must pass to count as solved.
+/// The same verdict on the ORIGINAL triangle meshes (TriangleChecker), independent of the convex pieces:
+/// what a path must pass to count as solved. Where the triangles are apart by d the walk skips d + tolerance
+/// of displacement (nothing in between can cross deeper than the tolerance), elsewhere it steps by `step`.
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path,
                                      double step = 0.0);
 
