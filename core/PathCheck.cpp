@@ -35,9 +35,13 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
 
 namespace {
 
-/// Walks the path in sub-steps of `step` (moving-point displacement), recording depth(pose) at each.
-template <typename Depth>
-PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step, Depth&& depth) {
+/// Walks the path, measuring depth(pose) where the parts meet. `apart(pose)` is a lower bound on the
+/// distance between the parts (0 when they touch or cross): where it is d > 0 no pose within d + tolerance of
+/// displacement can be deeper than the tolerance (depth grows no faster than displacement), so the walk skips
+/// that far; where they meet it steps by `step` (so a corner clipped between two checks shows).
+template <typename Apart, typename Depth>
+PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step, Apart&& apart,
+                         Depth&& depth) {
     PathCheckResult result;
     if (path.empty()) {
         result.valid = false;
@@ -45,17 +49,32 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
     }
     if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
     const double radius = problem.scene->movingRadius();
-    auto check = [&](const Pose& pose, long segment) {
-        const double d = depth(pose);
+    auto measure = [&](const Pose& pose, long segment) {
         ++result.posesChecked;
+        const double gap = apart(pose);
+        const double d = gap > 0 ? 0.0 : depth(pose);
         result.maxDepth = std::max(result.maxDepth, d);
         if (d > problem.tolerance && result.valid) {
             result.valid = false;
             result.firstInvalidSegment = segment;
         }
+        return gap;
     };
-    forEachPoseAlong(path, step, radius,
-                     [&](const Pose& p, std::size_t segment, double) { check(p, static_cast<long>(segment)); });
+    double gap = measure(path.front(), 0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const Pose& a = path[i];
+        const Pose& b = path[i + 1];
+        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        double t = 0.0;
+        while (t < 1.0) {
+            const double advance = gap > 0 ? gap + problem.tolerance : step;
+            t = bound > 0 ? std::min(1.0, t + advance / bound) : 1.0;
+            Pose p;
+            p.translation = (1 - t) * a.translation + t * b.translation;
+            p.rotation = a.rotation.slerp(t, b.rotation);
+            gap = measure(p, static_cast<long>(i));
+        }
+    }
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
     result.endsInGoal = goal && goal->isDisassembled(path.back());
     return result;
@@ -64,51 +83,18 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
 }  // namespace
 
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
-    return walkPath(problem, path, step, [&](const Pose& p) { return problem.checker->penetrationDepth(p); });
+    // Gaps are looked for only this far: a wider one is skipped in steps of it (few candidate pairs each).
+    const double searchRadius = std::min(0.05 * problem.scale, 16.0 * problem.tolerance);
+    return walkPath(
+        problem, path, step, [&](const Pose& p) { return std::max(0.0, problem.checker->signedDistance(p, searchRadius)); },
+        [&](const Pose& p) { return problem.checker->penetrationDepth(p); });
 }
 
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
-    // The same verdict as a walk in steps of `step`, with fewer poses: where the triangles are a distance d
-    // apart, no pose within d + tolerance of displacement can cross deeper than the tolerance (depth grows
-    // no faster than displacement), so the walk skips that far and measures the depth only where they meet.
-    PathCheckResult result;
-    if (path.empty()) {
-        result.valid = false;
-        return result;
-    }
-    if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
     const TriangleChecker triangles(problem.scene, problem.tolerance);
-    const double radius = problem.scene->movingRadius();
-    auto measure = [&](const Pose& pose, long segment) {
-        ++result.posesChecked;
-        const double apart = triangles.distance(pose);
-        double depth = 0.0;
-        if (!(apart > 0)) depth = triangles.penetrationDepth(pose);
-        result.maxDepth = std::max(result.maxDepth, depth);
-        if (depth > problem.tolerance && result.valid) {
-            result.valid = false;
-            result.firstInvalidSegment = segment;
-        }
-        return apart;
-    };
-    double apart = measure(path.front(), 0);
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const Pose& a = path[i];
-        const Pose& b = path[i + 1];
-        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
-        double t = 0.0;
-        while (t < 1.0) {
-            const double advance = apart > 0 ? apart + problem.tolerance : step;
-            t = bound > 0 ? std::min(1.0, t + advance / bound) : 1.0;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            apart = measure(p, static_cast<long>(i));
-        }
-    }
-    const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
-    result.endsInGoal = goal && goal->isDisassembled(path.back());
-    return result;
+    return walkPath(
+        problem, path, step, [&](const Pose& p) { return triangles.distance(p, 0.5); },  // a lower bound, faster
+        [&](const Pose& p) { return triangles.penetrationDepth(p); });
 }
 
 }  // namespace unbolt

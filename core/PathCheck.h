@@ -21,14 +21,14 @@ struct PathCheckResult {
 void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
                       const std::function<void(const Pose&, std::size_t, double)>& visit);
 
-/// Checks every segment at sub-steps of `step` (largest displacement of a moving point; <= 0 means the
-/// penetration tolerance, so a corner clipped between two checks shows), with the problem's tolerance,
-/// on the convex pieces (the planner's collision model).
+/// Checks every segment with the problem's tolerance on the convex pieces (the planner's collision model):
+/// where the parts are d apart the walk skips d + tolerance of moving-point displacement (nothing in between
+/// can be deeper than the tolerance), where they meet it steps by `step` (<= 0 means the penetration
+/// tolerance, so a corner clipped between two checks shows).
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
 
-/// The same verdict on the ORIGINAL triangle meshes (TriangleChecker), independent of the convex pieces:
-/// what a path must pass to count as solved. Where the triangles are apart by d the walk skips d + tolerance
-/// of displacement (nothing in between can cross deeper than the tolerance), elsewhere it steps by `step`.
+/// The same walk on the ORIGINAL triangle meshes (TriangleChecker, FCL distances), independent of the
+/// convex pieces: what a path must also pass to count as solved.
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path,
                                      double step = 0.0);
 
