@@ -61,7 +61,7 @@ TEST(Cli, VersionIsTheProjectVersion) {
     EXPECT_EQ(r.output, std::string("unbolt ") + UNBOLT_PROJECT_VERSION + "\n");
 }
 
-TEST(Cli, ScenariosListsAllEight) {
+TEST(Cli, ScenariosListsEveryBuiltIn) {
     const CliRun r = runUnbolt("scenarios");
     ASSERT_EQ(r.code, 0);
     for (const auto& s : unbolt::assets::builtinScenarios()) EXPECT_NE(r.output.find(s.name), std::string::npos);
