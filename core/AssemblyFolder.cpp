@@ -138,7 +138,7 @@ void buildPieces(Part& part, const LoadOptions& options, const fs::path& cacheDi
     settings.cacheDir = cacheDir;
     settings.tolerance = tolerance;
     for (const Mesh& object : part.objects) {
-        PieceSet set = convexPieces(object, settings, part.source);
+        PieceSet set = convexPieces(object, settings);
         part.decomposed = part.decomposed || set.decomposed;
         part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());
         part.report.exactPieces += set.exactPieces;

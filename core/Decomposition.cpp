@@ -244,7 +244,7 @@ PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pi
     return check;
 }
 
-PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings, const std::string& where) {
+PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings) {
     PieceSet result;
     for (const Mesh& component : connectedComponents(object)) {
         const double extent = component.bounds().largestExtent();
@@ -294,7 +294,6 @@ PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings,
         }
         result.pieces.insert(result.pieces.end(), pieces.begin(), pieces.end());
     }
-    (void)where;
     return result;
 }
 

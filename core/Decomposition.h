@@ -66,8 +66,8 @@ struct PieceSet {
 /// Splits `object` (repaired, see repairMesh) into connected components. A convex closed one is one piece;
 /// an open one becomes surface pieces (one flat piece per triangle); a non-convex closed one is decomposed
 /// with HACD and refined, then checked (checkPieces); a decomposition that fails is replaced by the
-/// component's surface pieces, never accepted quietly. Results are cached. `where` names the file.
-PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings, const std::string& where);
+/// component's surface pieces, never accepted quietly (PieceSet::notes says why). Results are cached.
+PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings);
 
 /// One flat piece per triangle of `mesh`.
 std::vector<ConvexPiece> surfacePieces(const Mesh& mesh);

@@ -66,8 +66,8 @@ std::size_t countOpenEdges(const Mesh& mesh) {
     return open;
 }
 
-std::vector<Mesh> connectedComponents(const Mesh& mesh) {
-    // Union-find over vertices joined by triangle edges.
+std::vector<int> componentOfTriangles(const Mesh& mesh) {
+    // Union-find over vertices joined by triangle edges; components numbered in order of first triangle.
     std::vector<int> parent(mesh.vertices.size());
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&parent](int x) {
@@ -78,25 +78,33 @@ std::vector<Mesh> connectedComponents(const Mesh& mesh) {
         parent[find(t[1])] = find(t[0]);
         parent[find(t[2])] = find(t[0]);
     }
-    std::unordered_map<int, std::size_t> componentOf;
+    std::unordered_map<int, int> numberOf;
+    std::vector<int> component(mesh.triangles.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        component[f] = numberOf.emplace(find(mesh.triangles[f][0]), static_cast<int>(numberOf.size())).first->second;
+    return component;
+}
+
+std::vector<Mesh> connectedComponents(const Mesh& mesh) {
+    const std::vector<int> component = componentOfTriangles(mesh);
     std::vector<Mesh> components;
     std::vector<std::unordered_map<int, int>> localIndex;
-    for (const auto& t : mesh.triangles) {
-        const int root = find(t[0]);
-        auto [it, inserted] = componentOf.emplace(root, components.size());
-        if (inserted) {
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const auto c = static_cast<std::size_t>(component[f]);
+        if (c == components.size()) {
             components.emplace_back();
             localIndex.emplace_back();
         }
-        Mesh& c = components[it->second];
-        auto& index = localIndex[it->second];
+        Mesh& m = components[c];
+        auto& index = localIndex[c];
         std::array<int, 3> local{};
         for (int k = 0; k < 3; ++k) {
-            auto [vi, fresh] = index.emplace(t[k], static_cast<int>(c.vertices.size()));
-            if (fresh) c.vertices.push_back(mesh.vertices[t[k]]);
+            const int v = mesh.triangles[f][k];
+            auto [vi, fresh] = index.emplace(v, static_cast<int>(m.vertices.size()));
+            if (fresh) m.vertices.push_back(mesh.vertices[v]);
             local[k] = vi->second;
         }
-        c.triangles.push_back(local);
+        m.triangles.push_back(local);
     }
     return components;
 }

@@ -59,6 +59,8 @@ Mesh weldVertices(const Mesh& mesh, double tolerance);
 
 /// Splits a mesh into its edge-connected components.
 std::vector<Mesh> connectedComponents(const Mesh& mesh);
+/// Per triangle, the index of its component in connectedComponents(mesh).
+std::vector<int> componentOfTriangles(const Mesh& mesh);
 
 /// Number of edges not shared by exactly two triangles (0 for a closed, edge-manifold mesh).
 std::size_t countOpenEdges(const Mesh& mesh);

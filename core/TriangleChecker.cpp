@@ -29,8 +29,8 @@ struct Boundary {
 Boundary analyse(const Mesh& mesh) {
     // (The caller passes an outward-wound mesh: "behind" a face is the inside of its component.)
     const auto components = connectedComponents(mesh);
+    const std::vector<int> compOf = componentOfTriangles(mesh);
     Boundary out;
-    // connectedComponents keeps the triangle order within a component; map back by walking in order.
     struct Comp {
         Mesh mesh;
         bool closed;
@@ -38,24 +38,6 @@ Boundary analyse(const Mesh& mesh) {
     };
     std::vector<Comp> comps;
     for (const auto& c : components) comps.push_back({c, isClosed(c), c.bounds()});
-    // Component of each triangle: connectedComponents assigns triangles to components in first-seen order
-    // of their root, so recompute roots the same way (union-find over vertices).
-    std::vector<int> parent(mesh.vertices.size());
-    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
-    auto find = [&](int x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    };
-    for (const auto& t : mesh.triangles) {
-        parent[find(t[1])] = find(t[0]);
-        parent[find(t[2])] = find(t[0]);
-    }
-    std::unordered_map<int, int> compOfRoot;
-    std::vector<int> compOf(mesh.triangles.size());
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-        auto [it, fresh] = compOfRoot.emplace(find(mesh.triangles[f][0]), static_cast<int>(compOfRoot.size()));
-        compOf[f] = it->second;
-    }
     const double hair = 1e-7 * std::max(mesh.bounds().largestExtent(), 1e-300);
     std::vector<MeshQueries> queries;
     queries.reserve(comps.size());
