@@ -77,6 +77,18 @@ double DisassembledGoal::distanceGoal(const ompl::base::State* st) const {
     return std::max(0.0, -t.gap) + 1e-6 * scene_->scale();
 }
 
+double DisassembledGoal::displacementToGoal(const ompl::base::State* st, bool* satisfied) const {
+    const HullTest t = evaluateHulls(*hulls_, poseOf_(st));
+    if (satisfied) *satisfied = disassembled(t, scene_->scale());
+    return std::max(0.0, -t.gap);
+}
+
+double DisassembledGoal::sweep(const ompl::base::State* a, const ompl::base::State* b) const {
+    const Pose pa = poseOf_(a);
+    const Pose pb = poseOf_(b);
+    return (pb.translation - pa.translation).norm() + pa.rotation.angularDistance(pb.rotation) * scene_->movingRadius();
+}
+
 bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance) const {
     const double d = distanceGoal(st);
     if (distance) *distance = d;

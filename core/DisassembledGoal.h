@@ -25,6 +25,14 @@ public:
     bool isSatisfied(const ompl::base::State* st, double* distance) const override;
     /// 0 in the goal, positive outside it.
     double distanceGoal(const ompl::base::State* st) const override;
+    /// A lower bound on how far some point of the moving part must move (scene units) before `st` can be
+    /// in the goal: the hull penetration depth (signed distance is 1-Lipschitz in displacement); 0 when
+    /// the hulls are apart (nested or touching poses are only a test away). `satisfied`, if given, gets
+    /// isSatisfied(st) from the same hull evaluation.
+    double displacementToGoal(const ompl::base::State* st, bool* satisfied = nullptr) const;
+    /// The largest displacement of a moving-part point along the interpolated motion a -> b:
+    /// |translation| + angle x movingRadius() (a bound, exact for a pure translation).
+    double sweep(const ompl::base::State* a, const ompl::base::State* b) const;
     void sampleGoal(ompl::base::State* st) const override;
     unsigned int maxSampleCount() const override;
 

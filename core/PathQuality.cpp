@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 
 namespace unbolt {
@@ -18,24 +19,43 @@ namespace og = ompl::geometric;
 
 namespace {
 
+/// Share of DisassembledGoal::displacementToGoal the goal cut skips at once: below 1 so the hull
+/// distance's numerical error (GJK/EPA) cannot make it jump over the goal's first pose.
+constexpr double kGoalSkipShare = 0.9;
+
 /// Cuts the path at its first state satisfying the goal (the states are sampled along each segment at
-/// the space's validity resolution). Returns true when something was cut.
+/// the space's validity resolution; with a DisassembledGoal, stretches the hull penetration depth proves
+/// outside the goal are skipped, kGoalSkipShare of it at a time). Returns true when something was cut.
 bool truncateAtGoal(const ob::SpaceInformationPtr& si, const ob::Goal& goal, og::PathGeometric& path) {
     auto& states = path.getStates();
-    if (states.size() < 2 || goal.isSatisfied(states.front())) return false;
+    if (states.size() < 2) return false;
+    const auto* disassembled = dynamic_cast<const DisassembledGoal*>(&goal);
+    // One goal evaluation per pose: its verdict and, for a DisassembledGoal, the travel it rules out.
+    auto test = [&](const ob::State* st, double& away) {
+        bool satisfied = false;
+        away = disassembled ? disassembled->displacementToGoal(st, &satisfied) : 0.0;
+        return disassembled ? satisfied : goal.isSatisfied(st);
+    };
+    double away = 0.0;
+    if (test(states.front(), away)) return false;
     const auto& space = si->getStateSpace();
     ob::State* probe = si->allocState();
     bool cut = false;
     for (std::size_t i = 0; i + 1 < states.size(); ++i) {
         const unsigned int n = std::max(1u, space->validSegmentCount(states[i], states[i + 1]));
-        unsigned int k = 1;
-        for (; k < n; ++k) {
-            space->interpolate(states[i], states[i + 1], static_cast<double>(k) / n, probe);
-            if (goal.isSatisfied(probe)) break;
+        const double sweep = disassembled ? disassembled->sweep(states[i], states[i + 1]) : 0.0;
+        double u = 0.0;
+        bool inside = false;
+        while (true) {
+            // Penetrating hulls: the next kGoalSkipShare x `away` of travel cannot reach the goal.
+            u += std::max(1.0 / n, sweep > 0 ? kGoalSkipShare * away / sweep : 0.0);
+            if (u >= 1.0) break;
+            space->interpolate(states[i], states[i + 1], u, probe);
+            if ((inside = test(probe, away))) break;
         }
-        if (k == n && !goal.isSatisfied(states[i + 1])) continue;
-        if (k < n) si->copyState(states[i + 1], probe);  // the first goal pose inside the segment
-        cut = k < n || i + 2 < states.size();
+        if (!inside && !test(states[i + 1], away)) continue;
+        if (inside) si->copyState(states[i + 1], probe);  // the first goal pose inside the segment
+        cut = inside || i + 2 < states.size();
         for (std::size_t j = i + 2; j < states.size(); ++j) si->freeState(states[j]);
         states.resize(i + 2);
         break;
@@ -87,6 +107,11 @@ SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr&
         return !stats.stoppedBy.empty();
     };
     if (goal) stats.truncated = truncateAtGoal(si, *goal, path);
+    if (path.getStateCount() < 3) {  // nothing a simplifier could remove: do not build one
+        stats.stoppedBy = "converged";
+        stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return stats;
+    }
     // The simplifier works on a copy of si whose motion validator refuses every motion once the budget is
     // over: one OMPL pass can try as many shortcuts as the path has states, and refusing one never makes
     // the path invalid.

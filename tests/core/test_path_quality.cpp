@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "assets/Environments2D.h"
+#include "assets/Scenarios.h"
+#include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 #include "core/PathQuality.h"
 #include "core/Problem.h"
@@ -98,6 +100,52 @@ TEST(Simplify, CutsAPathThatOvershootsTheGoal) {
     EXPECT_GE(end.x(), 40.0 - 1.415);
     EXPECT_LE(end.x(), 40.0 - 1.414 + 1.25);
     EXPECT_LT(path.length(), 40.0);
+}
+
+/// On built-in scenarios the goal cut skips what the hull penetration rules out: it must still stop at the
+/// first goal pose (within one validity step), never beyond, and a straight pull overshooting by 2x is cut.
+TEST(Simplify, GoalCutSkipsNoGoalPoseOnBuiltinPulls) {
+    for (const char* name : {"socket", "t-bolt", "eye-bolt"}) {
+        SCOPED_TRACE(name);
+        const auto scenario = assets::makeScenario(name);
+        const ExtractionProblem problem = makeProblem(scenario.scene);
+        const auto goal = problem.pdef->getGoal();
+        ASSERT_NE(dynamic_cast<const DisassembledGoal*>(goal.get()), nullptr);
+        // The reference path's straight pulls, its last pose pushed twice as far out.
+        std::vector<Pose> poses;
+        for (const auto& t : scenario.referencePath) {
+            poses.emplace_back();
+            poses.back().translation = t;
+        }
+        ASSERT_GE(poses.size(), 2u);
+        poses.back().translation += poses.back().translation - poses[poses.size() - 2].translation;
+        og::PathGeometric path(problem.si);
+        ob::State* st = problem.si->allocState();
+        for (const Pose& p : poses) {
+            problem.setState(st, p);
+            path.append(st);
+        }
+        problem.si->freeState(st);
+        const SimplifyStats stats = simplifyPath(problem.si, goal, path, {});
+        EXPECT_TRUE(stats.truncated);
+        ASSERT_GE(path.getStateCount(), 2u);
+        ASSERT_TRUE(goal->isSatisfied(path.getStates().back()));
+        // Densely along the kept path, up to two validity steps before its end: no pose in the goal.
+        const auto& space = problem.si->getStateSpace();
+        const std::size_t last = path.getStateCount() - 2;
+        const double stepShare = 1.0 / std::max(1u, space->validSegmentCount(path.getState(last), path.getState(last + 1)));
+        ob::State* probe = problem.si->allocState();
+        int inGoal = 0;
+        for (std::size_t i = 0; i <= last; ++i)
+            for (int k = 0; k < 400; ++k) {
+                const double u = k / 400.0;
+                if (i == last && u >= 1.0 - 2.0 * stepShare) break;
+                space->interpolate(path.getState(i), path.getState(i + 1), u, probe);
+                inGoal += goal->isSatisfied(probe);
+            }
+        problem.si->freeState(probe);
+        EXPECT_EQ(inGoal, 0);
+    }
 }
 
 TEST(Simplify, ZeroBudgetRefusesEveryShortcut) {
