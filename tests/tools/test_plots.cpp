@@ -72,6 +72,15 @@ TEST(Plots, ClearanceSweepFromABench) {
     EXPECT_NE(none.code, 0);
     EXPECT_NE(none.output.find("--clearances"), std::string::npos) << none.output;
     EXPECT_FALSE(fs::exists(plain / "sweep.png"));
+    // bench_table.py: a row per scenario and clearance; rrt's unsolved cells say so, bfs (--ours) has a tail.
+    const CliRun table = runShell("/usr/bin/python3 " + kPlots + "bench_table.py " + out.string() + " --ours bfs");
+    EXPECT_EQ(table.code, 0) << table.output;
+    EXPECT_NE(table.output.find("| scenario | bfs | rrt | x best other | tail | simplify |"), std::string::npos)
+        << table.output;
+    EXPECT_NE(table.output.find("| t-bolt@0.5 | "), std::string::npos) << table.output;
+    EXPECT_NE(table.output.find("| t-bolt@0.1 | "), std::string::npos) << table.output;
+    EXPECT_NE(table.output.find("0/1, none"), std::string::npos) << table.output;
+    EXPECT_NE(table.output.find(" s | 0/1, none | - | 1 | "), std::string::npos) << table.output;
     // success_rate.py draws a panel per scenario and clearance.
     const CliRun success = runShell("/usr/bin/python3 " + kPlots + "success_rate.py " + out.string() + " --out " +
                                     (out / "success.png").string());
