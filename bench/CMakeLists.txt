@@ -18,3 +18,6 @@ target_link_libraries(bench_geometry PRIVATE unbolt::assets unbolt::core fcl ben
 # core/PathQuality on the 8 scenarios: final path length vs the reference path, simplification vs planning time
 add_executable(bench_simplify bench_simplify.cpp)
 target_link_libraries(bench_simplify PRIVATE unbolt::baselines unbolt::assets unbolt::core)
+# core: the disassembled-goal test on every built-in scenario (start, halfway, end of the reference path)
+add_executable(bench_goal bench_goal.cpp)
+target_link_libraries(bench_goal PRIVATE unbolt::assets unbolt::core benchmark::benchmark)

@@ -3,6 +3,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <random>
+
 #include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 #include "core/Problem.h"
@@ -65,6 +67,72 @@ TEST(DisassembledGoal, SeparatedTouchingAndNestedBoxes) {
     EXPECT_FALSE(goalOf(pt).isDisassembled(at(0, 0, 0)));
     EXPECT_TRUE(goalOf(pt).isDisassembled(at(-0.01, 0, 0)));
     EXPECT_FALSE(goalOf(pt).isDisassembled(at(0.5, 0, 0)));  // overlapping
+}
+
+TEST(DisassembledGoal, EveryFormAgreesWithTheExactBoxVerdictOnRandomTranslations) {
+    // Two boxes: the hulls are the boxes, so the exact verdict under translation is "apart along some axis
+    // by more than the touching threshold" (nesting is impossible: neither box fits in the other).
+    auto scene = twoPartScene(boxPart("m", {0, 0, 0}, {1, 2, 3}), boxPart("f", {-2, -1, -1}, {0, 3, 2.5}));
+    ExtractionProblem p = makeProblem(scene, [] { ProblemOptions o; o.penetrationTolerance = 1e-3; return o; }());
+    const auto& goal = goalOf(p);
+    std::mt19937 gen(7);
+    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); };
+    ompl::base::ScopedState<> s(p.si);
+    int in = 0, out = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Pose pose = at(uniform(-4, 3), uniform(-4, 5), uniform(-5, 4));
+        p.setState(s.get(), pose);
+        const Eigen::Vector3d lo = pose.translation, hi = pose.translation + Eigen::Vector3d(1, 2, 3);
+        const double apart = std::max({-2 - hi.x(), lo.x() - 0, -1 - hi.y(), lo.y() - 3, -1 - hi.z(), lo.z() - 2.5});
+        const bool exact = apart > 1e-9 * p.scale;
+        double d = -1;
+        bool viaDepth = false;
+        const double away = goal.displacementToGoal(s.get(), &viaDepth);
+        EXPECT_EQ(goal.isDisassembled(pose), exact) << i;
+        EXPECT_EQ(goal.isSatisfied(s.get()), exact) << i;
+        EXPECT_EQ(goal.isSatisfied(s.get(), &d), exact) << i;
+        EXPECT_EQ(viaDepth, exact) << i;
+        EXPECT_EQ(d <= 0, exact) << i;
+        // Overlapping boxes: the displacement to the goal is their penetration depth, the smallest overlap.
+        if (apart < 0) {
+            EXPECT_NEAR(away, -apart, 1e-4) << i;
+        }
+        (exact ? in : out)++;
+    }
+    EXPECT_GT(in, 200);
+    EXPECT_GT(out, 200);
+}
+
+TEST(DisassembledGoal, DisplacementToGoalIsALowerBoundUnderRotation) {
+    // The cube in its cup, turned and shifted at random: no pose less than displacementToGoal() of point
+    // travel away (translation + radius x angle) is in the goal.
+    ExtractionProblem p = makeProblem(cubeInCup(), [] { ProblemOptions o; o.rotation = true; return o; }());
+    const auto& goal = goalOf(p);
+    const double radius = p.scene->movingRadius();
+    std::mt19937 gen(11);
+    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); };
+    auto gaussian = [&] { return std::normal_distribution<double>()(gen); };
+    ompl::base::ScopedState<> s(p.si);
+    int bounded = 0;
+    for (int i = 0; i < 300; ++i) {
+        Pose pose = at(uniform(-0.5, 0.5), uniform(-0.5, 0.5), uniform(0, 2.5));
+        pose.rotation = Eigen::AngleAxisd(uniform(-0.3, 0.3), Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(uniform(-0.3, 0.3), Eigen::Vector3d::UnitX());
+        p.setState(s.get(), pose);
+        const double away = goal.displacementToGoal(s.get());
+        if (away <= 0) continue;
+        ++bounded;
+        for (int k = 0; k < 20; ++k) {
+            const double share = uniform(0, 1);  // of the bound spent on rotation
+            const Eigen::Vector3d dir = Eigen::Vector3d(gaussian(), gaussian(), gaussian()).normalized();
+            const Eigen::Vector3d axis = Eigen::Vector3d(gaussian(), gaussian(), gaussian()).normalized();
+            Pose q = pose;
+            q.translation += 0.99 * away * (1 - share) * dir;
+            q.rotation = Eigen::AngleAxisd(0.99 * away * share / radius, axis) * pose.rotation;
+            EXPECT_FALSE(goal.isDisassembled(q)) << i << " " << k << " away " << away;
+        }
+    }
+    EXPECT_GT(bounded, 100);
 }
 
 TEST(DisassembledGoal, SampledGoalStatesSatisfyTheGoal) {
