@@ -13,6 +13,7 @@ add_library(unbolt_assets
     ring_bolt.cpp
     cross_pin.cpp
     bent_passages.cpp
+    rotation_scenarios.cpp
     Environments2D.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)

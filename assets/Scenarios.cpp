@@ -1,5 +1,6 @@
 #include "assets/Scenarios.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "assets/detail/Builtin.h"
@@ -14,7 +15,7 @@ std::shared_ptr<Scene> makeScene(const std::string& name, std::vector<Part> part
     scene->name = name;
     scene->units = "mm";
     scene->parts = std::move(parts);
-    scene->rotationAllowed = false;
+    scene->rotationAllowed = false;  // the rotation scenarios set it (rotationScene)
     scene->penetrationTolerance = 0.1 * clearance;
     return scene;
 }
@@ -70,6 +71,18 @@ const std::vector<ScenarioInfo>& builtinScenarios() {
         {"s-bore", "shoe (10 x 8 x 6, stem 4 x 4 out of a front slot) through an S-shaped guide of five straight legs: "
                    "40 along x, 14 up, 40 back, 14 up, 61 out (169 mm of bore)",
          0.1, 1.0, detail::makeSBore},
+        {"bayonet", "bayonet plug (36-gon 16 x 30, two lugs 3 x 4) in a J-slot socket: push 2 mm down out of the "
+                    "notch, turn 40 deg along the groove, pull 24 mm out through the axial channel (c on the lug and bore)",
+         0.1, 0.5, detail::makeBayonet, true},
+        {"nut-bolt", "12-sided nut (30 across corners, 10.5 high) unscrewed 4 turns off a faceted M20 x 3 thread "
+                     "(12 steps a turn): radial play c, axial play c + 0.25 (the step)",
+         0.1, 0.4, detail::makeNutBolt, true},
+        {"key-lock", "key (shank 2.4, blade 8 x 2.4 x 9.5) turned 90 deg behind a lock's face plate, then pulled "
+                     "out through its 8 + 2c x 2.4 + 2c keyway",
+         0.1, 0.5, detail::makeKeyLock, true},
+        {"l-bracket", "L-bracket (foot 24 x 4, leg 4 x 24, 3 thick) hooked under a plate: lower 3 mm, tilt 45 deg, "
+                      "lift 26 mm through a 3 + 2c x 19.8 + 2c slot (the foot is longer than the slot)",
+         0.1, 0.5, detail::makeLBracket, true},
     };
     return list;
 }
@@ -91,6 +104,15 @@ Scenario makeScenario(const std::string& name, std::optional<double> clearance) 
         }
         Scenario s = info.make(c);
         s.clearance = c;
+        s.rotationRequired = info.rotationRequired;
+        if (s.referencePoses.empty())
+            for (const auto& t : s.referencePath) {
+                Pose p;
+                p.translation = t;
+                s.referencePoses.push_back(p);
+            }
+        if (s.referencePath.empty())
+            for (const auto& p : s.referencePoses) s.referencePath.push_back(p.translation);
         return s;
     }
     std::string known;
@@ -102,6 +124,12 @@ double pathLength(const std::vector<Eigen::Vector3d>& path) {
     double len = 0.0;
     for (std::size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
     return len;
+}
+
+double maxRotationAngle(const std::vector<Pose>& path) {
+    double most = 0.0;
+    for (const auto& p : path) most = std::max(most, p.rotation.angularDistance(Eigen::Quaterniond::Identity()));
+    return most;
 }
 
 }  // namespace unbolt::assets

@@ -1,6 +1,7 @@
 #pragma once
-// The built-in disassembly scenarios (all in mm, translation-only extractable), by name: eight straight
-// pulls and four whose passage bends (no straight translation extracts the part).
+// The built-in disassembly scenarios (all in mm), by name: eight straight pulls, four whose passage bends
+// (no straight translation extracts the part; translation still does) and four that need rotation (no
+// translation at all extracts the part: bayonet, nut, key, L-bracket; assets/rotation_scenarios.cpp).
 //
 // Every part is a union of exact convex pieces. Each generator takes the scenario's clearance (the
 // radial gap of its narrowest passage) and returns the scene in assembled pose with a reference
@@ -21,8 +22,15 @@ namespace unbolt::assets {
 struct Scenario {
     std::shared_ptr<Scene> scene;
     /// Translations of the moving part, piecewise linear, starting at zero, ending in the
-    /// "disassembled" goal. Every straight segment is collision-free.
+    /// "disassembled" goal. Every straight segment is collision-free. For a scenario that needs rotation,
+    /// the translations of referencePoses (not a path by themselves: use referencePoses).
     std::vector<Eigen::Vector3d> referencePath;
+    /// The reference path as poses (Scene.h convention: rotation about the moving part's bounding-box
+    /// centre), segments interpolated as OMPL's SE(3) does (linear translation, slerp, each turn below
+    /// 180 degrees); with zero rotation for the translation-only scenarios.
+    std::vector<Pose> referencePoses;
+    /// Whether no translation (straight or not) extracts the part: the scene is planned in SE(3).
+    bool rotationRequired = false;
     double clearance = 0.0;  ///< the narrowest passage's radial clearance (mm)
     /// Length of the narrow passage: how far along the reference path the part stays captive (it
     /// cannot leave the path sideways by more than about the clearance).
@@ -33,10 +41,12 @@ struct ScenarioInfo {
     std::string name, summary;
     double defaultClearance, maxClearance;  ///< mm; clearance must be in (0, maxClearance]
     std::function<Scenario(double clearance)> make;
+    bool rotationRequired = false;  ///< see Scenario::rotationRequired
 };
 
 /// socket, eye-bolt, u-bolt, motor-flange, gear-reducer, t-bolt, ring-bolt, cross-pin (straight pulls);
-/// slide-lift, dog-leg, snap-fit, s-bore (bending passages, assets/bent_passages.cpp).
+/// slide-lift, dog-leg, snap-fit, s-bore (bending passages, assets/bent_passages.cpp); bayonet, nut-bolt,
+/// key-lock, l-bracket (rotation required, assets/rotation_scenarios.cpp).
 const std::vector<ScenarioInfo>& builtinScenarios();
 
 /// Finds a scenario by name; unset clearance = its default. Throws InputError for an unknown name
@@ -45,5 +55,7 @@ Scenario makeScenario(const std::string& name, std::optional<double> clearance =
 
 /// Length of a piecewise linear path.
 double pathLength(const std::vector<Eigen::Vector3d>& path);
+/// Largest rotation angle (radians) of any pose from the identity.
+double maxRotationAngle(const std::vector<Pose>& path);
 
 }  // namespace unbolt::assets

@@ -20,6 +20,10 @@ Scenario makeSlideLift(double clearance);
 Scenario makeDogLeg(double clearance);
 Scenario makeSnapFit(double clearance);
 Scenario makeSBore(double clearance);
+Scenario makeBayonet(double clearance);
+Scenario makeNutBolt(double clearance);
+Scenario makeKeyLock(double clearance);
+Scenario makeLBracket(double clearance);
 
 /// Scene named `name` from built parts (parts[0] moves), tolerance clearance / 10.
 std::shared_ptr<Scene> makeScene(const std::string& name, std::vector<Part> parts, double clearance);

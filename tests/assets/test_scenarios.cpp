@@ -13,6 +13,7 @@
 #include "core/Errors.h"
 #include "core/Mesh.h"
 #include "core/Problem.h"
+#include "tests/assets/Probes.h"
 
 using namespace unbolt;
 using namespace unbolt::assets;
@@ -37,26 +38,6 @@ const Fixture& fixture(const std::string& name) {
     return it->second;
 }
 
-Pose at(const Eigen::Vector3d& t) {
-    Pose p;
-    p.translation = t;
-    return p;
-}
-
-/// First invalid translation along the path checked every `step`, or none.
-std::optional<Eigen::Vector3d> firstCollision(const CollisionChecker& checker, const std::vector<Eigen::Vector3d>& path,
-                                              double step) {
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const Eigen::Vector3d d = path[i + 1] - path[i];
-        const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
-        for (int k = 0; k <= n; ++k) {
-            const Eigen::Vector3d t = path[i] + d * (static_cast<double>(k) / n);
-            if (!checker.isValid(at(t))) return t;
-        }
-    }
-    return std::nullopt;
-}
-
 /// Halfway through the narrow passage: the point at arc length passageLength / 2 along the reference
 /// path, and the direction of the segment it lies on.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> passageMiddle(const Scenario& s) {
@@ -70,9 +51,11 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> passageMiddle(const Scenario& s) {
     return {path.front(), Eigen::Vector3d::UnitX()};
 }
 
+/// The scenarios a translation extracts (the rotation ones have their own suite, test_rotation_scenarios.cpp).
 std::vector<std::string> names() {
     std::vector<std::string> out;
-    for (const auto& info : builtinScenarios()) out.push_back(info.name);
+    for (const auto& info : builtinScenarios())
+        if (!info.rotationRequired) out.push_back(info.name);
     return out;
 }
 
@@ -80,11 +63,15 @@ class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST(Scenarios, RegistryHasTheStraightAndTheBendingScenarios) {
+TEST(Scenarios, RegistryHasTheStraightBendingAndRotationScenarios) {
     const std::vector<std::string> expected = {"socket",     "eye-bolt",  "u-bolt",   "motor-flange",
                                                "gear-reducer", "t-bolt",  "ring-bolt", "cross-pin",
                                                "slide-lift",  "dog-leg",  "snap-fit", "s-bore"};
     EXPECT_EQ(names(), expected);
+    std::vector<std::string> rotating;
+    for (const auto& info : builtinScenarios())
+        if (info.rotationRequired) rotating.push_back(info.name);
+    EXPECT_EQ(rotating, (std::vector<std::string>{"bayonet", "nut-bolt", "key-lock", "l-bracket"}));
     for (const auto& info : builtinScenarios()) {
         EXPECT_GT(info.defaultClearance, 0.0);
         EXPECT_LE(info.defaultClearance, info.maxClearance);
@@ -355,44 +342,6 @@ TEST(ScenarioSemantics, EyeAndRingStopTheBoltGoingDown) {
 namespace {
 
 const std::vector<std::string> kBending = {"slide-lift", "dog-leg", "snap-fit", "s-bore"};
-
-/// Whether the straight translation from the start along `dir` reaches the disassembled goal with every
-/// pose on the way (checked every `step`) collision-free, within `maxDistance`.
-bool straightProbeExtracts(const ExtractionProblem& p, const Eigen::Vector3d& dir, double maxDistance, double step) {
-    const auto goal = std::dynamic_pointer_cast<DisassembledGoal>(p.pdef->getGoal());
-    if (!goal) throw std::logic_error("goal is not a DisassembledGoal");
-    for (double t = step; t <= maxDistance; t += step) {
-        const Pose pose = at(dir * t);
-        if (!p.checker->isValid(pose)) return false;
-        if (goal->isDisassembled(pose)) return true;
-    }
-    return false;
-}
-
-/// The probe directions: 500 on a Fibonacci sphere (turned by a seeded random rotation) and, as
-/// MateVec-TRRT's mating vectors, both signs of every face normal of every part.
-std::vector<Eigen::Vector3d> probeDirections(const Scene& scene, unsigned seed) {
-    std::vector<Eigen::Vector3d> dirs;
-    std::mt19937 rng(seed);
-    std::normal_distribution<double> gauss;
-    const Eigen::Quaterniond turn = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
-    const int n = 500;
-    const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));  // the golden angle
-    for (int i = 0; i < n; ++i) {
-        const double z = 1.0 - (i + 0.5) * 2.0 / n, r = std::sqrt(1.0 - z * z);
-        dirs.push_back(turn * Eigen::Vector3d(r * std::cos(golden * i), r * std::sin(golden * i), z));
-    }
-    for (const auto& part : scene.parts)
-        for (const auto& tri : part.mesh.triangles) {
-            const auto& v = part.mesh.vertices;
-            const Eigen::Vector3d nrm = (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]);
-            if (nrm.norm() < 1e-12) continue;
-            for (const Eigen::Vector3d& d : {Eigen::Vector3d(nrm.normalized()), Eigen::Vector3d(-nrm.normalized())})
-                if (std::none_of(dirs.begin(), dirs.end(), [&](const Eigen::Vector3d& e) { return (e - d).norm() < 1e-9; }))
-                    dirs.push_back(d);
-        }
-    return dirs;
-}
 
 class BendingScenario : public ::testing::TestWithParam<std::string> {};
 
