@@ -171,11 +171,12 @@ PYBIND11_MODULE(_core, m) {
                 d["default_clearance"] = s.defaultClearance;
                 d["max_clearance"] = s.maxClearance;
                 d["summary"] = s.summary;
+                d["rotation_required"] = s.rotationRequired;
                 out.append(d);
             }
             return out;
         },
-        "The built-in scenarios: name, default_clearance and max_clearance (mm), summary.");
+        "The built-in scenarios: name, default_clearance and max_clearance (mm), summary, rotation_required.");
     m.def(
         "planners",
         [] {

@@ -121,6 +121,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
         const Pose now = world.pose();
         const double e = error(now, target, radius);
         out.maxTrackingError = std::max(out.maxTrackingError, e);
+        out.maxOrientationError = std::max(out.maxOrientationError, now.rotation.angularDistance(target.rotation));
         if (e > out.followTolerance && out.firstDeviationSegment < 0) out.firstDeviationSegment = segment;
         if (options.depthEvery > 0 && (k % static_cast<std::size_t>(options.depthEvery) == 0 || k + 1 == total))
             out.maxPenetration = std::max(out.maxPenetration, problem.checker->penetrationDepth(now));
@@ -134,6 +135,8 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     }
     out.finalPose = world.pose();
     out.finalTrackingError = error(out.finalPose, poses.back(), radius);
+    out.finalOrientationError = out.finalPose.rotation.angularDistance(poses.back().rotation);
+    for (const auto& p : poses) out.maxReferenceTurn = std::max(out.maxReferenceTurn, p.rotation.angularDistance(poses.front().rotation));
     out.simulatedTime = static_cast<double>(out.steps) * dt;
     const bool ok = out.status == "ok";
     out.followed = ok && out.maxTrackingError <= out.followTolerance;

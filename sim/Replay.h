@@ -30,6 +30,11 @@ struct ReplayResult {
     double followTolerance = 0.0;   ///< scene units
     double maxTrackingError = 0.0;  ///< scene units: translation error + radius x rotation error
     double finalTrackingError = 0.0;
+    /// Orientation part of the tracking error (radians, angle between the simulated and the reference
+    /// rotation; the servo tracks it with a torque in SE(3)): largest along the way and at the end.
+    double maxOrientationError = 0.0;
+    double finalOrientationError = 0.0;
+    double maxReferenceTurn = 0.0;  ///< largest rotation of the reference path from its first pose (radians)
     long firstDeviationSegment = -1;  ///< path segment where the error first exceeded followTolerance, -1 if never
     double maxPenetration = 0.0;      ///< deepest penetration (core's CollisionChecker) of any simulated pose
     double maxBulletDepth = 0.0;      ///< deepest contact Bullet reported (scene units)

@@ -9,11 +9,12 @@ def test_scenarios_lists_the_built_ins_as_the_cli_does(cli):
     listed = unbolt.scenarios()
     names = [s["name"] for s in listed]
     assert {"t-bolt", "cross-pin", "socket"} <= set(names)
+    assert {s["name"] for s in listed if s["rotation_required"]} == {"bayonet", "nut-bolt", "key-lock", "l-bracket"}
     printed = cli("scenarios")
     assert printed.returncode == 0
     assert names == [line.split()[0] for line in printed.stdout.splitlines() if line.strip()]
     for s in listed:
-        assert set(s) == {"name", "default_clearance", "max_clearance", "summary"}
+        assert set(s) == {"name", "default_clearance", "max_clearance", "summary", "rotation_required"}
         assert 0 < s["default_clearance"] <= s["max_clearance"] and s["summary"]
 
 

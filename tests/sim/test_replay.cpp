@@ -76,3 +76,24 @@ TEST(Replay, BlowUpEndsTheRunWithAStatus) {
     EXPECT_FALSE(r.physical);
     EXPECT_LT(r.steps, 10u);
 }
+
+TEST(Replay, TracksTheOrientationOfATurningReferencePath) {
+    // The key is turned 90 deg, then pulled: the servo's torque follows the turn and the replay says how
+    // closely (orientation error) and how far the reference turns.
+    const assets::Scenario s = assets::makeScenario("key-lock");
+    ProblemOptions o;
+    o.rotation = true;
+    ExtractionProblem p = makeProblem(s.scene, o);
+    const ReplayResult r = replayPath(p, s.referencePoses);
+    EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " depth " << r.maxPenetration << " status " << r.status;
+    EXPECT_NEAR(r.maxReferenceTurn, 0.5 * M_PI, 1e-9);
+    EXPECT_GT(r.maxOrientationError, 0.0);
+    EXPECT_LE(r.maxOrientationError * p.scene->movingRadius(), r.maxTrackingError + 1e-12);
+    EXPECT_LT(r.finalOrientationError, 1e-2);
+    EXPECT_NEAR(r.finalPose.rotation.angularDistance(Eigen::Quaterniond::Identity()), 0.5 * M_PI, 1e-2);
+    // Without the servo's rotation (the same path in R^3 is rejected as a path; replayed with the
+    // rotation dropped) the key hits the face plate: not physical.
+    std::vector<Pose> flat;
+    for (const auto& q : s.referencePoses) flat.push_back(at(q.translation.x(), q.translation.y(), q.translation.z()));
+    EXPECT_FALSE(replayPath(makeProblem(s.scene), flat).physical);
+}

@@ -67,6 +67,36 @@ TEST(Cli, ScenariosListsEveryBuiltIn) {
     for (const auto& s : unbolt::assets::builtinScenarios()) EXPECT_NE(r.output.find(s.name), std::string::npos);
 }
 
+TEST(Cli, ScenariosJsonGivesEveryBuiltInWithItsRotationFlag) {
+    const CliRun r = runUnbolt("scenarios --json");
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    const auto& list = unbolt::assets::builtinScenarios();
+    ASSERT_EQ(j.size(), list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        EXPECT_EQ(j[i].at("name"), list[i].name);
+        EXPECT_EQ(j[i].at("clearance").get<double>(), list[i].defaultClearance);
+        EXPECT_EQ(j[i].at("max_clearance").get<double>(), list[i].maxClearance);
+        EXPECT_EQ(j[i].at("rotation_required").get<bool>(), list[i].rotationRequired);
+        EXPECT_EQ(j[i].at("description"), list[i].summary);
+    }
+    std::size_t rotating = 0;
+    for (const auto& s : j) rotating += s.at("rotation_required").get<bool>() ? 1 : 0;
+    EXPECT_EQ(rotating, 4u);
+}
+
+TEST(Cli, PlanUsesSe3ForARotationScenarioAndOnRequest) {
+    // key-lock needs rotation: SE(3) without --rotation; t-bolt stays in R^3 unless asked.
+    const fs::path a = tmp("plan-se3-a"), b = tmp("plan-se3-b"), c = tmp("plan-se3-c");
+    const std::string common = " --planner rrtconnect --time-limit 30 --max-checks 200 --seed 1 --out ";
+    runUnbolt("plan --scenario key-lock" + common + a.string());
+    runUnbolt("plan --scenario t-bolt" + common + b.string());
+    runUnbolt("plan --scenario t-bolt --rotation" + common + c.string());
+    EXPECT_EQ(readJson(a / "result.json").at("state_space"), "SE3");
+    EXPECT_EQ(readJson(b / "result.json").at("state_space"), "R3");
+    EXPECT_EQ(readJson(c / "result.json").at("state_space"), "SE3");
+}
+
 TEST(Cli, BadArgumentsExitTwoNamingTheArgument) {
     struct Case {
         std::string args, mention;

@@ -9,6 +9,7 @@
 #include "tools/render/Animation.h"
 #include "tools/render/Image.h"
 #include "tools/render/Renderer.h"
+#include "tools/render/SceneImages.h"
 
 namespace fs = std::filesystem;
 using namespace unbolt::test;
@@ -222,6 +223,40 @@ TEST(Render, ScenarioStartAndEndShowBothPartColours) {
     EXPECT_EQ(img.width, 320);
     EXPECT_EQ(img.height, 240);
     fs::remove_all(out);
+}
+
+TEST(Render, FramesFollowTheRotation) {
+    // key-lock's reference path turns the key 90 deg in place, then pulls it 16 mm. Frames are spaced by the
+    // part's travel (radius x angle for the turn), so frame 1 of 5 is within the turn: the key has turned but
+    // not moved, and the image differs from the start's.
+    const fs::path out = tempDir("render-turn");
+    const CliRun r = runUnbolt("render --scenario key-lock --width 160 --height 120 --frames 5 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto a = unbolt::render::readPng(out / "frame_000.png"), b = unbolt::render::readPng(out / "frame_001.png");
+    ASSERT_EQ(a.width, b.width);
+    std::size_t differ = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c) differ += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])) > 30 ? 1 : 0;
+    EXPECT_GT(differ, 50u);
+    fs::remove_all(out);
+}
+
+TEST(Render, PoseAlongCountsATurnByHowFarThePartMoves) {
+    unbolt::Pose turned, lifted;
+    turned.rotation = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ());
+    lifted = turned;
+    lifted.translation.z() = 10.0 * 0.5 * M_PI;  // as far as the turn moves a point at radius 10
+    const std::vector<unbolt::Pose> path = {unbolt::Pose{}, turned, lifted};
+    const unbolt::Pose quarter = unbolt::render::poseAlong(path, 0.25, 10.0);
+    EXPECT_NEAR(quarter.rotation.angularDistance(unbolt::Pose{}.rotation), 0.25 * M_PI, 1e-9);
+    EXPECT_NEAR(quarter.translation.norm(), 0.0, 1e-12);
+    const unbolt::Pose threeQuarters = unbolt::render::poseAlong(path, 0.75, 10.0);
+    EXPECT_NEAR(threeQuarters.translation.z(), 0.5 * lifted.translation.z(), 1e-9);
+    // In metres (radius 0.01, lift 0.01 x pi / 2) the same fractions give the same poses.
+    lifted.translation.z() = 0.01 * 0.5 * M_PI;
+    const unbolt::Pose metres = unbolt::render::poseAlong({unbolt::Pose{}, turned, lifted}, 0.25, 0.01);
+    EXPECT_NEAR(metres.rotation.angularDistance(unbolt::Pose{}.rotation), 0.25 * M_PI, 1e-9);
 }
 
 TEST(Render, CutawayAndAGivenPath) {

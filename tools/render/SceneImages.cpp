@@ -10,12 +10,12 @@ namespace unbolt::render {
 
 namespace fs = std::filesystem;
 
-Pose poseAlong(const std::vector<Pose>& path, double s) {
+Pose poseAlong(const std::vector<Pose>& path, double s, double radius) {
     if (path.empty()) return Pose{};
     std::vector<double> cum(path.size(), 0.0);
     for (std::size_t i = 1; i < path.size(); ++i)
         cum[i] = cum[i - 1] + (path[i].translation - path[i - 1].translation).norm() +
-                 path[i].rotation.angularDistance(path[i - 1].rotation);
+                 radius * path[i].rotation.angularDistance(path[i - 1].rotation);
     const double target = std::clamp(s, 0.0, 1.0) * cum.back();
     for (std::size_t i = 1; i < path.size(); ++i)
         if (cum[i] >= target && cum[i] > cum[i - 1]) {
@@ -69,6 +69,7 @@ std::vector<fs::path> renderPathImages(const Scene& scene, const std::vector<Pos
     Eigen::Vector3d extraction = end.translation;
     if (extraction.norm() == 0 && path.size() >= 2) extraction = path[1].translation;
     const double aspect = static_cast<double>(settings.width) / settings.height;
+    const double radius = scene.movingRadius();
 
     Renderer renderer(settings.width, settings.height, settings.supersample);
     RenderStyle style;
@@ -91,17 +92,17 @@ std::vector<fs::path> renderPathImages(const Scene& scene, const std::vector<Pos
         const double s = settings.frames == 1 ? 1.0 : static_cast<double>(f) / (settings.frames - 1);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%03d.png", f);
-        write(name, renderer.render(scene, poseAlong(path, s), camera, style));
+        write(name, renderer.render(scene, poseAlong(path, s, radius), camera, style));
     }
     if (!settings.animation.empty()) {
         const int n = std::max(2, settings.animationFrames);
         std::fprintf(stderr, "rendering %d frames of %s...\n", n, settings.animation.c_str());
-        const Image middle = renderer.render(scene, poseAlong(path, 0.5), camera, style);
+        const Image middle = renderer.render(scene, poseAlong(path, 0.5, radius), camera, style);
         const auto writer = openAnimation(settings.animation, settings.width, settings.height, settings.fps,
                                           {&start, &middle, &last});
         const int hold = std::max(1, static_cast<int>(settings.holdSeconds * settings.fps + 0.5));
         for (int f = 0; f < n; ++f)
-            writer->add(renderer.render(scene, poseAlong(path, static_cast<double>(f) / (n - 1)), camera, style),
+            writer->add(renderer.render(scene, poseAlong(path, static_cast<double>(f) / (n - 1), radius), camera, style),
                         f == 0 || f == n - 1 ? hold : 1);
         writer->finish();
         written.push_back(settings.animation);

@@ -35,7 +35,9 @@ std::vector<std::filesystem::path> renderPathImages(const Scene& scene, const st
 /// plus poses within the segments that rotate (the box of a rotating part is not convex in its poses).
 Aabb pathBounds(const Scene& scene, const std::vector<Pose>& path);
 
-/// Pose at fraction `s` in [0, 1] of the path's translation length (linear / slerp within a segment).
-Pose poseAlong(const std::vector<Pose>& path, double s);
+/// Pose at fraction `s` in [0, 1] of the moving part's travel along the path (linear / slerp within a
+/// segment), travel = translation + `radius` x rotation angle per segment (radius: the moving part's,
+/// Scene::movingRadius(), so a turn counts as far as its points move, in any unit).
+Pose poseAlong(const std::vector<Pose>& path, double s, double radius);
 
 }  // namespace unbolt::render

@@ -112,15 +112,7 @@ int runRender(const std::vector<std::string>& argv) {
     if (const auto file = args.get("path")) path = readPath(*file);
 
     const LoadedScene loaded = loadScene(args);
-    if (!args.has("path") && args.has("scenario")) {
-        std::optional<double> clearance;
-        if (args.has("clearance")) clearance = args.number("clearance", 0.0, -1e300, 1e300);
-        for (const auto& t : assets::makeScenario(*args.get("scenario"), clearance).referencePath) {
-            Pose p;
-            p.translation = t;
-            path.push_back(p);
-        }
-    }
+    if (!args.has("path") && args.has("scenario")) path = referencePoses(args);
     const auto files = render::renderPathImages(*loaded.scene, path, *outDir, settings);
     for (const auto& f : files) std::printf("wrote        %s\n", f.c_str());
     if (files.size() == 1)

@@ -18,7 +18,8 @@ const char* kReplayHelp =
     "contact impulses and whether it ended physically separated. Exit 0 physical (followed, within the\n"
     "penetration tolerance, separated), 1 not, 2 bad input.\n\n"
     "%s"
-    "  --path FILE                  the path (header x,y,z or x,y,z,qx,qy,qz,qw, one state per line)\n"
+    "  --path FILE                  the path (header x,y,z or x,y,z,qx,qy,qz,qw, one state per line); without it a\n"
+    "                               built-in scenario replays its reference path\n"
     "  --follow-factor F            followed = tracking error <= F x penetration tolerance (default 5)\n"
     "  --speed-fraction F           reference advance per 1 ms step, fraction of L (default 5e-4)\n"
     "  --out DIR                    also write DIR/replay.json and DIR/replay_path.csv (simulated poses)\n";
@@ -26,6 +27,7 @@ const char* kReplayHelp =
 }  // namespace
 
 nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
+    constexpr double kDegrees = 180.0 / 3.14159265358979323846;
     nlohmann::json final = {r.finalPose.translation.x(), r.finalPose.translation.y(), r.finalPose.translation.z()};
     if (rotation)
         for (double v : {r.finalPose.rotation.x(), r.finalPose.rotation.y(), r.finalPose.rotation.z(),
@@ -40,6 +42,9 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
             {"follow_tolerance", r.followTolerance},
             {"max_tracking_error", r.maxTrackingError},
             {"final_tracking_error", r.finalTrackingError},
+            {"max_orientation_error_deg", r.maxOrientationError * kDegrees},
+            {"final_orientation_error_deg", r.finalOrientationError * kDegrees},
+            {"max_reference_turn_deg", r.maxReferenceTurn * kDegrees},
             {"first_deviation_segment", r.firstDeviationSegment},
             {"max_bullet_depth", r.maxBulletDepth},
             {"max_contact_impulse", r.maxContactImpulse},
@@ -62,7 +67,14 @@ std::string replaySummary(const sim::ReplayResult& r, const std::string& units) 
                   r.maxPenetration, units.c_str(), r.separated ? "separated" : "NOT separated", r.status.c_str(),
                   r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse,
                   r.geometry.c_str());
-    return buf;
+    std::string out = buf;
+    if (r.maxReferenceTurn > 0.0 || r.maxOrientationError > 0.0) {
+        constexpr double kDeg = 180.0 / 3.14159265358979323846;
+        std::snprintf(buf, sizeof buf, "             orientation error max %.3g deg, final %.3g deg (the path turns %.3g deg)\n",
+                      r.maxOrientationError * kDeg, r.finalOrientationError * kDeg, r.maxReferenceTurn * kDeg);
+        out += buf;
+    }
+    return out;
 }
 
 int runReplay(const std::vector<std::string>& argv) {
@@ -74,7 +86,8 @@ int runReplay(const std::vector<std::string>& argv) {
         return 0;
     }
     const auto pathFile = args.get("path");
-    if (!pathFile) throw InputError("--path", "missing", "name the path.csv to replay");
+    if (!pathFile && !args.has("scenario"))
+        throw InputError("--path", "missing", "name the path.csv to replay (a built-in scenario replays its reference path)");
     sim::ReplayOptions options;
     options.followFactor = args.number("follow-factor", options.followFactor, 1e-6, 1e9);
     options.stepFraction = args.number("speed-fraction", options.stepFraction, 1e-9, 1.0);
@@ -82,14 +95,23 @@ int runReplay(const std::vector<std::string>& argv) {
     options.keepTrajectory = outDir.has_value();
     const LoadedScene loaded = loadScene(args);
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
-    const std::vector<Pose> path = sim::readPathCsv(*pathFile, problem);
-    std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathFile->c_str(), loaded.label.c_str());
+    std::vector<Pose> path;
+    if (pathFile)
+        path = sim::readPathCsv(*pathFile, problem);
+    else
+        path = referencePoses(args);
+    const std::string pathLabel = pathFile ? *pathFile : std::string("the reference path");
+    if (!problem.rotation)
+        for (const auto& p : path)
+            if (p.rotation.angularDistance(Eigen::Quaterniond::Identity()) > 1e-9)
+                throw InputError(pathLabel, "turns the part, but the scene is planned in R^3", "add --rotation");
+    std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathLabel.c_str(), loaded.label.c_str());
     const sim::ReplayResult r = sim::replayPath(problem, path, options);
     std::printf("%s", replaySummary(r, loaded.scene->units).c_str());
     if (outDir) {
         nlohmann::json j = replayJson(r, problem.rotation);
         j["scenario"] = loaded.label;
-        j["path_file"] = *pathFile;
+        j["path_file"] = pathFile ? *pathFile : "reference";
         j["penetration_tolerance"] = problem.tolerance;
         writeFileAtomic(*outDir + "/replay.json", j.dump(2) + "\n");
         writeFileAtomic(*outDir + "/replay_path.csv", sim::formatPathCsv(r.trajectory, problem.rotation));

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "assets/Scenarios.h"
 #include "baselines/PlannerRegistry.h"
@@ -8,21 +9,42 @@
 namespace unbolt::cli {
 
 int runScenarios(const std::vector<std::string>& argv) {
-    Args args(argv, {}, {"planners"});
+    Args args(argv, {}, {"planners", "json"});
     if (args.help()) {
         std::printf(
-            "usage: unbolt scenarios [--planners]\n\n"
-            "Lists the built-in scenarios (name, default clearance, summary), or with --planners the\n"
-            "registered planners.\n");
+            "usage: unbolt scenarios [--planners] [--json]\n\n"
+            "Lists the built-in scenarios (name, default clearance, maximum clearance, whether the extraction\n"
+            "needs rotation, summary), or with --planners the registered planners. A scenario that needs\n"
+            "rotation is planned in SE(3) by `plan` and `bench` (`--rotation` does the same for any scene).\n\n"
+            "  --json      one JSON array: [{\"name\", \"clearance\", \"max_clearance\", \"rotation_required\",\n"
+            "              \"description\"}, ...] (clearances in mm); with --planners [{\"name\", \"description\"}]\n");
         return 0;
     }
+    const bool json = args.flag("json");
     if (args.flag("planners")) {
-        for (const auto& e : plannerRegistry().entries()) std::printf("%-14s %s\n", e.name.c_str(), e.description.c_str());
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& e : plannerRegistry().entries()) {
+            if (json)
+                out.push_back({{"name", e.name}, {"description", e.description}});
+            else
+                std::printf("%-14s %s\n", e.name.c_str(), e.description.c_str());
+        }
+        if (json) std::printf("%s\n", out.dump(2).c_str());
         return 0;
     }
-    for (const auto& s : assets::builtinScenarios())
-        std::printf("%-14s clearance %.3g mm (max %.3g)  %s\n", s.name.c_str(), s.defaultClearance, s.maxClearance,
-                    s.summary.c_str());
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& s : assets::builtinScenarios()) {
+        if (json)
+            out.push_back({{"name", s.name},
+                           {"clearance", s.defaultClearance},
+                           {"max_clearance", s.maxClearance},
+                           {"rotation_required", s.rotationRequired},
+                           {"description", s.summary}});
+        else
+            std::printf("%-14s clearance %.3g mm (max %.3g)%s  %s\n", s.name.c_str(), s.defaultClearance,
+                        s.maxClearance, s.rotationRequired ? "  [SE(3)]" : "", s.summary.c_str());
+    }
+    if (json) std::printf("%s\n", out.dump(2).c_str());
     return 0;
 }
 

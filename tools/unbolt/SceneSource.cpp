@@ -20,6 +20,19 @@ const char* kSceneHelp =
     "                               part at the start along 81 probed directions, in [1e-7 L, 1e-3 L]; `info` says it)\n"
     "  --adaptive-tolerance         tolerance = start depth + 1e-3 L (for CAD starts that overlap)\n";
 
+namespace {
+std::optional<double> clearanceOption(const Args& args) {
+    if (args.has("clearance")) return args.number("clearance", 0.0, -1e300, 1e300);
+    return std::nullopt;
+}
+}  // namespace
+
+std::vector<Pose> referencePoses(const Args& args) {
+    const auto scenario = args.get("scenario");
+    if (!scenario) throw InputError("--scenario", "missing", "only built-in scenarios have a reference path");
+    return assets::makeScenario(*scenario, clearanceOption(args)).referencePoses;
+}
+
 LoadedScene loadScene(const Args& args) {
     const auto scenario = args.get("scenario");
     const auto assembly = args.get("assembly");
@@ -30,9 +43,7 @@ LoadedScene loadScene(const Args& args) {
                          "pass --scenario NAME (see `unbolt scenarios`) or --assembly DIR");
     LoadedScene out;
     if (scenario) {
-        std::optional<double> clearance;
-        if (args.has("clearance")) clearance = args.number("clearance", 0.0, -1e300, 1e300);
-        out.scene = assets::makeScenario(*scenario, clearance).scene;
+        out.scene = assets::makeScenario(*scenario, clearanceOption(args)).scene;
         out.label = *scenario;
     } else {
         if (args.has("clearance"))

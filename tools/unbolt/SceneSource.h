@@ -24,5 +24,8 @@ struct LoadedScene {
 LoadedScene loadScene(const Args& args);
 /// Problem options from --rotation, --penetration-tolerance, --adaptive-tolerance.
 ProblemOptions problemOptions(const Args& args, const Scene& scene);
+/// The reference path (poses) of the built-in scenario --scenario NAME [--clearance C]; InputError without
+/// --scenario.
+std::vector<Pose> referencePoses(const Args& args);
 
 }  // namespace unbolt::cli
