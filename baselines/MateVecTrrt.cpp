@@ -66,9 +66,14 @@ MateVecTrrt::MateVecTrrt(const ob::SpaceInformationPtr& si, std::shared_ptr<cons
     declareParam<double>("step", this, &MateVecTrrt::setStep, &MateVecTrrt::getStep);
     declareParam<double>("goal_bias", this, &MateVecTrrt::setGoalBias, &MateVecTrrt::getGoalBias, "0.:.05:1.");
     declareParam<double>("bbox_margin", this, &MateVecTrrt::setBboxMargin, &MateVecTrrt::getBboxMargin);
+    declareParam<bool>("rotation_probes", this, &MateVecTrrt::setRotationProbes, &MateVecTrrt::getRotationProbes,
+                       "0,1");
+    declareParam<double>("rotation_step", this, &MateVecTrrt::setRotationStep, &MateVecTrrt::getRotationStep);
+    declareParam<double>("probe_angle", this, &MateVecTrrt::setProbeAngle, &MateVecTrrt::getProbeAngle);
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
     addPlannerProgressProperty("probe steps INTEGER", [this] { return std::to_string(probeSteps_); });
+    addPlannerProgressProperty("rotation probe steps INTEGER", [this] { return std::to_string(rotationProbeSteps_); });
 }
 
 MateVecTrrt::~MateVecTrrt() { freeMemory(); }
@@ -91,6 +96,7 @@ void MateVecTrrt::clear() {
     probesDone_ = false;
     solvedByProbe_ = false;
     probeSteps_ = 0;
+    rotationProbeSteps_ = 0;
     iterations_ = 0;
 }
 
@@ -106,6 +112,7 @@ void MateVecTrrt::setup() {
                               space->getName() + "'");
     if (!(step_ > 0.0)) throw ompl::Exception(getName() + ": step must be > 0");
     if (!(goalBias_ >= 0.0 && goalBias_ <= 1.0)) throw ompl::Exception(getName() + ": goal_bias must be in [0, 1]");
+    if (!(rotationStep_ > 0.0)) throw ompl::Exception(getName() + ": rotation_step must be > 0");
 
     scale_ = scene_->scale();
     fixedBox_ = scene_->fixedBounds();
@@ -196,17 +203,18 @@ double MateVecTrrt::freeFraction(const ob::State* from, const ob::State* to) con
     return lastValid.second;
 }
 
-bool MateVecTrrt::runProbes(const ob::PlannerTerminationCondition& ptc, Motion* startMotion) {
-    const ob::State* start = startMotion->state;
+MateVecTrrt::Motion* MateVecTrrt::translationProbes(Motion* from, const ob::PlannerTerminationCondition& ptc,
+                                                    bool* interrupted) {
+    const ob::State* start = from->state;
     const double stepLength = step_ * scale_;
     const double probeLength = probeLength_ * scale_;
     const Eigen::Vector3d t0 = translationOf(start);
     ob::State* end = si_->allocState();
     ob::State* q = si_->allocState();
-    bool interrupted = false;
+    Motion* goal = nullptr;
     for (const Eigen::Vector3d& v : matingVectors_) {
         if (ptc()) {
-            interrupted = true;
+            *interrupted = true;
             break;
         }
         // One validator call finds how far the straight probe stays collision-free (inside the bounds);
@@ -218,22 +226,63 @@ bool MateVecTrrt::runProbes(const ob::PlannerTerminationCondition& ptc, Motion* 
         const double freeLength = reach * freeFraction(start, end);
         for (std::size_t k = 1; static_cast<double>(k) * stepLength <= freeLength; ++k) {
             if (ptc()) {
-                interrupted = true;
+                *interrupted = true;
                 break;
             }
             si_->copyState(q, start);
             setTranslation(q, t0 + v * (static_cast<double>(k) * stepLength));
             ++probeSteps_;
             if (isGoal(q)) {
-                goalMotion_ = addMotion(q, startMotion);  // one straight segment from the start
+                goal = addMotion(q, from);  // one straight segment from `from`
                 break;
             }
         }
-        if (interrupted || goalMotion_ != nullptr) break;
+        if (*interrupted || goal != nullptr) break;
     }
     si_->freeState(end);
     si_->freeState(q);
-    if (interrupted) return false;
+    return goal;
+}
+
+bool MateVecTrrt::runProbes(const ob::PlannerTerminationCondition& ptc, Motion* startMotion) {
+    bool interrupted = false;
+    goalMotion_ = translationProbes(startMotion, ptc, &interrupted);
+    // SE(3): turn about each mating vector (through the rotation centre) step by step up to the first
+    // collision or probe_angle; every turned state joins the tree and is probed with the straight probes.
+    if (rotation_ && rotationProbes_ && goalMotion_ == nullptr && !interrupted) {
+        const Pose start = poseFromState(startMotion->state, true);
+        ob::State* q = si_->allocState();
+        for (const Eigen::Vector3d& axis : matingVectors_) {
+            Motion* last = startMotion;
+            for (std::size_t k = 1; static_cast<double>(k) * rotationStep_ <= probeAngle_ * (1.0 + 1e-12); ++k) {
+                if (ptc()) {
+                    interrupted = true;
+                    break;
+                }
+                const Eigen::Quaterniond r =
+                    (Eigen::Quaterniond(Eigen::AngleAxisd(static_cast<double>(k) * rotationStep_, axis)) * start.rotation)
+                        .normalized();
+                si_->copyState(q, startMotion->state);
+                auto& rot = q->as<ob::SE3StateSpace::StateType>()->rotation();
+                rot.x = r.x(), rot.y = r.y(), rot.z = r.z(), rot.w = r.w();
+                ++rotationProbeSteps_;
+                if (!si_->checkMotion(last->state, q)) break;
+                last = addMotion(q, last);
+                if (isGoal(last->state)) {
+                    goalMotion_ = last;
+                    break;
+                }
+                goalMotion_ = translationProbes(last, ptc, &interrupted);
+                if (interrupted || goalMotion_ != nullptr) break;
+            }
+            if (interrupted || goalMotion_ != nullptr) break;
+        }
+        si_->freeState(q);
+    }
+    if (interrupted) {
+        goalMotion_ = nullptr;
+        return false;
+    }
     probesDone_ = true;
     solvedByProbe_ = goalMotion_ != nullptr;
     return true;
@@ -305,8 +354,8 @@ ob::PlannerStatus MateVecTrrt::solve(const ob::PlannerTerminationCondition& ptc)
         }
         if (solvedByProbe_) {
             reportSolution();
-            OMPL_INFORM("%s: solved by a straight probe (%zu steps, %zu mating vectors)", getName().c_str(),
-                        probeSteps_, matingVectors_.size());
+            OMPL_INFORM("%s: solved by a probe (%zu straight steps, %zu turn steps, %zu mating vectors)",
+                        getName().c_str(), probeSteps_, rotationProbeSteps_, matingVectors_.size());
             return ob::PlannerStatus::EXACT_SOLUTION;
         }
         OMPL_INFORM("%s: %zu probes failed (%zu steps); growing the targetless RRT", getName().c_str(),

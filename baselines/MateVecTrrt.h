@@ -28,6 +28,11 @@ std::vector<Eigen::Vector3d> matingVectors(const Scene& scene, double mergeCosin
 ///     step x L; a step that collides ends that probe; the first step in the goal is the solution
 ///     (path: start, that state; it joins the tree as the start's child). ATA probes only without rotation; here an SE(3) probe moves the
 ///     translation and keeps the start rotation.
+///  1b. Rotation probes (SE(3) only, "rotation_probes" 1, an addition to ATA for scenes that must turn): when
+///     no straight probe succeeds, turn the part about each mating vector (axis through its rotation centre)
+///     in steps of rotation_step radians up to probe_angle or the first colliding step (the motion validator
+///     checks each step); every turned state joins the tree as a chain from the start and runs the straight
+///     probes of 1 from there (path: start, the turns, the straight step in the goal). In R^3 nothing changes.
 ///  2. Targetless RRT: each iteration (the first always) with probability goal_bias picks, over all
 ///     tree nodes and the six axis directions, the node closest to moving its bounding box out of the
 ///     fixed parts' bounding box along one axis, and extends it straight to that exit; otherwise it
@@ -43,7 +48,7 @@ std::vector<Eigen::Vector3d> matingVectors(const Scene& scene, double mergeCosin
 /// (ATA: a scan of all nodes, same answer). No approximate solutions (ATA returns none either).
 ///
 /// Parameters (declareParam): "mating_cosine" 0.95, "probe_length" 2 (x L), "step" 1e-3 (x L),
-/// "goal_bias" 0.2, "bbox_margin" 1e-3 (x L).
+/// "goal_bias" 0.2, "bbox_margin" 1e-3 (x L), "rotation_probes" 1, "rotation_step" pi/12, "probe_angle" pi.
 class MateVecTrrt : public ompl::base::Planner {
 public:
     /// `si`'s space must be the R^3 or SE(3) space of makeProblem() for this scene.
@@ -66,6 +71,12 @@ public:
     double getGoalBias() const { return goalBias_; }
     void setBboxMargin(double v) { bboxMargin_ = v; }       ///< "bbox_margin", 1e-3 (x L)
     double getBboxMargin() const { return bboxMargin_; }
+    void setRotationProbes(bool v) { rotationProbes_ = v; }  ///< "rotation_probes", 1 (SE(3) only)
+    bool getRotationProbes() const { return rotationProbes_; }
+    void setRotationStep(double v) { rotationStep_ = v; }    ///< "rotation_step", pi/12 (radians)
+    double getRotationStep() const { return rotationStep_; }
+    void setProbeAngle(double v) { probeAngle_ = v; }        ///< "probe_angle", pi (radians)
+    double getProbeAngle() const { return probeAngle_; }
 
     // --- diagnostics since clear() ---
     const std::vector<Eigen::Vector3d>& matingVectors() const { return matingVectors_; }
@@ -74,6 +85,8 @@ public:
     bool probesDone() const { return probesDone_; }
     /// Probe steps goal-tested and RRT iterations.
     std::size_t probeSteps() const { return probeSteps_; }
+    /// Turn steps of the rotation probes (SE(3)).
+    std::size_t rotationProbeSteps() const { return rotationProbeSteps_; }
     std::size_t iterations() const { return iterations_; }
     std::size_t treeSize() const { return motions_.size(); }
 
@@ -90,6 +103,9 @@ private:
     };
 
     Motion* addMotion(const ompl::base::State* state, Motion* parent);
+    /// The straight probes along every mating vector from `from` (its rotation kept): the goal node reached
+    /// (a child of `from`), or null; `interrupted` set when the termination condition cut them short.
+    Motion* translationProbes(Motion* from, const ompl::base::PlannerTerminationCondition& ptc, bool* interrupted);
     /// False when the termination condition cut the probes short (the next solve() runs them again).
     bool runProbes(const ompl::base::PlannerTerminationCondition& ptc, Motion* startMotion);
     /// Extends `from` toward `target`; returns the goal node reached, if any; `reached` = went all the way.
@@ -115,6 +131,9 @@ private:
     double step_{1e-3};
     double goalBias_{0.2};
     double bboxMargin_{1e-3};
+    bool rotationProbes_{true};
+    double rotationStep_{3.14159265358979323846 / 12.0};
+    double probeAngle_{3.14159265358979323846};
 
     // derived at setup()
     bool rotation_{false};
@@ -136,6 +155,7 @@ private:
     bool probesDone_{false};
     bool solvedByProbe_{false};
     std::size_t probeSteps_{0};
+    std::size_t rotationProbeSteps_{0};
     std::size_t iterations_{0};
     ompl::RNG rng_;
 };

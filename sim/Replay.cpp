@@ -136,7 +136,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     out.finalPose = world.pose();
     out.finalTrackingError = error(out.finalPose, poses.back(), radius);
     out.finalOrientationError = out.finalPose.rotation.angularDistance(poses.back().rotation);
-    for (const auto& p : poses) out.maxReferenceTurn = std::max(out.maxReferenceTurn, p.rotation.angularDistance(poses.front().rotation));
+    for (std::size_t i = 1; i < poses.size(); ++i) out.referenceTurn += poses[i].rotation.angularDistance(poses[i - 1].rotation);
     out.simulatedTime = static_cast<double>(out.steps) * dt;
     const bool ok = out.status == "ok";
     out.followed = ok && out.maxTrackingError <= out.followTolerance;

@@ -34,7 +34,7 @@ struct ReplayResult {
     /// rotation; the servo tracks it with a torque in SE(3)): largest along the way and at the end.
     double maxOrientationError = 0.0;
     double finalOrientationError = 0.0;
-    double maxReferenceTurn = 0.0;  ///< largest rotation of the reference path from its first pose (radians)
+    double referenceTurn = 0.0;  ///< how far the reference path turns the part: sum of its segments' angles (radians)
     long firstDeviationSegment = -1;  ///< path segment where the error first exceeded followTolerance, -1 if never
     double maxPenetration = 0.0;      ///< deepest penetration (core's CollisionChecker) of any simulated pose
     double maxBulletDepth = 0.0;      ///< deepest contact Bullet reported (scene units)

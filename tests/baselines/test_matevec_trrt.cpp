@@ -104,6 +104,36 @@ TEST(MateVecTrrt, DeclaresItsParameters) {
     EXPECT_EQ(params["step"].getValue(), "0.001");
     EXPECT_EQ(params["goal_bias"].getValue(), "0.2");
     EXPECT_EQ(params["bbox_margin"].getValue(), "0.001");
+    EXPECT_EQ(params["rotation_probes"].getValue(), "1");
+    EXPECT_NEAR(std::stod(params["rotation_step"].getValue()), M_PI / 12, 1e-5);
+    EXPECT_NEAR(std::stod(params["probe_angle"].getValue()), M_PI, 1e-5);
+}
+
+TEST(MateVecTrrt, InSe3ItProbesTurnsAfterTheStraightProbes) {
+    // key-lock: no straight probe leaves (the blade is turned behind the plate); turning about the key's
+    // axis by 90 deg, then the straight probe out along it, does. Without the rotation probes the probes fail.
+    ompl::RNG::setSeed(5);
+    ProblemOptions o;
+    o.rotation = true;
+    ExtractionProblem p = makeProblem(assets::makeScenario("key-lock").scene, o);
+    auto planner = makePlanner(p);
+    ASSERT_EQ(planner->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(planner->solvedByProbe());
+    EXPECT_GT(planner->rotationProbeSteps(), 0u);
+    test::expectValidSolution(p);
+    auto path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    ASSERT_GE(path->getStateCount(), 3u);
+    const Pose turned = p.poseOf(path->getState(path->getStateCount() - 2));
+    EXPECT_NEAR(turned.rotation.angularDistance(Eigen::Quaterniond::Identity()), M_PI / 2, 1e-6);
+    EXPECT_TRUE(turned.translation.isZero());
+
+    ExtractionProblem q = makeProblem(assets::makeScenario("key-lock").scene, o);
+    auto plain = makePlanner(q);
+    plain->setRotationProbes(false);
+    plain->solve(ob::PlannerTerminationCondition([&] { return plain->iterations() > 0; }));
+    EXPECT_TRUE(plain->probesDone());
+    EXPECT_FALSE(plain->solvedByProbe());
+    EXPECT_EQ(plain->rotationProbeSteps(), 0u);
 }
 
 TEST(MateVecTrrt, SolvesAStraightPegInBoreByItsProbeAlone) {

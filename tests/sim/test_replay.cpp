@@ -86,7 +86,7 @@ TEST(Replay, TracksTheOrientationOfATurningReferencePath) {
     ExtractionProblem p = makeProblem(s.scene, o);
     const ReplayResult r = replayPath(p, s.referencePoses);
     EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " depth " << r.maxPenetration << " status " << r.status;
-    EXPECT_NEAR(r.maxReferenceTurn, 0.5 * M_PI, 1e-9);
+    EXPECT_NEAR(r.referenceTurn, 0.5 * M_PI, 1e-9);
     EXPECT_GT(r.maxOrientationError, 0.0);
     EXPECT_LE(r.maxOrientationError * p.scene->movingRadius(), r.maxTrackingError + 1e-12);
     EXPECT_LT(r.finalOrientationError, 1e-2);

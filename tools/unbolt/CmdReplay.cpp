@@ -44,7 +44,7 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
             {"final_tracking_error", r.finalTrackingError},
             {"max_orientation_error_deg", r.maxOrientationError * kDegrees},
             {"final_orientation_error_deg", r.finalOrientationError * kDegrees},
-            {"max_reference_turn_deg", r.maxReferenceTurn * kDegrees},
+            {"reference_turn_deg", r.referenceTurn * kDegrees},
             {"first_deviation_segment", r.firstDeviationSegment},
             {"max_bullet_depth", r.maxBulletDepth},
             {"max_contact_impulse", r.maxContactImpulse},
@@ -68,10 +68,10 @@ std::string replaySummary(const sim::ReplayResult& r, const std::string& units) 
                   r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse,
                   r.geometry.c_str());
     std::string out = buf;
-    if (r.maxReferenceTurn > 0.0 || r.maxOrientationError > 0.0) {
+    if (r.referenceTurn > 0.0 || r.maxOrientationError > 0.0) {
         constexpr double kDeg = 180.0 / 3.14159265358979323846;
         std::snprintf(buf, sizeof buf, "             orientation error max %.3g deg, final %.3g deg (the path turns %.3g deg)\n",
-                      r.maxOrientationError * kDeg, r.finalOrientationError * kDeg, r.maxReferenceTurn * kDeg);
+                      r.maxOrientationError * kDeg, r.finalOrientationError * kDeg, r.referenceTurn * kDeg);
         out += buf;
     }
     return out;
