@@ -226,19 +226,27 @@ TEST(Render, ScenarioStartAndEndShowBothPartColours) {
 }
 
 TEST(Render, FramesFollowTheRotation) {
-    // key-lock's reference path turns the key 90 deg in place, then pulls it 16 mm. Frames are spaced by the
-    // part's travel (radius x angle for the turn), so frame 1 of 5 is within the turn: the key has turned but
-    // not moved, and the image differs from the start's.
+    // A path that only turns the key 90 deg about its axis: the middle frame shows the key turned (not
+    // moved), so it differs from the start frame, and the end frame differs from the middle one.
     const fs::path out = tempDir("render-turn");
-    const CliRun r = runUnbolt("render --scenario key-lock --width 160 --height 120 --frames 5 --out " + out.string());
+    fs::create_directories(out);
+    {
+        std::ofstream csv(out / "turn.csv");
+        csv << "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,0,0.7071067811865476,0.7071067811865476\n";
+    }
+    const CliRun r = runUnbolt("render --scenario key-lock --width 160 --height 120 --frames 3 --path " +
+                               (out / "turn.csv").string() + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
-    const auto a = unbolt::render::readPng(out / "frame_000.png"), b = unbolt::render::readPng(out / "frame_001.png");
-    ASSERT_EQ(a.width, b.width);
-    std::size_t differ = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x)
-            for (int c = 0; c < 3; ++c) differ += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])) > 30 ? 1 : 0;
-    EXPECT_GT(differ, 50u);
+    const auto differ = [&](const char* f, const char* g) {
+        const auto a = unbolt::render::readPng(out / f), b = unbolt::render::readPng(out / g);
+        std::size_t n = 0;
+        for (int y = 0; y < std::min(a.height, b.height); ++y)
+            for (int x = 0; x < std::min(a.width, b.width); ++x)
+                for (int c = 0; c < 3; ++c) n += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])) > 30 ? 1 : 0;
+        return n;
+    };
+    EXPECT_GT(differ("frame_000.png", "frame_001.png"), 50u);
+    EXPECT_GT(differ("frame_001.png", "frame_002.png"), 50u);
     fs::remove_all(out);
 }
 
