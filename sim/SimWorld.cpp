@@ -75,8 +75,20 @@ struct SimWorld::Impl {
     ob::State* a = nullptr;
     ob::State* b = nullptr;
 
+    /// A compound whose contact points are dropped beyond `breaking` (internal units) instead of Bullet's global
+    /// 0.02 (= 0.02 L here): a point kept that long after the pieces separated, sideways or apart, holds the part
+    /// back where the gap is smaller (a lug under a ledge 0.1 mm above it could not turn or rise past it).
+    struct Compound : btCompoundShape {
+        Compound(int n, btScalar breaking) : btCompoundShape(true, n), breaking_(breaking) {}
+        btScalar getContactBreakingThreshold(btScalar defaultFactor) const override {
+            return breaking_ > 0 ? breaking_ : btCompoundShape::getContactBreakingThreshold(defaultFactor);
+        }
+        btScalar breaking_;
+    };
+    double breaking = 0.0;  // internal units; 0 = Bullet's default
+
     btCompoundShape* makeCompound(const Part& part, const Eigen::Vector3d& origin, bool polyhedral) {
-        auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(part.pieces.size()));
+        auto compound = std::make_unique<Compound>(static_cast<int>(part.pieces.size()), static_cast<btScalar>(breaking));
         for (const auto& piece : part.pieces) {
             auto hull = std::make_unique<btConvexHullShape>();
             for (const auto& p : piece.points) hull->addPoint(bt((p - origin) / L), false);
@@ -102,6 +114,8 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     m.L = problem.scale;
     m.c = scene.rotationCenter();
     m.margin = options.marginFraction * problem.tolerance / m.L;
+    m.breaking = options.breakingFraction > 0 ? std::max(options.breakingFraction * problem.tolerance / m.L, options.breakingFloor)
+                                              : 0.0;
     radius_ = scene.movingRadius();
 
     m.dispatcher = std::make_unique<btCollisionDispatcher>(&m.config);

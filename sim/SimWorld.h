@@ -20,6 +20,10 @@ struct SimOptions {
     double pushFraction = 0.05;   ///< free-space displacement of one default push frame from rest, fraction of L
     double pushAngle = 0.1;       ///< SE(3): free rotation of one default torque frame from rest (rad)
     double marginFraction = 0.1;  ///< collision margin of every convex piece, fraction of the penetration tolerance
+    /// Contact points are dropped once the pieces drift this x the penetration tolerance apart (or sideways);
+    /// 0 = Bullet's global default (0.02 L, far above sub-millimetre clearances: stale points blocked motions).
+    double breakingFraction = 10.0;
+    double breakingFloor = 1e-3;  ///< ... but at least this x L (a step must find its contacts before it reaches them)
                                   ///< (Bullet dynamics is unstable at margin 0; the margin eats 2x this of the gap)
     int solverIterations = 50;    ///< sequential-impulse solver iterations per step
     double erp = 0.8;             ///< split-impulse error reduction of penetrations per step

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the scenario tests: translation probes from the start.
+// Shared by the scenario tests: translation probes from the start, registry look-up, test names.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "assets/Scenarios.h"
 #include "core/CollisionChecker.h"
 #include "core/DisassembledGoal.h"
 #include "core/Problem.h"
@@ -69,6 +70,20 @@ inline std::vector<Eigen::Vector3d> probeDirections(const Scene& scene, unsigned
                     dirs.push_back(d);
         }
     return dirs;
+}
+
+/// The registry entry of a built-in scenario (nullptr if unknown).
+inline const assets::ScenarioInfo* scenarioInfo(const std::string& name) {
+    for (const auto& i : assets::builtinScenarios())
+        if (i.name == name) return &i;
+    return nullptr;
+}
+
+/// A scenario name as a GoogleTest parameter name ('-' is not allowed).
+inline std::string testName(std::string n) {
+    for (auto& ch : n)
+        if (ch == '-') ch = '_';
+    return n;
 }
 
 }  // namespace unbolt

@@ -152,9 +152,7 @@ TEST(RotationScenarios, TranslationOnlyRrtConnectSolvesAStraightPull) {
 }
 
 TEST_P(RotationScenario, ExtremeClearancesKeepTheReferencePathValid) {
-    const ScenarioInfo* info = nullptr;
-    for (const auto& i : builtinScenarios())
-        if (i.name == GetParam()) info = &i;
+    const ScenarioInfo* info = scenarioInfo(GetParam());
     ASSERT_NE(info, nullptr);
     for (double c : {0.2 * info->defaultClearance, info->maxClearance}) {
         const Scenario s = makeScenario(info->name, c);
@@ -196,9 +194,4 @@ TEST(RotationScenarios, NutIsHeldByItsThreadAndBayonetByItsNotch) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rotation, RotationScenario, ::testing::ValuesIn(kRotating),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (auto& ch : n)
-                                 if (ch == '-') ch = '_';
-                             return n;
-                         });
+                         [](const ::testing::TestParamInfo<std::string>& info) { return testName(info.param); });

@@ -189,9 +189,7 @@ TEST_P(BuiltinScenario, HalfTheClearanceSidewaysIsStillFree) {
 }
 
 TEST_P(BuiltinScenario, ExtremeClearancesKeepTheGeometrySound) {
-    const ScenarioInfo* info = nullptr;
-    for (const auto& i : builtinScenarios())
-        if (i.name == GetParam()) info = &i;
+    const ScenarioInfo* info = scenarioInfo(GetParam());
     ASSERT_NE(info, nullptr);
     for (double c : {0.2 * info->defaultClearance, info->maxClearance}) {
         const Scenario s = makeScenario(info->name, c);
@@ -257,12 +255,7 @@ TEST_P(BuiltinScenario, FewUniformSamplesNearTheStartAreValid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (auto& ch : n)
-                                 if (ch == '-') ch = '_';
-                             return n;
-                         });
+                         [](const ::testing::TestParamInfo<std::string>& info) { return testName(info.param); });
 
 // ---- scenario-specific semantics ------------------------------------------------------------
 
@@ -378,12 +371,7 @@ TEST(BendingScenarios, TheProbeExtractsFromAStraightPull) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bending, BendingScenario, ::testing::ValuesIn(kBending),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (auto& ch : n)
-                                 if (ch == '-') ch = '_';
-                             return n;
-                         });
+                         [](const ::testing::TestParamInfo<std::string>& info) { return testName(info.param); });
 
 TEST(ScenarioSemantics, SnapFitSlidesOnlyWhenPressedIn) {
     const Scenario s = makeScenario("snap-fit");

@@ -97,3 +97,18 @@ TEST(Replay, TracksTheOrientationOfATurningReferencePath) {
     for (const auto& q : s.referencePoses) flat.push_back(at(q.translation.x(), q.translation.y(), q.translation.z()));
     EXPECT_FALSE(replayPath(makeProblem(s.scene), flat).physical);
 }
+TEST(Replay, ALugPassesALedgeAtTheClearance) {
+    // bayonet: after the push the lugs turn under the groove's ceiling (gap c) and rise past its edges
+    // (gap c). Bullet's default contact breaking threshold (0.02 L, here 0.75 mm) kept contact points of
+    // ledges the lug had left and stopped it there (1.5 deg into the turn); SimOptions::breakingFraction
+    // drops them at 10 tolerances.
+    const assets::Scenario s = assets::makeScenario("bayonet");
+    ProblemOptions o;
+    o.rotation = true;
+    ExtractionProblem p = makeProblem(s.scene, o);
+    const ReplayResult r = replayPath(p, s.referencePoses);
+    EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " orientation " << r.maxOrientationError;
+    SimOptions bulletDefault;
+    bulletDefault.breakingFraction = 0.0;
+    EXPECT_FALSE(replayPath(p, s.referencePoses, {}, bulletDefault).followed);
+}

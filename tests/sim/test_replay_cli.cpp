@@ -59,6 +59,18 @@ TEST(ReplayCli, BadPathFilesExit2NamingTheLine) {
     const CliRun se3 = runUnbolt("replay --scenario t-bolt --rotation --path " + (dir / "nan.csv").string());
     EXPECT_EQ(se3.code, 2);
     EXPECT_NE(se3.output.find("nan.csv:1"), std::string::npos) << se3.output;
-    EXPECT_EQ(runUnbolt("replay --scenario t-bolt").code, 2);
+    // Without --path an assembly folder has nothing to replay; a built-in replays its reference path.
+    const CliRun none = runUnbolt("replay --assembly " + dir.string());
+    EXPECT_EQ(none.code, 2);
+    EXPECT_NE(none.output.find("--path"), std::string::npos) << none.output;
     std::filesystem::remove_all(dir);
+}
+
+TEST(ReplayCli, ABuiltInWithoutAPathReplaysItsReferencePathWithItsTurn) {
+    const CliRun straight = runUnbolt("replay --scenario t-bolt");
+    EXPECT_EQ(straight.code, 0) << straight.output;
+    EXPECT_NE(straight.output.find("PHYSICAL"), std::string::npos) << straight.output;
+    const CliRun turned = runUnbolt("replay --scenario key-lock");
+    EXPECT_EQ(turned.code, 0) << turned.output;
+    EXPECT_NE(turned.output.find("the path turns 90 deg"), std::string::npos) << turned.output;
 }

@@ -82,8 +82,10 @@ TEST(SimWorld, MillimetresAndMetresSimulateTheSame) {
         ASSERT_EQ(a.step(a.pushForce() * dir), SimStatus::Ok);
         ASSERT_EQ(b.step(b.pushForce() * dir), SimStatus::Ok);
     }
-    // Identical up to rounding (contacts amplify the last bits a little).
-    EXPECT_NEAR((a.pose().translation / mm.scale - b.pose().translation / m.scale).norm(), 0.0, 1e-6);
+    // Identical up to rounding, which contacts amplify: contact points are made and dropped within 10
+    // tolerances (SimOptions::breakingFraction), so a last-bit difference can add or drop one a step
+    // earlier (measured: 4e-6 L apart after 300 steps; a unit error would be off by the tolerance, 1e-4 L).
+    EXPECT_NEAR((a.pose().translation / mm.scale - b.pose().translation / m.scale).norm(), 0.0, 2e-5);
     EXPECT_GT(a.pose().translation.z(), 0.0);
 }
 

@@ -101,10 +101,6 @@ int runReplay(const std::vector<std::string>& argv) {
     else
         path = referencePoses(args);
     const std::string pathLabel = pathFile ? *pathFile : std::string("the reference path");
-    if (!problem.rotation)
-        for (const auto& p : path)
-            if (p.rotation.angularDistance(Eigen::Quaterniond::Identity()) > 1e-9)
-                throw InputError(pathLabel, "turns the part, but the scene is planned in R^3", "add --rotation");
     std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathLabel.c_str(), loaded.label.c_str());
     const sim::ReplayResult r = sim::replayPath(problem, path, options);
     std::printf("%s", replaySummary(r, loaded.scene->units).c_str());
