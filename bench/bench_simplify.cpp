@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     std::printf("%-14s %6s %9s %9s %9s %9s %7s %9s %9s %7s %6s\n", "scenario", "solved", "reference", "raw", "final",
                 "final/ref", "states", "plan_s", "simpl_s", "simp/pl", "kept");
     for (const auto& info : assets::builtinScenarios()) {
+        if (info.rotationRequired) continue;  // planned in SE(3); the translation scenarios are measured here
         const assets::Scenario scenario = info.make(info.defaultClearance);
         const double reference = assets::pathLength(scenario.referencePath);
         std::vector<double> raw, final, planS, simplifyS, ratioTime, states;
