@@ -26,8 +26,9 @@ const char* kReplayHelp =
 
 }  // namespace
 
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
 nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
-    constexpr double kDegrees = 180.0 / 3.14159265358979323846;
     nlohmann::json final = {r.finalPose.translation.x(), r.finalPose.translation.y(), r.finalPose.translation.z()};
     if (rotation)
         for (double v : {r.finalPose.rotation.x(), r.finalPose.rotation.y(), r.finalPose.rotation.z(),
@@ -69,9 +70,8 @@ std::string replaySummary(const sim::ReplayResult& r, const std::string& units) 
                   r.geometry.c_str());
     std::string out = buf;
     if (r.referenceTurn > 0.0 || r.maxOrientationError > 0.0) {
-        constexpr double kDeg = 180.0 / 3.14159265358979323846;
         std::snprintf(buf, sizeof buf, "             orientation error max %.3g deg, final %.3g deg (the path turns %.3g deg)\n",
-                      r.maxOrientationError * kDeg, r.finalOrientationError * kDeg, r.referenceTurn * kDeg);
+                      r.maxOrientationError * kDegrees, r.finalOrientationError * kDegrees, r.referenceTurn * kDegrees);
         out += buf;
     }
     return out;
