@@ -6,7 +6,8 @@ add_library(unbolt_planners
     PcaCylinderSampler.cpp
     SlidingWindowUcb.cpp
     MabRrtTrace.cpp
-    MabRrt.cpp)
+    MabRrt.cpp
+    MabRrtProbes.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(unbolt_planners PUBLIC unbolt::ompl)

@@ -74,6 +74,15 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<double>("probe_refine", this, &MabRrt::setProbeRefine, &MabRrt::getProbeRefine);
     declareParam<double>("axis_probe_backoff", this, &MabRrt::setAxisProbeBackoff, &MabRrt::getAxisProbeBackoff);
     declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
+    declareParam<unsigned int>("axis_probe_frame", this, &MabRrt::setAxisProbeFrame, &MabRrt::getAxisProbeFrame,
+                               "0:1:2");
+    declareParam<unsigned int>("probe_slides", this, &MabRrt::setProbeSlides, &MabRrt::getProbeSlides, "0:1:100");
+    declareParam<unsigned int>("slide_bisections", this, &MabRrt::setSlideBisections, &MabRrt::getSlideBisections,
+                               "1:1:30");
+    declareParam<double>("contact_length", this, &MabRrt::setContactLength, &MabRrt::getContactLength);
+    declareParam<unsigned int>("probe_refine_bisections", this, &MabRrt::setProbeRefineBisections,
+                               &MabRrt::getProbeRefineBisections, "0:1:30");
+    declareParam<bool>("connect_slides", this, &MabRrt::setConnectSlides, &MabRrt::getConnectSlides, "0,1");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -94,6 +103,8 @@ void MabRrt::freeMemory() {
         delete m;
     }
     motions_.clear();
+    if (slideTest_ != nullptr) si_->freeState(slideTest_);
+    slideTest_ = nullptr;
     root_ = nullptr;
     goalMotion_ = nullptr;
     anchor_ = nullptr;
@@ -154,6 +165,8 @@ void MabRrt::setup() {
     if (!(p_.sceneScale >= 0.0)) fail("scene_scale must be >= 0 (0 = automatic)");
     if (!(p_.radiusQuantile >= 0.0 && p_.radiusQuantile <= 1.0)) fail("cylinder_radius_quantile must be in [0, 1]");
     if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
+    if (p_.probeFrame > MabRrtParams::kFramePca) fail("axis_probe_frame must be 0 (world), 1 (random) or 2 (pca)");
+    if (!(p_.contactLength >= 0.0)) fail("contact_length must be >= 0 (0 = automatic)");
     armCount_ = p_.connectArms ? kArms : 3;
 }
 
@@ -286,107 +299,10 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
     return moved;
 }
 
-double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
-                     double backoff, double refineFrom) {
-    const Eigen::VectorXd x = view_.get(from->state);
-    const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
-    double reach = std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < dir.size(); ++k) {
-        if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
-        if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
-    }
-    reach *= 1.0 - 1e-9;  // just inside the bounds
-    if (!std::isfinite(reach) || !(reach > 0.0)) return 0.0;
-    si_->copyState(target, from->state);
-    view_.set(target, x + reach * dir);
-    const auto t0 = Clock::now();
-    std::pair<ob::State*, double> last{reached, 0.0};
-    ++motionChecks_;
-    ++stats_.growthChecks;
-    ++stats_.connectChecks;
-    const bool clear = si_->checkMotion(from->state, target, last);
-    stats_.motionSeconds += since(t0);
-    if (clear) {
-        si_->copyState(reached, target);
-        return reach;
-    }
-    double travel = last.second * reach;
-    const double res = p_.probeRefine * sceneScaleOrExtent();
-    if (res > 0.0 && travel > 0.0 && travel >= refineFrom) {
-        // Creep on to the contact: doubling steps, back to the smallest after each blocked one.
-        si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
-        double step = res;
-        while (travel + step < reach) {
-            si_->copyState(target, reached);
-            view_.set(target, x + (travel + step) * dir);
-            ++motionChecks_;
-            ++stats_.growthChecks;
-            const auto t1 = Clock::now();
-            const bool ok = si_->checkMotion(reached, target);
-            stats_.motionSeconds += since(t1);
-            if (ok) {
-                si_->copyState(reached, target);
-                travel += step;
-                step *= 2.0;
-            } else if (step > res) {
-                step = res;
-            } else {
-                break;
-            }
-        }
-        si_->copyState(target, from->state);
-        view_.set(target, x + reach * dir);
-    }
-    const double back = std::min(backoff, 0.5 * travel);
-    si_->getStateSpace()->interpolate(from->state, target, (travel - back) / reach, reached);
-    return travel - back;
-}
-
 double MabRrt::sceneScaleOrExtent() const {
     if (p_.sceneScale > 0.0) return p_.sceneScale;
     const double e = view_.largestExtent();
     return e > 0.0 && std::isfinite(e) ? e : si_->getMaximumExtent();
-}
-
-bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
-    const auto t0 = Clock::now();
-    const unsigned int n = view_.dimension();
-    const double scaleOf = sceneScaleOrExtent();
-    const double minTravel = p_.axisProbeMinFraction * scaleOf;
-    struct Node {
-        Motion* motion;
-        int axis;  // coordinate axis of the probe that ended here, -1 at the start
-        unsigned int depth;
-    };
-    std::vector<Node> queue{{root_, -1, 0}};
-    ob::State* target = si_->allocState();
-    ob::State* reached = si_->allocState();
-    Eigen::VectorXd dir = Eigen::VectorXd::Zero(n);
-    for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
-        const Node node = queue[q];
-        for (unsigned int k = 0; k < 2 * n && goalMotion_ == nullptr; ++k) {
-            const int axis = static_cast<int>(k / 2);
-            if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
-            if (stats_.axisProbes >= p_.axisProbeBudget || ptc()) goto done;
-            dir.setZero();
-            dir[axis] = k % 2 == 0 ? 1.0 : -1.0;
-            ++stats_.axisProbes;
-            // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-            const double travel =
-                probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
-            OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
-                       node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
-            if (travel < minTravel) continue;
-            Motion* m = addMotion(reached, node.motion, kTagAxisProbe);
-            checkGoal(m);
-            if (node.depth + 1 < p_.axisProbeDepth) queue.push_back({m, axis, node.depth + 1});
-        }
-    }
-done:
-    si_->freeState(target);
-    si_->freeState(reached);
-    stats_.axisProbeSeconds += since(t0);
-    return goalMotion_ != nullptr;
 }
 
 bool MabRrt::connectAvailable(std::size_t h) {
@@ -406,7 +322,13 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
     Motion* from = head_[h];
     const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
     const double minProgress = p_.minProgressFraction * rStar_;
-    const double travel = probe(from, a, target, reached);
+    Motion* end = nullptr;
+    double travel = 0.0;
+    if (p_.connectSlides && p_.probeSlides > 0)
+        end = slideProbe(from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
+                         p_.axisProbeBackoff * sceneScaleUsed_, 0.0, &travel);
+    else
+        travel = probe(from, a, target, reached);
     if (travel < minProgress) {
         // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
         if (p_.reanchor && from != anchor_ && reanchorAt(from, a)) return 0.0;
@@ -415,9 +337,11 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
         return 0.0;
     }
     *valid = true;
-    Motion* m = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
-    head_[h] = m;
-    checkGoal(m);
+    if (end == nullptr) {
+        end = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
+        checkGoal(end);
+    }
+    head_[h] = end;
     return p_.rewardConnect * travel / sceneScaleUsed_;
 }
 
@@ -438,13 +362,18 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     if (!sampler_) sampler_ = si_->allocStateSampler();
 
     const bool useArms = view_.supported();
-    if (useArms && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
+    const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
+    if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
         probeAxes(ptc);
     }
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
+    }
+    if (useArms && !probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
+        probed_ = true;
+        probeAxes(ptc);
     }
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
 
@@ -552,7 +481,9 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     stats_.growthSeconds += since(tLoop);
 
     OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
-    OMPL_INFORM("%s: axis probes: %zu in %.4f s", getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds);
+    OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
+                getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds, stats_.axisProbeChecks, stats_.slides,
+                stats_.slideChecks);
     OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
                 "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
                 getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,

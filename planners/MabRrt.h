@@ -87,6 +87,9 @@ public:
         double reanchorSeconds{0.0};
         double axisProbeSeconds{0.0};    ///< the axis probes before Alg. 1
         std::size_t axisProbes{0};
+        std::size_t axisProbeChecks{0};  ///< motion checks of the axis probes (slides and their tests included)
+        std::size_t slides{0};           ///< tangents found (a probe slid on)
+        std::size_t slideChecks{0};      ///< short test motions that found them
         std::size_t scaleSearchChecks{0};
         std::size_t growthChecks{0};     ///< motion checks of the loop (probes and re-anchoring included)
         std::size_t connectChecks{0};
@@ -181,6 +184,18 @@ public:
     double getAxisProbeBackoff() const { return p_.axisProbeBackoff; }
     void setConnectFirst(bool v) { p_.connectFirst = v; }
     bool getConnectFirst() const { return p_.connectFirst; }
+    void setAxisProbeFrame(unsigned int v) { p_.probeFrame = v; }
+    unsigned int getAxisProbeFrame() const { return p_.probeFrame; }
+    void setProbeSlides(unsigned int v) { p_.probeSlides = v; }
+    unsigned int getProbeSlides() const { return p_.probeSlides; }
+    void setSlideBisections(unsigned int v) { p_.slideBisections = v; }
+    unsigned int getSlideBisections() const { return p_.slideBisections; }
+    void setContactLength(double v) { p_.contactLength = v; }
+    double getContactLength() const { return p_.contactLength; }
+    void setProbeRefineBisections(unsigned int v) { p_.refineBisections = v; }
+    unsigned int getProbeRefineBisections() const { return p_.refineBisections; }
+    void setConnectSlides(bool v) { p_.connectSlides = v; }
+    bool getConnectSlides() const { return p_.connectSlides; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -226,8 +241,25 @@ private:
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
     /// `backoff` (length): a blocked probe's end is moved back by that much (at most half the travel);
     /// `refineFrom`: a blocked probe creeps on to the contact (probe_refine) only if it travelled this far.
+    /// `contact` (optional): receives the refined end before the backoff (where the part touches); `clear`
+    /// (optional): whether the motion reached the bounds unblocked.
     double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
-                 double backoff = 0.0, double refineFrom = 0.0);
+                 double backoff = 0.0, double refineFrom = 0.0, ompl::base::State* contact = nullptr,
+                 bool* clear = nullptr);
+    /// A probe along `dir` from `from` that slides on along the contact's tangent up to `slides` times; every
+    /// leg's end joins the tree (tag). Returns the last node (`from` if none moved), *travel its translation
+    /// distance from `from`, *finalDir the last leg's direction.
+    Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
+                       double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr);
+    /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
+    /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
+    /// `wallSide` (optional): receives u, the unit direction into the wall.
+    bool slideDirection(const ompl::base::State* contact, const Eigen::VectorXd& dir, Eigen::VectorXd* out,
+                        Eigen::VectorXd* wallSide = nullptr);
+    /// A test motion of `length` from `from` along unit `dir` (translation only) is free.
+    bool shortMotionFree(const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
+    /// The axis probes' frame (columns): world axes, a random frame or the scale search's principal axes.
+    Eigen::MatrixXd probeFrameMatrix();
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
@@ -256,6 +288,7 @@ private:
     std::array<bool, 2> headDead_{};   // blocked: no probe until re-anchored or the axis is re-estimated
     std::array<std::size_t, 2> deadAtSamples_{};  // PCA sample count when the arm died
     std::unique_ptr<ScaleSearch> search_;
+    ompl::base::State* slideTest_{nullptr};  // scratch state of slideDirection / shortMotionFree
     Stats stats_;
     std::size_t armCount_{3};
     double sceneScaleUsed_{0.0};

@@ -53,6 +53,22 @@ struct MabRrtParams {
     bool connectFirst{true};       ///< "connect_first": pull each connect arm once before the bandit decides
     double rewardConnect{1e8};     ///< "reward_connect": a probe earns this x its travel / L (as c_u x distance)
     double minProgressFraction{0.5};  ///< "connect_min_progress": a probe shorter than this x r* counts as blocked
+    // --- frame-free probes (issue 14): no reliance on the world axes ---
+    unsigned int probeFrame{kFrameRandom};  ///< "axis_probe_frame": the probes' directions: 0 the coordinate axes,
+                                            ///< 1 a random orthonormal frame (the planner's seeded RNG), 2 the
+                                            ///< principal axes of the scale search's valid samples (it runs first)
+    unsigned int probeSlides{16};  ///< "probe_slides": a blocked probe slides on along the contact's tangent up to
+                                   ///< this many times (found by short test motions; 0 = stop where blocked)
+    unsigned int slideBisections{8};  ///< "slide_bisections": bisection steps for the tangent's angle
+    double contactLength{0.0};     ///< "contact_length": length of a contact (the validator's penetration
+                                   ///< tolerance, absolute): the slide test motions' length; 0 = 1e-4 L
+    unsigned int refineBisections{6};  ///< "probe_refine_bisections": a refined probe's contact is then bisected
+                                       ///< this many times within probe_refine x L (a sharper tangent)
+    bool connectSlides{true};      ///< "connect_slides": connect arms slide along contacts as the probes do
+
+    static constexpr unsigned int kFrameWorld = 0;
+    static constexpr unsigned int kFrameRandom = 1;
+    static constexpr unsigned int kFramePca = 2;
 
     /// The paper's algorithm as published: Alg. 1 without extra burn-in batches, no isotropy fallback,
     /// three arms.
@@ -66,6 +82,8 @@ struct MabRrtParams {
         p.isotropyRatio = 1.0;
         p.connectArms = false;
         p.reanchor = false;
+        p.probeSlides = 0;
+        p.connectSlides = false;
         return p;
     }
 

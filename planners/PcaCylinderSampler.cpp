@@ -26,6 +26,7 @@ void PcaCylinderSampler::clear() {
     axis_ = Eigen::VectorXd::Unit(dim_, 0);
     basis_ = orthonormalComplement(axis_);
     eigenvalues_ = Eigen::VectorXd::Zero(dim_);
+    eigenvectors_ = Eigen::MatrixXd::Identity(dim_, dim_);
     radius_ = floor_;
     hasAxis_ = false;
 }
@@ -53,6 +54,7 @@ void PcaCylinderSampler::recompute() {
     }
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(moment_ / static_cast<double>(offsets_.size()));
     eigenvalues_ = solver.eigenvalues();
+    eigenvectors_ = solver.eigenvectors().rowwise().reverse();
     Eigen::VectorXd next = solver.eigenvectors().col(dim_ - 1);
     usedMean_ = false;
     if (dim_ >= 2 && eigenvalues_[dim_ - 1] < isotropyRatio_ * eigenvalues_[dim_ - 2] && sum_.norm() > 0.0) {

@@ -55,6 +55,8 @@ public:
     double radius() const { return radius_; }
     /// Eigenvalues of the second-moment matrix, ascending (diagnostics).
     const Eigen::VectorXd& eigenvalues() const { return eigenvalues_; }
+    /// Eigenvectors of the second-moment matrix as columns, the principal one first (descending eigenvalues).
+    const Eigen::MatrixXd& eigenvectors() const { return eigenvectors_; }
 
     /// Uniform sample in the cylinder of radius R around direction * axis, height in
     /// [hmin, hmax]: h ~ U(hmin, hmax), radial offset R u^(1/(N-1)) along a uniform
@@ -77,6 +79,7 @@ private:
     Eigen::VectorXd axis_;
     Eigen::MatrixXd basis_;   // orthonormal complement of axis_
     Eigen::VectorXd eigenvalues_;
+    Eigen::MatrixXd eigenvectors_;
     double radius_{0.0};
     bool hasAxis_{false};
     ompl::RNG rng_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <string>
 #include <utility>
 #include <memory>
@@ -193,6 +194,43 @@ AnalyticProblem makeLPassage(double c, double length, double height) {
         return slot || shaft;
     };
     return pointProblem("l_passage", b, free, [=](const double* v) { return std::max(0.0, height - v[2]); }, 0.2 * c);
+}
+
+AnalyticProblem makeRotatedLPassage(const std::array<double, 9>& r, double c, double length, double height) {
+    ob::RealVectorBounds b(3);
+    b.setLow(-60.0);
+    b.setHigh(60.0);
+    auto local = [r](const double* v, double* out) {  // R^T v
+        for (int i = 0; i < 3; ++i) out[i] = r[0 * 3 + i] * v[0] + r[1 * 3 + i] * v[1] + r[2 * 3 + i] * v[2];
+    };
+    auto free = [=](const double* v) {
+        double l[3];
+        local(v, l);
+        if (l[2] >= height) return true;
+        const bool slot = l[0] >= 0.0 && l[0] <= length + c && std::abs(l[1]) <= c && std::abs(l[2]) <= c;
+        const bool shaft = std::abs(l[0] - length) <= c && std::abs(l[1]) <= c && l[2] >= -c;
+        return slot || shaft;
+    };
+    auto goal = [=](const double* v) {
+        double l[3];
+        local(v, l);
+        return std::max(0.0, height - l[2]);
+    };
+    return pointProblem("rotated_l_passage", b, free, goal, 0.2 * c);
+}
+
+std::array<double, 9> identityRotation() { return {1, 0, 0, 0, 1, 0, 0, 0, 1}; }
+
+std::array<double, 9> randomRotation(std::uint_fast32_t seed) {
+    // Uniform unit quaternion (Shoemake) from a seeded generator.
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double u1 = u(gen), u2 = 2 * M_PI * u(gen), u3 = 2 * M_PI * u(gen);
+    const double w = std::sqrt(1 - u1) * std::sin(u2), x = std::sqrt(1 - u1) * std::cos(u2);
+    const double y = std::sqrt(u1) * std::sin(u3), z = std::sqrt(u1) * std::cos(u3);
+    return {1 - 2 * (y * y + z * z), 2 * (x * y - z * w),     2 * (x * z + y * w),
+            2 * (x * y + z * w),     1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+            2 * (x * z - y * w),     2 * (y * z + x * w),     1 - 2 * (x * x + y * y)};
 }
 
 AnalyticProblem makeTiltedBore(double angle, const BoreSpec& spec) {

@@ -4,6 +4,7 @@
 // Bullet, no core. Each builder returns a fully set-up SpaceInformation and
 // ProblemDefinition (start + goal); call unbolt::planners::test::seed() first.
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -60,6 +61,15 @@ AnalyticProblem makeLPassage(double clearance = 0.05, double length = 20.0, doub
 /// The analytic bore of makeBore() tilted by `angle` (radians) about the x axis, in a [-40, 40]^3 box:
 /// its axis is (0, -sin a, cos a); the goal is the peg past `depth` along that axis.
 AnalyticProblem makeTiltedBore(double angle, const BoreSpec& spec = BoreSpec{});
+
+/// The L passage of makeLPassage() with the whole scene turned by the rotation R (row-major 3 x 3): a point
+/// x is free iff R^T x is free in the L passage; goal (R^T x)_z >= height; bounds [-60, 60]^3 hold every R.
+AnalyticProblem makeRotatedLPassage(const std::array<double, 9>& rotation, double clearance = 0.05,
+                                    double length = 20.0, double height = 30.0);
+/// A rotation matrix (row-major) drawn uniformly from SO(3) with a seeded generator.
+std::array<double, 9> randomRotation(std::uint_fast32_t seed);
+/// The identity rotation.
+std::array<double, 9> identityRotation();
 
 /// Free R^N box [-10, 10]^N, goal = the far corner region x_0 >= 9.
 AnalyticProblem makeFreeBox(unsigned int dimension);

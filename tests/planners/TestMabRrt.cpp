@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -29,7 +31,9 @@ using unbolt::planners::MabRrtParams;
 namespace {
 
 struct Quiet : ::testing::Environment {
-    void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+    void SetUp() override {
+        ompl::msg::setLogLevel(std::getenv("UNBOLT_TEST_DEBUG") ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
+    }
 };
 const auto* const kQuiet = ::testing::AddGlobalTestEnvironment(new Quiet);
 
@@ -425,11 +429,17 @@ TEST(MabRrt, SetupRejectsBadScaleSearchParameters) {
     EXPECT_NO_THROW(good.setup());
 }
 
+MabRrtParams worldAxes() {
+    MabRrtParams params;
+    params.probeFrame = MabRrtParams::kFrameWorld;
+    return params;
+}
+
 TEST(MabRrt, AxisProbesSolveTheStraightBoreWithoutTheScaleSearch) {
     for (std::uint_fast32_t seed = 1; seed <= 3; ++seed) {
         test::seed(600 + seed);
         auto p = test::makeBore();
-        auto planner = expectSolves(p, seed);
+        auto planner = expectSolves(p, seed, 10.0, worldAxes());
         // +-x and +-y are blocked at once, +z is the way out: 5 probes, no RRT iteration, no scale search.
         EXPECT_EQ(planner->stats().axisProbes, 5u);
         EXPECT_EQ(planner->iterations(), 0u);
@@ -440,7 +450,7 @@ TEST(MabRrt, AxisProbesSolveTheStraightBoreWithoutTheScaleSearch) {
 TEST(MabRrt, AxisProbesFollowAnLPassage) {
     test::seed(61);
     auto p = test::makeLPassage();
-    auto planner = expectSolves(p, 61);
+    auto planner = expectSolves(p, 61, 10.0, worldAxes());
     EXPECT_EQ(planner->iterations(), 0u);  // the probes alone: +x to the corner, then +z
     EXPECT_LE(planner->stats().axisProbes, 12u);
     auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -448,7 +458,7 @@ TEST(MabRrt, AxisProbesFollowAnLPassage) {
     // One probe in a row cannot solve it: with depth 1 the RRT loop has to run.
     test::seed(61);
     auto q = test::makeLPassage();
-    MabRrtParams shallow;
+    MabRrtParams shallow = worldAxes();
     shallow.axisProbeDepth = 1;
     auto one = makePlanner(q, shallow);
     one->solve(0.05);
@@ -502,4 +512,38 @@ TEST(MabRrt, RStarNeverRunsAheadOfTheTree) {
     EXPECT_GT(planner->armValid()[MabRrt::kPcPositive], 0u);
     EXPECT_LE(planner->rStar(), reach + 1e-9);
     EXPECT_GE(planner->rStar(), planner->scaleSearchResult().radius);
+}
+
+TEST(MabRrt, ProbesSolveTheLPassageUnderAnyRotationOfTheScene) {
+    // No reliance on the world axes: the same L passage, turned by random rigid rotations, is solved by the
+    // probes alone (a random frame, slid along the walls' tangents), with a bounded number of motion checks.
+    std::vector<std::size_t> checks;
+    for (std::uint_fast32_t seed = 1; seed <= 6; ++seed) {
+        test::seed(900 + seed);
+        auto p = test::makeRotatedLPassage(seed == 1 ? test::identityRotation() : test::randomRotation(seed));
+        auto planner = expectSolves(p, seed, 1.0);
+        EXPECT_EQ(planner->iterations(), 0u) << "seed " << seed;
+        EXPECT_GT(planner->stats().slides, 0u) << "seed " << seed;
+        EXPECT_LE(planner->motionChecks(), 1500u) << "seed " << seed;
+        checks.push_back(planner->motionChecks());
+        std::printf("seed %u: probes %zu, slides %zu (%zu tests), probe checks %zu, iterations %zu\n",
+                    static_cast<unsigned>(seed), planner->stats().axisProbes, planner->stats().slides,
+                    planner->stats().slideChecks, planner->stats().axisProbeChecks, planner->iterations());
+    }
+    std::sort(checks.begin(), checks.end());
+    std::printf("rotated L passage: motion checks %zu .. %zu (median %zu)\n", checks.front(), checks.back(),
+                checks[checks.size() / 2]);
+}
+
+TEST(MabRrt, WithoutSlidesARandomFrameMissesTheRotatedLPassage) {
+    // The slides are what makes the probes frame-free: straight probes along a random frame stop at once.
+    test::seed(905);
+    auto p = test::makeRotatedLPassage(test::randomRotation(5));
+    MabRrtParams params;
+    params.probeSlides = 0;
+    params.connectSlides = false;
+    auto planner = makePlanner(p, params);
+    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 200; }));
+    EXPECT_FALSE(p.pdef->hasExactSolution());
+    EXPECT_EQ(planner->stats().slides, 0u);
 }

@@ -1,0 +1,296 @@
+// MabRrt's straight probes: one probe (with its creep to the contact), sliding along a contact's tangent,
+// and the breadth-first axis probes before Alg. 1 (frame: world axes, a random frame, or principal axes).
+#include "planners/MabRrt.h"
+
+#include <chrono>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/QR>
+
+namespace unbolt::planners {
+
+namespace ob = ompl::base;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr double kHalfPi = 1.5707963267948966;
+/// A tangent more than this far (radians) from the blocked direction turns back: not a slide.
+constexpr double kMaxSlideTurn = 1.4;
+}  // namespace
+
+double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
+                     double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
+    if (clearOut != nullptr) *clearOut = false;
+    const Eigen::VectorXd x = view_.get(from->state);
+    const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
+    double reach = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < dir.size(); ++k) {
+        if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
+        if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
+    }
+    reach *= 1.0 - 1e-9;  // just inside the bounds
+    if (!std::isfinite(reach) || !(reach > 0.0)) {
+        si_->copyState(reached, from->state);
+        if (contact != nullptr) si_->copyState(contact, from->state);
+        return 0.0;
+    }
+    si_->copyState(target, from->state);
+    view_.set(target, x + reach * dir);
+    const auto t0 = Clock::now();
+    std::pair<ob::State*, double> last{reached, 0.0};
+    ++motionChecks_;
+    ++stats_.growthChecks;
+    ++stats_.connectChecks;
+    const bool clear = si_->checkMotion(from->state, target, last);
+    stats_.motionSeconds += since(t0);
+    if (clear) {
+        si_->copyState(reached, target);
+        if (contact != nullptr) si_->copyState(contact, target);
+        if (clearOut != nullptr) *clearOut = true;
+        return reach;
+    }
+    double travel = last.second * reach;
+    const double res = p_.probeRefine * sceneScaleOrExtent();
+    const auto tryStep = [&](double step) {  // reached -> reached + step dir; moves reached if free
+        si_->copyState(target, reached);
+        view_.set(target, x + (travel + step) * dir);
+        ++motionChecks_;
+        ++stats_.growthChecks;
+        const auto t1 = Clock::now();
+        const bool ok = si_->checkMotion(reached, target);
+        stats_.motionSeconds += since(t1);
+        if (ok) {
+            si_->copyState(reached, target);
+            travel += step;
+        }
+        return ok;
+    };
+    // refineFrom < 0: refine always (a slide needs the contact itself), else only a probe that got that far.
+    if (res > 0.0 && travel >= refineFrom && (travel > 0.0 || refineFrom < 0.0)) {
+        // Creep on to the contact: doubling steps, back to the smallest after each blocked one.
+        si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
+        double step = res;
+        bool blockedAtRes = false;
+        while (travel + step < reach) {
+            if (tryStep(step)) {
+                step *= 2.0;
+            } else if (step > res) {
+                step = res;
+            } else {
+                blockedAtRes = true;
+                break;
+            }
+        }
+        // Then bisect the last blocked step (probe_refine_bisections): the contact within res / 2^k.
+        double b = res;
+        for (unsigned int k = 0; blockedAtRes && k < p_.refineBisections; ++k) {
+            b *= 0.5;
+            tryStep(b);
+        }
+        si_->copyState(target, from->state);
+        view_.set(target, x + reach * dir);
+    } else {
+        si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
+    }
+    if (contact != nullptr) si_->copyState(contact, reached);
+    const double back = std::min(backoff, 0.5 * travel);
+    si_->getStateSpace()->interpolate(from->state, target, (travel - back) / reach, reached);
+    return travel - back;
+}
+
+bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, double length) {
+    if (slideTest_ == nullptr) slideTest_ = si_->allocState();
+    si_->copyState(slideTest_, from);
+    view_.set(slideTest_, view_.get(from) + length * dir);
+    if (!si_->satisfiesBounds(slideTest_)) return false;
+    ++motionChecks_;
+    ++stats_.growthChecks;
+    ++stats_.slideChecks;
+    const auto t0 = Clock::now();
+    const bool ok = si_->checkMotion(from, slideTest_);
+    stats_.motionSeconds += since(t0);
+    return ok;
+}
+
+bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, Eigen::VectorXd* out,
+                            Eigen::VectorXd* wallSide) {
+    const unsigned int n = view_.dimension();
+    if (n < 2) return false;
+    const double eps = (p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent());
+    // Sideways test motions (perpendicular to d): the blocked ones point into the wall; u, its side.
+    const Eigen::MatrixXd basis = PcaCylinderSampler::orthonormalComplement(d);
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+    if (n == 3) {
+        // 8 directions 45 degrees apart around d, then the two ends of the blocked arc bisected: u its middle.
+        constexpr int kRing = 8;
+        const double step = 2.0 * M_PI / kRing;
+        const auto side = [&](double a) { return Eigen::VectorXd(std::cos(a) * basis.col(0) + std::sin(a) * basis.col(1)); };
+        std::array<bool, kRing> blockedAt{};
+        int blocked = 0;
+        for (int k = 0; k < kRing; ++k) {
+            blockedAt[static_cast<std::size_t>(k)] = !shortMotionFree(contact, side(k * step), eps);
+            blocked += blockedAt[static_cast<std::size_t>(k)] ? 1 : 0;
+        }
+        if (blocked == 0 || blocked == kRing) return false;  // head-on, or wedged
+        int rises = 0, up = 0, down = 0;  // up: free -> blocked at k -> k + 1; down: blocked -> free
+        for (int k = 0; k < kRing; ++k) {
+            const bool a = blockedAt[static_cast<std::size_t>(k)], b = blockedAt[static_cast<std::size_t>((k + 1) % kRing)];
+            if (!a && b) {
+                up = k;
+                ++rises;
+            }
+            if (a && !b) down = k;
+        }
+        if (rises != 1) {  // several blocked arcs: their directions summed
+            for (int k = 0; k < kRing; ++k)
+                if (blockedAt[static_cast<std::size_t>(k)]) u += side(k * step);
+        } else {
+            double fa = up * step, ba = (up + 1) * step;  // free, blocked
+            double bb = down * step, fb = (down + 1) * step;  // blocked, free
+            for (unsigned int i = 0; i < p_.slideBisections / 2 + 1; ++i) {
+                const double m1 = 0.5 * (fa + ba);
+                (shortMotionFree(contact, side(m1), eps) ? fa : ba) = m1;
+                const double m2 = 0.5 * (bb + fb);
+                (shortMotionFree(contact, side(m2), eps) ? fb : bb) = m2;
+            }
+            double lo = 0.5 * (fa + ba), hi = 0.5 * (bb + fb);
+            if (hi < lo) hi += 2.0 * M_PI;
+            u = side(0.5 * (lo + hi));
+        }
+    } else {
+        for (Eigen::Index c = 0; c < basis.cols(); ++c)
+            for (const double sgn : {1.0, -1.0})
+                if (!shortMotionFree(contact, sgn * basis.col(c), eps)) u += sgn * basis.col(c);
+    }
+    if (!(u.norm() > 1e-9)) return false;  // head-on, or symmetric
+    u.normalize();
+    // v(phi) turns d away from the wall: blocked at phi = 0 (the probe stopped), free past the tangent.
+    const auto v = [&](double phi) { return Eigen::VectorXd(std::cos(phi) * d - std::sin(phi) * u); };
+    double hi = kMaxSlideTurn, lo = 0.0;
+    while (!shortMotionFree(contact, v(hi), eps)) {
+        hi *= 0.5;
+        if (hi < 1e-3) return false;
+    }
+    for (unsigned int k = 0; k < p_.slideBisections; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (shortMotionFree(contact, v(mid), eps))
+            hi = mid;
+        else
+            lo = mid;
+    }
+    *out = v(hi).normalized();
+    if (wallSide != nullptr) *wallSide = u;
+    return true;
+}
+
+MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, int tag, unsigned int slides,
+                                   double backoff, double refineFrom, double* travel, Eigen::VectorXd* finalDir) {
+    ob::State* target = si_->allocState();
+    ob::State* reached = si_->allocState();
+    ob::State* contact = si_->allocState();
+    const Eigen::VectorXd x0 = view_.get(from->state);
+    Eigen::VectorXd dir = dir0;
+    Motion* node = from;
+    for (unsigned int s = 0;; ++s) {
+        bool clear = false;
+        const double t = probe(node, dir, target, reached, 0.0, slides > 0 ? -1.0 : refineFrom, contact, &clear);
+        const Eigen::VectorXd start = view_.get(node->state), hit = view_.get(contact);
+        Eigen::VectorXd next, wall;
+        const bool slide = !clear && s < slides && slideDirection(contact, dir, &next, &wall) &&
+                           next.dot(dir0) >= std::cos(kMaxSlideTurn);  // turning back is not a slide
+        // The leg's node: off the wall met (backoff along -u, so the next leg does not run along it at the
+        // tolerance; that motion is checked), else `backoff` back along the leg (on it, so valid).
+        bool placed = false;
+        if (slide && backoff > 0.0 && t > 0.0) {
+            si_->copyState(reached, contact);
+            view_.set(reached, hit - backoff * wall);
+            placed = timedCheckMotion(node->state, reached);
+        }
+        if (!placed && t > 0.0) {
+            si_->copyState(reached, contact);
+            view_.set(reached, hit - std::min(backoff, 0.5 * t) * dir);
+            placed = clear || backoff == 0.0 || (hit - start).norm() > std::min(backoff, 0.5 * t);
+        }
+        if (placed) {
+            node = addMotion(reached, node, tag);
+            if (checkGoal(node)) break;
+        }
+        if (!slide) break;
+        ++stats_.slides;
+        OMPL_DEBUG("%s:   slide %u: leg %g, at (%g %g %g), dir (%g %g %g) -> (%g %g %g)", getName().c_str(), s, t,
+                   hit[0], hit[1], hit[2], dir[0], dir[1], dir[2], next[0], next[1], next[2]);
+        dir = next;
+    }
+    si_->freeState(target);
+    si_->freeState(reached);
+    si_->freeState(contact);
+    *travel = (view_.get(node->state) - x0).norm();
+    if (finalDir != nullptr) *finalDir = dir;
+    return node;
+}
+
+Eigen::MatrixXd MabRrt::probeFrameMatrix() {
+    const auto n = static_cast<Eigen::Index>(view_.dimension());
+    if (p_.probeFrame == MabRrtParams::kFramePca && pca_) return pca_->eigenvectors();
+    if (p_.probeFrame == MabRrtParams::kFrameWorld) return Eigen::MatrixXd::Identity(n, n);
+    Eigen::MatrixXd g(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j) g(i, j) = rng_.gaussian01();
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
+    return qr.householderQ();
+}
+
+bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = motionChecks_;
+    const unsigned int n = view_.dimension();
+    const double scaleOf = sceneScaleOrExtent();
+    const double minTravel = p_.axisProbeMinFraction * scaleOf;
+    const Eigen::MatrixXd frame = probeFrameMatrix();
+    struct Node {
+        Motion* motion;
+        int axis;  // frame axis of the probe that ended here, -1 at the start
+        unsigned int depth;
+    };
+    std::vector<Node> queue{{root_, -1, 0}};
+    ob::State* target = si_->allocState();
+    ob::State* reached = si_->allocState();
+    for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
+        const Node node = queue[q];
+        for (unsigned int k = 0; k < 2 * n && goalMotion_ == nullptr; ++k) {
+            const int axis = static_cast<int>(k / 2);
+            if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
+            if (stats_.axisProbes >= p_.axisProbeBudget || ptc()) goto done;
+            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * frame.col(axis);
+            ++stats_.axisProbes;
+            Motion* m = nullptr;
+            double travel = 0.0;
+            if (p_.probeSlides == 0) {
+                // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
+                travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
+                if (travel >= minTravel) {
+                    m = addMotion(reached, node.motion, kTagAxisProbe);
+                    checkGoal(m);
+                }
+            } else {
+                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, p_.axisProbeBackoff * scaleOf,
+                               0.25 * minTravel, &travel);
+            }
+            OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
+                       node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
+            if (travel < minTravel || m == nullptr) continue;
+            if (node.depth + 1 < p_.axisProbeDepth) queue.push_back({m, axis, node.depth + 1});
+        }
+    }
+done:
+    si_->freeState(target);
+    si_->freeState(reached);
+    stats_.axisProbeSeconds += since(t0);
+    stats_.axisProbeChecks += motionChecks_ - checks0;
+    return goalMotion_ != nullptr;
+}
+
+}  // namespace unbolt::planners
