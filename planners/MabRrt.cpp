@@ -22,7 +22,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, const std::string& name)
-    : ob::Planner(si, name), p_(params), view_(si->getStateSpace().get()), bandit_(3, params.window) {
+    : ob::Planner(si, name), p_(params), view_(si->getStateSpace().get(), DisplacementView::Mode::Translation),
+      probeView_(si->getStateSpace().get(), DisplacementView::Mode::Translation),
+      bandit_(3, params.window) {
     specs_.approximateSolutions = false;
     specs_.directed = true;
 
@@ -83,6 +85,17 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<unsigned int>("probe_refine_bisections", this, &MabRrt::setProbeRefineBisections,
                                &MabRrt::getProbeRefineBisections, "0:1:30");
     declareParam<bool>("connect_slides", this, &MabRrt::setConnectSlides, &MabRrt::getConnectSlides, "0,1");
+    declareParam<bool>("rotation", this, &MabRrt::setRotation, &MabRrt::getRotation, "0,1");
+    declareParam<double>("angular_r0", this, &MabRrt::setAngularR0, &MabRrt::getAngularR0, "0.:0.01:3.15");
+    declareParam<double>("angular_rmin", this, &MabRrt::setAngularRmin, &MabRrt::getAngularRmin);
+    declareParam<double>("angular_rmax", this, &MabRrt::setAngularRmax, &MabRrt::getAngularRmax, "0.:0.01:3.15");
+    declareParam<bool>("rotation_arm", this, &MabRrt::setRotationArm, &MabRrt::getRotationArm, "0,1");
+    declareParam<bool>("turn_probes", this, &MabRrt::setTurnProbes, &MabRrt::getTurnProbes, "0,1");
+    declareParam<double>("turn_probe_min", this, &MabRrt::setTurnProbeMin, &MabRrt::getTurnProbeMin);
+    declareParam<unsigned int>("connect_end_probes", this, &MabRrt::setConnectEndProbes,
+                               &MabRrt::getConnectEndProbes, "0:1:1000");
+    declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
+                         &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -120,11 +133,16 @@ void MabRrt::clear() {
     pca_.reset();
     bandit_.reset();
     scaleResult_ = ScaleSearchResult{};
+    angularResult_ = ScaleSearchResult{};
+    jointPoints_.clear();
+    jointRadius_ = 0.0;
     trace_.clear();
     startTranslation_.resize(0);
     rStar_ = 0.0;
     initialised_ = false;
     probed_ = false;
+    screwProbed_ = false;
+    frame_.resize(0, 0);
     cylinderMisses_ = 0;
     iterations_ = 0;
     motionChecks_ = 0;
@@ -141,7 +159,12 @@ void MabRrt::setup() {
     sc.configurePlannerRange(p_.range);
     if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
-    view_ = TranslationView(si_->getStateSpace().get());
+    const ob::StateSpace* space = si_->getStateSpace().get();
+    const bool turn = p_.rotation && DisplacementView::hasRotation(space) && TranslationView::isSupported(space);
+    view_ = DisplacementView(space, turn ? DisplacementView::Mode::Full : DisplacementView::Mode::Translation);
+    probeView_ = DisplacementView(space, DisplacementView::Mode::Translation);
+    pv_ = &view_;
+    rotationPossible_ = turn;
     if (!view_.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
@@ -167,7 +190,9 @@ void MabRrt::setup() {
     if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
     if (p_.probeFrame > MabRrtParams::kFramePca) fail("axis_probe_frame must be 0 (world), 1 (random) or 2 (pca)");
     if (!(p_.contactLength >= 0.0)) fail("contact_length must be >= 0 (0 = automatic)");
-    armCount_ = p_.connectArms ? kArms : 3;
+    if (!(p_.angularRmin > 0.0 && p_.angularRmax >= p_.angularRmin && p_.angularR0 > 0.0))
+        fail("need 0 < angular_rmin <= angular_rmax and angular_r0 > 0");
+    armCount_ = p_.connectArms ? (turn && p_.rotationArm ? kArms : 5) : 3;
 }
 
 Eigen::VectorXd MabRrt::axis() const { return pca_ ? pca_->axis() : Eigen::VectorXd(); }
@@ -224,6 +249,22 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
 
     scaleResult_ = std::move(result);
     rStar_ = scaleResult_.radius;
+    std::vector<Eigen::VectorXd> burnIn = scaleResult_.validPoints;
+    if (rotationInUse()) {
+        view_.setReference(root_->state);
+        if (!searchRotation(ptc)) {
+            stats_.scaleSearchSeconds += since(t0);
+            return false;
+        }
+        rStar_ = jointRadius_;  // the cylinders' heights count in the joint displacement
+        const auto n = static_cast<Eigen::Index>(view_.translationView().dimension());
+        for (auto& point : burnIn) {  // translation samples: no turn
+            Eigen::VectorXd full = Eigen::VectorXd::Zero(n + 3);
+            full.head(n) = point;
+            point = full;
+        }
+        burnIn.insert(burnIn.end(), jointPoints_.begin(), jointPoints_.end());
+    }
     startTranslation_ = view_.get(root_->state);
     anchor_ = root_;
     anchorTranslation_ = startTranslation_;
@@ -234,15 +275,22 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     pca_->setIsotropyRatio(p_.isotropyRatio);
     pca_->setRadiusFloor(p_.radiusFloor * rStar_);  // floor relative to the scale-search r*
     ob::State* tmp = si_->allocState();
-    for (const auto& point : scaleResult_.validPoints) {
+    const std::size_t translationOnly = rotationInUse() ? scaleResult_.validPoints.size() : 0;
+    for (std::size_t i = 0; i < burnIn.size(); ++i) {
         si_->copyState(tmp, root_->state);
-        view_.set(tmp, point);
+        view_.set(tmp, burnIn[i]);
         Motion* m = addMotion(tmp, root_, kTagBurnIn);  // Alg. 3 line 2: children of the start
-        pca_->addSample(point - startTranslation_);
+        if (i >= translationOnly) pca_->addSample(burnIn[i] - startTranslation_);  // SE(3): the joint samples
         checkGoal(m);
     }
     si_->freeState(tmp);
     pca_->recompute();
+    {
+        const Eigen::VectorXd& ax = pca_->axis();
+        std::string text;
+        for (Eigen::Index i = 0; i < ax.size(); ++i) text += " " + std::to_string(ax[i]);
+        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), pca_->sampleCount());
+    }
     bandit_.configure(armCount_, p_.window, p_.beta);
     initialised_ = true;
     stats_.scaleSearchSeconds += since(t0);
@@ -250,6 +298,63 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
                scaleResult_.converged ? "converged" : "not converged", scaleResult_.validPoints.size(),
                scaleResult_.history.size());
     return true;
+}
+
+bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
+    // The angular radius: Alg. 1 on rotation-only motions (rotation vectors about the start), same band.
+    DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turns.setReference(root_->state);
+    ScaleSearchParams ap = p_.search;
+    ap.r0 = p_.angularR0;
+    ap.rmin = p_.angularRmin;
+    ap.rmax = p_.angularRmax;
+    ap.minValidSamples = 0;
+    ScaleSearch angular(si_, ap, turns);
+    ScaleSearchResult a = angular.run(root_->state, &ptc);
+    motionChecks_ += a.motionChecks;
+    stats_.scaleSearchChecks += a.motionChecks;
+    if (a.interrupted) return false;
+    angularResult_ = std::move(a);
+    // rho: r* of translation over w* of rotation, so a displacement of norm r* is on the band either way.
+    view_.setRotationScale(scaleResult_.radius / angularResult_.radius);
+    // Alg. 1 once more on joint displacements (translation, rho x rotation vector), from r*: the radius where
+    // about half of them are valid again; its valid samples are what the screw axis is fitted to.
+    ScaleSearchParams jp = p_.search;
+    jp.r0 = scaleResult_.radius;
+    jp.rmin = rmin_;
+    jp.rmax = rmax_;
+    jp.minValidSamples = std::max<unsigned int>(p_.search.minValidSamples, 2 * view_.dimension());
+    search_ = std::make_unique<ScaleSearch>(si_, jp, view_);
+    ScaleSearchResult joint = search_->run(root_->state, &ptc);
+    motionChecks_ += joint.motionChecks;
+    stats_.scaleSearchChecks += joint.motionChecks;
+    if (joint.interrupted) return false;
+    jointRadius_ = joint.radius;
+    jointPoints_ = std::move(joint.validPoints);
+    OMPL_DEBUG("%s: angular search w* = %g rad (%s), rho = %g, joint r* %g, %zu joint samples valid",
+               getName().c_str(), angularResult_.radius, angularResult_.converged ? "converged" : "not converged",
+               view_.rotationScale(), jointRadius_, jointPoints_.size());
+    return true;
+}
+
+double MabRrt::rotate(ob::State* sample, bool* valid) {
+    *valid = false;
+    Motion* from = motions_[rng_.uniformInt(0, static_cast<int>(motions_.size()) - 1)];
+    DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turns.setReference(from->state);
+    Eigen::VectorXd v(3);
+    for (int i = 0; i < 3; ++i) v[i] = rng_.gaussian01();
+    v *= angularResult_.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
+    si_->copyState(sample, from->state);
+    turns.set(sample, v);
+    if (!si_->satisfiesBounds(sample) || !timedCheckMotion(from->state, sample)) return 0.0;
+    *valid = true;
+    Motion* m = addMotion(sample, from, kTagRotate);
+    const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
+    pca_->addSample(offset);  // the screw axis learns from turns that worked
+    pca_->recompute();
+    checkGoal(m);
+    return p_.rewardPca / (std::max(offset.norm(), rmin_) / sceneScaleUsed_);
 }
 
 bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
@@ -260,7 +365,7 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
     std::size_t checks = 0;
     for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
         valid.clear();
-        search_->validityRate(node->state, scaleResult_.radius, &valid, &checks);
+        search_->validityRate(node->state, baseRadius(), &valid, &checks);
         for (const auto& q : valid) {
             const Eigen::VectorXd o = q - centre;
             const double n = o.norm();
@@ -275,7 +380,7 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
         auto pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
         pca->setRadiusQuantile(p_.radiusQuantile);
         pca->setIsotropyRatio(p_.isotropyRatio);
-        pca->setRadiusFloor(p_.radiusFloor * scaleResult_.radius);
+        pca->setRadiusFloor(p_.radiusFloor * baseRadius());
         ob::State* tmp = si_->allocState();
         for (const auto& q : ahead) {
             si_->copyState(tmp, node->state);
@@ -291,7 +396,7 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
         anchorTranslation_ = centre;
         head_.fill(node);
         headDead_.fill(false);
-        rStar_ = scaleResult_.radius;  // heights count from the new anchor
+        rStar_ = baseRadius();  // heights count from the new anchor
         ++stats_.reanchors;
         moved = true;
     }
@@ -324,10 +429,16 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
     const double minProgress = p_.minProgressFraction * rStar_;
     Motion* end = nullptr;
     double travel = 0.0;
-    if (p_.connectSlides && p_.probeSlides > 0)
+    if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
         end = slideProbe(from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
                          p_.axisProbeBackoff * sceneScaleUsed_, 0.0, &travel);
-    else
+    else if (rotationInUse()) {
+        DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
+        local.setReference(from->state);
+        pv_ = &local;
+        travel = probe(from, a, target, reached);
+        pv_ = &view_;
+    } else
         travel = probe(from, a, target, reached);
     if (travel < minProgress) {
         // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
@@ -342,6 +453,10 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
         checkGoal(end);
     }
     head_[h] = end;
+    if (rotationInUse() && p_.connectEndProbes > 0 && ptc_ != nullptr && goalMotion_ == nullptr) {
+        ++stats_.endProbes;  // turned (or moved) along the screw: the pull may start here
+        probeFrom(end, *ptc_, p_.connectEndProbes, 2);
+    }
     return p_.rewardConnect * travel / sceneScaleUsed_;
 }
 
@@ -375,8 +490,13 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
         probed_ = true;
         probeAxes(ptc);
     }
+    if (useArms && initialised_ && rotationInUse() && p_.axisProbes && !screwProbed_ && goalMotion_ == nullptr) {
+        screwProbed_ = true;
+        screwProbes(ptc);
+    }
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
 
+    ptc_ = &ptc;
     const auto tLoop = Clock::now();
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
@@ -390,12 +510,13 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
         MabRrtTraceRow row;
         if (traceEnabled_ && useArms) row.scores = bandit_.scores();
         int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
-        if (arm >= kConnectPositive && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
+        const auto isConnect = [](int a) { return a == kConnectPositive || a == kConnectNegative; };
+        if (isConnect(arm) && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
             // A dead connect arm is not pulled: the best of the others (lowest index on ties).
             const std::vector<double> scores = bandit_.scores();
             arm = kUniform;
             for (int b = 1; b < static_cast<int>(armCount_); ++b)
-                if ((b < kConnectPositive || connectAvailable(static_cast<std::size_t>(b - kConnectPositive))) &&
+                if ((!isConnect(b) || connectAvailable(static_cast<std::size_t>(b - kConnectPositive))) &&
                     scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)])
                     arm = b;
         }
@@ -407,6 +528,8 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
         if (arm == kConnectPositive || arm == kConnectNegative) {
             reward = connect(arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
+        } else if (arm == kRotate) {
+            reward = rotate(rstate, &valid);
         } else {
             // Sample(s, h_ext)
             if (arm == kUniform) {
@@ -437,7 +560,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
             if (arm != kUniform) {
                 cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
                 if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
-                    rStar_ = std::max(scaleResult_.radius, rStar_ / p_.search.shrink);
+                    rStar_ = std::max(baseRadius(), rStar_ / p_.search.shrink);
                     cylinderMisses_ = 0;
                 }
             }
@@ -479,6 +602,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(rmotion->state);
     delete rmotion;
     stats_.growthSeconds += since(tLoop);
+    ptc_ = nullptr;
 
     OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",

@@ -69,14 +69,22 @@ namespace unbolt::planners {
 /// - Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 class MabRrt : public ompl::base::Planner {
 public:
-    enum Arm : int { kUniform = 0, kPcPositive = 1, kPcNegative = 2, kConnectPositive = 3, kConnectNegative = 4 };
-    /// Arms at most (3 when connect_arms is off).
-    static constexpr std::size_t kArms = 5;
+    enum Arm : int {
+        kUniform = 0,
+        kPcPositive = 1,
+        kPcNegative = 2,
+        kConnectPositive = 3,
+        kConnectNegative = 4,
+        kRotate = 5  ///< the rotation-only arm (its vertices are tagged kTagRotate)
+    };
+    /// Arms at most (3 without connect_arms, 6 with the rotation arm).
+    static constexpr std::size_t kArms = 6;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
     static constexpr int kTagBurnIn = 5;  ///< scale-search sample (a child of the start)
     static constexpr int kTagStart = 6;
     static constexpr int kTagAxisProbe = 7;  ///< end of an axis probe (before the scale search)
     static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
+    static constexpr int kTagRotate = 9;     ///< added by the rotation arm
 
     /// Where the time of the last solve() calls went (accumulated since clear()).
     struct Stats {
@@ -89,6 +97,8 @@ public:
         std::size_t axisProbes{0};
         std::size_t axisProbeChecks{0};  ///< motion checks of the axis probes (slides and their tests included)
         std::size_t slides{0};           ///< tangents found (a probe slid on)
+        std::size_t turnProbes{0};       ///< rotation-only probes about a translation leg's axis (SE(3))
+        std::size_t endProbes{0};        ///< probe rounds from connect-arm ends (SE(3))
         std::size_t slideChecks{0};      ///< short test motions that found them
         std::size_t scaleSearchChecks{0};
         std::size_t growthChecks{0};     ///< motion checks of the loop (probes and re-anchoring included)
@@ -196,6 +206,24 @@ public:
     unsigned int getProbeRefineBisections() const { return p_.refineBisections; }
     void setConnectSlides(bool v) { p_.connectSlides = v; }
     bool getConnectSlides() const { return p_.connectSlides; }
+    void setRotation(bool v) { p_.rotation = v; }
+    bool getRotation() const { return p_.rotation; }
+    void setAngularR0(double v) { p_.angularR0 = v; }
+    double getAngularR0() const { return p_.angularR0; }
+    void setAngularRmin(double v) { p_.angularRmin = v; }
+    double getAngularRmin() const { return p_.angularRmin; }
+    void setAngularRmax(double v) { p_.angularRmax = v; }
+    double getAngularRmax() const { return p_.angularRmax; }
+    void setRotationArm(bool v) { p_.rotationArm = v; }
+    bool getRotationArm() const { return p_.rotationArm; }
+    void setTurnProbes(bool v) { p_.turnProbes = v; }
+    bool getTurnProbes() const { return p_.turnProbes; }
+    void setTurnProbeMin(double v) { p_.turnProbeMin = v; }
+    double getTurnProbeMin() const { return p_.turnProbeMin; }
+    void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
+    unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
+    void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }
+    double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -204,6 +232,13 @@ public:
     double sceneScaleInUse() const { return sceneScaleUsed_; }
     bool initialised() const { return initialised_; }
     double rStar() const { return rStar_; }
+    /// True when the arms move in translation and rotation (rotation on, space with SO(3)).
+    bool rotationInUse() const { return view_.mode() == DisplacementView::Mode::Full; }
+    /// The angular radius w* of the scale search (0 without rotation).
+    double angularRadius() const { return angularResult_.radius; }
+    const ScaleSearchResult& angularSearchResult() const { return angularResult_; }
+    /// rho = r* / w*: length per radian of the displacement the PCA runs over (1 without rotation).
+    double rotationScale() const { return view_.rotationScale(); }
     double cylinderRadius() const { return pca_ ? pca_->radius() : 0.0; }
     Eigen::VectorXd axis() const;
     const ScaleSearchResult& scaleSearchResult() const { return scaleResult_; }
@@ -232,11 +267,21 @@ private:
     bool connectAvailable(std::size_t h);
     /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
     double connect(int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
+    /// One pull of the rotation arm: turns a random tree node by up to w*; returns the reward.
+    double rotate(ompl::base::State* sample, bool* valid);
+    /// Rotation in use: the angular search and the joint batches after Alg. 1 (false if interrupted).
+    bool searchRotation(const ompl::base::PlannerTerminationCondition& ptc);
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
     /// ahead is valid (the anchor is kept).
     bool reanchorAt(Motion* node, const Eigen::VectorXd& incoming);
     /// The axis probes (breadth first); true if one reached the goal.
     bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
+    /// SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on from each end.
+    void screwProbes(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
+    /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
+    void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,
+                   unsigned int depthLimit);
     /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
     /// `backoff` (length): a blocked probe's end is moved back by that much (at most half the travel);
@@ -271,7 +316,12 @@ private:
     bool traceEnabled_{false};
 
     // search state
-    TranslationView view_;
+    DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation
+    DisplacementView probeView_;  // the axis probes': translation only
+    const DisplacementView* pv_{&view_};  // the view probe() and the slides use
+    Eigen::MatrixXd frame_;               // the probes' frame (drawn once)
+    bool rotationPossible_{false};        // rotation on and the space has SO(3)
+    const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::vector<Motion*> motions_;  // insertion order
@@ -280,6 +330,11 @@ private:
     std::unique_ptr<PcaCylinderSampler> pca_;
     SlidingWindowUcb bandit_;
     ScaleSearchResult scaleResult_;
+    ScaleSearchResult angularResult_;
+    double jointRadius_{0.0};                   // r* of the joint search (SE(3))
+    /// r* of the scale search the arms use: the joint one in SE(3), else Alg. 1's.
+    double baseRadius() const { return rotationInUse() ? jointRadius_ : scaleResult_.radius; }
+    std::vector<Eigen::VectorXd> jointPoints_;  // valid joint (translation + rotation) burn-in samples
     MabRrtTrace trace_;
     Eigen::VectorXd startTranslation_;
     Motion* anchor_{nullptr};          // cylinders and probes start here (the start until re-anchored)
@@ -297,6 +352,7 @@ private:
     double rmax_{0.0};
     bool initialised_{false};
     bool probed_{false};
+    bool screwProbed_{false};
     std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
     std::size_t iterations_{0};
     std::size_t motionChecks_{0};

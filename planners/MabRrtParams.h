@@ -66,6 +66,26 @@ struct MabRrtParams {
                                        ///< this many times within probe_refine x L (a sharper tangent)
     bool connectSlides{true};      ///< "connect_slides": connect arms slide along contacts as the probes do
 
+    // --- rotation (issue 15): in a space with SO(3); paper() and R^N spaces: off ---
+    bool rotation{true};           ///< "rotation": Alg. 1 also finds an angular radius w*, the PCA runs over
+                                   ///< (translation, rho x rotation vector), rho = r* / w*, so the axis can be a
+                                   ///< screw; cylinders and connect arms move along it (off: the start's rotation)
+    double angularR0{0.1};         ///< "angular_r0": first angular radius of the search (radians)
+    double angularRmin{1e-6};      ///< "angular_rmin" (radians)
+    double angularRmax{3.14159};   ///< "angular_rmax" (radians)
+    bool rotationArm{true};        ///< "rotation_arm": a sixth arm (with connect_arms) turning a random tree node
+                                   ///< by a rotation vector of norm <= w* (translation kept)
+
+    bool turnProbes{true};         ///< "turn_probes": the axis probes also turn about each translation leg's
+                                   ///< direction, both ways (push, turn, pull; a key; a bayonet)
+    double turnProbeMin{0.02};     ///< "turn_probe_min": a shorter turn (radians) is not a new node
+    unsigned int connectEndProbes{12};  ///< "connect_end_probes": a connect arm that moved (in SE(3)) probes on
+                                        ///< from its end, at most this many probes (turn, then pull); 0 = off
+
+    double screwProbeMinShare{0.5};  ///< "screw_probe_min_share": after Alg. 1 in SE(3), a screw axis whose rotation
+                                     ///< part has at least this norm is probed as a turn from the start (sliding
+                                     ///< along its limits), then probed on from its end; > 1 = off
+
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
     static constexpr unsigned int kFramePca = 2;
@@ -84,6 +104,10 @@ struct MabRrtParams {
         p.reanchor = false;
         p.probeSlides = 0;
         p.connectSlides = false;
+        p.rotation = false;
+        p.rotationArm = false;
+        p.turnProbes = false;
+        p.connectEndProbes = 0;
         return p;
     }
 

@@ -24,12 +24,18 @@ constexpr double kMaxSlideTurn = 1.4;
 double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
                      double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
     if (clearOut != nullptr) *clearOut = false;
-    const Eigen::VectorXd x = view_.get(from->state);
-    const Eigen::VectorXd lo = view_.lowerBounds(), hi = view_.upperBounds();
+    const Eigen::VectorXd x = pv_->get(from->state);
+    const Eigen::VectorXd lo = pv_->lowerBounds(), hi = pv_->upperBounds();
     double reach = std::numeric_limits<double>::infinity();
     for (Eigen::Index k = 0; k < dir.size(); ++k) {
         if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
         if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
+    }
+    if (pv_->mode() != DisplacementView::Mode::Translation) {  // at most 0.9 pi of turn: slerp goes the short way
+        const double turnRate = pv_->mode() == DisplacementView::Mode::Rotation
+                                    ? dir.norm()
+                                    : dir.tail(3).norm() / pv_->rotationScale();
+        if (turnRate > 0.0) reach = std::min(reach, 0.9 * M_PI / turnRate);
     }
     reach *= 1.0 - 1e-9;  // just inside the bounds
     if (!std::isfinite(reach) || !(reach > 0.0)) {
@@ -38,7 +44,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
         return 0.0;
     }
     si_->copyState(target, from->state);
-    view_.set(target, x + reach * dir);
+    pv_->set(target, x + reach * dir);
     const auto t0 = Clock::now();
     std::pair<ob::State*, double> last{reached, 0.0};
     ++motionChecks_;
@@ -53,10 +59,11 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
         return reach;
     }
     double travel = last.second * reach;
-    const double res = p_.probeRefine * sceneScaleOrExtent();
+    // Refine resolution: probe_refine x L, or probe_refine radians for a rotation-only probe.
+    const double res = p_.probeRefine * (pv_->mode() == DisplacementView::Mode::Rotation ? 1.0 : sceneScaleOrExtent());
     const auto tryStep = [&](double step) {  // reached -> reached + step dir; moves reached if free
         si_->copyState(target, reached);
-        view_.set(target, x + (travel + step) * dir);
+        pv_->set(target, x + (travel + step) * dir);
         ++motionChecks_;
         ++stats_.growthChecks;
         const auto t1 = Clock::now();
@@ -91,7 +98,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
             tryStep(b);
         }
         si_->copyState(target, from->state);
-        view_.set(target, x + reach * dir);
+        pv_->set(target, x + reach * dir);
     } else {
         si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
     }
@@ -104,7 +111,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
 bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, double length) {
     if (slideTest_ == nullptr) slideTest_ = si_->allocState();
     si_->copyState(slideTest_, from);
-    view_.set(slideTest_, view_.get(from) + length * dir);
+    pv_->set(slideTest_, pv_->get(from) + length * dir);
     if (!si_->satisfiesBounds(slideTest_)) return false;
     ++motionChecks_;
     ++stats_.growthChecks;
@@ -117,9 +124,10 @@ bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, 
 
 bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, Eigen::VectorXd* out,
                             Eigen::VectorXd* wallSide) {
-    const unsigned int n = view_.dimension();
+    const unsigned int n = pv_->dimension();
     if (n < 2) return false;
-    const double eps = (p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent());
+    double eps = (p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent());
+    if (pv_->mode() == DisplacementView::Mode::Rotation) eps /= view_.rotationScale();  // radians: / rho
     // Sideways test motions (perpendicular to d): the blocked ones point into the wall; u, its side.
     const Eigen::MatrixXd basis = PcaCylinderSampler::orthonormalComplement(d);
     Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
@@ -191,13 +199,13 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     ob::State* contact = si_->allocState();
-    const Eigen::VectorXd x0 = view_.get(from->state);
+    const Eigen::VectorXd x0 = pv_->get(from->state);
     Eigen::VectorXd dir = dir0;
     Motion* node = from;
     for (unsigned int s = 0;; ++s) {
         bool clear = false;
         const double t = probe(node, dir, target, reached, 0.0, slides > 0 ? -1.0 : refineFrom, contact, &clear);
-        const Eigen::VectorXd start = view_.get(node->state), hit = view_.get(contact);
+        const Eigen::VectorXd start = pv_->get(node->state), hit = pv_->get(contact);
         Eigen::VectorXd next, wall;
         const bool slide = !clear && s < slides && slideDirection(contact, dir, &next, &wall) &&
                            next.dot(dir0) >= std::cos(kMaxSlideTurn);  // turning back is not a slide
@@ -206,12 +214,12 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
         bool placed = false;
         if (slide && backoff > 0.0 && t > 0.0) {
             si_->copyState(reached, contact);
-            view_.set(reached, hit - backoff * wall);
+            pv_->set(reached, hit - backoff * wall);
             placed = timedCheckMotion(node->state, reached);
         }
         if (!placed && t > 0.0) {
             si_->copyState(reached, contact);
-            view_.set(reached, hit - std::min(backoff, 0.5 * t) * dir);
+            pv_->set(reached, hit - std::min(backoff, 0.5 * t) * dir);
             placed = clear || backoff == 0.0 || (hit - start).norm() > std::min(backoff, 0.5 * t);
         }
         if (placed) {
@@ -227,14 +235,14 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     si_->freeState(target);
     si_->freeState(reached);
     si_->freeState(contact);
-    *travel = (view_.get(node->state) - x0).norm();
+    *travel = (pv_->get(node->state) - x0).norm();
     if (finalDir != nullptr) *finalDir = dir;
     return node;
 }
 
 Eigen::MatrixXd MabRrt::probeFrameMatrix() {
-    const auto n = static_cast<Eigen::Index>(view_.dimension());
-    if (p_.probeFrame == MabRrtParams::kFramePca && pca_) return pca_->eigenvectors();
+    const auto n = static_cast<Eigen::Index>(pv_->dimension());
+    if (p_.probeFrame == MabRrtParams::kFramePca && pca_ && pca_->dimension() == n) return pca_->eigenvectors();
     if (p_.probeFrame == MabRrtParams::kFrameWorld) return Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd g(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -243,31 +251,66 @@ Eigen::MatrixXd MabRrt::probeFrameMatrix() {
     return qr.householderQ();
 }
 
+void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
+    // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
+    // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
+    const Eigen::VectorXd& axis = pca_->axis();
+    const Eigen::Vector3d w = axis.tail(3);
+    if (!(w.norm() >= p_.screwProbeMinShare)) return;
+    DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turnView.setReference(root_->state);
+    for (const double sgn : {1.0, -1.0}) {
+        if (ptc() || goalMotion_ != nullptr) return;
+        const DisplacementView* saved = pv_;
+        pv_ = &turnView;
+        double angle = 0.0;
+        ++stats_.turnProbes;
+        Motion* end = slideProbe(root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe, p_.probeSlides,
+                                 p_.axisProbeBackoff, 0.0, &angle);
+        pv_ = saved;
+        OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
+        if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
+    }
+}
+
 bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
+    probeFrom(root_, ptc, p_.axisProbeBudget, p_.axisProbeDepth);
+    return goalMotion_ != nullptr;
+}
+
+void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc, std::size_t budget,
+                       unsigned int depthLimit) {
     const auto t0 = Clock::now();
+    const DisplacementView* saved = pv_;
+    pv_ = &probeView_;  // translation only, also in SE(3)
     const std::size_t checks0 = motionChecks_;
-    const unsigned int n = view_.dimension();
+    const std::size_t probes0 = stats_.axisProbes;
+    const unsigned int n = pv_->dimension();
     const double scaleOf = sceneScaleOrExtent();
     const double minTravel = p_.axisProbeMinFraction * scaleOf;
-    const Eigen::MatrixXd frame = probeFrameMatrix();
+    if (frame_.size() == 0) frame_ = probeFrameMatrix();
+    const bool turns = p_.turnProbes && rotationPossible_ && n == 3;
     struct Node {
         Motion* motion;
-        int axis;  // frame axis of the probe that ended here, -1 at the start
+        int axis;  // frame axis of the probe that ended here, -1 at the start or after a turn
         unsigned int depth;
+        Eigen::VectorXd incoming;  // direction of the translation leg that ended here (empty: none)
     };
-    std::vector<Node> queue{{root_, -1, 0}};
+    std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd()}};
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
+    const auto spent = [&] { return stats_.axisProbes - probes0 >= budget || ptc(); };
     for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
         const Node node = queue[q];
         for (unsigned int k = 0; k < 2 * n && goalMotion_ == nullptr; ++k) {
             const int axis = static_cast<int>(k / 2);
             if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
-            if (stats_.axisProbes >= p_.axisProbeBudget || ptc()) goto done;
-            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * frame.col(axis);
+            if (spent()) goto done;
+            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * frame_.col(axis);
             ++stats_.axisProbes;
             Motion* m = nullptr;
             double travel = 0.0;
+            Eigen::VectorXd last = dir;
             if (p_.probeSlides == 0) {
                 // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
                 travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
@@ -277,12 +320,31 @@ bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
                 }
             } else {
                 m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, p_.axisProbeBackoff * scaleOf,
-                               0.25 * minTravel, &travel);
+                               0.25 * minTravel, &travel, &last);
             }
             OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
                        node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
             if (travel < minTravel || m == nullptr) continue;
-            if (node.depth + 1 < p_.axisProbeDepth) queue.push_back({m, axis, node.depth + 1});
+            if (node.depth + 1 < depthLimit) queue.push_back({m, axis, node.depth + 1, last});
+        }
+        // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull).
+        if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) {
+            DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+            turnView.setReference(node.motion->state);
+            for (const double sgn : {1.0, -1.0}) {
+                if (spent() || goalMotion_ != nullptr) goto done;
+                ++stats_.axisProbes;
+                ++stats_.turnProbes;
+                pv_ = &turnView;
+                const double angle = probe(node.motion, sgn * node.incoming.normalized(), target, reached,
+                                           p_.axisProbeBackoff, 0.0);
+                pv_ = &probeView_;
+                OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
+                if (angle < p_.turnProbeMin) continue;
+                Motion* m = addMotion(reached, node.motion, kTagAxisProbe);
+                if (checkGoal(m)) goto done;
+                queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd()});
+            }
         }
     }
 done:
@@ -290,7 +352,7 @@ done:
     si_->freeState(reached);
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
-    return goalMotion_ != nullptr;
+    pv_ = saved;
 }
 
 }  // namespace unbolt::planners

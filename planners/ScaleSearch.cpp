@@ -17,10 +17,10 @@ void ScaleSearch::validate(const ScaleSearchParams& p) {
 }
 
 ScaleSearch::ScaleSearch(ob::SpaceInformationPtr si, const ScaleSearchParams& params)
-    : si_(std::move(si)),
-      params_(params),
-      view_(si_->getStateSpace().get()),
-      sphere_(std::max(1u, view_.dimension()), params.fiboJitter) {
+    : ScaleSearch(si, params, DisplacementView(si->getStateSpace().get(), DisplacementView::Mode::Translation)) {}
+
+ScaleSearch::ScaleSearch(ob::SpaceInformationPtr si, const ScaleSearchParams& params, const DisplacementView& view)
+    : si_(std::move(si)), params_(params), view_(view), sphere_(std::max(1u, view_.dimension()), params.fiboJitter) {
     if (!view_.supported())
         throw std::invalid_argument("ScaleSearch: the state space '" + si_->getStateSpace()->getName() +
                                     "' has no R^N translation subspace (use R^N, SE(2), SE(3) or a compound "

@@ -46,7 +46,7 @@ struct ScaleSearchResult {
     double radius{0.0};      ///< r*
     bool converged{false};   ///< a batch's validity rate fell inside [alphaMin, alphaMax]
     bool interrupted{false}; ///< the termination condition stopped the search
-    /// Valid sample translations (absolute, not offsets). As Alg. 1: batches of the shrink
+    /// Valid sample translations (absolute, not offsets; the view's coordinates). As Alg. 1: batches of the shrink
     /// branch and the converged batch; without convergence also the last batch's valid ones.
     std::vector<Eigen::VectorXd> validPoints;
     std::vector<ScaleSearchStep> history;  ///< grow/shrink steps (not the extra batches)
@@ -68,6 +68,9 @@ struct ScaleSearchResult {
 class ScaleSearch {
 public:
     ScaleSearch(ompl::base::SpaceInformationPtr si, const ScaleSearchParams& params);
+    /// The same search in another displacement (issue 15): `view` in Rotation mode searches an angular
+    /// radius (rotation-only motions), in Full mode draws joint translation + scaled rotation samples.
+    ScaleSearch(ompl::base::SpaceInformationPtr si, const ScaleSearchParams& params, const DisplacementView& view);
 
     /// Throws std::invalid_argument naming the first bad parameter.
     static void validate(const ScaleSearchParams& params);
@@ -85,7 +88,7 @@ public:
 private:
     ompl::base::SpaceInformationPtr si_;
     ScaleSearchParams params_;
-    TranslationView view_;
+    DisplacementView view_;
     SphereSampler sphere_;
 };
 

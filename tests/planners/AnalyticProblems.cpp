@@ -219,6 +219,75 @@ AnalyticProblem makeRotatedLPassage(const std::array<double, 9>& r, double c, do
     return pointProblem("rotated_l_passage", b, free, goal, 0.2 * c);
 }
 
+namespace {
+// Rotation vector of an SE(3) state's orientation.
+void rotationVector(const ob::State* state, double* rv) {
+    const auto* r = &state->as<ob::SE3StateSpace::StateType>()->rotation();
+    double w = r->w, x = r->x, y = r->y, z = r->z;
+    if (w < 0) {
+        w = -w;
+        x = -x;
+        y = -y;
+        z = -z;
+    }
+    const double s = std::sqrt(x * x + y * y + z * z);
+    const double angle = 2.0 * std::atan2(s, w);
+    const double k = s > 1e-15 ? angle / s : 2.0;
+    rv[0] = k * x;
+    rv[1] = k * y;
+    rv[2] = k * z;
+}
+}  // namespace
+
+double turnAboutZ(const ob::State* state) {
+    double rv[3];
+    rotationVector(state, rv);
+    return rv[2];
+}
+
+AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth, double push) {
+    auto space = std::make_shared<ob::SE3StateSpace>();
+    ob::RealVectorBounds b(3);
+    b.setLow(-20.0);
+    b.setHigh(20.0);
+    space->setBounds(b);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([=](const ob::State* s) {
+        const auto* st = s->as<ob::SE3StateSpace::StateType>();
+        const double x = st->getX(), y = st->getY(), z = st->getZ();
+        if (!si->satisfiesBounds(s)) return false;
+        if (z >= depth) return true;
+        double rv[3];
+        rotationVector(s, rv);
+        if (std::abs(x) > c || std::abs(y) > c || std::hypot(rv[0], rv[1]) > cAngle) return false;
+        const bool channel = z >= -push - c && z <= c && std::abs(rv[2]) <= cAngle;
+        const bool turning = std::abs(z + push) <= c && rv[2] >= -cAngle && rv[2] <= turn + cAngle;
+        const bool pulling = z >= -push - c && std::abs(rv[2] - turn) <= cAngle;
+        return channel || turning || pulling;
+    });
+    // Resolution: a fifth of the clearance, in translation and in radians (SE(3) distance adds both).
+    finish(si, 0.2 * std::min(c, cAngle) / space->getMaximumExtent());
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::SE3StateSpace> start(space);
+    start->setXYZ(0, 0, 0);
+    start->rotation().setIdentity();
+    pdef->addStartState(start);
+    class PulledOut : public ob::GoalRegion {
+    public:
+        PulledOut(const ob::SpaceInformationPtr& si, double depth) : ob::GoalRegion(si), depth_(depth) {
+            setThreshold(1e-12);
+        }
+        double distanceGoal(const ob::State* s) const override {
+            return std::max(0.0, depth_ - s->as<ob::SE3StateSpace::StateType>()->getZ());
+        }
+
+    private:
+        double depth_;
+    };
+    pdef->setGoal(std::make_shared<PulledOut>(si, depth));
+    return {push > 0.0 ? "bayonet" : "key_in_lock", si, pdef};
+}
+
 std::array<double, 9> identityRotation() { return {1, 0, 0, 0, 1, 0, 0, 0, 1}; }
 
 std::array<double, 9> randomRotation(std::uint_fast32_t seed) {

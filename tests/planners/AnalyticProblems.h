@@ -71,6 +71,16 @@ std::array<double, 9> randomRotation(std::uint_fast32_t seed);
 /// The identity rotation.
 std::array<double, 9> identityRotation();
 
+/// A key in a lock (SE(3), millimetres and radians): a point body at the origin, |x|, |y| <= c and tilt
+/// (rotation about x, y) <= cAngle everywhere below z = depth (above: free). Unturned (within cAngle) it may
+/// move in z in [-push - c, c]; at the bottom (|z + push| <= c) it may turn about z in [-cAngle, turn + cAngle];
+/// turned (within cAngle of `turn`) it may pull out along +z. Goal: z >= depth. push = 0: turn, then pull (a
+/// key); push > 0: push, turn, pull (a bayonet). No pure translation from the start reaches the goal.
+AnalyticProblem makeKeyInLock(double turn = 0.6, double clearance = 0.05, double cAngle = 0.02, double depth = 10.0,
+                              double push = 0.0);
+/// Rotation angle about z of an SE(3) state's orientation (radians, from its rotation vector).
+double turnAboutZ(const ompl::base::State* state);
+
 /// Free R^N box [-10, 10]^N, goal = the far corner region x_0 >= 9.
 AnalyticProblem makeFreeBox(unsigned int dimension);
 

@@ -94,3 +94,42 @@ TEST(TranslationView, SpaceWithoutTranslationIsUnsupported) {
     ob::ScopedState<> s(so3);
     EXPECT_THROW(view.get(s.get()), std::logic_error);
 }
+
+TEST(DisplacementView, FullModeRoundTripsTranslationAndScaledRotation) {
+    auto space = std::make_shared<ob::SE3StateSpace>();
+    ob::RealVectorBounds b(3);
+    b.setLow(-5);
+    b.setHigh(5);
+    space->setBounds(b);
+    ASSERT_TRUE(unbolt::planners::DisplacementView::hasRotation(space.get()));
+    ob::ScopedState<ob::SE3StateSpace> ref(space), s(space);
+    ref->setXYZ(1, 2, 3);
+    ref->rotation().setAxisAngle(0, 0, 1, 0.3);
+    unbolt::planners::DisplacementView full(space.get(), unbolt::planners::DisplacementView::Mode::Full);
+    full.setReference(ref.get());
+    full.setRotationScale(2.0);
+    ASSERT_EQ(full.dimension(), 6u);
+    EXPECT_NEAR(full.get(ref.get()).tail(3).norm(), 0.0, 1e-12);  // no turn relative to the reference
+    Eigen::VectorXd d(6);
+    d << 0.5, -1.0, 2.0, 0.2, -0.4, 0.6;  // rotation vector (0.1, -0.2, 0.3) rad x rho 2
+    s = ref;
+    full.set(s.get(), d);
+    EXPECT_DOUBLE_EQ(s->getX(), 0.5);
+    EXPECT_DOUBLE_EQ(s->getZ(), 2.0);
+    EXPECT_TRUE((full.get(s.get()) - d).norm() < 1e-12) << full.get(s.get()).transpose();
+    // The turn is applied on top of the reference: its angle from the reference is |(0.1, -0.2, 0.3)|.
+    const Eigen::Quaterniond qs(s->rotation().w, s->rotation().x, s->rotation().y, s->rotation().z);
+    const Eigen::Quaterniond qr(ref->rotation().w, ref->rotation().x, ref->rotation().y, ref->rotation().z);
+    EXPECT_NEAR(qs.angularDistance(qr), std::sqrt(0.01 + 0.04 + 0.09), 1e-12);
+    // Rotation mode keeps the translation; bounds are +-pi (x rho in Full mode).
+    unbolt::planners::DisplacementView turns(space.get(), unbolt::planners::DisplacementView::Mode::Rotation);
+    turns.setReference(ref.get());
+    turns.set(s.get(), Eigen::Vector3d(0.0, 0.0, 0.1));
+    EXPECT_DOUBLE_EQ(s->getX(), 0.5);
+    EXPECT_NEAR(turns.get(s.get())[2], 0.1, 1e-12);
+    EXPECT_DOUBLE_EQ(full.upperBounds()[5], 2.0 * M_PI);
+    EXPECT_DOUBLE_EQ(full.lowerBounds()[0], -5.0);
+    // R^3 has no rotation: a Full view of it is unsupported.
+    auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
+    EXPECT_FALSE(unbolt::planners::DisplacementView(r3.get(), unbolt::planners::DisplacementView::Mode::Full).supported());
+}
