@@ -251,28 +251,6 @@ Eigen::MatrixXd MabRrt::probeFrameMatrix() {
     return qr.householderQ();
 }
 
-void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
-    // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
-    // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
-    const Eigen::VectorXd& axis = pca_->axis();
-    const Eigen::Vector3d w = axis.tail(3);
-    if (!(w.norm() >= p_.screwProbeMinShare)) return;
-    DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
-    turnView.setReference(root_->state);
-    for (const double sgn : {1.0, -1.0}) {
-        if (ptc() || goalMotion_ != nullptr) return;
-        const DisplacementView* saved = pv_;
-        pv_ = &turnView;
-        double angle = 0.0;
-        ++stats_.turnProbes;
-        Motion* end = slideProbe(root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe, p_.probeSlides,
-                                 p_.axisProbeBackoff, 0.0, &angle);
-        pv_ = saved;
-        OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
-        if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
-    }
-}
-
 bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
     probeFrom(root_, ptc, p_.axisProbeBudget, p_.axisProbeDepth);
     return goalMotion_ != nullptr;

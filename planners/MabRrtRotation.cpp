@@ -1,0 +1,90 @@
+// MabRrt in SE(3) (issue 15): the angular and joint scale searches, the rotation-only arm, the screw probes.
+#include "planners/MabRrt.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace unbolt::planners {
+
+namespace ob = ompl::base;
+
+bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
+    // The angular radius: Alg. 1 on rotation-only motions (rotation vectors about the start), same band.
+    DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turns.setReference(root_->state);
+    ScaleSearchParams ap = p_.search;
+    ap.r0 = p_.angularR0;
+    ap.rmin = p_.angularRmin;
+    ap.rmax = p_.angularRmax;
+    ap.minValidSamples = 0;
+    ScaleSearch angular(si_, ap, turns);
+    ScaleSearchResult a = angular.run(root_->state, &ptc);
+    motionChecks_ += a.motionChecks;
+    stats_.scaleSearchChecks += a.motionChecks;
+    if (a.interrupted) return false;
+    angularResult_ = std::move(a);
+    // rho: r* of translation over w* of rotation, so a displacement of norm r* is on the band either way.
+    view_.setRotationScale(scaleResult_.radius / angularResult_.radius);
+    // Alg. 1 once more on joint displacements (translation, rho x rotation vector), from r*: the radius where
+    // about half of them are valid again; its valid samples are what the screw axis is fitted to.
+    ScaleSearchParams jp = p_.search;
+    jp.r0 = scaleResult_.radius;
+    jp.rmin = rmin_;
+    jp.rmax = rmax_;
+    jp.minValidSamples = std::max<unsigned int>(p_.search.minValidSamples, 2 * view_.dimension());
+    search_ = std::make_unique<ScaleSearch>(si_, jp, view_);
+    ScaleSearchResult joint = search_->run(root_->state, &ptc);
+    motionChecks_ += joint.motionChecks;
+    stats_.scaleSearchChecks += joint.motionChecks;
+    if (joint.interrupted) return false;
+    jointRadius_ = joint.radius;
+    jointPoints_ = std::move(joint.validPoints);
+    OMPL_DEBUG("%s: angular search w* = %g rad (%s), rho = %g, joint r* %g, %zu joint samples valid",
+               getName().c_str(), angularResult_.radius, angularResult_.converged ? "converged" : "not converged",
+               view_.rotationScale(), jointRadius_, jointPoints_.size());
+    return true;
+}
+
+double MabRrt::rotate(ob::State* sample, bool* valid) {
+    *valid = false;
+    Motion* from = motions_[rng_.uniformInt(0, static_cast<int>(motions_.size()) - 1)];
+    DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turns.setReference(from->state);
+    Eigen::VectorXd v(3);
+    for (int i = 0; i < 3; ++i) v[i] = rng_.gaussian01();
+    v *= angularResult_.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
+    si_->copyState(sample, from->state);
+    turns.set(sample, v);
+    if (!si_->satisfiesBounds(sample) || !timedCheckMotion(from->state, sample)) return 0.0;
+    *valid = true;
+    Motion* m = addMotion(sample, from, kTagRotate);
+    const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
+    pca_->addSample(offset);  // the screw axis learns from turns that worked
+    pca_->recompute();
+    checkGoal(m);
+    return p_.rewardPca / (std::max(offset.norm(), rmin_) / sceneScaleUsed_);
+}
+
+void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
+    // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
+    // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
+    const Eigen::VectorXd& axis = pca_->axis();
+    const Eigen::Vector3d w = axis.tail(3);
+    if (!(w.norm() >= p_.screwProbeMinShare)) return;
+    DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turnView.setReference(root_->state);
+    for (const double sgn : {1.0, -1.0}) {
+        if (ptc() || goalMotion_ != nullptr) return;
+        const DisplacementView* saved = pv_;
+        pv_ = &turnView;
+        double angle = 0.0;
+        ++stats_.turnProbes;
+        Motion* end = slideProbe(root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe, p_.probeSlides,
+                                 p_.axisProbeBackoff, 0.0, &angle);
+        pv_ = saved;
+        OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
+        if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
+    }
+}
+
+}  // namespace unbolt::planners
