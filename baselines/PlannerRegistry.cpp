@@ -49,7 +49,10 @@ PlannerRegistry makeRegistry() {
            [](const PlannerContext& c) {
                auto p = std::make_shared<planners::MabRrt>(c.si);
                p->setSceneScale(c.sceneScale);
-               if (c.problem) p->setContactLength(c.problem->tolerance);  // slide tests a few tolerances long
+               if (c.problem) {
+                   p->setContactLength(c.problem->tolerance);            // slide tests: one tolerance long
+                   p->setTurnRadius(c.problem->scene->movingRadius());  // a turn's length per radian
+               }
                return ompl::base::PlannerPtr(p);
            }});
     r.add({"mabrrt-paper", "scale-invariant MAB-RRT exactly as published (Alg. 1-3, the paper's parameters)",

@@ -96,6 +96,7 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
                                &MabRrt::getConnectEndProbes, "0:1:1000");
     declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
                          &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
+    declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });

@@ -224,6 +224,8 @@ public:
     unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
     void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }
     double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
+    void setTurnRadius(double v) { p_.turnRadius = v; }
+    double getTurnRadius() const { return p_.turnRadius; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -305,6 +307,11 @@ private:
     bool shortMotionFree(const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
     /// The axis probes' frame (columns): world axes, a random frame or the scale search's principal axes.
     Eigen::MatrixXd probeFrameMatrix();
+    /// Length per radian of a turn: turn_radius, else rho once the scale search has found it, else L / 4.
+    double turnRadius() const {
+        if (p_.turnRadius > 0.0) return p_.turnRadius;
+        return angularResult_.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
+    }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);

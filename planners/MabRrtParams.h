@@ -82,6 +82,9 @@ struct MabRrtParams {
     unsigned int connectEndProbes{12};  ///< "connect_end_probes": a connect arm that moved (in SE(3)) probes on
                                         ///< from its end, at most this many probes (turn, then pull); 0 = off
 
+    double turnRadius{0.0};          ///< "turn_radius": how far a turn of 1 rad moves the part (absolute; the part's
+                                     ///< largest distance from its rotation centre): turn probes' refine steps
+                                     ///< and slide tests are lengths / it; 0 = rho after Alg. 1, L / 4 before
     double screwProbeMinShare{0.5};  ///< "screw_probe_min_share": after Alg. 1 in SE(3), a screw axis whose rotation
                                      ///< part has at least this norm is probed as a turn from the start (sliding
                                      ///< along its limits), then probed on from its end; > 1 = off

@@ -60,7 +60,8 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     }
     double travel = last.second * reach;
     // Refine resolution: probe_refine x L, or probe_refine radians for a rotation-only probe.
-    const double res = p_.probeRefine * (pv_->mode() == DisplacementView::Mode::Rotation ? 1.0 : sceneScaleOrExtent());
+    const double res = p_.probeRefine * sceneScaleOrExtent() /
+                       (pv_->mode() == DisplacementView::Mode::Rotation ? turnRadius() : 1.0);
     const auto tryStep = [&](double step) {  // reached -> reached + step dir; moves reached if free
         si_->copyState(target, reached);
         pv_->set(target, x + (travel + step) * dir);
@@ -127,7 +128,7 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
     const unsigned int n = pv_->dimension();
     if (n < 2) return false;
     double eps = (p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent());
-    if (pv_->mode() == DisplacementView::Mode::Rotation) eps /= view_.rotationScale();  // radians: / rho
+    if (pv_->mode() == DisplacementView::Mode::Rotation) eps /= turnRadius();  // radians
     // Sideways test motions (perpendicular to d): the blocked ones point into the wall; u, its side.
     const Eigen::MatrixXd basis = PcaCylinderSampler::orthonormalComplement(d);
     Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
@@ -314,13 +315,13 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 ++stats_.axisProbes;
                 ++stats_.turnProbes;
                 pv_ = &turnView;
-                const double angle = probe(node.motion, sgn * node.incoming.normalized(), target, reached,
-                                           p_.axisProbeBackoff, 0.0);
+                double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
+                Motion* m = slideProbe(node.motion, sgn * node.incoming.normalized(), kTagAxisProbe, p_.probeSlides,
+                                       p_.axisProbeBackoff * scaleOf / turnRadius(), 0.0, &angle);
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
+                if (goalMotion_ != nullptr) goto done;
                 if (angle < p_.turnProbeMin) continue;
-                Motion* m = addMotion(reached, node.motion, kTagAxisProbe);
-                if (checkGoal(m)) goto done;
                 queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd()});
             }
         }
