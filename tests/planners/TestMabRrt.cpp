@@ -393,6 +393,12 @@ TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
     EXPECT_TRUE(best.axisProbes && best.connectArms && best.rStarFromTree && best.rStarShrinkAfter > 0);
     EXPECT_FALSE(paper.rStarFromTree);
     EXPECT_EQ(paper.rStarShrinkAfter, 0u);
+    // The issue-14/15 additions: no slides, no rotation in the paper's version; on in mabrrt.
+    EXPECT_EQ(paper.probeSlides, 0u);
+    EXPECT_FALSE(paper.connectSlides || paper.rotation || paper.rotationArm || paper.turnProbes);
+    EXPECT_EQ(paper.connectEndProbes, 0u);
+    EXPECT_TRUE(best.probeSlides > 0 && best.rotation && best.turnProbes);
+    EXPECT_EQ(best.probeFrame, MabRrtParams::kFrameRandom);
     // Everything else is the same value in both (one copy of the defaults).
     EXPECT_EQ(paper.search.batchSize, best.search.batchSize);
     EXPECT_EQ(paper.search.growth, best.search.growth);
