@@ -5,6 +5,9 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "baselines/BkRrt.h"
 #include "baselines/DisassemblyBfs.h"
 #include "baselines/MateVecTrrt.h"
@@ -43,6 +46,38 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string& name, const Pl
 }
 
 namespace {
+/// The scene's face-normal axes, for mabrrt's probes (axis_probe_frame 3): the triangle normals of every part,
+/// d and -d one axis, merged largest triangle first within MateVec-TRRT's mating cosine (0.95), ordered by
+/// the total area behind each axis (a bore's end faces, a plate, a channel's walls come first).
+std::vector<Eigen::VectorXd> faceNormalAxes(const Scene& scene, double mergeCosine = 0.95) {
+    struct Normal {
+        Eigen::Vector3d n;
+        double area;
+    };
+    std::vector<Normal> normals;
+    for (const Part& part : scene.parts)
+        for (const auto& t : part.mesh.triangles) {
+            const auto& v = part.mesh.vertices;
+            const Eigen::Vector3d n = (v[static_cast<std::size_t>(t[1])] - v[static_cast<std::size_t>(t[0])])
+                                          .cross(v[static_cast<std::size_t>(t[2])] - v[static_cast<std::size_t>(t[0])]);
+            const double len = n.norm();
+            if (len > 0.0 && std::isfinite(len)) normals.push_back({n / len, 0.5 * len});
+        }
+    std::stable_sort(normals.begin(), normals.end(), [](const Normal& a, const Normal& b) { return a.area > b.area; });
+    std::vector<Normal> axes;
+    for (const Normal& n : normals) {
+        auto it = std::find_if(axes.begin(), axes.end(), [&](const Normal& a) { return std::abs(a.n.dot(n.n)) > mergeCosine; });
+        if (it == axes.end())
+            axes.push_back(n);
+        else
+            it->area += n.area;
+    }
+    std::stable_sort(axes.begin(), axes.end(), [](const Normal& a, const Normal& b) { return a.area > b.area; });
+    std::vector<Eigen::VectorXd> out;
+    for (const Normal& a : axes) out.emplace_back(a.n);
+    return out;
+}
+
 PlannerRegistry makeRegistry() {
     PlannerRegistry r;
     r.add({"mabrrt", "scale-invariant MAB-RRT with probes along the escape axis and re-anchoring (fastest)",
@@ -52,6 +87,7 @@ PlannerRegistry makeRegistry() {
                if (c.problem) {
                    p->setContactLength(c.problem->tolerance);            // slide tests: one tolerance long
                    p->setTurnRadius(c.problem->scene->movingRadius());  // a turn's length per radian
+                   p->setProbeDirections(faceNormalAxes(*c.problem->scene));  // the probes' frame (frame-free)
                }
                return ompl::base::PlannerPtr(p);
            }});

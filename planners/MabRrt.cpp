@@ -77,7 +77,10 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<double>("axis_probe_backoff", this, &MabRrt::setAxisProbeBackoff, &MabRrt::getAxisProbeBackoff);
     declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
     declareParam<unsigned int>("axis_probe_frame", this, &MabRrt::setAxisProbeFrame, &MabRrt::getAxisProbeFrame,
-                               "0:1:2");
+                               "0:1:3");
+    declareParam<double>("turn_probe_stop", this, &MabRrt::setTurnProbeStop, &MabRrt::getTurnProbeStop);
+    declareParam<unsigned int>("start_turn_axes", this, &MabRrt::setStartTurnAxes, &MabRrt::getStartTurnAxes,
+                               "0:1:64");
     declareParam<unsigned int>("probe_slides", this, &MabRrt::setProbeSlides, &MabRrt::getProbeSlides, "0:1:100");
     declareParam<unsigned int>("slide_bisections", this, &MabRrt::setSlideBisections, &MabRrt::getSlideBisections,
                                "1:1:30");
@@ -189,7 +192,8 @@ void MabRrt::setup() {
     if (!(p_.sceneScale >= 0.0)) fail("scene_scale must be >= 0 (0 = automatic)");
     if (!(p_.radiusQuantile >= 0.0 && p_.radiusQuantile <= 1.0)) fail("cylinder_radius_quantile must be in [0, 1]");
     if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
-    if (p_.probeFrame > MabRrtParams::kFramePca) fail("axis_probe_frame must be 0 (world), 1 (random) or 2 (pca)");
+    if (p_.probeFrame > MabRrtParams::kFrameGiven)
+        fail("axis_probe_frame must be 0 (world), 1 (random), 2 (pca) or 3 (given directions)");
     if (!(p_.contactLength >= 0.0)) fail("contact_length must be >= 0 (0 = automatic)");
     if (!(p_.angularRmin > 0.0 && p_.angularRmax >= p_.angularRmin && p_.angularR0 > 0.0))
         fail("need 0 < angular_rmin <= angular_rmax and angular_r0 > 0");

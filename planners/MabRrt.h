@@ -196,6 +196,14 @@ public:
     bool getConnectFirst() const { return p_.connectFirst; }
     void setAxisProbeFrame(unsigned int v) { p_.probeFrame = v; }
     unsigned int getAxisProbeFrame() const { return p_.probeFrame; }
+    void setTurnProbeStop(double v) { p_.turnProbeStop = v; }
+    double getTurnProbeStop() const { return p_.turnProbeStop; }
+    void setStartTurnAxes(unsigned int v) { p_.startTurnAxes = v; }
+    unsigned int getStartTurnAxes() const { return p_.startTurnAxes; }
+    /// Directions for axis_probe_frame 3, in the translation subspace (2 or 3 coordinates; each is probed both
+    /// ways, so d and -d are one axis), most promising first; others' dimension is ignored. Frame-free: they
+    /// come from the problem (e.g. the parts' face normals), so they turn with the scene.
+    void setProbeDirections(const std::vector<Eigen::VectorXd>& directions);
     void setProbeSlides(unsigned int v) { p_.probeSlides = v; }
     unsigned int getProbeSlides() const { return p_.probeSlides; }
     void setSlideBisections(unsigned int v) { p_.slideBisections = v; }
@@ -326,7 +334,8 @@ private:
     DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation
     DisplacementView probeView_;  // the axis probes': translation only
     const DisplacementView* pv_{&view_};  // the view probe() and the slides use
-    Eigen::MatrixXd frame_;               // the probes' frame (drawn once)
+    Eigen::MatrixXd frame_;               // the probes' frame (drawn once): one direction per column
+    Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
     const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;

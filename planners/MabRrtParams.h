@@ -54,9 +54,16 @@ struct MabRrtParams {
     double rewardConnect{1e8};     ///< "reward_connect": a probe earns this x its travel / L (as c_u x distance)
     double minProgressFraction{0.5};  ///< "connect_min_progress": a probe shorter than this x r* counts as blocked
     // --- frame-free probes (issue 14): no reliance on the world axes ---
-    unsigned int probeFrame{kFrameRandom};  ///< "axis_probe_frame": the probes' directions: 0 the coordinate axes,
-                                            ///< 1 a random orthonormal frame (the planner's seeded RNG), 2 the
-                                            ///< principal axes of the scale search's valid samples (it runs first)
+    unsigned int probeFrame{kFrameGiven};  ///< "axis_probe_frame": the probes' directions: 0 the coordinate axes,
+                                           ///< 1 a random orthonormal frame (the planner's seeded RNG), 2 the
+                                           ///< principal axes of the scale search's valid samples (it runs first),
+                                           ///< 3 the directions given by setProbeDirections() (the registry: the
+                                           ///< scene's face-normal axes, largest area first), else as 1
+    double turnProbeStop{0.2617993877991494};  ///< "turn_probe_stop": a free turn probe leaves a node every this many
+                                               ///< radians (pi/12, MateVec-TRRT's turn step), probed along the turn's
+                                               ///< axis (turn, then pull); 0 = none
+    unsigned int startTurnAxes{8};  ///< "start_turn_axes": in SE(3) with given directions, turn probes from the
+                                    ///< start about the first this many of them (a key, a bayonet's lug); 0 = none
     unsigned int probeSlides{16};  ///< "probe_slides": a blocked probe slides on along the contact's tangent up to
                                    ///< this many times (found by short test motions; 0 = stop where blocked)
     unsigned int slideBisections{8};  ///< "slide_bisections": bisection steps for the tangent's angle
@@ -92,6 +99,7 @@ struct MabRrtParams {
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
     static constexpr unsigned int kFramePca = 2;
+    static constexpr unsigned int kFrameGiven = 3;
 
     /// The paper's algorithm as published: Alg. 1 without extra burn-in batches, no isotropy fallback,
     /// three arms.

@@ -241,8 +241,20 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     return node;
 }
 
+void MabRrt::setProbeDirections(const std::vector<Eigen::VectorXd>& directions) {
+    std::vector<Eigen::VectorXd> kept;
+    for (const auto& d : directions)
+        if (d.size() > 0 && d.norm() > 0.0 && d.allFinite() && (kept.empty() || d.size() == kept.front().size()))
+            kept.push_back(d.normalized());
+    givenDirections_.resize(kept.empty() ? 0 : kept.front().size(), static_cast<Eigen::Index>(kept.size()));
+    for (std::size_t i = 0; i < kept.size(); ++i) givenDirections_.col(static_cast<Eigen::Index>(i)) = kept[i];
+    frame_.resize(0, 0);
+}
+
 Eigen::MatrixXd MabRrt::probeFrameMatrix() {
     const auto n = static_cast<Eigen::Index>(pv_->dimension());
+    if (p_.probeFrame == MabRrtParams::kFrameGiven && givenDirections_.cols() > 0 && givenDirections_.rows() == n)
+        return givenDirections_;
     if (p_.probeFrame == MabRrtParams::kFramePca && pca_ && pca_->dimension() == n) return pca_->eigenvectors();
     if (p_.probeFrame == MabRrtParams::kFrameWorld) return Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd g(n, n);
@@ -274,18 +286,20 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         int axis;  // frame axis of the probe that ended here, -1 at the start or after a turn
         unsigned int depth;
         Eigen::VectorXd incoming;  // direction of the translation leg that ended here (empty: none)
+        Eigen::VectorXd only;      // a turn stop: probe only along +-this (the turn's axis), else every axis
     };
-    std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd()}};
+    std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()}};
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     const auto spent = [&] { return stats_.axisProbes - probes0 >= budget || ptc(); };
     for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
         const Node node = queue[q];
-        for (unsigned int k = 0; k < 2 * n && goalMotion_ == nullptr; ++k) {
-            const int axis = static_cast<int>(k / 2);
+        const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
+        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr; ++k) {
+            const int axis = static_cast<int>(k / 2);  // k even: +direction, odd: -direction
             if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
             if (spent()) goto done;
-            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * frame_.col(axis);
+            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(frame_.col(axis)));
             ++stats_.axisProbes;
             Motion* m = nullptr;
             double travel = 0.0;
@@ -304,10 +318,17 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
                        node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
             if (travel < minTravel || m == nullptr) continue;
-            if (node.depth + 1 < depthLimit) queue.push_back({m, axis, node.depth + 1, last});
+            if (node.depth + 1 < depthLimit) queue.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
         }
-        // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull).
-        if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) {
+        // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull); from the
+        // start, about the first start_turn_axes given directions (a key, a lug: nothing to travel along first).
+        std::vector<Eigen::VectorXd> turnAxes;
+        if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) turnAxes.push_back(node.incoming);
+        if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
+            givenDirections_.cols() > 0 && depthLimit > 1)
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
+                turnAxes.push_back(frame_.col(c));
+        for (const Eigen::VectorXd& about : turnAxes) {
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
             turnView.setReference(node.motion->state);
             for (const double sgn : {1.0, -1.0}) {
@@ -316,13 +337,33 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 ++stats_.turnProbes;
                 pv_ = &turnView;
                 double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
-                Motion* m = slideProbe(node.motion, sgn * node.incoming.normalized(), kTagAxisProbe, p_.probeSlides,
+                Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
                                        p_.axisProbeBackoff * scaleOf / turnRadius(), 0.0, &angle);
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;
                 if (angle < p_.turnProbeMin) continue;
-                queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd()});
+                queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
+                // A turn that went on freely may have passed the orientation that lets the part out (a key at
+                // 90 deg): stops every turn_probe_stop radians on the way, each probed along the turn's axis.
+                if (!(p_.turnProbeStop > 0.0) || node.depth + 1 >= depthLimit) continue;
+                const Eigen::VectorXd from = turnView.get(node.motion->state);
+                std::size_t next = q + 1;  // stops cost two probes each: probed next, before the wider search
+                for (double a = p_.turnProbeStop; a < angle - 1e-9; a += p_.turnProbeStop) {
+                    if (spent()) goto done;
+                    pv_ = &turnView;
+                    si_->copyState(target, node.motion->state);
+                    turnView.set(target, from + a * sgn * about.normalized());
+                    pv_ = &probeView_;
+                    ++motionChecks_;
+                    ++stats_.growthChecks;
+                    if (!si_->checkMotion(node.motion->state, target)) break;
+                    Motion* stop = addMotion(target, node.motion, kTagAxisProbe);
+                    checkGoal(stop);
+                    if (goalMotion_ != nullptr) goto done;
+                    queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(next++),
+                                 Node{stop, -1, node.depth + 1, Eigen::VectorXd(), about.normalized()});
+                }
             }
         }
     }

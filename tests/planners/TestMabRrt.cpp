@@ -398,7 +398,7 @@ TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
     EXPECT_FALSE(paper.connectSlides || paper.rotation || paper.rotationArm || paper.turnProbes);
     EXPECT_EQ(paper.connectEndProbes, 0u);
     EXPECT_TRUE(best.probeSlides > 0 && best.rotation && best.turnProbes);
-    EXPECT_EQ(best.probeFrame, MabRrtParams::kFrameRandom);
+    EXPECT_EQ(best.probeFrame, MabRrtParams::kFrameGiven);  // the registry's face-normal axes, else random
     // Everything else is the same value in both (one copy of the defaults).
     EXPECT_EQ(paper.search.batchSize, best.search.batchSize);
     EXPECT_EQ(paper.search.growth, best.search.growth);

@@ -1,6 +1,8 @@
 // End-to-end tests of the `unbolt` binary: exit codes, messages and outputs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -95,6 +97,29 @@ TEST(Cli, PlanUsesSe3ForARotationScenarioAndOnRequest) {
     EXPECT_EQ(readJson(a / "result.json").at("state_space"), "SE3");
     EXPECT_EQ(readJson(b / "result.json").at("state_space"), "R3");
     EXPECT_EQ(readJson(c / "result.json").at("state_space"), "SE3");
+}
+
+TEST(Cli, MabRrtTurnsTheKeyAndTheBracketOut) {
+    // mabrrt's probes along the scene's face-normal axes, turn probes from the start and their stops: both
+    // scenes are solved within a check budget (reproducible on any machine), the path turns the part more
+    // than 5 degrees, and it passed the final checks on the pieces and the triangles.
+    for (const char* name : {"key-lock", "l-bracket"}) {
+        SCOPED_TRACE(name);
+        const fs::path out = tmp(std::string("plan-turn-") + name);
+        const auto run = runUnbolt(std::string("plan --scenario ") + name +
+                                   " --planner mabrrt --seed 1 --time-limit 600 --max-checks 100000 --out " + out.string());
+        ASSERT_EQ(run.code, 0) << run.output;
+        const auto j = readJson(out / "result.json");
+        EXPECT_TRUE(j.at("solved").get<bool>()) << j.at("status");
+        EXPECT_TRUE(j.at("triangle_check").at("valid").get<bool>());
+        double maxTurn = 0.0;
+        for (const auto& s : j.at("path")) {
+            ASSERT_EQ(s.size(), 7u);
+            const double w = std::min(1.0, std::abs(s[6].get<double>()));
+            maxTurn = std::max(maxTurn, 2.0 * std::acos(w));
+        }
+        EXPECT_GT(maxTurn, 5.0 * M_PI / 180.0);
+    }
 }
 
 TEST(Cli, BadArgumentsExitTwoNamingTheArgument) {

@@ -51,9 +51,11 @@ TEST_P(SameSeed, RepeatedRunsGrowTheSameTreeAndPath) {
     }
     expectSameRun(first, second, planner);
     // A different seed is a different run, or equal fingerprints would prove nothing. Exempt: runs that
-    // involve no randomness (breadth-first search; MateVec-TRRT's straight probe, a tree of 2 vertices).
+    // involve no randomness (breadth-first search; MateVec-TRRT's straight probe, a tree of 2 vertices;
+    // mabrrt solved by its probes along the scene's face-normal axes before any iteration).
     const json third = planOnce(planner, 8, dir / "c");
-    if (planner != "bfs" && first.at("tree").at("vertices").get<int>() > 2) {
+    const bool probesOnly = planner == "mabrrt" && first.at("iterations").get<long>() == 0;
+    if (planner != "bfs" && !probesOnly && first.at("tree").at("vertices").get<int>() > 2) {
         EXPECT_NE(first.at("tree").at("fingerprint"), third.at("tree").at("fingerprint")) << planner;
     }
     fs::remove_all(dir);
