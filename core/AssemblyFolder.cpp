@@ -8,12 +8,15 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
 #include "core/AtomicFile.h"
 #include "core/CollisionChecker.h"
 #include "core/Errors.h"
+#include "core/Fnv1a.h"
+#include "core/LoadProgress.h"
 #include "core/MeshIO.h"
 #include "core/ToleranceRule.h"
 #include "core/TriangleChecker.h"
@@ -132,30 +135,71 @@ Part loadPartMesh(const fs::path& file) {
     return part;
 }
 
-/// Convex pieces of every object of the part, checked with `tolerance`.
-void buildPieces(Part& part, const LoadOptions& options, const fs::path& cacheDir, double tolerance) {
+/// Convex pieces of every object of the part, checked with `tolerance`; the time spent goes to `stages`.
+void buildPieces(Part& part, const LoadOptions& options, const fs::path& cacheDir, double tolerance,
+                 std::vector<LoadStage>& stages) {
     DecompositionSettings settings = options.decomposition;
     settings.cacheDir = cacheDir;
     settings.tolerance = tolerance;
+    double hacd = 0.0, check = 0.0;
     for (const Mesh& object : part.objects) {
         PieceSet set = convexPieces(object, settings);
+        hacd += set.hacdSeconds;
+        check += set.checkSeconds;
         part.decomposed = part.decomposed || set.decomposed;
         part.pieces.insert(part.pieces.end(), set.pieces.begin(), set.pieces.end());
         part.report.exactPieces += set.exactPieces;
         part.report.hacdPieces += set.hacdPieces;
         part.report.surfacePieces += set.surfacePieces;
         part.report.rejectedDecompositions += set.rejected;
+        part.report.skippedDecompositions += set.skippedHacd;
         for (auto& note : set.notes) part.report.notes.push_back(std::move(note));
         if (set.openComponents > 0)
             part.report.notes.push_back(std::to_string(set.openComponents) +
                                         " open component(s) kept as surface pieces (an open shell: its surface "
                                         "is what another part must not cross)");
     }
+    if (hacd > 0) stages.push_back({"hacd " + part.name, hacd, part.mesh.triangles.size()});
+    if (check > 0) stages.push_back({"verify " + part.name, check, part.mesh.triangles.size()});
     if (part.report.repair.openComponents > 0)
         spdlog::warn("{}: {} open component(s) after repair ({} open edges): represented by their surface",
                      part.source, part.report.repair.openComponents, part.report.repair.openEdges);
     for (const auto& note : part.report.notes)
         if (note.find("failed the check") != std::string::npos) spdlog::warn("{}: {}", part.source, note);
+}
+
+/// The derived tolerance, from `cacheDir` when an earlier load of the same meshes computed it.
+DerivedTolerance cachedDerivedTolerance(const Scene& scene, const fs::path& cacheDir) {
+    Fnv1a h;
+    const std::string rule = "tolerance-rule-2";  // bump when deriveTolerance changes
+    h.mix(rule.data(), rule.size());
+    for (const auto& part : scene.parts) {
+        const std::uint64_t m = part.mesh.hash();
+        h.mix(&m, sizeof m);
+    }
+    std::ostringstream name;
+    name << "tolerance-" << std::hex << std::setw(16) << std::setfill('0') << h.value << ".txt";
+    const fs::path file = cacheDir / name.str();
+    if (!cacheDir.empty()) {
+        std::ifstream in(file);
+        DerivedTolerance cached;
+        std::string key;
+        if (in && std::getline(in, key) && key == rule && in >> cached.tolerance >> cached.clearance &&
+            std::getline(in >> std::ws, cached.rule) && cached.tolerance > 0)
+            return cached;
+    }
+    const DerivedTolerance derived = deriveTolerance(scene);
+    if (!cacheDir.empty()) {
+        std::ostringstream out;
+        out << std::setprecision(17) << rule << "\n" << derived.tolerance << " " << derived.clearance << "\n"
+            << derived.rule << "\n";
+        try {
+            writeFileAtomic(file, out.str());
+        } catch (const InputError&) {
+            // A read-only cache folder only costs time on the next load.
+        }
+    }
+    return derived;
 }
 
 fs::path usableCacheDir(const fs::path& folder, bool wanted) {
@@ -233,27 +277,41 @@ std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& o
     const fs::path cacheDir = usableCacheDir(folder, options.cacheNextToMesh);
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-    auto t0 = Clock::now();
+    LoadProgress progress(options.showProgress);
+    std::vector<LoadStage>& stages = scene->loadStages;
+    auto timed = [&](const std::string& name, std::size_t triangles, auto&& work) {
+        progress.stage(name, triangles);
+        const auto t0 = Clock::now();
+        work();
+        stages.push_back({name, since(t0), triangles});
+        spdlog::debug("{} ({} triangles) in {:.3f} s", name, triangles, stages.back().seconds);
+    };
     for (const auto& path : order) {
-        spdlog::debug("loading {}", path.string());
-        scene->parts.push_back(loadPartMesh(path));
+        timed("read and repair " + path.filename().string(), 0, [&] { scene->parts.push_back(loadPartMesh(path)); });
+        stages.back().triangles = scene->parts.back().mesh.triangles.size();
     }
-    spdlog::debug("read and repaired the meshes in {:.3f} s", since(t0));
-    t0 = Clock::now();
+    std::size_t allTriangles = 0;
+    for (const auto& part : scene->parts) allTriangles += part.mesh.triangles.size();
     // The tolerance the plan will use: the user's, else scenario.json's, else derived from the triangles.
     if (!scene->penetrationTolerance) {
-        const DerivedTolerance derived = deriveTolerance(*scene);
-        scene->derivedTolerance = derived.tolerance;
-        scene->toleranceRule = derived.rule;
+        timed("tolerance", allTriangles, [&] {
+            const DerivedTolerance derived = cachedDerivedTolerance(*scene, cacheDir);
+            scene->derivedTolerance = derived.tolerance;
+            scene->toleranceRule = derived.rule;
+        });
     }
     const double tol = options.penetrationTolerance.value_or(
         scene->penetrationTolerance.value_or(scene->derivedTolerance.value_or(1e-3 * scene->scale())));
-    spdlog::debug("tolerance {} in {:.3f} s", tol, since(t0));
-    t0 = Clock::now();
-    for (auto& part : scene->parts) buildPieces(part, options, cacheDir, tol);
-    spdlog::debug("convex pieces in {:.3f} s", since(t0));
+    spdlog::debug("tolerance {}", tol);
+    for (auto& part : scene->parts) {
+        std::vector<LoadStage> inner;
+        timed("pieces " + part.name, part.mesh.triangles.size(),
+              [&] { buildPieces(part, options, cacheDir, tol, inner); });
+        for (const auto& st : inner) spdlog::debug("  {} in {:.3f} s", st.name, st.seconds);
+        stages.insert(stages.end(), inner.begin(), inner.end());
+    }
     scene->validate();
-    checkDecomposition(*scene, tol);
+    timed("decomposition safety check", allTriangles, [&] { checkDecomposition(*scene, tol); });
     return scene;
 }
 

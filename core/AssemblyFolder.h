@@ -17,11 +17,15 @@ struct LoadOptions {
     /// The penetration tolerance the plan will use, when the user gives one (--penetration-tolerance): the
     /// decompositions are checked with it. Unset: scenario.json's, else the derived rule (ToleranceRule.h).
     std::optional<double> penetrationTolerance;
+    /// A progress line on stderr (stage and triangle count) once the load takes longer than 2 s.
+    bool showProgress = false;
 };
 
 /// Loads an assembly folder. Throws InputError (naming the file and what to do) for a missing folder,
 /// a missing or ambiguous part, an unreadable, empty, non-finite or open mesh, a bad scenario.json, or a
-/// decomposition that makes the start collide although the triangle meshes do not.
+/// decomposition that makes the start collide although the triangle meshes do not. Every stage is timed
+/// (Scene::loadStages, and a debug log line each); the derived tolerance and the pieces are cached in
+/// <folder>/.unbolt-cache, keyed by the meshes' hashes and the settings.
 std::shared_ptr<Scene> loadAssembly(const std::filesystem::path& folder, const LoadOptions& options = {});
 
 /// Writes a scene in the folder layout: one OBJ per part (each convex piece its own object, so loading

@@ -5,9 +5,11 @@ add_library(unbolt_core
     CollisionChecker.cpp
     ConvexPiece.cpp
     Decomposition.cpp
+    LoadProgress.cpp
     DisassembledGoal.cpp
     Mesh.cpp
     MeshIO.cpp
+    MeshShapes.cpp
     MeshQueries.cpp
     MeshRepair.cpp
     MotionValidator.cpp

@@ -1,6 +1,7 @@
 #include "core/CollisionChecker.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
 
 #include <limits>
 
@@ -21,31 +22,49 @@ struct CollisionChecker::Impl {
 
     ~Impl() { fixedTree.clear(); }
 
-    /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow`.
+    /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow`, except
+    /// pairs GJK proves further apart than `grow` on the way down (see below): such a pair is separated, so
+    /// it could only have reported "no penetration" and a distance above `grow`, which no query keeps.
     /// `visit(movingShape, fixedShape)` returns false to stop early. Returns false if stopped.
     template <typename Visit>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
-        thread_local btNodeStack stack;
-        struct Collector : btDbvt::ICollide {
-            std::vector<int>* hits;
-            void Process(const btDbvtNode* leaf) override {
-                hits->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
-            }
-        };
-        thread_local std::vector<int> hits;
-        Collector collector;
-        collector.hits = &hits;
+        thread_local std::vector<const btDbvtNode*> stack;
         const btVector3 margin(grow, grow, grow);
         for (const auto& shape : moving) {
             btVector3 lo, hi;
             shape->getAabb(tf, lo, hi);
-            hits.clear();
-            fixedTree.collideTVNoStackAlloc(fixedTree.m_root, btDbvtVolume::FromMM(lo - margin, hi + margin), stack,
-                                            collector);
-            for (int index : hits)
-                if (!visit(*shape, *fixed[index])) return false;
+            const btDbvtVolume query = btDbvtVolume::FromMM(lo - margin, hi + margin);
+            stack.clear();
+            if (fixedTree.m_root) stack.push_back(fixedTree.m_root);
+            while (!stack.empty()) {
+                const btDbvtNode* node = stack.back();
+                stack.pop_back();
+                if (!Intersect(node->volume, query)) continue;
+                if (node->isleaf()) {
+                    if (!visit(*shape, *fixed[static_cast<std::size_t>(reinterpret_cast<std::intptr_t>(node->data))]))
+                        return false;
+                    continue;
+                }
+                // A convex piece inside a curved wall overlaps the boxes of thousands of the wall's triangles
+                // (a rod in a finely tessellated bore). A box of the tree whose GJK distance to the piece
+                // exceeds `grow` holds no pair that matters: this keeps the query time near constant as the
+                // triangle count grows, where the box test alone grows with it.
+                if (separatedFrom(*shape, tf, node->volume, grow)) continue;
+                stack.push_back(node->childs[0]);
+                stack.push_back(node->childs[1]);
+            }
         }
         return true;
+    }
+
+    /// True when GJK finds the piece at `tf` further than `grow` from the box.
+    static bool separatedFrom(const btConvexShape& piece, const btTransform& tf, const btDbvtVolume& box, double grow) {
+        btBoxShape shape(box.Extents());
+        shape.setMargin(0.0);
+        btTransform at = btTransform::getIdentity();
+        at.setOrigin(box.Center());
+        btGjkEpaSolver2::sResults result;
+        return detail::pairDistance(piece, tf, shape, at, result) && result.distance > grow;
     }
 };
 

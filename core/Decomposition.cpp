@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <random>
@@ -19,9 +20,10 @@ namespace unbolt {
 
 std::string DecompositionSettings::key() const {
     std::ostringstream out;
-    out << std::setprecision(17) << "hacd4;c=" << concavity << ";h=" << hullTolerance << ";k=" << minClusters
+    out << std::setprecision(17) << "hacd5;c=" << concavity << ";h=" << hullTolerance << ";k=" << minClusters
         << ";v=" << maxVerticesPerPiece << ";t=" << tolerance << ";d=" << coverageDensity << ";n=" << minCoverageSamples
-        << "-" << maxCoverageSamples;
+        << "-" << maxCoverageSamples << ";skip=" << hacdMaxTriangles << "," << hacdMaxSliverFraction << ","
+        << sliverAspect;
     return out.str();
 }
 
@@ -141,12 +143,20 @@ std::filesystem::path cacheFile(const Mesh& component, const DecompositionSettin
     return settings.cacheDir / name.str();
 }
 
-bool readCache(const std::filesystem::path& file, const std::string& key, std::vector<ConvexPiece>& out) {
+/// The marker a cache file holds instead of pieces when the component is represented by its surface.
+constexpr const char* kSurfaceMarker = "surface";
+
+/// Reads a cache entry: the pieces, or `surface` set when the entry is the surface marker.
+bool readCache(const std::filesystem::path& file, const std::string& key, std::vector<ConvexPiece>& out,
+               bool& surface) {
     std::ifstream in(file);
-    std::string header;
-    if (!in || !std::getline(in, header) || header != key) return false;
+    std::string header, kind;
+    if (!in || !std::getline(in, header) || header != key || !std::getline(in, kind)) return false;
+    surface = kind == kSurfaceMarker;
+    if (surface) return true;
     std::size_t count = 0;
-    if (!(in >> count)) return false;
+    std::istringstream first(kind);
+    if (!(first >> count)) return false;
     std::vector<ConvexPiece> pieces(count);
     for (auto& piece : pieces) {
         std::size_t np = 0, nt = 0;
@@ -164,10 +174,16 @@ bool readCache(const std::filesystem::path& file, const std::string& key, std::v
     return true;
 }
 
-void writeCache(const std::filesystem::path& file, const std::string& key, const std::vector<ConvexPiece>& pieces) {
+void writeCache(const std::filesystem::path& file, const std::string& key, const std::vector<ConvexPiece>& pieces,
+                bool surface) {
     std::ostringstream out;
-    out << std::setprecision(17) << key << "\n" << pieces.size() << "\n";
+    out << std::setprecision(17) << key << "\n";
+    if (surface)
+        out << kSurfaceMarker << "\n";
+    else
+        out << pieces.size() << "\n";
     for (const auto& piece : pieces) {
+        if (surface) break;
         out << piece.points.size() << " " << piece.triangles.size() << "\n";
         for (const auto& p : piece.points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
         for (const auto& t : piece.triangles) out << t[0] << " " << t[1] << " " << t[2] << "\n";
@@ -218,6 +234,15 @@ PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pi
         std::clamp(wanted, static_cast<double>(settings.minCoverageSamples), static_cast<double>(settings.maxCoverageSamples)));
     // Box samples from a seed fixed by the mesh: inside the solid they must be covered; inside a piece but
     // outside the solid they must be within the tolerance of its surface.
+    // Each piece's box, grown by the tolerance: a sample outside it is in no piece (contains' slack).
+    std::vector<Aabb> boxes;
+    boxes.reserve(pieces.size());
+    for (const auto& piece : pieces) {
+        Aabb b = piece.bounds();
+        b.min.array() -= tolerance;
+        b.max.array() += tolerance;
+        boxes.push_back(b);
+    }
     std::mt19937_64 rng(component.hash());
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::size_t drawn = 0, inUnion = 0;
@@ -227,11 +252,9 @@ PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pi
         const Eigen::Vector3d p = box.min + Eigen::Vector3d(u01(rng), u01(rng), u01(rng)).cwiseProduct(size);
         const bool inSolid = queries.inside(p);
         bool inPiece = false;
-        for (const auto& piece : pieces)
-            if (piece.contains(p, tolerance)) {
-                inPiece = true;
-                break;
-            }
+        for (std::size_t i = 0; i < pieces.size() && !inPiece; ++i)
+            inPiece = (p.array() >= boxes[i].min.array()).all() && (p.array() <= boxes[i].max.array()).all() &&
+                      pieces[i].contains(p, tolerance);
         inUnion += inPiece;
         if (inSolid) {
             ++check.samples;
@@ -244,7 +267,37 @@ PieceCheck checkPieces(const Mesh& component, const std::vector<ConvexPiece>& pi
     return check;
 }
 
+double sliverFraction(const Mesh& mesh, double aspect) {
+    if (mesh.triangles.empty()) return 0.0;
+    std::size_t slivers = 0;
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+        const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+        const double area2 = (b - a).cross(c - a).norm();  // twice the area = longest edge x its altitude
+        // longest / altitude = longest^2 / (2 area)
+        if (longest2 > aspect * area2) ++slivers;
+    }
+    return static_cast<double>(slivers) / static_cast<double>(mesh.triangles.size());
+}
+
+std::string hacdSkipReason(const Mesh& component, const DecompositionSettings& settings) {
+    std::ostringstream why;
+    why.precision(3);
+    const std::size_t n = component.triangles.size();
+    if (n > static_cast<std::size_t>(settings.hacdMaxTriangles)) {
+        why << n << " triangles, more than HACD's limit " << settings.hacdMaxTriangles;
+        return why.str();
+    }
+    const double slivers = sliverFraction(component, settings.sliverAspect);
+    if (slivers > settings.hacdMaxSliverFraction)
+        why << 100.0 * slivers << " % slivers (longest edge over altitude > " << settings.sliverAspect
+            << "), more than HACD's limit " << 100.0 * settings.hacdMaxSliverFraction << " %";
+    return why.str();
+}
+
 PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     PieceSet result;
     for (const Mesh& component : connectedComponents(object)) {
         const double extent = component.bounds().largestExtent();
@@ -262,32 +315,48 @@ PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings)
             continue;
         }
         std::vector<ConvexPiece> pieces;
+        bool surface = false;
         const bool cached = !settings.cacheDir.empty() &&
-                            readCache(cacheFile(component, settings), settings.key(), pieces);
+                            readCache(cacheFile(component, settings), settings.key(), pieces, surface);
+        const std::string skip = hacdSkipReason(component, settings);
         if (cached) {
             result.fromCache = true;
+            if (surface && !skip.empty()) {
+                ++result.skippedHacd;
+                result.notes.push_back("a non-convex component of " + std::to_string(component.triangles.size()) +
+                                       " triangles: HACD skipped (" + skip + "); using its triangles as surface pieces");
+            }
+        } else if (!skip.empty()) {
+            surface = true;
+            ++result.skippedHacd;
+            result.notes.push_back("a non-convex component of " + std::to_string(component.triangles.size()) +
+                                   " triangles: HACD skipped (" + skip + "); using its triangles as surface pieces");
         } else {
             const double tolerance = settings.tolerance > 0 ? settings.tolerance : settings.hullTolerance * extent;
+            auto t0 = Clock::now();
             pieces = hacdDecompose(component, settings);
+            result.hacdSeconds += since(t0);
+            t0 = Clock::now();
             const PieceCheck check = checkPieces(component, pieces, tolerance, settings);
+            result.checkSeconds += since(t0);
             if (pieces.empty() || !check.passed()) {
                 std::ostringstream note;
                 note << "a non-convex component of " << component.triangles.size() << " triangles: its HACD "
                      << "decomposition (" << pieces.size() << " pieces) failed the check (" << check.describe()
                      << "); using its " << component.triangles.size() << " triangles as surface pieces";
                 result.notes.push_back(note.str());
-                pieces = surfacePieces(component);
-            }
-            if (!settings.cacheDir.empty()) {
-                std::error_code ec;
-                std::filesystem::create_directories(settings.cacheDir, ec);
-                writeCache(cacheFile(component, settings), settings.key(), pieces);
+                surface = true;
             }
         }
-        const bool surface = !pieces.empty() && pieces.front().flat() && pieces.size() == component.triangles.size();
+        if (!cached && !settings.cacheDir.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(settings.cacheDir, ec);
+            writeCache(cacheFile(component, settings), settings.key(), pieces, surface);
+        }
         if (surface) {
+            pieces = surfacePieces(component);
             result.surfacePieces += pieces.size();
-            ++result.rejected;
+            if (skip.empty()) ++result.rejected;
         } else {
             result.hacdPieces += pieces.size();
             result.decomposed = true;

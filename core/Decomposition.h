@@ -29,6 +29,14 @@ struct DecompositionSettings {
     double coverageDensity = 1.0;
     int minCoverageSamples = 1000;
     int maxCoverageSamples = 20000;
+    /// When HACD cannot pay, a non-convex component goes straight to its exact surface pieces (one flat piece
+    /// per triangle, no check needed): HACD's cost grows about quadratically with the triangles (17.7 s at
+    /// 10k), and on CAD slivers its hulls fail the check anyway. The rule: HACD runs only on a component of at
+    /// most hacdMaxTriangles triangles of which at most hacdMaxSliverFraction are slivers (longest edge over
+    /// the altitude on it above sliverAspect).
+    int hacdMaxTriangles = 2000;
+    double hacdMaxSliverFraction = 0.25;
+    double sliverAspect = 10.0;
     /// Cache folder for decompositions (keyed by mesh hash and settings). Empty: no cache.
     std::filesystem::path cacheDir;
 
@@ -60,13 +68,25 @@ struct PieceSet {
     bool decomposed = false;  ///< at least one component's verified HACD pieces are used
     bool fromCache = false;
     std::size_t exactPieces = 0, hacdPieces = 0, surfacePieces = 0, rejected = 0, openComponents = 0;
-    std::vector<std::string> notes;  ///< why a decomposition was rejected
+    std::size_t skippedHacd = 0;     ///< non-convex components sent straight to surface pieces (the HACD rule)
+    std::vector<std::string> notes;  ///< why a decomposition was rejected or skipped
+    double hacdSeconds = 0.0;        ///< HACD and refinement
+    double checkSeconds = 0.0;       ///< checkPieces
 };
+
+/// Fraction of the triangles of `mesh` that are slivers: longest edge / altitude onto it > `aspect`.
+double sliverFraction(const Mesh& mesh, double aspect);
+
+/// Why HACD is not run on the closed non-convex `component` (empty: it is run), by the rule of
+/// DecompositionSettings::hacdMaxTriangles / hacdMaxSliverFraction.
+std::string hacdSkipReason(const Mesh& component, const DecompositionSettings& settings);
 
 /// Splits `object` (repaired, see repairMesh) into connected components. A convex closed one is one piece;
 /// an open one becomes surface pieces (one flat piece per triangle); a non-convex closed one is decomposed
 /// with HACD and refined, then checked (checkPieces); a decomposition that fails is replaced by the
-/// component's surface pieces, never accepted quietly (PieceSet::notes says why). Results are cached.
+/// component's surface pieces, never accepted quietly (PieceSet::notes says why); a component HACD cannot pay
+/// for (hacdSkipReason) becomes its surface pieces directly. Results are cached (written atomically; a
+/// surface result is stored as a marker, its pieces rebuilt from the triangles).
 PieceSet convexPieces(const Mesh& object, const DecompositionSettings& settings);
 
 /// One flat piece per triangle of `mesh`.

@@ -109,9 +109,42 @@ std::vector<Mesh> connectedComponents(const Mesh& mesh) {
     return components;
 }
 
+namespace {
+/// The necessary local condition, in O(T): across every edge the neighbouring face's far vertex lies
+/// behind the face plane (within `tolerance`). Rejects a non-convex mesh (a bore, a gear tooth) at once.
+bool locallyConvex(const Mesh& mesh, double orientation, double tolerance) {
+    std::unordered_map<std::uint64_t, std::array<int, 2>> faces;  // edge -> up to two faces
+    faces.reserve(3 * mesh.triangles.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            auto [it, fresh] = faces.emplace(edgeKey(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]),
+                                             std::array<int, 2>{static_cast<int>(f), -1});
+            if (!fresh) it->second[1] = static_cast<int>(f);
+        }
+    for (const auto& [key, pair] : faces) {
+        if (pair[1] < 0) continue;
+        for (int side = 0; side < 2; ++side) {
+            const auto& t = mesh.triangles[pair[side]];
+            const auto& o = mesh.triangles[pair[1 - side]];
+            const Eigen::Vector3d& a = mesh.vertices[t[0]];
+            Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a) * orientation;
+            const double len = n.norm();
+            if (len < 1e-300) continue;
+            n /= len;
+            for (int v : o)
+                if (n.dot(mesh.vertices[v] - a) > tolerance) return false;
+        }
+    }
+    return true;
+}
+}  // namespace
+
 bool isConvex(const Mesh& mesh, double tolerance) {
     if (mesh.triangles.size() < 4) return false;
     const double orientation = mesh.signedVolume() >= 0 ? 1.0 : -1.0;
+    if (!locallyConvex(mesh, orientation, tolerance)) return false;
+    // Locally convex within the tolerance can still be globally concave by more (slight bends add up):
+    // the full test, every vertex behind every face plane.
     for (const auto& t : mesh.triangles) {
         const Eigen::Vector3d& a = mesh.vertices[t[0]];
         Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a) * orientation;

@@ -18,6 +18,7 @@ struct PartReport {
     std::size_t hacdPieces = 0;           ///< pieces of verified HACD decompositions
     std::size_t surfacePieces = 0;        ///< one flat piece per triangle (open shells, rejected decompositions)
     std::size_t rejectedDecompositions = 0;  ///< HACD results that failed the check and were replaced
+    std::size_t skippedDecompositions = 0;   ///< components HACD was not run on (DecompositionSettings' rule)
     std::vector<std::string> notes;       ///< one line per rejected decomposition or open component
 };
 
@@ -42,6 +43,13 @@ struct Pose {
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 };
 
+/// One timed stage of loading a scene (what `info` and --log-level debug show).
+struct LoadStage {
+    std::string name;  ///< e.g. "read 1.obj", "tolerance", "pieces 1.obj"
+    double seconds = 0.0;
+    std::size_t triangles = 0;  ///< triangles the stage worked on
+};
+
 /// A two-part (or more) extraction problem: parts[0] moves, the others are fixed.
 struct Scene {
     std::string name;
@@ -53,6 +61,7 @@ struct Scene {
     /// deriveTolerance in AssemblyFolder.h); used when penetrationTolerance is unset.
     std::optional<double> derivedTolerance;
     std::string toleranceRule;  ///< how derivedTolerance was found, one line (for `info`)
+    std::vector<LoadStage> loadStages;  ///< how long each loading stage took (assembly folders)
 
     const Part& moving() const { return parts.at(0); }
     /// Bounding box of every fixed part together.

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "core/MeshShapes.h"
 #include "core/Scene.h"
 
 namespace unbolt::test {
@@ -17,10 +18,8 @@ inline Pose at(double x, double y, double z) {
 using unbolt::boxMesh;  // closed box mesh, CCW outward (core/Mesh.h)
 /// A part made of one box piece.
 Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
-/// One watertight non-convex shell: a pipe along z with `segments` sides (inner radius is the apothem).
-Mesh pipeMesh(double innerRadius, double outerRadius, double length, int segments);
-/// Regular prism along z, circumscribed radius `radius`, from z0 to z1.
-Mesh prismMesh(double radius, double z0, double z1, int segments);
+using unbolt::pipeMesh;   // core/MeshShapes.h
+using unbolt::prismMesh;
 /// Scene of two parts.
 std::shared_ptr<Scene> twoPartScene(Part moving, Part fixed, const std::string& name = "test");
 /// A fresh empty folder under the system temp dir.

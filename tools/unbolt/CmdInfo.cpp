@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cstdio>
 
 #include "core/Problem.h"
@@ -16,9 +17,18 @@ int runInfo(const std::vector<std::string>& argv) {
             kSceneHelp);
         return 0;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     const LoadedScene loaded = loadScene(args);
+    const auto t1 = std::chrono::steady_clock::now();
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    const auto t2 = std::chrono::steady_clock::now();
     std::printf("%s", describe(problem).c_str());
+    // Where the load went: every stage of the assembly loader, then the collision structures of the problem.
+    auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    for (const auto& stage : loaded.scene->loadStages)
+        std::printf("load stage   %s: %.3f s (%zu triangles)\n", stage.name.c_str(), stage.seconds, stage.triangles);
+    std::printf("load stage   collision structures: %.3f s\n", seconds(t1, t2));
+    std::printf("load time    %.3f s\n", seconds(t0, t2));
     if (problem.startStatus == StartStatus::Penetrating)
         std::printf("start penetrates %.6g deep (tolerance %.6g): pass --penetration-tolerance or "
                     "--adaptive-tolerance to proceed knowingly\n",

@@ -52,6 +52,7 @@ LoadedScene loadScene(const Args& args) {
         options.decomposition.concavity = args.number("hacd-concavity", options.decomposition.concavity, 1e-9, 1.0);
         if (args.has("penetration-tolerance"))  // the decompositions are checked with the plan's tolerance
             options.penetrationTolerance = args.number("penetration-tolerance", 0.0, 1e-300, 1e300);
+        options.showProgress = true;  // stage and triangle count on stderr once a load passes 2 s
         out.scene = loadAssembly(*assembly, options);
         out.label = *assembly;
     }
