@@ -21,3 +21,6 @@ target_link_libraries(bench_simplify PRIVATE unbolt::baselines unbolt::assets un
 # core: the disassembled-goal test on every built-in scenario (start, halfway, end of the reference path)
 add_executable(bench_goal bench_goal.cpp)
 target_link_libraries(bench_goal PRIVATE unbolt::assets unbolt::core benchmark::benchmark)
+# core: load time, peak memory, pieces and query time of CAD-sized meshes (pipe, gear, open shell; 1k-300k triangles)
+add_executable(bench_load bench_load.cpp)
+target_link_libraries(bench_load PRIVATE unbolt::core)

@@ -1,8 +1,7 @@
 #include "core/CollisionChecker.h"
 
-#include <BulletCollision/BroadphaseCollision/btDbvt.h>
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "core/BulletShapes.h"
@@ -13,58 +12,154 @@ namespace unbolt {
 using detail::makeHullShape;
 using detail::toBt;
 
+namespace {
+
+/// A bounding-volume tree over the fixed pieces: each node bounds its pieces by an axis-aligned box and by a
+/// slab, the range [lo, hi] of n . x over their points along the area-weighted mean normal n of their faces.
+/// A curved wall's triangles lie in a thin slab (its sagitta) while their box is as thick as they are wide,
+/// so a convex piece inside a finely tessellated bore is told apart from the whole wall in a few nodes: the
+/// query time stays about constant as the tessellation gets finer. Median splits, O(P log P) to build.
+class PieceTree {
+public:
+    struct Node {
+        btVector3 min, max;
+        btVector3 normal{0, 0, 0};  ///< unit, or zero: no slab
+        double lo = 0, hi = 0;
+        int left = -1, right = -1;  ///< children, or -1 for a leaf
+        int piece = -1;             ///< a leaf's piece
+    };
+
+    void build(const std::vector<std::unique_ptr<btConvexHullShape>>& shapes) {
+        shapes_ = &shapes;
+        nodes_.clear();
+        std::vector<int> order(shapes.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+        centroids_.resize(shapes.size());
+        normals_.resize(shapes.size());
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            const btConvexHullShape& s = *shapes[i];
+            btVector3 c(0, 0, 0);
+            for (int k = 0; k < s.getNumPoints(); ++k) c += s.getUnscaledPoints()[k];
+            centroids_[i] = c / std::max(1, s.getNumPoints());
+            // Twice the area-weighted normal of a flat piece; a solid's faces sum to zero, so none.
+            normals_[i] = s.getNumPoints() == 3 ? (s.getUnscaledPoints()[1] - s.getUnscaledPoints()[0])
+                                                      .cross(s.getUnscaledPoints()[2] - s.getUnscaledPoints()[0])
+                                                : btVector3(0, 0, 0);
+        }
+        nodes_.reserve(2 * shapes.size());
+        if (!shapes.empty()) build(order, 0, static_cast<int>(order.size()));
+    }
+
+    bool empty() const { return nodes_.empty(); }
+    const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
+
+private:
+    int build(std::vector<int>& order, int begin, int end) {
+        const int index = static_cast<int>(nodes_.size());
+        nodes_.emplace_back();
+        btVector3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300), cmin = lo, cmax = hi, normal(0, 0, 0);
+        for (int i = begin; i < end; ++i) {
+            const btConvexHullShape& s = *(*shapes_)[static_cast<std::size_t>(order[i])];
+            for (int k = 0; k < s.getNumPoints(); ++k) {
+                lo.setMin(s.getUnscaledPoints()[k]);
+                hi.setMax(s.getUnscaledPoints()[k]);
+            }
+            cmin.setMin(centroids_[order[i]]);
+            cmax.setMax(centroids_[order[i]]);
+            normal += normals_[order[i]];
+        }
+        Node node;
+        node.min = lo;
+        node.max = hi;
+        if (normal.length2() > 0) {
+            node.normal = normal.normalized();
+            node.lo = 1e300;
+            node.hi = -1e300;
+            for (int i = begin; i < end; ++i) {
+                const btConvexHullShape& s = *(*shapes_)[static_cast<std::size_t>(order[i])];
+                for (int k = 0; k < s.getNumPoints(); ++k) {
+                    const double d = node.normal.dot(s.getUnscaledPoints()[k]);
+                    node.lo = std::min(node.lo, d);
+                    node.hi = std::max(node.hi, d);
+                }
+            }
+        }
+        if (end - begin == 1) {
+            node.piece = order[begin];
+            nodes_[index] = node;
+            return index;
+        }
+        const btVector3 spread = cmax - cmin;
+        const int axis = spread.maxAxis();
+        const int mid = begin + (end - begin) / 2;
+        std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                         [&](int a, int b) { return centroids_[a][axis] < centroids_[b][axis]; });
+        node.left = build(order, begin, mid);
+        node.right = build(order, mid, end);
+        nodes_[index] = node;
+        return index;
+    }
+
+    const std::vector<std::unique_ptr<btConvexHullShape>>* shapes_ = nullptr;
+    std::vector<btVector3> centroids_, normals_;
+    std::vector<Node> nodes_;
+};
+
+}  // namespace
+
 struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
-    btDbvt fixedTree;                                        // leaves carry the index into `fixed`
+    PieceTree fixedTree;
     Eigen::Vector3d center;
     btTransform identity = btTransform::getIdentity();
 
-    ~Impl() { fixedTree.clear(); }
-
-    /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow`, except
-    /// pairs GJK proves further apart than `grow` on the way down (see below): such a pair is separated, so
-    /// it could only have reported "no penetration" and a distance above `grow`, which no query keeps.
+    /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow` and whose
+    /// slabs do not prove them further apart than `grow` (such a pair is separated, so it could only report
+    /// "no penetration" and a distance above `grow`, which no query keeps).
     /// `visit(movingShape, fixedShape)` returns false to stop early. Returns false if stopped.
     template <typename Visit>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
-        thread_local std::vector<const btDbvtNode*> stack;
+        return forEachCandidate(tf, grow, visit, [](const PieceTree::Node&, double, double) { return false; });
+    }
+
+    /// The same, and a node is also skipped when `skip(node, down, up)` says so, given the moving piece's
+    /// extent [down, up] along the node's slab normal.
+    template <typename Visit, typename Skip>
+    bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip) const {
+        thread_local std::vector<int> stack;
+        if (fixedTree.empty()) return true;
         const btVector3 margin(grow, grow, grow);
+        const btMatrix3x3& basis = tf.getBasis();
         for (const auto& shape : moving) {
             btVector3 lo, hi;
             shape->getAabb(tf, lo, hi);
-            const btDbvtVolume query = btDbvtVolume::FromMM(lo - margin, hi + margin);
+            lo -= margin;
+            hi += margin;
             stack.clear();
-            if (fixedTree.m_root) stack.push_back(fixedTree.m_root);
+            stack.push_back(0);
             while (!stack.empty()) {
-                const btDbvtNode* node = stack.back();
+                const PieceTree::Node& node = fixedTree.node(stack.back());
                 stack.pop_back();
-                if (!Intersect(node->volume, query)) continue;
-                if (node->isleaf()) {
-                    if (!visit(*shape, *fixed[static_cast<std::size_t>(reinterpret_cast<std::intptr_t>(node->data))]))
-                        return false;
+                if (node.min.x() > hi.x() || node.max.x() < lo.x() || node.min.y() > hi.y() || node.max.y() < lo.y() ||
+                    node.min.z() > hi.z() || node.max.z() < lo.z())
+                    continue;
+                if (!node.normal.isZero()) {
+                    // The moving piece's extent along the slab normal (support points, in its own frame).
+                    const btVector3 local = node.normal * basis;  // = basis^T normal
+                    const double up = node.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
+                    const double down = node.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                    if (down > node.hi + grow || up < node.lo - grow || skip(node, down, up)) continue;
+                }
+                if (node.piece >= 0) {
+                    if (!visit(*shape, *fixed[static_cast<std::size_t>(node.piece)])) return false;
                     continue;
                 }
-                // A convex piece inside a curved wall overlaps the boxes of thousands of the wall's triangles
-                // (a rod in a finely tessellated bore). A box of the tree whose GJK distance to the piece
-                // exceeds `grow` holds no pair that matters: this keeps the query time near constant as the
-                // triangle count grows, where the box test alone grows with it.
-                if (separatedFrom(*shape, tf, node->volume, grow)) continue;
-                stack.push_back(node->childs[0]);
-                stack.push_back(node->childs[1]);
+                stack.push_back(node.left);
+                stack.push_back(node.right);
             }
         }
         return true;
-    }
-
-    /// True when GJK finds the piece at `tf` further than `grow` from the box.
-    static bool separatedFrom(const btConvexShape& piece, const btTransform& tf, const btDbvtVolume& box, double grow) {
-        btBoxShape shape(box.Extents());
-        shape.setMargin(0.0);
-        btTransform at = btTransform::getIdentity();
-        at.setOrigin(box.Center());
-        btGjkEpaSolver2::sResults result;
-        return detail::pairDistance(piece, tf, shape, at, result) && result.distance > grow;
     }
 };
 
@@ -80,15 +175,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
     impl_->center = scene_->rotationCenter();
     for (const auto& piece : scene_->moving().pieces) impl_->moving.push_back(makeHullShape(piece.points));
     for (std::size_t i = 1; i < scene_->parts.size(); ++i)
-        for (const auto& piece : scene_->parts[i].pieces) {
-            auto shape = makeHullShape(piece.points);
-            btVector3 lo, hi;
-            shape->getAabb(impl_->identity, lo, hi);
-            const auto index = static_cast<std::intptr_t>(impl_->fixed.size());
-            impl_->fixedTree.insert(btDbvtVolume::FromMM(lo, hi), reinterpret_cast<void*>(index));
-            impl_->fixed.push_back(std::move(shape));
-        }
-    impl_->fixedTree.optimizeTopDown();
+        for (const auto& piece : scene_->parts[i].pieces) impl_->fixed.push_back(makeHullShape(piece.points));
+    impl_->fixedTree.build(impl_->fixed);
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -147,6 +235,14 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
     const btTransform tf = detail::movingTransform(pose, impl_->center);
     const btVector3 u = toBt(dir);
     double travel = searchRadius;
+    // A node whose slab the piece lies in front of (or behind) cannot be reached sooner than that gap over the
+    // approach rate along the slab normal: every pair in it has at least that much free travel.
+    auto beyondReach = [&](const PieceTree::Node& node, double down, double up) {
+        const double rate = -node.normal.dot(u);
+        if (down > node.hi) return rate <= 0 || (down - node.hi) >= travel * rate;
+        if (up < node.lo) return rate >= 0 || (node.lo - up) >= -travel * rate;
+        return false;
+    };
     impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl_->identity, result)) {
@@ -162,7 +258,7 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
         }
         travel = std::min(travel, 0.0);
         return true;
-    });
+    }, beyondReach);
     return travel;
 }
 

@@ -7,8 +7,9 @@
 
 namespace unbolt {
 
-/// Thread-safe penetration queries. Fixed pieces live in an AABB tree (btDbvt); each query culls
-/// candidate piece pairs by AABB and runs GJK (and EPA on overlap) directly on each candidate pair.
+/// Thread-safe penetration queries. Fixed pieces live in a bounding-volume tree (boxes and slabs along the
+/// pieces' mean normal, CollisionChecker.cpp); each query culls candidate piece pairs with it and runs GJK
+/// (and EPA on overlap) directly on each candidate pair.
 class CollisionChecker {
 public:
     /// `penetrationTolerance` (> 0, scene units): pairs penetrating less than this count as touching.
@@ -31,7 +32,8 @@ public:
     /// How far the moving part can translate along the unit direction `dir` from `pose` before any
     /// pair could penetrate: min over pairs within `searchRadius` of gap / approach rate (the gap between
     /// convex sets is convex along a translation, so this bound is conservative). Pairs moving apart or
-    /// parallel do not limit it; nothing near gives `searchRadius`. A tolerated contact gives 0; a pair
+    /// parallel do not limit it; nothing near gives `searchRadius`. A group of flat pieces lying in a slab the
+    /// piece is in front of limits it by the slab gap / approach rate instead (also conservative). A tolerated contact gives 0; a pair
     /// deeper than the tolerance gives a negative value.
     double freeTravel(const Pose& pose, const Eigen::Vector3d& dir, double searchRadius) const;
 

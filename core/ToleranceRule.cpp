@@ -5,26 +5,54 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/CollisionChecker.h"
+#include "core/Decomposition.h"
 #include "core/TriangleChecker.h"
 
 namespace unbolt {
 
 namespace {
 
-/// How far the moving part translates from the start along unit `dir` before its triangles touch the fixed
-/// parts' triangles: steps of the current distance (no point moves further than the translation), so it
-/// never passes through a wall; up to `cap`.
-double travel(const TriangleChecker& triangles, const Eigen::Vector3d& dir, double cap, double eps) {
+/// The scene's exact geometry as convex pieces: each closed convex component of a part's mesh as one piece,
+/// every other triangle as a flat surface piece. For a translation from a pose where they do not cross, these
+/// touch exactly when the triangle meshes touch, and their free travel needs no decomposition.
+std::shared_ptr<Scene> exactPieceScene(const Scene& scene) {
+    auto exact = std::make_shared<Scene>(scene);
+    for (auto& part : exact->parts) {
+        part.pieces.clear();
+        const Mesh outward = orientOutward(part.mesh);
+        for (const Mesh& component : connectedComponents(outward)) {
+            const double extent = component.bounds().largestExtent();
+            if (isClosed(component) && isConvex(component, 1e-5 * extent)) {
+                part.pieces.push_back(ConvexPiece::fromMesh(component));
+                continue;
+            }
+            const auto surface = surfacePieces(component);
+            part.pieces.insert(part.pieces.end(), surface.begin(), surface.end());
+        }
+    }
+    return exact;
+}
+
+/// How far the moving part translates from the start along unit `dir` before it touches the fixed parts:
+/// conservative advancement on the exact pieces (each step the smallest gap / approach rate of the pairs
+/// within the search radius, which never passes through a wall), the radius growing while nothing is near;
+/// up to `cap`.
+double travel(const CollisionChecker& exact, const TriangleChecker& triangles, const Eigen::Vector3d& dir, double cap,
+              double eps) {
     double t = 0.0;
     const double firstNudge = 100.0 * eps, maxNudge = 1e6 * eps;  // 1e-7 L .. 1e-3 L
     double nudge = firstNudge;
-    for (int i = 0; i < 2000 && t < cap; ++i) {
+    double radius = 1e5 * eps;  // 1e-4 L: nearby pairs only, doubled while none limits the step
+    for (int i = 0; i < 4000 && t < cap; ++i) {
         Pose pose;
         pose.translation = t * dir;
-        const double free = triangles.distance(pose, 0.5);  // a lower bound: faster, never steps too far
+        const double reach = std::min(radius, cap - t);
+        const double free = exact.freeTravel(pose, dir, reach);
         if (free > eps) {
             t += free;
             nudge = firstNudge;
+            radius = free >= reach ? 2.0 * radius : std::max(1e5 * eps, 2.0 * free);
             continue;
         }
         // In contact: touching says nothing about which way is free. Step a little and see whether the
@@ -62,6 +90,7 @@ DerivedTolerance deriveTolerance(const Scene& scene) {
     const double eps = 1e-9 * L;
     auto shared = std::make_shared<Scene>(scene);
     const TriangleChecker triangles(shared, eps);
+    const CollisionChecker exact(exactPieceScene(scene), eps);
 
     std::vector<Eigen::Vector3d> dirs;
     for (int x = -1; x <= 1; ++x)
@@ -90,9 +119,9 @@ DerivedTolerance deriveTolerance(const Scene& scene) {
     bool wedged = false;
     for (const auto& d : dirs) {
         // Only the smallest span matters: a direction whose first travel already exceeds it is dropped.
-        const double there = travel(triangles, d, std::min(cap, smallest), eps);
+        const double there = travel(exact, triangles, d, std::min(cap, smallest), eps);
         if (there >= smallest) continue;
-        const double span = there + travel(triangles, -d, std::min(cap, smallest - there), eps);
+        const double span = there + travel(exact, triangles, -d, std::min(cap, smallest - there), eps);
         if (span <= 2 * eps) {
             wedged = true;
             continue;

@@ -21,7 +21,8 @@ constexpr double kToleranceMargin = 0.95;
 constexpr int kFibonacciDirections = 64;
 
 /// The default tolerance rule. From the assembled pose the moving part is translated along +d and -d until
-/// its triangles touch the fixed parts' triangles (FCL distances), for d in the 13 symmetry axes of a cube
+/// its triangles touch the fixed parts' triangles (conservative advancement on the exact pieces: closed convex
+/// components whole, every other triangle a flat piece; CollisionChecker::freeTravel), for d in the 13 symmetry axes of a cube
 /// (coordinate axes, face and body diagonals), the moving part's 3 principal axes and kFibonacciDirections
 /// more;
 /// the play along d is the sum of both travels (the same whether the part rests on a wall or is centred).
