@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include <ompl/base/ScopedState.h>
+
 namespace unbolt::test {
 
 
@@ -15,6 +17,13 @@ Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Ve
     p.mesh = boxMesh(lo, hi);
     p.pieces.push_back(ConvexPiece::fromMesh(p.mesh));
     return p;
+}
+
+bool motionValid(const ExtractionProblem& p, const Pose& a, const Pose& b) {
+    ompl::base::ScopedState<> s1(p.si), s2(p.si);
+    p.setState(s1.get(), a);
+    p.setState(s2.get(), b);
+    return p.si->checkMotion(s1.get(), s2.get());
 }
 
 std::shared_ptr<Scene> twoPartScene(Part moving, Part fixed, const std::string& name) {

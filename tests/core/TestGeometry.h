@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/MeshShapes.h"
+#include "core/Problem.h"
 #include "core/Scene.h"
 
 namespace unbolt::test {
@@ -20,6 +21,8 @@ using unbolt::boxMesh;  // closed box mesh, CCW outward (core/Mesh.h)
 Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 using unbolt::pipeMesh;   // core/MeshShapes.h
 using unbolt::prismMesh;
+/// Whether the problem's motion validator accepts the straight motion from a to b.
+bool motionValid(const ExtractionProblem& p, const Pose& a, const Pose& b);
 /// Scene of two parts.
 std::shared_ptr<Scene> twoPartScene(Part moving, Part fixed, const std::string& name = "test");
 /// A fresh empty folder under the system temp dir.

@@ -18,6 +18,7 @@
 
 using namespace unbolt;
 using unbolt::test::at;
+using unbolt::test::motionValid;
 namespace fs = std::filesystem;
 
 namespace {
@@ -41,13 +42,6 @@ fs::path writeRodInPipe(const std::string& name, double unit) {
     writeObj({scaled(test::prismMesh(4.0, 70.0, 130.0, 48), unit)}, dir / "0.obj");
     writeObj({scaled(test::pipeMesh(4.1, 8.0, 200.0, 48), unit)}, dir / "1.obj");
     return dir;
-}
-
-bool motionValid(const ExtractionProblem& p, const Pose& a, const Pose& b) {
-    ompl::base::ScopedState<> s1(p.si), s2(p.si);
-    p.setState(s1.get(), a);
-    p.setState(s2.get(), b);
-    return p.si->checkMotion(s1.get(), s2.get());
 }
 
 /// A closed channel along x around a 4 mm cube, `c` of play on every side, as boxes (unit: scale factor).
