@@ -7,6 +7,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "core/ConvexPiece.h"
 #include "core/Errors.h"
 #include "core/Fnv1a.h"
 
@@ -143,8 +144,19 @@ bool isConvex(const Mesh& mesh, double tolerance) {
     if (mesh.triangles.size() < 4) return false;
     const double orientation = mesh.signedVolume() >= 0 ? 1.0 : -1.0;
     if (!locallyConvex(mesh, orientation, tolerance)) return false;
-    // Locally convex within the tolerance can still be globally concave by more (slight bends add up):
-    // the full test, every vertex behind every face plane.
+    // Locally convex within the tolerance can still be globally concave by more (a fine bore bends by less
+    // than the tolerance at every edge). The solid lies in its hull; if the hull left it by at most the
+    // tolerance anywhere, the difference would fit in a skin of that thickness under the hull's surface:
+    // a larger volume difference proves a concavity, in O(V log V).
+    {
+        const ConvexPiece hull = ConvexPiece::fromPoints(mesh.vertices);
+        const Mesh h = hull.toMesh();
+        double area = 0.0;
+        for (const auto& t : h.triangles)
+            area += 0.5 * (h.vertices[t[1]] - h.vertices[t[0]]).cross(h.vertices[t[2]] - h.vertices[t[0]]).norm();
+        if (std::abs(h.signedVolume()) - std::abs(mesh.signedVolume()) > tolerance * area) return false;
+    }
+    // Then the full test, every vertex behind every face plane.
     for (const auto& t : mesh.triangles) {
         const Eigen::Vector3d& a = mesh.vertices[t[0]];
         Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a) * orientation;
