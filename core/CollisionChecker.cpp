@@ -184,7 +184,10 @@ CollisionChecker::~CollisionChecker() = default;
 bool CollisionChecker::isValid(const Pose& pose) const {
     queries_.fetch_add(1, std::memory_order_relaxed);
     const btTransform tf = detail::movingTransform(pose, impl_->center);
-    return impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f) {
+    // Boxes and slabs that overlap the piece by less than the tolerance (grow = -tolerance) are skipped: a
+    // translation shorter than the tolerance separates every pair in them, so none is deeper than it. Near
+    // a contact this keeps the tree walk from descending to every triangle of a finely tessellated wall.
+    return impl_->forEachCandidate(tf, -tolerance_, [&](const btConvexShape& m, const btConvexShape& f) {
         return pairDepth(m, tf, f, impl_->identity) <= tolerance_;
     });
 }

@@ -18,7 +18,8 @@ public:
     CollisionChecker(const CollisionChecker&) = delete;
     CollisionChecker& operator=(const CollisionChecker&) = delete;
 
-    /// True when no piece pair penetrates deeper than the tolerance.
+    /// True when no piece pair penetrates deeper than the tolerance. (Groups of pieces whose box or slab the
+    /// moving piece overlaps by less than the tolerance are not examined: a shorter translation separates them.)
     bool isValid(const Pose& pose) const;
     /// Deepest penetration over all piece pairs (0 when every pair is separated or touching).
     double penetrationDepth(const Pose& pose) const;
