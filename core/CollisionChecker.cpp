@@ -36,6 +36,7 @@ public:
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
         centroids_.resize(shapes.size());
         normals_.resize(shapes.size());
+        units_.resize(shapes.size());
         for (std::size_t i = 0; i < shapes.size(); ++i) {
             const btConvexHullShape& s = *shapes[i];
             btVector3 c(0, 0, 0);
@@ -45,6 +46,7 @@ public:
             normals_[i] = s.getNumPoints() == 3 ? (s.getUnscaledPoints()[1] - s.getUnscaledPoints()[0])
                                                       .cross(s.getUnscaledPoints()[2] - s.getUnscaledPoints()[0])
                                                 : btVector3(0, 0, 0);
+            units_[i] = normals_[i].length2() > 0 ? normals_[i].normalized() : btVector3(0, 0, 0);
         }
         nodes_.reserve(2 * shapes.size());
         if (!shapes.empty()) build(order, 0, static_cast<int>(order.size()));
@@ -89,11 +91,46 @@ private:
             nodes_[index] = node;
             return index;
         }
-        const btVector3 spread = cmax - cmin;
-        const int axis = spread.maxAxis();
+        // Split at the median along the coordinate axis, or the normal component, whose halves lie in the
+        // thinnest slabs (thickness along each half's mean normal, over the centroids; the widest centroid
+        // axis when no half has a normal): a wall's coplanar triangles (one facet column of a CAD cylinder,
+        // all its rings) stay together and are skipped as one flat slab.
         const int mid = begin + (end - begin) / 2;
+        auto slab = [&](int from, int to) {
+            btVector3 n(0, 0, 0);
+            double area = 0;
+            for (int i = from; i < to; ++i) {
+                n += normals_[order[i]];
+                area += normals_[order[i]].length();
+            }
+            if (n.length() <= 0.5 * area) return 1e300;  // facing every way: no useful slab
+            n.normalize();
+            double a = 1e300, b = -1e300;
+            for (int i = from; i < to; ++i) {
+                const double d = n.dot(centroids_[order[i]]);
+                a = std::min(a, d);
+                b = std::max(b, d);
+            }
+            return b - a;
+        };
+        const btVector3 spread = cmax - cmin;
+        int best = spread.maxAxis();
+        double thinnest = 1e300;
+        for (int k = 0; k < 6; ++k) {
+            const std::vector<btVector3>& key = k < 3 ? centroids_ : units_;
+            const int axis = k % 3;
+            std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                             [&](int a, int b) { return key[a][axis] < key[b][axis]; });
+            const double thick = std::max(slab(begin, mid), slab(mid, end));
+            if (thick < thinnest) {
+                thinnest = thick;
+                best = k;
+            }
+        }
+        const std::vector<btVector3>& key = best < 3 ? centroids_ : units_;
+        const int axis = best % 3;
         std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                         [&](int a, int b) { return centroids_[a][axis] < centroids_[b][axis]; });
+                         [&](int a, int b) { return key[a][axis] < key[b][axis]; });
         node.left = build(order, begin, mid);
         node.right = build(order, mid, end);
         nodes_[index] = node;
@@ -101,7 +138,7 @@ private:
     }
 
     const std::vector<std::unique_ptr<btConvexHullShape>>* shapes_ = nullptr;
-    std::vector<btVector3> centroids_, normals_;
+    std::vector<btVector3> centroids_, normals_, units_;
     std::vector<Node> nodes_;
 };
 
