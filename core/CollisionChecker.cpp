@@ -144,6 +144,31 @@ private:
 
 }  // namespace
 
+/// For a flat (triangle) fixed piece: true when the moving piece lies beyond one of the triangle's edges,
+/// in the triangle's plane, by more than `grow` (the separating axes GJK would find for a piece beside the
+/// triangle, at three support queries instead of a GJK run; with grow = -tolerance, a translation shorter
+/// than the tolerance separates them).
+bool outsideAnEdge(const btConvexShape& piece, const btTransform& tf, const btConvexHullShape& triangle, double grow) {
+    if (triangle.getNumPoints() != 3) return false;
+    const btVector3* p = triangle.getUnscaledPoints();
+    const btVector3 n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (n.length2() <= 0) return false;
+    for (int e = 0; e < 3; ++e) {
+        const btVector3& a = p[e];
+        const btVector3& b = p[(e + 1) % 3];
+        const btVector3& c = p[(e + 2) % 3];
+        btVector3 out = (b - a).cross(n);
+        if (out.dot(c - a) > 0) out = -out;
+        const double len = out.length();
+        if (len <= 0) continue;
+        out /= len;
+        const btVector3 local = out * tf.getBasis();
+        const double down = out.dot(tf(piece.localGetSupportingVertexWithoutMargin(-local)));
+        if (down > out.dot(a) + grow) return true;
+    }
+    return false;
+}
+
 struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
@@ -189,7 +214,9 @@ struct CollisionChecker::Impl {
                     if (down > node.hi + grow || up < node.lo - grow || skip(node, down, up)) continue;
                 }
                 if (node.piece >= 0) {
-                    if (!visit(*shape, *fixed[static_cast<std::size_t>(node.piece)])) return false;
+                    const btConvexHullShape& piece = *fixed[static_cast<std::size_t>(node.piece)];
+                    if (outsideAnEdge(*shape, tf, piece, grow)) continue;
+                    if (!visit(*shape, piece)) return false;
                     continue;
                 }
                 stack.push_back(node.left);
