@@ -154,7 +154,10 @@ bool isConvex(const Mesh& mesh, double tolerance) {
         double area = 0.0;
         for (const auto& t : h.triangles)
             area += 0.5 * (h.vertices[t[1]] - h.vertices[t[0]]).cross(h.vertices[t[2]] - h.vertices[t[0]]).norm();
-        if (std::abs(h.signedVolume()) - std::abs(mesh.signedVolume()) > tolerance * area) return false;
+        // (btConvexHullComputer moves its vertices by up to ~1e-5 of the extent: a thousandth of the volume
+        // is slack, so only a clear concavity is rejected here; the full test below decides the rest.)
+        const double hullVolume = std::abs(h.signedVolume());
+        if (hullVolume - std::abs(mesh.signedVolume()) > std::max(tolerance * area, 1e-3 * hullVolume)) return false;
     }
     // Then the full test, every vertex behind every face plane.
     for (const auto& t : mesh.triangles) {
