@@ -61,7 +61,9 @@ def test_a_seed_reproduces_the_run_within_one_process(planner):
     other = unbolt.plan(**run, seed=8)
     again = unbolt.plan(**run, seed=7)
     _same_run(first, again)
-    if planner != "bfs" and first["tree"]["vertices"] > 2:  # no randomness in BFS or a 2-vertex probe
+    # No randomness in BFS, a 2-vertex probe, or mabrrt solved by its probes along the face-normal axes.
+    probes_only = planner == "mabrrt" and first["iterations"] == 0
+    if planner != "bfs" and not probes_only and first["tree"]["vertices"] > 2:
         assert first["tree"]["fingerprint"] != other["tree"]["fingerprint"]
 
 
