@@ -229,8 +229,10 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
         }
         if (!slide) break;
         ++stats_.slides;
+        const auto at = [](const Eigen::VectorXd& v, Eigen::Index i) { return i < v.size() ? v[i] : 0.0; };  // 2-D too
         OMPL_DEBUG("%s:   slide %u: leg %g, at (%g %g %g), dir (%g %g %g) -> (%g %g %g)", getName().c_str(), s, t,
-                   hit[0], hit[1], hit[2], dir[0], dir[1], dir[2], next[0], next[1], next[2]);
+                   at(hit, 0), at(hit, 1), at(hit, 2), at(dir, 0), at(dir, 1), at(dir, 2), at(next, 0), at(next, 1),
+                   at(next, 2));
         dir = next;
     }
     si_->freeState(target);

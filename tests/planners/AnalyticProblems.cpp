@@ -252,10 +252,10 @@ AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth
     b.setHigh(20.0);
     space->setBounds(b);
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([=](const ob::State* s) {
+    si->setStateValidityChecker([=](const ob::State* s) {  // captures the space, not si (no ownership cycle)
         const auto* st = s->as<ob::SE3StateSpace::StateType>();
         const double x = st->getX(), y = st->getY(), z = st->getZ();
-        if (!si->satisfiesBounds(s)) return false;
+        if (!space->satisfiesBounds(s)) return false;
         if (z >= depth) return true;
         double rv[3];
         rotationVector(s, rv);
