@@ -106,9 +106,7 @@ double DisassembledGoal::displacementToGoal(const ompl::base::State* st, bool* s
 }
 
 double DisassembledGoal::sweep(const ompl::base::State* a, const ompl::base::State* b) const {
-    const Pose pa = poseOf_(a);
-    const Pose pb = poseOf_(b);
-    return (pb.translation - pa.translation).norm() + pa.rotation.angularDistance(pb.rotation) * scene_->movingRadius();
+    return pointTravel(poseOf_(a), poseOf_(b), scene_->movingRadius());
 }
 
 bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance) const {

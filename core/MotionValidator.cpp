@@ -18,9 +18,7 @@ SceneMotionValidator::SceneMotionValidator(const ob::SpaceInformationPtr& si,
 
 double SceneMotionValidator::displacementBound(const ob::State* s1, const ob::State* s2) const {
     const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
-    double bound = (b.translation - a.translation).norm();
-    if (rotation_) bound += a.rotation.angularDistance(b.rotation) * radius_;
-    return bound;
+    return pointTravel(a, b, rotation_ ? radius_ : 0.0);
 }
 
 double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) const {

@@ -21,7 +21,7 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
         const Pose& a = path[i];
         const Pose& b = path[i + 1];
-        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        const double bound = pointTravel(a, b, radius);
         const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
         for (int k = 1; k <= n; ++k) {
             const double t = static_cast<double>(k) / n;
@@ -64,7 +64,7 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
         const Pose& a = path[i];
         const Pose& b = path[i + 1];
-        const double bound = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+        const double bound = pointTravel(a, b, radius);
         double t = 0.0;
         while (t < 1.0) {
             const double advance = gap > 0 ? gap + problem.tolerance : step;

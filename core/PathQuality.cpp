@@ -184,7 +184,7 @@ std::string trajectoryCsv(const std::vector<Pose>& path, bool rotation, double r
     for (std::size_t i = 0; i < segments; ++i) {
         const Pose& a = path[i];
         const Pose& b = path[i + 1];
-        duration[i] = ((b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius) / speed;
+        duration[i] = pointTravel(a, b, radius) / speed;
         start[i + 1] = start[i] + duration[i];
         if (!(duration[i] > 0)) continue;
         v[i] = (b.translation - a.translation) / duration[i];

@@ -43,6 +43,12 @@ struct Pose {
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 };
 
+/// How far a point at most `radius` from the rotation centre moves along the interpolated motion a -> b
+/// (linear translation, slerp): |translation| + angle x radius (exact for a pure translation).
+inline double pointTravel(const Pose& a, const Pose& b, double radius) {
+    return (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
+}
+
 /// One timed stage of loading a scene (what `info` and --log-level debug show).
 struct LoadStage {
     std::string name;  ///< e.g. "read 1.obj", "tolerance", "pieces 1.obj"

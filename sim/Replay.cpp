@@ -55,10 +55,6 @@ Eigen::Vector3d rotationVector(const Eigen::Quaterniond& a, const Eigen::Quatern
     return aa.axis() * aa.angle();
 }
 
-double error(const Pose& a, const Pose& b, double radius) {
-    return (a.translation - b.translation).norm() + radius * a.rotation.angularDistance(b.rotation);
-}
-
 }  // namespace
 
 ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose>& path, const ReplayOptions& options,
@@ -119,7 +115,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
         }
         target = next;
         const Pose now = world.pose();
-        const double e = error(now, target, radius);
+        const double e = pointTravel(now, target, radius);  // tracking error: the farthest point's offset
         out.maxTrackingError = std::max(out.maxTrackingError, e);
         out.maxOrientationError = std::max(out.maxOrientationError, now.rotation.angularDistance(target.rotation));
         if (e > out.followTolerance && out.firstDeviationSegment < 0) out.firstDeviationSegment = segment;
@@ -134,7 +130,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
             out.trajectory.push_back(now);
     }
     out.finalPose = world.pose();
-    out.finalTrackingError = error(out.finalPose, poses.back(), radius);
+    out.finalTrackingError = pointTravel(out.finalPose, poses.back(), radius);
     out.finalOrientationError = out.finalPose.rotation.angularDistance(poses.back().rotation);
     for (std::size_t i = 1; i < poses.size(); ++i) out.referenceTurn += poses[i].rotation.angularDistance(poses[i - 1].rotation);
     out.simulatedTime = static_cast<double>(out.steps) * dt;
