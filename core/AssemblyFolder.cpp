@@ -243,6 +243,7 @@ std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& o
     if (!fs::is_directory(folder, ec))
         throw InputError(where, "is not a folder", "pass the folder holding 0.obj and 1.obj");
     auto scene = std::make_shared<Scene>();
+    scene->units = "units";  // mesh files carry no unit: only scenario.json's "units" names one
     scene->name = fs::absolute(folder).lexically_normal().filename().string();
     if (scene->name.empty()) scene->name = fs::absolute(folder).lexically_normal().parent_path().filename().string();
     std::string movingName;

@@ -126,6 +126,7 @@ TEST_P(FormatTest, LoadsTheSameAssemblyFromEveryFormat) {
     EXPECT_FALSE(scene->parts[0].decomposed);
     EXPECT_NEAR(scene->moving().bounds().min.z(), 1.01, 1e-6);
     EXPECT_NEAR(scene->scale(), 6.0, 1e-6);
+    EXPECT_EQ(scene->units, "units");  // no scenario.json: no unit is claimed (not "mm")
     // The cube rests 0.01 above the plate: hulls apart, no box nesting.
     EXPECT_EQ(makeProblem(scene).startStatus, StartStatus::AlreadySeparated);
 }
