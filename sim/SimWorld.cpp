@@ -1,5 +1,6 @@
 #include "sim/SimWorld.h"
 
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
@@ -27,6 +28,24 @@ namespace {
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+/// Bullet's contact-added hook for the surface meshes: a contact on a triangle near an edge it shares with a
+/// neighbour gets a normal within the range of the two faces (Bullet's internal-edge utility), so a part sliding
+/// across the seam of two coplanar triangles is not pushed back by the seam.
+bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int partId0, int index0,
+                         const btCollisionObjectWrapper* w1, int partId1, int index1) {
+    if (w1->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE)
+        btAdjustInternalEdgeContacts(cp, w1, w0, partId1, index1, BT_TRIANGLE_CONVEX_DOUBLE_SIDED);
+    else if (w0->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE) {
+        // The utility expects the mesh as body B: flip the point's frame around the call.
+        cp.m_normalWorldOnB = -cp.m_normalWorldOnB;
+        std::swap(cp.m_positionWorldOnA, cp.m_positionWorldOnB);
+        btAdjustInternalEdgeContacts(cp, w0, w1, partId0, index0, BT_TRIANGLE_CONVEX_DOUBLE_SIDED);
+        std::swap(cp.m_positionWorldOnA, cp.m_positionWorldOnB);
+        cp.m_normalWorldOnB = -cp.m_normalWorldOnB;
+    }
+    return true;
+}
 }  // namespace
 
 struct SimWorld::Impl {
@@ -39,6 +58,9 @@ struct SimWorld::Impl {
     std::unique_ptr<btDiscreteDynamicsWorld> world;
     std::vector<std::unique_ptr<btConvexHullShape>> hulls;
     std::vector<std::unique_ptr<btCompoundShape>> compounds;
+    std::vector<std::unique_ptr<btTriangleMesh>> triangles;              // the fixed parts' surface triangles
+    std::vector<std::unique_ptr<btBvhTriangleMeshShape>> meshes;        // ... as one static mesh per part
+    std::vector<std::unique_ptr<btTriangleInfoMap>> edgeInfo;           // ... with their shared edges
     std::vector<std::unique_ptr<btRigidBody>> fixedBodies;
     std::unique_ptr<btRigidBody> moving;
     btVector3 localInertia{1, 1, 1};
@@ -86,6 +108,7 @@ struct SimWorld::Impl {
         btScalar breaking_;
     };
     double breaking = 0.0;  // internal units; 0 = Bullet's default
+    double edgeDistance = 0.0;  // internal units: a contact this close to a surface triangle's edge is an edge contact
 
     btCompoundShape* makeCompound(const Part& part, const Eigen::Vector3d& origin, bool polyhedral) {
         auto compound = std::make_unique<Compound>(static_cast<int>(part.pieces.size()), static_cast<btScalar>(breaking));
@@ -93,7 +116,7 @@ struct SimWorld::Impl {
             auto hull = std::make_unique<btConvexHullShape>();
             for (const auto& p : piece.points) hull->addPoint(bt((p - origin) / L), false);
             hull->recalcLocalAabb();
-            if (polyhedral) hull->initializePolyhedralFeatures();
+            if (polyhedral && !piece.flat()) hull->initializePolyhedralFeatures();
             hull->setMargin(margin);
             compound->addChildShape(btTransform::getIdentity(), hull.get());
             hulls.push_back(std::move(hull));
@@ -101,12 +124,34 @@ struct SimWorld::Impl {
         compounds.push_back(std::move(compound));
         return compounds.back().get();
     }
+
+    /// The flat pieces (surface triangles) of a fixed part as one static triangle mesh with its shared edges
+    /// marked; nullptr when the part has none.
+    btBvhTriangleMeshShape* makeSurfaceMesh(const Part& part) {
+        auto mesh = std::make_unique<btTriangleMesh>(true, false);
+        for (const auto& piece : part.pieces)
+            if (piece.flat() && piece.points.size() == 3)
+                mesh->addTriangle(bt(piece.points[0] / L), bt(piece.points[1] / L), bt(piece.points[2] / L), false);
+        if (mesh->getNumTriangles() == 0) return nullptr;
+        auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+        shape->setMargin(margin);
+        auto info = std::make_unique<btTriangleInfoMap>();
+        // Bullet's thresholds assume metre-sized scenes; ours are in units of L: a contact "hits an edge" within
+        // SimOptions::edgeFraction tolerances of it, and vertices closer than 1e-9 L are one.
+        info->m_edgeDistanceThreshold = static_cast<btScalar>(edgeDistance);
+        info->m_equalVertexThreshold = static_cast<btScalar>(1e-18);
+        btGenerateInternalEdgeInfo(shape.get(), info.get());
+        triangles.push_back(std::move(mesh));
+        edgeInfo.push_back(std::move(info));
+        meshes.push_back(std::move(shape));
+        return meshes.back().get();
+    }
 };
 
 SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     : problem_(problem), options_(options), impl_(std::make_unique<Impl>()) {
     if (!(options.dt > 0) || options.frameSkip < 1 || !(options.pushFraction > 0) || options.solverIterations < 1 ||
-        !(options.marginFraction >= 0))
+        !(options.marginFraction >= 0) || !(options.edgeFraction > 0))
         throw InputError("simulation options", "dt, frame skip, push fraction and solver iterations must be positive",
                          "use the defaults");
     Impl& m = *impl_;
@@ -116,6 +161,7 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     m.margin = options.marginFraction * problem.tolerance / m.L;
     m.breaking = options.breakingFraction > 0 ? std::max(options.breakingFraction * problem.tolerance / m.L, options.breakingFloor)
                                               : 0.0;
+    m.edgeDistance = options.edgeFraction * problem.tolerance / m.L;
     radius_ = scene.movingRadius();
 
     m.dispatcher = std::make_unique<btCollisionDispatcher>(&m.config);
@@ -133,16 +179,30 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     info.m_friction = 0;
     m.world->getDispatchInfo().m_useContinuous = true;
 
-    for (std::size_t i = 1; i < scene.parts.size(); ++i) {
-        btCompoundShape* shape = m.makeCompound(scene.parts[i], Eigen::Vector3d::Zero(), options.polyhedralContacts);
+    auto addFixed = [&](btCollisionShape* shape, bool surface) {
         btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, shape);
         ci.m_friction = 0;
         ci.m_rollingFriction = 0;
         ci.m_spinningFriction = 0;
         ci.m_restitution = 0;
         auto body = std::make_unique<btRigidBody>(ci);
+        if (surface) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
         m.world->addRigidBody(body.get());
         m.fixedBodies.push_back(std::move(body));
+    };
+    for (std::size_t i = 1; i < scene.parts.size(); ++i) {
+        const Part& part = scene.parts[i];
+        btBvhTriangleMeshShape* surface = options.surfaceMeshes ? m.makeSurfaceMesh(part) : nullptr;
+        if (surface) {
+            gContactAddedCallback = adjustInternalEdges;  // the same function for every world (set, never reset)
+            addFixed(surface, true);
+            Part solid;  // the part's solid pieces stay convex hulls
+            for (const auto& piece : part.pieces)
+                if (!(piece.flat() && piece.points.size() == 3)) solid.pieces.push_back(piece);
+            if (!solid.pieces.empty()) addFixed(m.makeCompound(solid, Eigen::Vector3d::Zero(), options.polyhedralContacts), false);
+        } else {
+            addFixed(m.makeCompound(part, Eigen::Vector3d::Zero(), options.polyhedralContacts), false);
+        }
     }
     btCompoundShape* shape = m.makeCompound(scene.moving(), m.c, options.polyhedralContacts);
     shape->calculateLocalInertia(mass(), m.localInertia);

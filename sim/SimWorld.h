@@ -29,6 +29,10 @@ struct SimOptions {
     double erp = 0.8;             ///< split-impulse error reduction of penetrations per step
     double blowupSpeed = 1e3;     ///< speed (L/s) beyond which the run counts as exploded (a push reaches ~1 L/s)
     double blowupSpin = 1e3;      ///< angular speed (rad/s) beyond which the run counts as exploded
+    /// A fixed part's surface pieces (one per triangle) simulate as one static triangle mesh whose shared edges
+    /// do not push back (Bullet's internal-edge utility), not as flat hulls that snag at every seam.
+    bool surfaceMeshes = true;
+    double edgeFraction = 2.0;  ///< ... where a contact within this x the penetration tolerance of an edge is on the edge
     bool polyhedralContacts = true;  ///< full face-face contact manifolds (Bullet's hull clipping), not 1 GJK point
     double ccdFraction = 0.5;     ///< CCD: a step moving the part more than this x its thinnest piece is swept (every
                                   ///< piece, own sweep: Bullet's CCD skips compound bodies) and cut at the impact

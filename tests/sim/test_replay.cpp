@@ -112,3 +112,62 @@ TEST(Replay, ALugPassesALedgeAtTheClearance) {
     bulletDefault.breakingFraction = 0.0;
     EXPECT_FALSE(replayPath(p, s.referencePoses, {}, bulletDefault).followed);
 }
+
+namespace {
+/// A 6 x 6 x 4 box resting on a floor of surface triangles (a 60 x 20 grid of 1.5-unit cells, diagonals
+/// alternating), both turned by `turn`: the slide crosses ~100 seams of the floor.
+ExtractionProblem boxOnTriangleFloor(const Eigen::Quaterniond& turn) {
+    auto scene = std::make_shared<Scene>();
+    auto turned = [&](double x, double y, double z) -> Eigen::Vector3d { return turn * Eigen::Vector3d(x, y, z); };
+    Part box;
+    box.name = "box";
+    box.mesh = boxMesh({-3, -3, 0}, {3, 3, 4});
+    for (auto& v : box.mesh.vertices) v = turn * v;
+    box.pieces.push_back(ConvexPiece::fromMesh(box.mesh));
+    Part floor;
+    floor.name = "floor";
+    const double cell = 1.5;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 14; ++j) {
+            const double x0 = -10 + i * cell, y0 = -10.5 + j * cell, x1 = x0 + cell, y1 = y0 + cell;
+            const int n = static_cast<int>(floor.mesh.vertices.size());
+            for (const auto& p : {turned(x0, y0, 0), turned(x1, y0, 0), turned(x1, y1, 0), turned(x0, y1, 0)})
+                floor.mesh.vertices.push_back(p);
+            if ((i + j) % 2) floor.mesh.triangles.push_back({n, n + 1, n + 2}), floor.mesh.triangles.push_back({n, n + 2, n + 3});
+            else floor.mesh.triangles.push_back({n, n + 1, n + 3}), floor.mesh.triangles.push_back({n + 1, n + 2, n + 3});
+        }
+    for (const auto& t : floor.mesh.triangles)
+        floor.pieces.push_back(ConvexPiece::fromTriangle(floor.mesh.vertices[t[0]], floor.mesh.vertices[t[1]],
+                                                         floor.mesh.vertices[t[2]]));
+    scene->parts = {box, floor};
+    scene->penetrationTolerance = 0.01;
+    return makeProblem(scene);
+}
+}  // namespace
+
+TEST(Replay, SlidesAcrossTheSeamsOfASurfaceMesh) {
+    // A box slid along a floor of surface pieces (an exported open shell): the seams between its triangles are
+    // not walls. As flat hulls each seam pushes back (Bullet's internal-edge problem) and the box falls behind.
+    const Eigen::Quaterniond turns[] = {Eigen::Quaterniond::Identity(),
+                                        Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0.5).normalized()))};
+    for (const auto& turn : turns) {
+        ExtractionProblem p = boxOnTriangleFloor(turn);
+        auto along = [&](double x, double y, double z) {
+            const Eigen::Vector3d t = turn * Eigen::Vector3d(x, y, z);
+            return at(t.x(), t.y(), t.z());
+        };
+        const std::vector<Pose> path = {along(0, 0, 0), along(36, 4, 0), along(36, 4, 60)};
+        ReplayResult meshes = replayPath(p, path);
+        EXPECT_TRUE(meshes.physical) << meshes.status << " followed " << meshes.followed << " separated "
+                                     << meshes.separated << " tracking error " << meshes.maxTrackingError << " of " << meshes.followTolerance
+                                     << ", depth " << meshes.maxPenetration;
+        EXPECT_GT(meshes.contactSteps, 100) << "the box must slide in contact for the test to mean anything";
+        SimOptions flat;
+        flat.surfaceMeshes = false;
+        ReplayResult hulls = replayPath(p, path, {}, flat);
+        EXPECT_LT(meshes.maxTrackingError, 0.1 * meshes.followTolerance);  // as on a single flat face
+        EXPECT_GT(hulls.maxTrackingError, 5.0 * meshes.maxTrackingError);  // the seams' push-back, without the fix
+        std::printf("surface mesh: tracking error %.3g, flat hulls: %.3g (follow tolerance %.3g)\n",
+                    meshes.maxTrackingError, hulls.maxTrackingError, meshes.followTolerance);
+    }
+}
