@@ -90,6 +90,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     long segment = 0;
     Pose target = poses.front();
     for (std::size_t k = 0; k < total; ++k) {
+        if (options.progress && k % 256 == 0) options.progress(k, total);
         const double t1 = std::min(ref.length(), static_cast<double>(k + 1) * advance);
         const Pose next = ref.at(t1, &segment);
         const Pose x = world.pose();

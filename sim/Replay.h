@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // Physical replay: drive the moving part along a planned path in the Bullet world with a stiff tracking force
 // (never teleporting it), and report whether it followed, how deep it went into the walls, the contact impulses
 // and whether it ended physically separated.
@@ -19,6 +20,8 @@ struct ReplayOptions {
     int depthEvery = 1;           ///< measure the penetration depth (core's checker) every this many steps
     bool keepTrajectory = false;  ///< keep the simulated poses (one every recordEvery steps)
     int recordEvery = 10;
+    /// Called every 256 steps with (steps done, steps in all), e.g. for a progress line; may be empty.
+    std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct ReplayResult {

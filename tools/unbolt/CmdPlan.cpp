@@ -329,7 +329,9 @@ int runPlan(const std::vector<std::string>& argv) {
     std::optional<sim::ReplayResult> replay;
     if (args.flag("replay") && !path.empty()) {
         std::fprintf(stderr, "replaying the path in the simulation...\n");
-        replay = sim::replayPath(problem, path);
+        sim::ReplayOptions replayOptions;
+        replayOptions.progress = replayProgress();
+        replay = sim::replayPath(problem, path, replayOptions);
         result["replay"] = replayJson(*replay, problem.rotation);
     }
     result["solved"] = solved;

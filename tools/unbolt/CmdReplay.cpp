@@ -1,3 +1,7 @@
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 
@@ -57,6 +61,23 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
             {"final_pose", final}};
 }
 
+std::function<void(std::size_t, std::size_t)> replayProgress() {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    auto last = t0 - std::chrono::seconds(10);  // the first line at 2 s
+    const bool tty = ::isatty(2);
+    return [=](std::size_t done, std::size_t total) mutable {
+        const auto now = Clock::now();
+        const double s = std::chrono::duration<double>(now - t0).count();
+        if (s < 2.0 || (!tty && std::chrono::duration<double>(now - last).count() < 10.0)) return;
+        last = now;
+        std::fprintf(stderr, "%sreplaying: step %zu of %zu (%.0f %%), %.0f s%s", tty ? "\r\033[K" : "", done, total,
+                     100.0 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total, 1)), s,
+                     tty ? "" : "\n");
+        if (tty && done + 256 >= total) std::fprintf(stderr, "\r\033[K");
+    };
+}
+
 std::string replaySummary(const sim::ReplayResult& r, const std::string& units) {
     char buf[1024];
     std::snprintf(buf, sizeof buf,
@@ -102,6 +123,7 @@ int runReplay(const std::vector<std::string>& argv) {
         path = referencePoses(args);
     const std::string pathLabel = pathFile ? *pathFile : std::string("the reference path");
     std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathLabel.c_str(), loaded.label.c_str());
+    options.progress = replayProgress();
     const sim::ReplayResult r = sim::replayPath(problem, path, options);
     std::printf("%s", replaySummary(r, loaded.scene->units).c_str());
     if (outDir) {

@@ -2,6 +2,7 @@
 // The replay verdict as JSON (result.json's "replay" object, replay.json) and as summary lines.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 #include "sim/Replay.h"
@@ -12,5 +13,8 @@ namespace unbolt::cli {
 nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation);
 /// Two lines for the terminal.
 std::string replaySummary(const sim::ReplayResult& r, const std::string& units);
+/// A progress line on stderr for ReplayOptions::progress, once the replay has run 2 s (a rewritten line on a
+/// terminal, else one line every 10 s), cleared at the end.
+std::function<void(std::size_t, std::size_t)> replayProgress();
 
 }  // namespace unbolt::cli
