@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -110,10 +111,27 @@ std::vector<Mesh> connectedComponents(const Mesh& mesh) {
     return components;
 }
 
+double coordinateRounding(const Mesh& mesh) {
+    double largest = 0.0;
+    for (const auto& v : mesh.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
+    return 2.0 * std::numeric_limits<float>::epsilon() * largest;
+}
+
 namespace {
+/// How far a vertex at `reach` from triangle (a, b, c) may seem in front of its plane when every coordinate
+/// carries `rounding`: both points move (2 r), and the plane tilts by up to 2 r over the triangle's smallest
+/// altitude (a CAD sliver, far from the origin, tilts most).
+double planeSlack(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double twiceArea,
+                  double reach, double rounding) {
+    if (rounding <= 0) return 0.0;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const double altitude = twiceArea / std::max(longest, 1e-300);
+    return 2.0 * rounding * (1.0 + reach / std::max(altitude, 1e-300));
+}
+
 /// The necessary local condition, in O(T): across every edge the neighbouring face's far vertex lies
 /// behind the face plane (within `tolerance`). Rejects a non-convex mesh (a bore, a gear tooth) at once.
-bool locallyConvex(const Mesh& mesh, double orientation, double tolerance) {
+bool locallyConvex(const Mesh& mesh, double orientation, double tolerance, double rounding) {
     std::unordered_map<std::uint64_t, std::array<int, 2>> faces;  // edge -> up to two faces
     faces.reserve(3 * mesh.triangles.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
@@ -132,8 +150,11 @@ bool locallyConvex(const Mesh& mesh, double orientation, double tolerance) {
             const double len = n.norm();
             if (len < 1e-300) continue;
             n /= len;
-            for (int v : o)
-                if (n.dot(mesh.vertices[v] - a) > tolerance) return false;
+            for (int v : o) {
+                const double slack = planeSlack(a, mesh.vertices[t[1]], mesh.vertices[t[2]], len,
+                                                (mesh.vertices[v] - a).norm(), rounding);
+                if (n.dot(mesh.vertices[v] - a) > tolerance + slack) return false;
+            }
         }
     }
     return true;
@@ -143,7 +164,8 @@ bool locallyConvex(const Mesh& mesh, double orientation, double tolerance) {
 bool isConvex(const Mesh& mesh, double tolerance) {
     if (mesh.triangles.size() < 4) return false;
     const double orientation = mesh.signedVolume() >= 0 ? 1.0 : -1.0;
-    if (!locallyConvex(mesh, orientation, tolerance)) return false;
+    const double rounding = coordinateRounding(mesh);
+    if (!locallyConvex(mesh, orientation, tolerance, rounding)) return false;
     // Locally convex within the tolerance can still be globally concave by more (a fine bore bends by less
     // than the tolerance at every edge). The solid lies in its hull; if the hull left it by at most the
     // tolerance anywhere, the difference would fit in a skin of that thickness under the hull's surface:
@@ -157,7 +179,8 @@ bool isConvex(const Mesh& mesh, double tolerance) {
         // (btConvexHullComputer moves its vertices by up to ~1e-5 of the extent: a thousandth of the volume
         // is slack, so only a clear concavity is rejected here; the full test below decides the rest.)
         const double hullVolume = std::abs(h.signedVolume());
-        if (hullVolume - std::abs(mesh.signedVolume()) > std::max(tolerance * area, 1e-3 * hullVolume)) return false;
+        if (hullVolume - std::abs(mesh.signedVolume()) > std::max((tolerance + 2.0 * rounding) * area, 1e-3 * hullVolume))
+            return false;
     }
     // Then the full test, every vertex behind every face plane.
     for (const auto& t : mesh.triangles) {
@@ -166,8 +189,12 @@ bool isConvex(const Mesh& mesh, double tolerance) {
         const double len = n.norm();
         if (len < 1e-300) continue;  // degenerate sliver: says nothing about convexity
         n /= len;
-        for (const auto& v : mesh.vertices)
-            if (n.dot(v - a) > tolerance) return false;
+        const Eigen::Vector3d& b = mesh.vertices[t[1]];
+        const Eigen::Vector3d& c = mesh.vertices[t[2]];
+        for (const auto& v : mesh.vertices) {
+            const double d = n.dot(v - a);
+            if (d > tolerance && d > tolerance + planeSlack(a, b, c, len, (v - a).norm(), rounding)) return false;
+        }
     }
     return true;
 }

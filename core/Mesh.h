@@ -65,8 +65,13 @@ std::vector<int> componentOfTriangles(const Mesh& mesh);
 /// Number of edges not shared by exactly two triangles (0 for a closed, edge-manifold mesh).
 std::size_t countOpenEdges(const Mesh& mesh);
 
-/// True when the closed mesh is convex: no vertex lies outside any face plane by more than `tolerance`.
+/// True when the closed mesh is convex: no vertex lies outside any face plane by more than `tolerance`, plus
+/// what the rounding of its coordinates (coordinateRounding) can make a plane test err by; so a convex part far
+/// from the origin, read from float32, stays convex (its piece, the hull, can only be larger than the solid).
 bool isConvex(const Mesh& mesh, double tolerance);
+/// The rounding a mesh's coordinates may carry from a single-precision file (binary STL stores float32):
+/// 2 float epsilons of its largest coordinate (assumed for every mesh: a double-precision one loses nothing).
+double coordinateRounding(const Mesh& mesh);
 
 /// Throws InputError (naming `where`) for an empty mesh, a NaN/infinite coordinate or an index past the vertices.
 void checkFiniteAndIndexed(const Mesh& mesh, const std::string& where);

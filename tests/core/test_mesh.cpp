@@ -4,6 +4,7 @@
 
 #include "core/Errors.h"
 #include "core/Mesh.h"
+#include "core/MeshShapes.h"
 #include "tests/core/TestGeometry.h"
 
 using namespace unbolt;
@@ -113,4 +114,24 @@ TEST(ConvexPiece, ThicknessIsTheSmallestWidth) {
     EXPECT_EQ(hull.points.size(), 8u);
     EXPECT_NEAR(hull.thickness(), 0.5, 1e-9);
     EXPECT_NEAR(hull.toMesh().signedVolume(), 50.0, 1e-9);
+}
+
+TEST(Mesh, AConvexPartFarFromTheOriginReadFromFloat32StaysConvex) {
+    // A 48-gon pin (slivers along its length) at CAD global coordinates, stored as float32 as binary STL does:
+    // the rounding (~1e-4 at 2,000, ~1e-3 at 20,000) tilts the slivers' planes by more than 1e-5 of the extent.
+    const Mesh pin = unbolt::prismMesh(2.5, 0.0, 40.0, 48);
+    ASSERT_TRUE(isConvex(pin, 1e-5 * 40.0));
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    for (double offset : {2000.0, 20000.0}) {
+        Mesh far = pin;
+        for (auto& v : far.vertices) v = (turn * v + Eigen::Vector3d(offset, -0.7 * offset, 0.3 * offset)).cast<float>().cast<double>();
+        EXPECT_TRUE(isConvex(far, 1e-5 * 40.0)) << "offset " << offset;
+        EXPECT_GT(coordinateRounding(far), 0.0);
+        // Still a real test: a 0.2-deep dent in one facet is found at the same place.
+        Mesh dented = far;
+        const Eigen::Vector3d centre = dented.bounds().center();
+        Eigen::Vector3d& v = dented.vertices[0];
+        v += 0.2 * (centre - v).normalized();
+        EXPECT_FALSE(isConvex(dented, 1e-5 * 40.0)) << "offset " << offset;
+    }
 }
