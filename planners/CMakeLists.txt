@@ -8,7 +8,8 @@ add_library(unbolt_planners
     MabRrtTrace.cpp
     MabRrt.cpp
     MabRrtProbes.cpp
-    MabRrtRotation.cpp)
+    MabRrtRotation.cpp
+    MabRrtScrew.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(unbolt_planners PUBLIC unbolt::ompl)

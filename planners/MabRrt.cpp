@@ -100,6 +100,7 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
                          &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
     declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
+    declareScrewParams();  // screw_walk* (MabRrtScrew.cpp)
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });

@@ -106,6 +106,9 @@ public:
         std::size_t reanchorChecks{0};
         std::size_t reanchors{0};
         std::size_t goalTests{0};
+        std::size_t screwSteps{0};       ///< steps of the screw walks (SE(3)); their checks are in growthChecks
+        std::size_t screwChecks{0};      ///< motion checks of the screw walks
+        double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
     };
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
@@ -234,6 +237,18 @@ public:
     double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
     void setTurnRadius(double v) { p_.turnRadius = v; }
     double getTurnRadius() const { return p_.turnRadius; }
+    void setScrewWalk(bool v) { p_.screwWalk = v; }
+    bool getScrewWalk() const { return p_.screwWalk; }
+    void setScrewWalkStep(double v) { p_.screwWalkStep = v; }
+    double getScrewWalkStep() const { return p_.screwWalkStep; }
+    void setScrewWalkMaxTurn(double v) { p_.screwWalkMaxTurn = v; }
+    double getScrewWalkMaxTurn() const { return p_.screwWalkMaxTurn; }
+    void setScrewWalkSearch(unsigned int v) { p_.screwWalkSearch = v; }
+    unsigned int getScrewWalkSearch() const { return p_.screwWalkSearch; }
+    void setScrewWalkResolution(double v) { p_.screwWalkResolution = v; }
+    double getScrewWalkResolution() const { return p_.screwWalkResolution; }
+    void setScrewWalkCentre(bool v) { p_.screwWalkCentre = v; }
+    bool getScrewWalkCentre() const { return p_.screwWalkCentre; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -288,6 +303,11 @@ private:
     bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
     /// SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on from each end.
     void screwProbes(const ompl::base::PlannerTerminationCondition& ptc);
+    /// SE(3): helices from the start about the candidate axes (screw_walk), interleaved; probes on from the end
+    /// of the longest one if none reached the goal.
+    void screwWalks(const ompl::base::PlannerTerminationCondition& ptc);
+    /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
+    void declareScrewParams();
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
     void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,

@@ -95,6 +95,17 @@ struct MabRrtParams {
     double screwProbeMinShare{0.5};  ///< "screw_probe_min_share": after Alg. 1 in SE(3), a screw axis whose rotation
                                      ///< part has at least this norm is probed as a turn from the start (sliding
                                      ///< along its limits), then probed on from its end; > 1 = off
+    // --- screw walks (issue 15): a helix about a candidate axis, its pitch found step by step ---
+    bool screwWalk{true};            ///< "screw_walk": after the screw probe, walk helices from the start about the
+                                     ///< screw axis's turn and the first start_turn_axes probe directions, both
+                                     ///< ways, interleaved: turn a step, find the axial offset that is free
+    double screwWalkStep{0.08726646259971647};  ///< "screw_walk_step": turn per step (radians, 5 deg)
+    double screwWalkMaxTurn{50.26548245743669}; ///< "screw_walk_max_turn": a walk stops after this much turn (8 turns)
+    unsigned int screwWalkSearch{12};  ///< "screw_walk_search": axial offsets tried each way per blocked step
+    double screwWalkResolution{0.25};  ///< "screw_walk_resolution": the offsets' spacing, x r* of the translation
+                                       ///< scale search (the local play's scale; scene units and pitch follow)
+    bool screwWalkCentre{true};      ///< "screw_walk_centre": a corrected step goes to the middle of its free
+                                     ///< offsets (clearance both ways along the axis for the replay)
 
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
@@ -119,6 +130,7 @@ struct MabRrtParams {
         p.rotationArm = false;
         p.turnProbes = false;
         p.connectEndProbes = 0;
+        p.screwWalk = false;
         return p;
     }
 

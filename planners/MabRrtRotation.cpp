@@ -70,11 +70,14 @@ void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
     // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
     const Eigen::VectorXd& axis = pca_->axis();
     const Eigen::Vector3d w = axis.tail(3);
-    if (!(w.norm() >= p_.screwProbeMinShare)) return;
+    if (!(w.norm() >= p_.screwProbeMinShare)) {
+        screwWalks(ptc);
+        return;
+    }
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
     for (const double sgn : {1.0, -1.0}) {
-        if (ptc() || goalMotion_ != nullptr) return;
+        if (ptc() || goalMotion_ != nullptr) return;  // (solved: no walks either)
         const DisplacementView* saved = pv_;
         pv_ = &turnView;
         double angle = 0.0;
@@ -85,6 +88,7 @@ void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
         OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
         if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
     }
+    screwWalks(ptc);  // a helix: turn and rise together (a nut)
 }
 
 }  // namespace unbolt::planners

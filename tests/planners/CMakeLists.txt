@@ -1,5 +1,5 @@
 # planners/ tests: OMPL problems defined by plain validity checkers (no Bullet, no core).
-add_library(unbolt_planners_test_problems STATIC AnalyticProblems.cpp)
+add_library(unbolt_planners_test_problems STATIC AnalyticProblems.cpp AnalyticScrew.cpp)
 target_link_libraries(unbolt_planners_test_problems PUBLIC unbolt::planners)
 target_include_directories(unbolt_planners_test_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 
 #include "AnalyticProblems.h"
+#include "AnalyticScrew.h"
 #include "MabRrtTestUtil.h"
 #include "planners/MabRrt.h"
 
@@ -70,6 +74,85 @@ TEST(MabRrt, WithoutRotationTheKeyStaysLocked) {
     EXPECT_FALSE(planner->rotationInUse());
     EXPECT_EQ(planner->axis().size(), 3);
     EXPECT_FALSE(p.pdef->hasExactSolution());
+}
+
+// The scene's face-normal axes as the registry gives them: the bolt's axis last (R's columns x, y, z).
+std::vector<Eigen::VectorXd> frameOf(const std::array<double, 9>& r) {
+    std::vector<Eigen::VectorXd> out;
+    for (int c = 0; c < 3; ++c) out.push_back((Eigen::VectorXd(3) << r[c], r[3 + c], r[6 + c]).finished());
+    return out;
+}
+
+// Total turn along a path, summed segment by segment (more than pi in all).
+double pathTurn(const test::AnalyticProblem& p) {
+    const auto& states = p.pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
+    double total = 0.0;
+    const auto* so3 = p.si->getStateSpace()->as<ob::SE3StateSpace>()->getSubspace(1).get();
+    for (std::size_t i = 1; i < states.size(); ++i)
+        total += so3->distance(states[i - 1]->as<ob::SE3StateSpace::StateType>()->as<ob::SO3StateSpace::StateType>(1),
+                               states[i]->as<ob::SE3StateSpace::StateType>()->as<ob::SO3StateSpace::StateType>(1));
+    return 2.0 * total;  // OMPL's SO(3) distance is the quaternions' angle: half the turn
+}
+
+TEST(MabRrt, ScrewWalkFindsThePitchAndUnscrewsTheNut) {
+    // A nut 3 turns down its thread: no translation, no single turn gets it off. The screw walk turns about
+    // the bolt's axis (one of the probe directions) and finds the pitch as it goes: millimetres, metres, a
+    // turned scene, another pitch; solved before any RRT iteration.
+    struct Case {
+        const char* name;
+        test::ScrewSpec spec;
+    };
+    std::vector<Case> cases;
+    cases.push_back({"mm", test::ScrewSpec{}});
+    test::ScrewSpec metres;
+    metres.unit = 1e-3;
+    cases.push_back({"metres", metres});
+    test::ScrewSpec turned;
+    turned.rotation = test::randomRotation(7);
+    cases.push_back({"turned scene", turned});
+    test::ScrewSpec fine;
+    fine.pitch = 1.25;
+    fine.axialPlay = 0.15;
+    fine.turns = 4.0;
+    cases.push_back({"pitch 1.25", fine});
+    for (std::uint_fast32_t seed = 1; seed <= 2; ++seed)
+        for (const Case& c : cases) {
+            SCOPED_TRACE(std::string(c.name) + " seed " + std::to_string(seed));
+            test::seed(1300 + seed);
+            if (std::getenv("SCREW_DEBUG")) ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+            auto p = test::makeScrew(c.spec);
+            auto planner = makePlanner(p);
+            planner->setProbeDirections(frameOf(c.spec.rotation));
+            planner->solve(20.0);
+            ASSERT_TRUE(p.pdef->hasExactSolution());
+            const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+            for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+                ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1))) << "segment " << i;
+            EXPECT_EQ(planner->iterations(), 0u);
+            EXPECT_GT(planner->stats().screwSteps, 0u);
+            // Up the thread: turned (nearly) turns x 2 pi, at the thread's pitch per radian.
+            EXPECT_GT(pathTurn(p), 2.0 * M_PI * (c.spec.turns - 0.5));
+            const double pitch = c.spec.pitch * c.spec.unit / (2.0 * M_PI);
+            EXPECT_NEAR(std::abs(planner->stats().screwPitch), pitch, 0.2 * pitch);
+            std::printf("screw %s seed %u: %zu steps, %zu screw checks of %zu, pitch %.4g (thread %.4g)\n", c.name,
+                        static_cast<unsigned>(seed), planner->stats().screwSteps, planner->stats().screwChecks,
+                        planner->motionChecks(), std::abs(planner->stats().screwPitch), pitch);
+        }
+}
+
+TEST(MabRrt, WithoutTheScrewWalkTheNutStaysOn) {
+    // The control: screw_walk off (the other probes and the bandit as they are), the same budget of
+    // iterations leaves the nut on its thread.
+    test::seed(1310);
+    auto p = test::makeScrew();
+    MabRrtParams params;
+    params.screwWalk = false;
+    auto planner = makePlanner(p, params);
+    planner->setProbeDirections(frameOf(test::identityRotation()));
+    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 2000; }));
+    EXPECT_FALSE(p.pdef->hasExactSolution());
+    EXPECT_EQ(planner->stats().screwSteps, 0u);
+    EXPECT_FALSE(MabRrtParams::paper().screwWalk);
 }
 
 TEST(MabRrt, RotationParameterLeavesRnPlanningUnchanged) {

@@ -1,0 +1,182 @@
+// MabRrt in SE(3) (issue 15): screw walks. A nut comes off its bolt along a helix whose pitch nobody gives
+// the planner: about a candidate axis (the screw axis's turn, the probe directions), each step turns by
+// screw_walk_step and moves along the axis by the pitch found so far; a blocked step searches the axial
+// offset that is free (screw_walk_search offsets each way, spaced by screw_walk_resolution x r*), and the
+// pitch is the walk's rise over its turn. A free step is one motion check; lengths follow r* (scene units).
+#include "planners/MabRrt.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace unbolt::planners {
+
+namespace ob = ompl::base;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr int kStepHalvings = 2;        // a blocked step is retried with half the turn this many times
+constexpr double kSameAxisCos = 1.0 - 1e-9;  // candidate axes closer than this (|cos|) are one axis
+}  // namespace
+
+void MabRrt::declareScrewParams() {
+    declareParam<bool>("screw_walk", this, &MabRrt::setScrewWalk, &MabRrt::getScrewWalk, "0,1");
+    declareParam<double>("screw_walk_step", this, &MabRrt::setScrewWalkStep, &MabRrt::getScrewWalkStep,
+                         "0.:0.01:1.");
+    declareParam<double>("screw_walk_max_turn", this, &MabRrt::setScrewWalkMaxTurn, &MabRrt::getScrewWalkMaxTurn);
+    declareParam<unsigned int>("screw_walk_search", this, &MabRrt::setScrewWalkSearch, &MabRrt::getScrewWalkSearch,
+                               "0:1:1000");
+    declareParam<double>("screw_walk_resolution", this, &MabRrt::setScrewWalkResolution,
+                         &MabRrt::getScrewWalkResolution);
+    declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
+}
+
+void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc) {
+    if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
+        probeView_.dimension() != 3)
+        return;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = motionChecks_;
+    // Candidate axes: the probe frame's first start_turn_axes directions (the scene's face-normal axes: a bolt's
+    // axis is one of them, exactly), then the turn of the screw axis (a few dozen samples' estimate: a walk
+    // about it drifts off a tilted axis; its pitch is the first guess) unless it is one of those.
+    struct Walk {
+        Motion* node;
+        Eigen::Vector3d axis;  // the turn's axis and sense
+        double pitch;          // length per radian along axis (signed), the rise over the turn so far
+        double turned{0.0};
+        double rise{0.0};
+        bool dead{false};
+    };
+    std::vector<Walk> walks;
+    const auto addAxis = [&](const Eigen::Vector3d& a, double pitch) {
+        if (!(a.norm() > 0.0) || !a.allFinite()) return;
+        const Eigen::Vector3d u = a.normalized();
+        for (const Walk& w : walks)
+            if (std::abs(w.axis.dot(u)) > kSameAxisCos) return;
+        walks.push_back({root_, u, pitch});
+        walks.push_back({root_, -u, -pitch});
+    };
+    if (frame_.size() == 0) {
+        const DisplacementView* saved = pv_;
+        pv_ = &probeView_;
+        frame_ = probeFrameMatrix();
+        pv_ = saved;
+    }
+    if (frame_.rows() == 3)
+        for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
+            addAxis(frame_.col(c), 0.0);
+    if (pca_ && pca_->axis().size() == 6 && view_.rotationScale() > 0.0) {
+        const Eigen::VectorXd ax = pca_->axis();
+        const Eigen::Vector3d w = ax.tail(3) / view_.rotationScale();  // radians per unit of the axis
+        if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
+            addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());
+    }
+    if (walks.empty()) return;
+
+    const double s = p_.screwWalkResolution * scaleResult_.radius;  // axial offset spacing (the play's scale)
+    const unsigned int K = s > 0.0 ? p_.screwWalkSearch : 0u;
+    DisplacementView turn(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    ob::State* target = si_->allocState();
+    // target = from turned by dtheta about u (about the part's rotation centre) and moved dz along u.
+    const auto place = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        si_->copyState(target, from->state);
+        turn.setReference(from->state);
+        turn.set(target, Eigen::VectorXd(dtheta * u));
+        probeView_.set(target, probeView_.get(from->state) + dz * Eigen::VectorXd(u));
+    };
+    const auto free = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        place(from, u, dtheta, dz);
+        return si_->satisfiesBounds(target) && timedCheckMotion(from->state, target);
+    };
+    // One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
+    const auto turnStep = [&](Walk& w, int halvings) {
+        for (int h = 0; h <= halvings; ++h) {
+            const double dth = p_.screwWalkStep / static_cast<double>(1 << h);
+            const double base = w.pitch * dth;
+            bool found = false;
+            double off = 0.0;
+            for (unsigned int k = 0; k <= 2 * K && !found; ++k) {  // 0, +s, -s, +2s, -2s, ...
+                const double d = k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((k + 1) / 2) * s;
+                if (free(w.node, w.axis, dth, base + d)) {
+                    found = true;
+                    off = d;
+                }
+            }
+            if (!found) continue;
+            if (off != 0.0 && p_.screwWalkCentre) {  // the middle of the free offsets: clear both ways
+                double lo = off, hi = off;
+                for (unsigned int j = 0; j < K && free(w.node, w.axis, dth, base + hi + s); ++j) hi += s;
+                for (unsigned int j = 0; j < K && free(w.node, w.axis, dth, base + lo - s); ++j) lo -= s;
+                const double mid = 0.5 * (lo + hi);
+                if (mid != off && free(w.node, w.axis, dth, base + mid)) off = mid;
+            }
+            place(w.node, w.axis, dth, base + off);
+            w.node = addMotion(target, w.node, kTagAxisProbe);
+            w.turned += dth;
+            w.rise += base + off;
+            w.pitch = w.rise / w.turned;
+            ++stats_.screwSteps;
+            checkGoal(w.node);
+            return true;
+        }
+        return false;
+    };
+    // At a corner of a faceted thread no turn is free until the part has moved along the axis first: to the
+    // middle of the free offsets along it (a translation), when that is not where it is.
+    const auto recentre = [&](Walk& w) {
+        double lo = 0.0, hi = 0.0;
+        for (unsigned int j = 0; j < K && free(w.node, w.axis, 0.0, hi + s); ++j) hi += s;
+        for (unsigned int j = 0; j < K && free(w.node, w.axis, 0.0, lo - s); ++j) lo -= s;
+        const double mid = 0.5 * (lo + hi);
+        if (!(std::abs(mid) >= 0.5 * s)) return false;
+        place(w.node, w.axis, 0.0, mid);  // inside the free interval just checked
+        w.node = addMotion(target, w.node, kTagAxisProbe);
+        w.rise += mid;
+        checkGoal(w.node);
+        return true;
+    };
+    // A wrong axis is blocked at the first step: it gets one try, without halvings or recentring.
+    const auto step = [&](Walk& w) {
+        const bool started = w.turned > 0.0;
+        if (turnStep(w, started ? kStepHalvings : 0)) return;
+        if (started && recentre(w) && (goalMotion_ != nullptr || turnStep(w, kStepHalvings))) return;
+        w.dead = true;
+        OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g rad, rise %g (offset spacing %g)", getName().c_str(),
+                   w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s);
+    };
+    // Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the
+    // walk that unscrews does not wait for one that screws in to the bottom first.
+    bool alive = true;
+    while (alive && goalMotion_ == nullptr && !ptc()) {
+        alive = false;
+        for (Walk& w : walks) {
+            if (w.dead || goalMotion_ != nullptr || ptc()) continue;
+            step(w);
+            // A screw advances: a full turn that did not rise (a free spin) is not one.
+            if (w.turned >= p_.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s, 1e-12)))
+                w.dead = true;
+            alive = alive || !w.dead;
+        }
+    }
+    si_->freeState(target);
+    std::vector<Walk*> byRise;
+    for (Walk& w : walks) byRise.push_back(&w);
+    std::stable_sort(byRise.begin(), byRise.end(),
+                     [](const Walk* a, const Walk* b) { return std::abs(a->rise) > std::abs(b->rise); });
+    stats_.screwPitch = byRise.front()->pitch;
+    stats_.screwChecks += motionChecks_ - checks0;
+    OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g rad, rose %g "
+                "(pitch %g per rad)",
+                getName().c_str(), walks.size(), stats_.screwSteps, motionChecks_ - checks0, since(t0),
+                byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
+    // Unscrewed but not out: the pull may start where the longest walks ended.
+    const double minRise = p_.axisProbeMinFraction * sceneScaleOrExtent();
+    for (std::size_t i = 0; i < std::min<std::size_t>(2, byRise.size()); ++i)
+        if (goalMotion_ == nullptr && !ptc() && std::abs(byRise[i]->rise) >= minRise)
+            probeFrom(byRise[i]->node, ptc, p_.connectEndProbes, 2);
+}
+
+}  // namespace unbolt::planners
