@@ -249,6 +249,8 @@ public:
     double getScrewWalkResolution() const { return p_.screwWalkResolution; }
     void setScrewWalkCentre(bool v) { p_.screwWalkCentre = v; }
     bool getScrewWalkCentre() const { return p_.screwWalkCentre; }
+    void setSe3ProbeClearance(double v) { p_.se3ProbeClearance = v; }
+    double getSe3ProbeClearance() const { return p_.se3ProbeClearance; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -308,6 +310,9 @@ private:
     void screwWalks(const ompl::base::PlannerTerminationCondition& ptc);
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
+    /// A blocked probe leg's backoff (length): axis_probe_backoff x L, in SE(3) at least se3_probe_clearance
+    /// contact lengths (MabRrtScrew.cpp).
+    double probeBackoff() const;
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
     void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,

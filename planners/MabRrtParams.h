@@ -106,6 +106,9 @@ struct MabRrtParams {
                                        ///< scale search (the local play's scale; scene units and pitch follow)
     bool screwWalkCentre{true};      ///< "screw_walk_centre": a corrected step goes to the middle of its free
                                      ///< offsets (clearance both ways along the axis for the replay)
+    double se3ProbeClearance{3.0};   ///< "se3_probe_clearance": in SE(3), a blocked probe leg's node (translation or
+                                     ///< turn) backs off at least this x contact_length (a contact the validator
+                                     ///< accepts is up to 2 tolerances deep): turns start and end clear; 0 = off
 
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;

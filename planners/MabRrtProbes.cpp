@@ -308,13 +308,13 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             Eigen::VectorXd last = dir;
             if (p_.probeSlides == 0) {
                 // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-                travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
+                travel = probe(node.motion, dir, target, reached, probeBackoff(), 0.25 * minTravel);
                 if (travel >= minTravel) {
                     m = addMotion(reached, node.motion, kTagAxisProbe);
                     checkGoal(m);
                 }
             } else {
-                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, p_.axisProbeBackoff * scaleOf,
+                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, probeBackoff(),
                                0.25 * minTravel, &travel, &last);
             }
             OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
@@ -340,7 +340,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 pv_ = &turnView;
                 double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
                 Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
-                                       p_.axisProbeBackoff * scaleOf / turnRadius(), 0.0, &angle);
+                                       probeBackoff() / turnRadius(), 0.0, &angle);
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;

@@ -83,7 +83,7 @@ void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
         double angle = 0.0;
         ++stats_.turnProbes;
         Motion* end = slideProbe(root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe, p_.probeSlides,
-                                 p_.axisProbeBackoff * sceneScaleOrExtent() / turnRadius(), 0.0, &angle);
+                                 probeBackoff() / turnRadius(), 0.0, &angle);
         pv_ = saved;
         OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
         if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);

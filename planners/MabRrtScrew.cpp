@@ -31,6 +31,15 @@ void MabRrt::declareScrewParams() {
     declareParam<double>("screw_walk_resolution", this, &MabRrt::setScrewWalkResolution,
                          &MabRrt::getScrewWalkResolution);
     declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
+    declareParam<double>("se3_probe_clearance", this, &MabRrt::setSe3ProbeClearance, &MabRrt::getSe3ProbeClearance);
+}
+
+double MabRrt::probeBackoff() const {
+    const double scale = sceneScaleOrExtent();
+    const double backoff = p_.axisProbeBackoff * scale;
+    if (!rotationPossible_) return backoff;  // R^N: as before
+    const double contact = p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * scale;
+    return std::max(backoff, p_.se3ProbeClearance * contact);
 }
 
 void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc) {

@@ -155,6 +155,31 @@ TEST(MabRrt, WithoutTheScrewWalkTheNutStaysOn) {
     EXPECT_FALSE(MabRrtParams::paper().screwWalk);
 }
 
+TEST(MabRrt, Se3ProbeClearanceKeepsThePushClearOfTheFloor) {
+    // Push, turn, pull: the push leg stops at the floor (z = -push - c). In SE(3) its node backs off at least
+    // se3_probe_clearance contact lengths, so the turn starts clear of the floor; with 0 it keeps only
+    // axis_probe_backoff (1e-4 L), closer than a contact length.
+    const double push = 2.0, c = 0.05, contact = 0.005;
+    for (const double clearance : {3.0, 0.0}) {
+        test::seed(1400);
+        auto p = test::makeKeyInLock(0.6, c, 0.02, 10.0, push);
+        MabRrtParams params;
+        params.contactLength = contact;
+        params.se3ProbeClearance = clearance;
+        auto planner = expectSolves(p, 1, 10.0, params);
+        if (!p.pdef->hasExactSolution()) continue;
+        double lowest = 0.0;
+        for (const auto* st : p.pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+            lowest = std::min(lowest, st->as<ob::SE3StateSpace::StateType>()->getZ());
+        const double aboveFloor = lowest + push + c;
+        if (clearance > 0.0)
+            EXPECT_GE(aboveFloor, clearance * contact - 1e-9);
+        else
+            EXPECT_LT(aboveFloor, contact);
+        EXPECT_GE(aboveFloor, 0.0);
+    }
+}
+
 TEST(MabRrt, RotationParameterLeavesRnPlanningUnchanged) {
     // In R^3 there is no SO(3): rotation on or off, the same seed grows the same tree.
     for (Builder build : {+[] { return test::makeTiltedBore(0.5); }, +[] { return test::makeLPassage(); }}) {
