@@ -109,6 +109,7 @@ public:
         std::size_t screwSteps{0};       ///< steps of the screw walks (SE(3)); their checks are in growthChecks
         std::size_t screwChecks{0};      ///< motion checks of the screw walks
         double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
+        std::size_t scanStates{0};       ///< single-state validity tests of the turn scans
     };
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
@@ -251,6 +252,8 @@ public:
     bool getScrewWalkCentre() const { return p_.screwWalkCentre; }
     void setSe3ProbeClearance(double v) { p_.se3ProbeClearance = v; }
     double getSe3ProbeClearance() const { return p_.se3ProbeClearance; }
+    void setTurnScan(bool v) { p_.turnScan = v; }
+    bool getTurnScan() const { return p_.turnScan; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -313,6 +316,9 @@ private:
     /// A blocked probe leg's backoff (length): axis_probe_backoff x L, in SE(3) at least se3_probe_clearance
     /// contact lengths (MabRrtScrew.cpp).
     double probeBackoff() const;
+    /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
+    /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal.
+    bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
     void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,

@@ -109,6 +109,11 @@ struct MabRrtParams {
     double se3ProbeClearance{3.0};   ///< "se3_probe_clearance": in SE(3), a blocked probe leg's node (translation or
                                      ///< turn) backs off at least this x contact_length (a contact the validator
                                      ///< accepts is up to 2 tolerances deep): turns start and end clear; 0 = off
+    bool turnScan{true};             ///< "turn_scan": before the axis probes (SE(3), given directions), turn from the
+                                     ///< start about each of the first start_turn_axes; where a turn is free, scan
+                                     ///< its angles (spacing: the smallest blocked turn, the angular play) for one
+                                     ///< where the part, just past its blocked pull along that axis, is valid (a
+                                     ///< keyway at any angle), then turn there and pull
 
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
@@ -134,6 +139,7 @@ struct MabRrtParams {
         p.turnProbes = false;
         p.connectEndProbes = 0;
         p.screwWalk = false;
+        p.turnScan = false;
         return p;
     }
 

@@ -2,11 +2,20 @@
 #include "planners/MabRrt.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace unbolt::planners {
 
 namespace ob = ompl::base;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: steps of a quarter spacing each way
+}  // namespace
 
 bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
     // The angular radius: Alg. 1 on rotation-only motions (rotation vectors about the start), same band.
@@ -89,6 +98,103 @@ void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
         if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
     }
     screwWalks(ptc);  // a helix: turn and rise together (a nut)
+}
+
+bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
+    if (!p_.turnScan || !p_.turnProbes || !rotationPossible_ || p_.probeFrame != MabRrtParams::kFrameGiven ||
+        givenDirections_.rows() != 3 || givenDirections_.cols() == 0 || goalMotion_ != nullptr)
+        return false;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = motionChecks_;
+    const DisplacementView* saved = pv_;
+    DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turnView.setReference(root_->state);
+    ob::State* target = si_->allocState();
+    ob::State* reached = si_->allocState();
+    const auto axes = std::min<Eigen::Index>(givenDirections_.cols(), p_.startTurnAxes);
+    // 1. One straight turn each way about each axis (no creep, no slides): how far it goes. The blocked ones
+    //    give the angular play, the scan's spacing (a keyway's window is about that wide).
+    std::vector<std::array<double, 2>> reach(static_cast<std::size_t>(axes));
+    double play = std::numeric_limits<double>::infinity();
+    pv_ = &turnView;
+    for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
+        for (int k = 0; k < 2; ++k) {
+            bool clear = false;
+            const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
+            const double angle =
+                probe(root_, dir, target, reached, 0.0, std::numeric_limits<double>::infinity(), nullptr, &clear);
+            reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = angle;
+            if (!clear && angle > 0.0) play = std::min(play, angle);
+        }
+    pv_ = &probeView_;
+    if (!std::isfinite(play)) play = p_.turnProbeMin;
+    bool solved = false;
+    // 2. About an axis that turns freely (4 spacings or more), the pulls along it from the start: where one is
+    //    blocked, the part just past that contact is valid only at the angle that lets it through.
+    for (Eigen::Index c = 0; c < axes && !solved && !ptc(); ++c) {
+        const auto& r = reach[static_cast<std::size_t>(c)];
+        if (std::max(r[0], r[1]) < 4.0 * play) continue;
+        const Eigen::VectorXd a = givenDirections_.col(c);
+        struct Pull {
+            Eigen::VectorXd dir;
+            double depth;  // where the part is tested along dir: just past the contact
+        };
+        std::vector<Pull> pulls;
+        for (const double sgn : {1.0, -1.0}) {
+            bool clear = false;
+            const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
+            if (!clear) pulls.push_back({sgn * a, t + probeBackoff()});
+        }
+        // Nearest angles first, both senses, both pulls: the first valid state is the window's edge; its middle
+        // (steps of a quarter spacing) is where the turn goes.
+        const auto posed = [&](double angle, const Pull& pull) {
+            si_->copyState(target, root_->state);
+            turnView.set(target, angle * a);
+            probeView_.set(target, probeView_.get(root_->state) + pull.depth * pull.dir);
+            ++stats_.scanStates;
+            return si_->isValid(target);
+        };
+        const double limit = std::max(r[0], r[1]);
+        for (int i = 1; i * play < limit && !solved && !ptc(); ++i)
+            for (int k = 0; k < 2 && !solved; ++k) {
+                const double sgn = k == 0 ? 1.0 : -1.0;
+                const double angle = sgn * i * play;
+                if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
+                for (const Pull& pull : pulls) {
+                    if (solved || !posed(angle, pull)) continue;
+                    double lo = angle, hi = angle;
+                    for (int j = 0; j < kScanWindowSteps && posed(hi + 0.25 * play, pull); ++j) hi += 0.25 * play;
+                    for (int j = 0; j < kScanWindowSteps && posed(lo - 0.25 * play, pull); ++j) lo -= 0.25 * play;
+                    const double mid = 0.5 * (lo + hi);
+                    si_->copyState(target, root_->state);
+                    turnView.set(target, mid * a);
+                    OMPL_DEBUG("%s: turn scan: axis %ld, pull window [%g, %g] rad", getName().c_str(), static_cast<long>(c),
+                               lo, hi);
+                    if (!(std::abs(mid) < r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)]) ||
+                        !timedCheckMotion(root_->state, target))
+                        continue;
+                    Motion* turned = addMotion(target, root_, kTagAxisProbe);
+                    ++stats_.turnProbes;
+                    if (checkGoal(turned)) {
+                        solved = true;
+                        break;
+                    }
+                    double travel = 0.0;
+                    ++stats_.axisProbes;
+                    Motion* end = slideProbe(turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
+                    if (goalMotion_ == nullptr && travel > 0.0) probeFrom(end, ptc, p_.connectEndProbes, 2);
+                    solved = goalMotion_ != nullptr;
+                }
+            }
+    }
+    si_->freeState(target);
+    si_->freeState(reached);
+    pv_ = saved;
+    stats_.axisProbeSeconds += since(t0);
+    stats_.axisProbeChecks += motionChecks_ - checks0;
+    OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
+                motionChecks_ - checks0, stats_.scanStates, play, solved ? "solved" : "not solved", since(t0));
+    return solved;
 }
 
 }  // namespace unbolt::planners

@@ -32,6 +32,7 @@ void MabRrt::declareScrewParams() {
                          &MabRrt::getScrewWalkResolution);
     declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
     declareParam<double>("se3_probe_clearance", this, &MabRrt::setSe3ProbeClearance, &MabRrt::getSe3ProbeClearance);
+    declareParam<bool>("turn_scan", this, &MabRrt::setTurnScan, &MabRrt::getTurnScan, "0,1");
 }
 
 double MabRrt::probeBackoff() const {

@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
 
 #include "AnalyticProblems.h"
 #include "AnalyticScrew.h"
@@ -119,7 +117,6 @@ TEST(MabRrt, ScrewWalkFindsThePitchAndUnscrewsTheNut) {
         for (const Case& c : cases) {
             SCOPED_TRACE(std::string(c.name) + " seed " + std::to_string(seed));
             test::seed(1300 + seed);
-            if (std::getenv("SCREW_DEBUG")) ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
             auto p = test::makeScrew(c.spec);
             auto planner = makePlanner(p);
             planner->setProbeDirections(frameOf(c.spec.rotation));
@@ -177,6 +174,44 @@ TEST(MabRrt, Se3ProbeClearanceKeepsThePushClearOfTheFloor) {
         else
             EXPECT_LT(aboveFloor, contact);
         EXPECT_GE(aboveFloor, 0.0);
+    }
+}
+
+TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
+    // A key whose way out is at 1.0 rad and 2.2 rad (not multiples of turn_probe_stop, pi/12): the turn scan
+    // finds the angle where the key, just past its blocked pull, is valid, turns there and pulls, before any
+    // RRT iteration and in fewer motion checks than the probes without it.
+    for (const double turn : {1.0, 2.2}) {
+        std::size_t checks[2] = {0, 0};
+        for (const bool scan : {true, false}) {
+            SCOPED_TRACE("turn " + std::to_string(turn) + (scan ? " scan" : " no scan"));
+            test::seed(1500);
+            auto p = test::makeKeyInLock(turn);
+            MabRrtParams params;
+            params.turnScan = scan;
+            auto planner = makePlanner(p, params);
+            planner->setProbeDirections(frameOf(test::identityRotation()));
+            planner->solve(10.0);
+            ASSERT_TRUE(p.pdef->hasExactSolution());
+            const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+            double turned = 0.0;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i) {
+                turned = std::max(turned, test::turnAboutZ(path->getState(i)));
+                if (i + 1 < path->getStateCount()) {
+                    ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
+                }
+            }
+            EXPECT_NEAR(turned, turn, 0.02);
+            checks[scan ? 0 : 1] = planner->motionChecks();
+            if (scan) {
+                EXPECT_EQ(planner->iterations(), 0u);
+                EXPECT_GT(planner->stats().scanStates, 0u);
+            } else {
+                EXPECT_EQ(planner->stats().scanStates, 0u);
+            }
+        }
+        std::printf("key at %.2f rad: %zu motion checks with the turn scan, %zu without\n", turn, checks[0], checks[1]);
+        EXPECT_LT(checks[0], checks[1]);
     }
 }
 
