@@ -309,8 +309,10 @@ private:
     /// SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on from each end.
     void screwProbes(const ompl::base::PlannerTerminationCondition& ptc);
     /// SE(3): helices from the start about the candidate axes (screw_walk), interleaved; probes on from the end
-    /// of the longest one if none reached the goal.
-    void screwWalks(const ompl::base::PlannerTerminationCondition& ptc);
+    /// of the longest one if none reached the goal. `axes` empty: the probe frame's and the screw axis's turn,
+    /// offsets spaced by screw_walk_resolution x r*; else those axes, offsets spaced by `spacing`.
+    void screwWalks(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes = {},
+                    double spacing = 0.0);
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
     /// A blocked probe leg's backoff (length): axis_probe_backoff x L, in SE(3) at least se3_probe_clearance

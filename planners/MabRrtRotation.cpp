@@ -15,6 +15,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: steps of a quarter spacing each way
+constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
 }  // namespace
 
 bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
@@ -129,6 +130,8 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     pv_ = &probeView_;
     if (!std::isfinite(play)) play = p_.turnProbeMin;
     bool solved = false;
+    std::vector<Eigen::Vector3d> walkAxes;  // the free turns' axes, for screw walks if the scans fail
+    double axialPlay = std::numeric_limits<double>::infinity();
     // 2. About an axis that turns freely (4 spacings or more), the pulls along it from the start: where one is
     //    blocked, the part just past that contact is valid only at the angle that lets it through.
     for (Eigen::Index c = 0; c < axes && !solved && !ptc(); ++c) {
@@ -144,7 +147,9 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             bool clear = false;
             const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
             if (!clear) pulls.push_back({sgn * a, t + probeBackoff()});
+            axialPlay = std::min(axialPlay, t);
         }
+        walkAxes.push_back(a);
         // Nearest angles first, both senses, both pulls: the first valid state is the window's edge; its middle
         // (steps of a quarter spacing) is where the turn goes.
         const auto posed = [&](double angle, const Pull& pull) {
@@ -155,13 +160,14 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             return si_->isValid(target);
         };
         const double limit = std::max(r[0], r[1]);
-        for (int i = 1; i * play < limit && !solved && !ptc(); ++i)
-            for (int k = 0; k < 2 && !solved; ++k) {
+        int attempts = 0;
+        for (int i = 1; i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
+            for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
                 const double angle = sgn * i * play;
                 if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
                 for (const Pull& pull : pulls) {
-                    if (solved || !posed(angle, pull)) continue;
+                    if (solved || attempts >= kScanAttempts || !posed(angle, pull)) continue;
                     double lo = angle, hi = angle;
                     for (int j = 0; j < kScanWindowSteps && posed(hi + 0.25 * play, pull); ++j) hi += 0.25 * play;
                     for (int j = 0; j < kScanWindowSteps && posed(lo - 0.25 * play, pull); ++j) lo -= 0.25 * play;
@@ -182,14 +188,22 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                     double travel = 0.0;
                     ++stats_.axisProbes;
                     Motion* end = slideProbe(turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
-                    if (goalMotion_ == nullptr && travel > 0.0) probeFrom(end, ptc, p_.connectEndProbes, 2);
+                    if (goalMotion_ == nullptr && travel >= p_.axisProbeMinFraction * sceneScaleOrExtent())
+                        probeFrom(end, ptc, p_.connectEndProbes, 2);
                     solved = goalMotion_ != nullptr;
+                    ++attempts;  // a thread has hits at every angle: a helix, not a keyway
                 }
             }
     }
     si_->freeState(target);
     si_->freeState(reached);
     pv_ = saved;
+    // 3. A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
+    //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
+    if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
+        screwWalks(ptc, walkAxes, p_.screwWalkResolution * axialPlay);
+        solved = goalMotion_ != nullptr;
+    }
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
     OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),

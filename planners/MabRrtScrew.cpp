@@ -43,7 +43,8 @@ double MabRrt::probeBackoff() const {
     return std::max(backoff, p_.se3ProbeClearance * contact);
 }
 
-void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc) {
+void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes,
+                        double spacing) {
     if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
         probeView_.dimension() != 3)
         return;
@@ -69,16 +70,17 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc) {
         walks.push_back({root_, u, pitch});
         walks.push_back({root_, -u, -pitch});
     };
-    if (frame_.size() == 0) {
+    for (const Eigen::Vector3d& a : axes) addAxis(a, 0.0);
+    if (axes.empty() && frame_.size() == 0) {
         const DisplacementView* saved = pv_;
         pv_ = &probeView_;
         frame_ = probeFrameMatrix();
         pv_ = saved;
     }
-    if (frame_.rows() == 3)
+    if (axes.empty() && frame_.rows() == 3)
         for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
             addAxis(frame_.col(c), 0.0);
-    if (pca_ && pca_->axis().size() == 6 && view_.rotationScale() > 0.0) {
+    if (axes.empty() && pca_ && pca_->axis().size() == 6 && view_.rotationScale() > 0.0) {
         const Eigen::VectorXd ax = pca_->axis();
         const Eigen::Vector3d w = ax.tail(3) / view_.rotationScale();  // radians per unit of the axis
         if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
@@ -86,7 +88,8 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc) {
     }
     if (walks.empty()) return;
 
-    const double s = p_.screwWalkResolution * scaleResult_.radius;  // axial offset spacing (the play's scale)
+    // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
+    const double s = axes.empty() ? p_.screwWalkResolution * scaleResult_.radius : spacing;
     const unsigned int K = s > 0.0 ? p_.screwWalkSearch : 0u;
     DisplacementView turn(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     ob::State* target = si_->allocState();

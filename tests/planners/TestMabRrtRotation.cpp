@@ -95,10 +95,11 @@ double pathTurn(const test::AnalyticProblem& p) {
 TEST(MabRrt, ScrewWalkFindsThePitchAndUnscrewsTheNut) {
     // A nut 3 turns down its thread: no translation, no single turn gets it off. The screw walk turns about
     // the bolt's axis (one of the probe directions) and finds the pitch as it goes: millimetres, metres, a
-    // turned scene, another pitch; solved before any RRT iteration.
+    // turned scene, another pitch, with or without the turn scan first; solved before any RRT iteration.
     struct Case {
         const char* name;
         test::ScrewSpec spec;
+        bool turnScan{true};  // off: the walks after Alg. 1 (offsets spaced by r*), not the turn scan's
     };
     std::vector<Case> cases;
     cases.push_back({"mm", test::ScrewSpec{}});
@@ -113,12 +114,15 @@ TEST(MabRrt, ScrewWalkFindsThePitchAndUnscrewsTheNut) {
     fine.axialPlay = 0.15;
     fine.turns = 4.0;
     cases.push_back({"pitch 1.25", fine});
+    cases.push_back({"after Alg. 1", test::ScrewSpec{}, false});
     for (std::uint_fast32_t seed = 1; seed <= 2; ++seed)
         for (const Case& c : cases) {
             SCOPED_TRACE(std::string(c.name) + " seed " + std::to_string(seed));
             test::seed(1300 + seed);
             auto p = test::makeScrew(c.spec);
-            auto planner = makePlanner(p);
+            MabRrtParams params;
+            params.turnScan = c.turnScan;
+            auto planner = makePlanner(p, params);
             planner->setProbeDirections(frameOf(c.spec.rotation));
             planner->solve(20.0);
             ASSERT_TRUE(p.pdef->hasExactSolution());
