@@ -219,8 +219,6 @@ AnalyticProblem makeRotatedLPassage(const std::array<double, 9>& r, double c, do
     return pointProblem("rotated_l_passage", b, free, goal, 0.2 * c);
 }
 
-namespace {
-// Rotation vector of an SE(3) state's orientation.
 void rotationVector(const ob::State* state, double* rv) {
     const auto* r = &state->as<ob::SE3StateSpace::StateType>()->rotation();
     double w = r->w, x = r->x, y = r->y, z = r->z;
@@ -237,7 +235,6 @@ void rotationVector(const ob::State* state, double* rv) {
     rv[1] = k * y;
     rv[2] = k * z;
 }
-}  // namespace
 
 double turnAboutZ(const ob::State* state) {
     double rv[3];

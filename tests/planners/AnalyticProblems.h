@@ -78,6 +78,8 @@ std::array<double, 9> identityRotation();
 /// key); push > 0: push, turn, pull (a bayonet). No pure translation from the start reaches the goal.
 AnalyticProblem makeKeyInLock(double turn = 0.6, double clearance = 0.05, double cAngle = 0.02, double depth = 10.0,
                               double push = 0.0);
+/// Rotation vector (world frame, radians) of an SE(3) state's orientation.
+void rotationVector(const ompl::base::State* state, double* rv);
 /// Rotation angle about z of an SE(3) state's orientation (radians, from its rotation vector).
 double turnAboutZ(const ompl::base::State* state);
 

@@ -17,15 +17,6 @@ namespace {
 void toLocal(const std::array<double, 9>& r, const double* v, double* out) {
     for (int i = 0; i < 3; ++i) out[i] = r[0 * 3 + i] * v[0] + r[1 * 3 + i] * v[1] + r[2 * 3 + i] * v[2];
 }
-// Rotation vector (world frame) of an SE(3) state's orientation.
-void rotationVectorOf(const ob::State* state, double* rv) {
-    const auto* q = &state->as<ob::SE3StateSpace::StateType>()->rotation();
-    double w = q->w, x = q->x, y = q->y, z = q->z;
-    if (w < 0) w = -w, x = -x, y = -y, z = -z;
-    const double s = std::sqrt(x * x + y * y + z * z);
-    const double k = s > 1e-15 ? 2.0 * std::atan2(s, w) / s : 2.0;
-    rv[0] = k * x, rv[1] = k * y, rv[2] = k * z;
-}
 }  // namespace
 
 bool screwFree(const ScrewSpec& spec, const double* x, const double* rotationVector) {
@@ -52,7 +43,7 @@ AnalyticProblem makeScrew(const ScrewSpec& spec) {
         const auto* st = s->as<ob::SE3StateSpace::StateType>();
         const double x[3] = {st->getX(), st->getY(), st->getZ()};
         double rv[3];
-        rotationVectorOf(s, rv);
+        rotationVector(s, rv);
         return screwFree(spec, x, rv);
     });
     // Resolution: a fifth of the smaller play, translation and radians added (SE(3)'s distance).
