@@ -15,6 +15,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: steps of a quarter spacing each way
+constexpr int kPlayBisections = 8;  // a blocked turn's end: within turn_probe_stop / 2^8
+constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested without turn_probe_stop (pi/12)
 constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
 }  // namespace
 
@@ -113,19 +115,33 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     const auto axes = std::min<Eigen::Index>(givenDirections_.cols(), p_.startTurnAxes);
-    // 1. One straight turn each way about each axis (no creep, no slides): how far it goes. The blocked ones
-    //    give the angular play, the scan's spacing (a keyway's window is about that wide).
+    // 1. Single states, no motions (a long free turn is the validator's dearest motion): turned by
+    //    turn_probe_stop each way about each axis. Valid: a free turn (up to 0.9 pi; the turn kept is checked
+    //    as a motion). Invalid: bisected to where it stops; the smallest is the angular play, the scan's spacing
+    //    (a keyway's window is about that wide).
     std::vector<std::array<double, 2>> reach(static_cast<std::size_t>(axes));
     double play = std::numeric_limits<double>::infinity();
-    pv_ = &turnView;
+    const double first = p_.turnProbeStop > 0.0 ? p_.turnProbeStop : kFirstTurn;
+    const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
+        si_->copyState(target, root_->state);
+        turnView.set(target, angle * a);
+        ++stats_.scanStates;
+        return si_->isValid(target);
+    };
     for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
         for (int k = 0; k < 2; ++k) {
-            bool clear = false;
             const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
-            const double angle =
-                probe(root_, dir, target, reached, 0.0, std::numeric_limits<double>::infinity(), nullptr, &clear);
-            reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = angle;
-            if (!clear && angle > 0.0) play = std::min(play, angle);
+            double lo = 0.0, hi = first;
+            if (turnedValid(first, dir)) {
+                lo = 0.9 * M_PI;
+            } else {
+                for (int j = 0; j < kPlayBisections; ++j) {
+                    const double mid = 0.5 * (lo + hi);
+                    (turnedValid(mid, dir) ? lo : hi) = mid;
+                }
+                if (lo > 0.0) play = std::min(play, lo);
+            }
+            reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = lo;
         }
     pv_ = &probeView_;
     if (!std::isfinite(play)) play = p_.turnProbeMin;
@@ -135,7 +151,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     // 2. About an axis that turns freely (4 spacings or more), the pulls along it from the start: where one is
     //    blocked, the part just past that contact is valid only at the angle that lets it through.
     for (Eigen::Index c = 0; c < axes && !solved && !ptc(); ++c) {
-        const auto& r = reach[static_cast<std::size_t>(c)];
+        auto& r = reach[static_cast<std::size_t>(c)];
         if (std::max(r[0], r[1]) < 4.0 * play) continue;
         const Eigen::VectorXd a = givenDirections_.col(c);
         struct Pull {
@@ -143,12 +159,16 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             double depth;  // where the part is tested along dir: just past the contact
         };
         std::vector<Pull> pulls;
+        bool open = false;  // a pull along the axis is free: taken (no scan, no walk)
         for (const double sgn : {1.0, -1.0}) {
             bool clear = false;
             const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
             if (!clear) pulls.push_back({sgn * a, t + probeBackoff()});
-            axialPlay = std::min(axialPlay, t);
+            if (clear && !open) solved = checkGoal(addMotion(reached, root_, kTagAxisProbe));
+            open = open || clear;
         }
+        if (open) continue;
+        for (const Pull& pull : pulls) axialPlay = std::min(axialPlay, pull.depth - probeBackoff());
         walkAxes.push_back(a);
         // Nearest angles first, both senses, both pulls: the first valid state is the window's edge; its middle
         // (steps of a quarter spacing) is where the turn goes.
@@ -176,9 +196,15 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                     turnView.set(target, mid * a);
                     OMPL_DEBUG("%s: turn scan: axis %ld, pull window [%g, %g] rad", getName().c_str(), static_cast<long>(c),
                                lo, hi);
-                    if (!(std::abs(mid) < r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)]) ||
-                        !timedCheckMotion(root_->state, target))
+                    double& turnEnd = r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
+                    if (!(std::abs(mid) < turnEnd)) continue;
+                    std::pair<ob::State*, double> last{reached, 0.0};
+                    ++motionChecks_;
+                    ++stats_.growthChecks;
+                    if (!si_->checkMotion(root_->state, target, last)) {  // the turn stops short: no angle past it
+                        turnEnd = std::min(turnEnd, last.second * std::abs(mid));
                         continue;
+                    }
                     Motion* turned = addMotion(target, root_, kTagAxisProbe);
                     ++stats_.turnProbes;
                     if (checkGoal(turned)) {
