@@ -100,6 +100,8 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
                          &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
     declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
+    declareParam<double>("axis_probe_backoff_contacts", this, &MabRrt::setAxisProbeBackoffContacts,
+                         &MabRrt::getAxisProbeBackoffContacts, "0.:0.5:100.");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -379,7 +381,7 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
     double travel = 0.0;
     if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
         end = slideProbe(from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
-                         p_.axisProbeBackoff * sceneScaleUsed_, 0.0, &travel);
+                         probeBackoff(), 0.0, &travel);
     else if (rotationInUse()) {
         DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
         local.setReference(from->state);
@@ -556,6 +558,8 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
                 getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds, stats_.axisProbeChecks, stats_.slides,
                 stats_.slideChecks);
+    OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s",
+                getName().c_str(), stats_.slideChecks, stats_.slideSeconds, stats_.refineChecks, stats_.refineSeconds);
     OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
                 "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
                 getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,

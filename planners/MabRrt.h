@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -106,6 +107,9 @@ public:
         std::size_t reanchorChecks{0};
         std::size_t reanchors{0};
         std::size_t goalTests{0};
+        double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
+        std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
+        double refineSeconds{0.0};       ///< inside checkMotion of those steps
     };
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
@@ -234,6 +238,8 @@ public:
     double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
     void setTurnRadius(double v) { p_.turnRadius = v; }
     double getTurnRadius() const { return p_.turnRadius; }
+    void setAxisProbeBackoffContacts(double v) { p_.backoffContacts = v; }
+    double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -322,6 +328,13 @@ private:
     }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
+    /// Length of a contact: contact_length, else 1e-4 L.
+    double contactLengthInUse() const { return p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent(); }
+    /// How far a probe leg's node stays short of its contact (length): axis_probe_backoff x L, and at least
+    /// axis_probe_backoff_contacts contact lengths.
+    double probeBackoff() const {
+        return std::max(p_.axisProbeBackoff * sceneScaleOrExtent(), p_.backoffContacts * contactLengthInUse());
+    }
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);

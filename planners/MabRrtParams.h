@@ -96,6 +96,11 @@ struct MabRrtParams {
                                      ///< part has at least this norm is probed as a turn from the start (sliding
                                      ///< along its limits), then probed on from its end; > 1 = off
 
+    // --- fewer, cheaper probe checks (issue 14); paper() turns each off ---
+    double backoffContacts{2.0};  ///< "axis_probe_backoff_contacts": a leg's node is also at least this many contact
+                                  ///< lengths short of the contact (the validator accepts a contact up to one deep:
+                                  ///< a node inside it makes the next leg crawl one tolerance per query); 0 = off
+
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
     static constexpr unsigned int kFramePca = 2;
@@ -119,6 +124,7 @@ struct MabRrtParams {
         p.rotationArm = false;
         p.turnProbes = false;
         p.connectEndProbes = 0;
+        p.backoffContacts = 0.0;
         return p;
     }
 

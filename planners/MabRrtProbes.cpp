@@ -52,6 +52,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     ++stats_.connectChecks;
     const bool clear = si_->checkMotion(from->state, target, last);
     stats_.motionSeconds += since(t0);
+    OMPL_DEBUG("probe main motion %g of %g: %s in %.6f s", last.second * reach, reach, clear ? "clear" : "blocked", since(t0));
     if (clear) {
         si_->copyState(reached, target);
         if (contact != nullptr) si_->copyState(contact, target);
@@ -70,6 +71,8 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
         const auto t1 = Clock::now();
         const bool ok = si_->checkMotion(reached, target);
         stats_.motionSeconds += since(t1);
+        stats_.refineSeconds += since(t1);
+        ++stats_.refineChecks;
         if (ok) {
             si_->copyState(reached, target);
             travel += step;
@@ -120,6 +123,7 @@ bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, 
     const auto t0 = Clock::now();
     const bool ok = si_->checkMotion(from, slideTest_);
     stats_.motionSeconds += since(t0);
+    stats_.slideSeconds += since(t0);
     return ok;
 }
 
@@ -127,7 +131,7 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
                             Eigen::VectorXd* wallSide) {
     const unsigned int n = pv_->dimension();
     if (n < 2) return false;
-    double eps = (p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent());
+    double eps = contactLengthInUse();
     if (pv_->mode() == DisplacementView::Mode::Rotation) eps /= turnRadius();  // radians
     // Sideways test motions (perpendicular to d): the blocked ones point into the wall; u, its side.
     const Eigen::MatrixXd basis = PcaCylinderSampler::orthonormalComplement(d);
@@ -308,13 +312,13 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             Eigen::VectorXd last = dir;
             if (p_.probeSlides == 0) {
                 // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-                travel = probe(node.motion, dir, target, reached, p_.axisProbeBackoff * scaleOf, 0.25 * minTravel);
+                travel = probe(node.motion, dir, target, reached, probeBackoff(), 0.25 * minTravel);
                 if (travel >= minTravel) {
                     m = addMotion(reached, node.motion, kTagAxisProbe);
                     checkGoal(m);
                 }
             } else {
-                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, p_.axisProbeBackoff * scaleOf,
+                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, probeBackoff(),
                                0.25 * minTravel, &travel, &last);
             }
             OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
@@ -340,7 +344,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 pv_ = &turnView;
                 double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
                 Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
-                                       p_.axisProbeBackoff * scaleOf / turnRadius(), 0.0, &angle);
+                                       probeBackoff() / turnRadius(), 0.0, &angle);
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;
