@@ -102,6 +102,8 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
     declareParam<double>("axis_probe_backoff_contacts", this, &MabRrt::setAxisProbeBackoffContacts,
                          &MabRrt::getAxisProbeBackoffContacts, "0.:0.5:100.");
+    declareParam<bool>("axis_probe_slides_last", this, &MabRrt::setAxisProbeSlidesLast,
+                       &MabRrt::getAxisProbeSlidesLast, "0,1");
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -558,8 +560,9 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
                 getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds, stats_.axisProbeChecks, stats_.slides,
                 stats_.slideChecks);
-    OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s",
-                getName().c_str(), stats_.slideChecks, stats_.slideSeconds, stats_.refineChecks, stats_.refineSeconds);
+    OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s; %zu probes "
+                "blocked at once slid later", getName().c_str(), stats_.slideChecks, stats_.slideSeconds,
+                stats_.refineChecks, stats_.refineSeconds, stats_.deferredProbes);
     OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
                 "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
                 getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,

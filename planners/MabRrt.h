@@ -110,6 +110,7 @@ public:
         double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
         std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
         double refineSeconds{0.0};       ///< inside checkMotion of those steps
+        std::size_t deferredProbes{0};   ///< probes blocked at once whose slides waited (axis_probe_slides_last)
     };
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
@@ -240,6 +241,8 @@ public:
     double getTurnRadius() const { return p_.turnRadius; }
     void setAxisProbeBackoffContacts(double v) { p_.backoffContacts = v; }
     double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
+    void setAxisProbeSlidesLast(bool v) { p_.slidesLast = v; }
+    bool getAxisProbeSlidesLast() const { return p_.slidesLast; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -310,8 +313,11 @@ private:
     /// A probe along `dir` from `from` that slides on along the contact's tangent up to `slides` times; every
     /// leg's end joins the tree (tag). Returns the last node (`from` if none moved), *travel its translation
     /// distance from `from`, *finalDir the last leg's direction.
+    /// `deferBelow` > 0: a first leg blocked before this travel returns at once (`from`, no creep, no slide) and
+    /// sets *deferred (the caller slides it later, if still needed).
     Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
-                       double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr);
+                       double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr, double deferBelow = 0.0,
+                       bool* deferred = nullptr);
     /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
     /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
     /// `wallSide` (optional): receives u, the unit direction into the wall.

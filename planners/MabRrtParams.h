@@ -100,6 +100,9 @@ struct MabRrtParams {
     double backoffContacts{2.0};  ///< "axis_probe_backoff_contacts": a leg's node is also at least this many contact
                                   ///< lengths short of the contact (the validator accepts a contact up to one deep:
                                   ///< a node inside it makes the next leg crawl one tolerance per query); 0 = off
+    bool slidesLast{true};  ///< "axis_probe_slides_last": from each node, the straight probes along every axis
+                            ///< first; the slides of those blocked at once (travel < axis_probe_min_travel) only
+                            ///< after, if none reached the goal (off: each probe slides at once)
 
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
@@ -125,6 +128,7 @@ struct MabRrtParams {
         p.turnProbes = false;
         p.connectEndProbes = 0;
         p.backoffContacts = 0.0;
+        p.slidesLast = false;
         return p;
     }
 

@@ -200,7 +200,9 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
 }
 
 MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, int tag, unsigned int slides,
-                                   double backoff, double refineFrom, double* travel, Eigen::VectorXd* finalDir) {
+                                   double backoff, double refineFrom, double* travel, Eigen::VectorXd* finalDir,
+                                   double deferBelow, bool* deferred) {
+    if (deferred != nullptr) *deferred = false;
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     ob::State* contact = si_->allocState();
@@ -209,7 +211,13 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     Motion* node = from;
     for (unsigned int s = 0;; ++s) {
         bool clear = false;
-        const double t = probe(node, dir, target, reached, 0.0, slides > 0 ? -1.0 : refineFrom, contact, &clear);
+        const bool mayDefer = s == 0 && deferBelow > 0.0 && slides > 0;
+        const double t = probe(node, dir, target, reached, 0.0, mayDefer ? deferBelow : slides > 0 ? -1.0 : refineFrom,
+                               contact, &clear);
+        if (mayDefer && !clear && t < deferBelow) {  // blocked at once: no creep, no slide now
+            if (deferred != nullptr) *deferred = true;
+            break;
+        }
         const Eigen::VectorXd start = pv_->get(node->state), hit = pv_->get(contact);
         Eigen::VectorXd next, wall;
         const bool slide = !clear && s < slides && slideDirection(contact, dir, &next, &wall) &&
@@ -298,37 +306,62 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     const auto spent = [&] { return stats_.axisProbes - probes0 >= budget || ptc(); };
-    for (std::size_t q = 0; q < queue.size() && goalMotion_ == nullptr; ++q) {
+    // axis_probe_slides_last: a probe blocked at once waits in `deferred` (node, direction index); its slides
+    // run only when no straight probe is left in the queue (the straight ones are a single check each).
+    const bool slidesLast = p_.slidesLast && p_.probeSlides > 0;
+    std::vector<std::pair<Node, Eigen::Index>> deferred;
+    std::size_t nextDeferred = 0;
+    // One translation probe from `node` along direction index k (even: +axis, odd: -axis); its end joins the
+    // queue when it got somewhere.
+    const auto probeAlong = [&](const Node& node, Eigen::Index k, bool mayDefer) {
+        const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
+        const int axis = static_cast<int>(k / 2);
+        const Eigen::VectorXd dir =
+            (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(frame_.col(axis)));
+        Motion* m = nullptr;
+        double travel = 0.0;
+        Eigen::VectorXd last = dir;
+        bool wait = false;
+        if (p_.probeSlides == 0) {
+            // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
+            travel = probe(node.motion, dir, target, reached, probeBackoff(), 0.25 * minTravel);
+            if (travel >= minTravel) {
+                m = addMotion(reached, node.motion, kTagAxisProbe);
+                checkGoal(m);
+            }
+        } else {
+            m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.25 * minTravel, &travel,
+                           &last, mayDefer ? minTravel : 0.0, &wait);
+        }
+        if (wait) {
+            deferred.emplace_back(node, k);
+            ++stats_.deferredProbes;
+        }
+        OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g%s", getName().c_str(), stats_.axisProbes,
+                   node.depth, axis, k % 2 == 0 ? '+' : '-', travel,
+                   wait ? " (blocked at once: slides later)" : mayDefer ? "" : " (slid)");
+        if (travel < minTravel || m == nullptr) return;
+        if (node.depth + 1 < depthLimit)
+            queue.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
+    };
+    for (std::size_t q = 0; goalMotion_ == nullptr && !ptc();) {
+        if (q >= queue.size() || spent()) {  // no straight probe left (or none allowed): a deferred one slides
+            if (nextDeferred >= deferred.size()) break;  // (it was counted in the budget when it was deferred)
+            const auto item = deferred[nextDeferred++];
+            probeAlong(item.first, item.second, false);
+            continue;
+        }
         const Node node = queue[q];
         const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
+        std::vector<Eigen::VectorXd> turnAxes;
         for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr; ++k) {
-            const int axis = static_cast<int>(k / 2);  // k even: +direction, odd: -direction
-            if (axis == node.axis) continue;  // along the probe that stopped here: blocked, or back
-            if (spent()) goto done;
-            const Eigen::VectorXd dir = (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(frame_.col(axis)));
+            if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
+            if (spent()) goto nextNode;
             ++stats_.axisProbes;
-            Motion* m = nullptr;
-            double travel = 0.0;
-            Eigen::VectorXd last = dir;
-            if (p_.probeSlides == 0) {
-                // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-                travel = probe(node.motion, dir, target, reached, probeBackoff(), 0.25 * minTravel);
-                if (travel >= minTravel) {
-                    m = addMotion(reached, node.motion, kTagAxisProbe);
-                    checkGoal(m);
-                }
-            } else {
-                m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, probeBackoff(),
-                               0.25 * minTravel, &travel, &last);
-            }
-            OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g", getName().c_str(), stats_.axisProbes,
-                       node.depth, axis, k % 2 == 0 ? '+' : '-', travel);
-            if (travel < minTravel || m == nullptr) continue;
-            if (node.depth + 1 < depthLimit) queue.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
+            probeAlong(node, k, slidesLast);
         }
         // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull); from the
         // start, about the first start_turn_axes given directions (a key, a lug: nothing to travel along first).
-        std::vector<Eigen::VectorXd> turnAxes;
         if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) turnAxes.push_back(node.incoming);
         if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
             givenDirections_.cols() > 0 && depthLimit > 1)
@@ -338,7 +371,8 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
             turnView.setReference(node.motion->state);
             for (const double sgn : {1.0, -1.0}) {
-                if (spent() || goalMotion_ != nullptr) goto done;
+                if (goalMotion_ != nullptr) goto done;
+                if (spent()) goto nextNode;  // the deferred slides may still run
                 ++stats_.axisProbes;
                 ++stats_.turnProbes;
                 pv_ = &turnView;
@@ -356,7 +390,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 const Eigen::VectorXd from = turnView.get(node.motion->state);
                 std::size_t next = q + 1;  // stops cost two probes each: probed next, before the wider search
                 for (double a = p_.turnProbeStop; a < angle - 1e-9; a += p_.turnProbeStop) {
-                    if (spent()) goto done;
+                    if (spent()) goto nextNode;
                     pv_ = &turnView;
                     si_->copyState(target, node.motion->state);
                     turnView.set(target, from + a * sgn * about.normalized());
@@ -372,6 +406,8 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 }
             }
         }
+    nextNode:
+        ++q;
     }
 done:
     si_->freeState(target);
