@@ -52,7 +52,8 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     ++stats_.connectChecks;
     const bool clear = si_->checkMotion(from->state, target, last);
     stats_.motionSeconds += since(t0);
-    OMPL_DEBUG("probe main motion %g of %g: %s in %.6f s", last.second * reach, reach, clear ? "clear" : "blocked", since(t0));
+    OMPL_DEBUG("%s:   probe motion: %g of %g, %s in %.6f s", getName().c_str(), clear ? reach : last.second * reach,
+               reach, clear ? "clear" : "blocked", since(t0));
     if (clear) {
         si_->copyState(reached, target);
         if (contact != nullptr) si_->copyState(contact, target);

@@ -8,4 +8,4 @@ unbolt_add_test(test_planners_sphere_sampler SOURCES TestSphereSampler.cpp LIBS 
 unbolt_add_test(test_planners_scale_search SOURCES TestScaleSearch.cpp LIBS unbolt_planners_test_problems)
 unbolt_add_test(test_planners_pca_cylinder SOURCES TestPcaCylinderSampler.cpp LIBS unbolt_planners_test_problems)
 unbolt_add_test(test_planners_sw_ucb SOURCES TestSlidingWindowUcb.cpp LIBS unbolt_planners_test_problems)
-unbolt_add_test(test_planners_mabrrt SOURCES TestMabRrt.cpp TestMabRrtRotation.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_mabrrt SOURCES TestMabRrt.cpp TestMabRrtRotation.cpp TestMabRrtProbes.cpp LIBS unbolt_planners_test_problems)

@@ -352,6 +352,9 @@ TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
     EXPECT_EQ(paper.connectEndProbes, 0u);
     EXPECT_TRUE(best.probeSlides > 0 && best.rotation && best.turnProbes);
     EXPECT_EQ(best.probeFrame, MabRrtParams::kFrameGiven);  // the registry's face-normal axes, else random
+    EXPECT_EQ(paper.backoffContacts, 0.0);  // fewer probe checks (issue 14): off in the paper's version
+    EXPECT_FALSE(paper.slidesLast);
+    EXPECT_TRUE(best.backoffContacts > 0.0 && best.slidesLast);
     // Everything else is the same value in both (one copy of the defaults).
     EXPECT_EQ(paper.search.batchSize, best.search.batchSize);
     EXPECT_EQ(paper.search.growth, best.search.growth);
