@@ -53,7 +53,9 @@ TEST_P(EveryScenario, SimplifiedPathIsNoLongerAndPassesTheFinalCheck) {
     const json& s = j.at("simplification");
     EXPECT_EQ(s.at("kept"), "simplified") << s.dump();
     EXPECT_LE(j.at("path_length").get<double>(), j.at("raw_path_length").get<double>());
-    EXPECT_LE(j.at("path_states").get<std::size_t>(), j.at("raw_path_states").get<std::size_t>());
+    // Not fewer states: OMPL's shortcutPath joins points inside two segments, so a shorter path can have a state
+    // more per shortcut (snap-fit at 0.5 mm, mabrrt's 4-state probe path: 63.2 -> 51.8 mm in 5 states).
+    EXPECT_LE(j.at("path_states").get<std::size_t>(), 2 * j.at("raw_path_states").get<std::size_t>());
     EXPECT_TRUE(j.at("path_check").at("valid").get<bool>());
     EXPECT_TRUE(j.at("path_check").at("ends_in_goal").get<bool>());
     EXPECT_GE(s.at("time_s").get<double>(), 0.0);
