@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -110,6 +111,10 @@ public:
         std::size_t screwChecks{0};      ///< motion checks of the screw walks
         double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
         std::size_t scanStates{0};       ///< single-state validity tests of the turn scans
+        double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
+        std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
+        double refineSeconds{0.0};       ///< inside checkMotion of those steps
+        std::size_t deferredProbes{0};   ///< probes blocked at once whose slides waited (axis_probe_slides_last)
     };
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
@@ -254,6 +259,10 @@ public:
     double getSe3ProbeClearance() const { return p_.se3ProbeClearance; }
     void setTurnScan(bool v) { p_.turnScan = v; }
     bool getTurnScan() const { return p_.turnScan; }
+    void setAxisProbeBackoffContacts(double v) { p_.backoffContacts = v; }
+    double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
+    void setAxisProbeSlidesLast(bool v) { p_.slidesLast = v; }
+    bool getAxisProbeSlidesLast() const { return p_.slidesLast; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -315,9 +324,6 @@ private:
                     double spacing = 0.0);
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
-    /// A blocked probe leg's backoff (length): axis_probe_backoff x L, in SE(3) at least se3_probe_clearance
-    /// contact lengths (MabRrtScrew.cpp).
-    double probeBackoff() const;
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal.
     bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
@@ -337,8 +343,11 @@ private:
     /// A probe along `dir` from `from` that slides on along the contact's tangent up to `slides` times; every
     /// leg's end joins the tree (tag). Returns the last node (`from` if none moved), *travel its translation
     /// distance from `from`, *finalDir the last leg's direction.
+    /// `deferBelow` > 0: a first leg blocked before this travel returns at once (`from`, no creep, no slide) and
+    /// sets *deferred (the caller slides it later, if still needed).
     Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
-                       double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr);
+                       double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr, double deferBelow = 0.0,
+                       bool* deferred = nullptr);
     /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
     /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
     /// `wallSide` (optional): receives u, the unit direction into the wall.
@@ -355,6 +364,14 @@ private:
     }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
+    /// Length of a contact: contact_length, else 1e-4 L.
+    double contactLengthInUse() const { return p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent(); }
+    /// How far a probe leg's node (translation or turn) stays short of its contact (length): axis_probe_backoff
+    /// x L, at least axis_probe_backoff_contacts contact lengths, and in SE(3) at least se3_probe_clearance.
+    double probeBackoff() const {
+        const double contacts = std::max(p_.backoffContacts, rotationPossible_ ? p_.se3ProbeClearance : 0.0);
+        return std::max(p_.axisProbeBackoff * sceneScaleOrExtent(), contacts * contactLengthInUse());
+    }
     bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);

@@ -35,14 +35,6 @@ void MabRrt::declareScrewParams() {
     declareParam<bool>("turn_scan", this, &MabRrt::setTurnScan, &MabRrt::getTurnScan, "0,1");
 }
 
-double MabRrt::probeBackoff() const {
-    const double scale = sceneScaleOrExtent();
-    const double backoff = p_.axisProbeBackoff * scale;
-    if (!rotationPossible_) return backoff;  // R^N: as before
-    const double contact = p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * scale;
-    return std::max(backoff, p_.se3ProbeClearance * contact);
-}
-
 void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes,
                         double spacing) {
     if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||

@@ -158,8 +158,8 @@ TEST(MabRrt, WithoutTheScrewWalkTheNutStaysOn) {
 
 TEST(MabRrt, Se3ProbeClearanceKeepsThePushClearOfTheFloor) {
     // Push, turn, pull: the push leg stops at the floor (z = -push - c). In SE(3) its node backs off at least
-    // se3_probe_clearance contact lengths, so the turn starts clear of the floor; with 0 it keeps only
-    // axis_probe_backoff (1e-4 L), closer than a contact length.
+    // se3_probe_clearance contact lengths, so the turn starts clear of the floor; with 0 (and no
+    // axis_probe_backoff_contacts) it keeps only axis_probe_backoff (1e-4 L), closer than a contact length.
     const double push = 2.0, c = 0.05, contact = 0.005;
     for (const double clearance : {3.0, 0.0}) {
         test::seed(1400);
@@ -167,6 +167,7 @@ TEST(MabRrt, Se3ProbeClearanceKeepsThePushClearOfTheFloor) {
         MabRrtParams params;
         params.contactLength = contact;
         params.se3ProbeClearance = clearance;
+        params.backoffContacts = 0.0;
         auto planner = expectSolves(p, 1, 10.0, params);
         if (!p.pdef->hasExactSolution()) continue;
         double lowest = 0.0;
