@@ -3,6 +3,7 @@ add_library(unbolt_core
     AssemblyFolder.cpp
     AtomicFile.cpp
     CollisionChecker.cpp
+    PieceTree.cpp
     ConvexPiece.cpp
     Decomposition.cpp
     LoadProgress.cpp

@@ -6,143 +6,14 @@
 
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
+#include "core/detail/PieceTree.h"
 
 namespace unbolt {
 
 using detail::makeHullShape;
 using detail::toBt;
 
-namespace {
-
-/// A bounding-volume tree over the fixed pieces: each node bounds its pieces by an axis-aligned box and by a
-/// slab, the range [lo, hi] of n . x over their points along the area-weighted mean normal n of their faces.
-/// A curved wall's triangles lie in a thin slab (its sagitta) while their box is as thick as they are wide,
-/// so a convex piece inside a finely tessellated bore is told apart from the whole wall in a few nodes: the
-/// query time stays about constant as the tessellation gets finer. Median splits, O(P log P) to build.
-class PieceTree {
-public:
-    struct Node {
-        btVector3 min, max;
-        btVector3 normal{0, 0, 0};  ///< unit, or zero: no slab
-        double lo = 0, hi = 0;
-        int left = -1, right = -1;  ///< children, or -1 for a leaf
-        int piece = -1;             ///< a leaf's piece
-    };
-
-    void build(const std::vector<std::unique_ptr<btConvexHullShape>>& shapes) {
-        shapes_ = &shapes;
-        nodes_.clear();
-        std::vector<int> order(shapes.size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-        centroids_.resize(shapes.size());
-        normals_.resize(shapes.size());
-        units_.resize(shapes.size());
-        for (std::size_t i = 0; i < shapes.size(); ++i) {
-            const btConvexHullShape& s = *shapes[i];
-            btVector3 c(0, 0, 0);
-            for (int k = 0; k < s.getNumPoints(); ++k) c += s.getUnscaledPoints()[k];
-            centroids_[i] = c / std::max(1, s.getNumPoints());
-            // Twice the area-weighted normal of a flat piece; a solid's faces sum to zero, so none.
-            normals_[i] = s.getNumPoints() == 3 ? (s.getUnscaledPoints()[1] - s.getUnscaledPoints()[0])
-                                                      .cross(s.getUnscaledPoints()[2] - s.getUnscaledPoints()[0])
-                                                : btVector3(0, 0, 0);
-            units_[i] = normals_[i].length2() > 0 ? normals_[i].normalized() : btVector3(0, 0, 0);
-        }
-        nodes_.reserve(2 * shapes.size());
-        if (!shapes.empty()) build(order, 0, static_cast<int>(order.size()));
-    }
-
-    bool empty() const { return nodes_.empty(); }
-    const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
-
-private:
-    int build(std::vector<int>& order, int begin, int end) {
-        const int index = static_cast<int>(nodes_.size());
-        nodes_.emplace_back();
-        btVector3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300), cmin = lo, cmax = hi, normal(0, 0, 0);
-        for (int i = begin; i < end; ++i) {
-            const btConvexHullShape& s = *(*shapes_)[static_cast<std::size_t>(order[i])];
-            for (int k = 0; k < s.getNumPoints(); ++k) {
-                lo.setMin(s.getUnscaledPoints()[k]);
-                hi.setMax(s.getUnscaledPoints()[k]);
-            }
-            cmin.setMin(centroids_[order[i]]);
-            cmax.setMax(centroids_[order[i]]);
-            normal += normals_[order[i]];
-        }
-        Node node;
-        node.min = lo;
-        node.max = hi;
-        if (normal.length2() > 0) {
-            node.normal = normal.normalized();
-            node.lo = 1e300;
-            node.hi = -1e300;
-            for (int i = begin; i < end; ++i) {
-                const btConvexHullShape& s = *(*shapes_)[static_cast<std::size_t>(order[i])];
-                for (int k = 0; k < s.getNumPoints(); ++k) {
-                    const double d = node.normal.dot(s.getUnscaledPoints()[k]);
-                    node.lo = std::min(node.lo, d);
-                    node.hi = std::max(node.hi, d);
-                }
-            }
-        }
-        if (end - begin == 1) {
-            node.piece = order[begin];
-            nodes_[index] = node;
-            return index;
-        }
-        // Split at the median along the coordinate axis, or the normal component, whose halves lie in the
-        // thinnest slabs (thickness along each half's mean normal, over the centroids; the widest centroid
-        // axis when no half has a normal): a wall's coplanar triangles (one facet column of a CAD cylinder,
-        // all its rings) stay together and are skipped as one flat slab.
-        const int mid = begin + (end - begin) / 2;
-        auto slab = [&](int from, int to) {
-            btVector3 n(0, 0, 0);
-            double area = 0;
-            for (int i = from; i < to; ++i) {
-                n += normals_[order[i]];
-                area += normals_[order[i]].length();
-            }
-            if (n.length() <= 0.5 * area) return 1e300;  // facing every way: no useful slab
-            n.normalize();
-            double a = 1e300, b = -1e300;
-            for (int i = from; i < to; ++i) {
-                const double d = n.dot(centroids_[order[i]]);
-                a = std::min(a, d);
-                b = std::max(b, d);
-            }
-            return b - a;
-        };
-        const btVector3 spread = cmax - cmin;
-        int best = spread.maxAxis();
-        double thinnest = 1e300;
-        for (int k = 0; k < 6; ++k) {
-            const std::vector<btVector3>& key = k < 3 ? centroids_ : units_;
-            const int axis = k % 3;
-            std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                             [&](int a, int b) { return key[a][axis] < key[b][axis]; });
-            const double thick = std::max(slab(begin, mid), slab(mid, end));
-            if (thick < thinnest) {
-                thinnest = thick;
-                best = k;
-            }
-        }
-        const std::vector<btVector3>& key = best < 3 ? centroids_ : units_;
-        const int axis = best % 3;
-        std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                         [&](int a, int b) { return key[a][axis] < key[b][axis]; });
-        node.left = build(order, begin, mid);
-        node.right = build(order, mid, end);
-        nodes_[index] = node;
-        return index;
-    }
-
-    const std::vector<std::unique_ptr<btConvexHullShape>>* shapes_ = nullptr;
-    std::vector<btVector3> centroids_, normals_, units_;
-    std::vector<Node> nodes_;
-};
-
-}  // namespace
+using detail::PieceTree;
 
 /// For a flat (triangle) fixed piece: true when the moving piece lies beyond one of the triangle's edges,
 /// in the triangle's plane, by more than `grow` (the separating axes GJK would find for a piece beside the
@@ -172,6 +43,8 @@ bool outsideAnEdge(const btConvexShape& piece, const btTransform& tf, const btCo
 struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
+    std::vector<double> movingRadius;  // per moving piece: largest distance of its points from `center`
+    double radius = 0.0;               // over all moving pieces
     PieceTree fixedTree;
     Eigen::Vector3d center;
     btTransform identity = btTransform::getIdentity();
@@ -179,44 +52,53 @@ struct CollisionChecker::Impl {
     /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow` and whose
     /// slabs do not prove them further apart than `grow` (such a pair is separated, so it could only report
     /// "no penetration" and a distance above `grow`, which no query keeps).
-    /// `visit(movingShape, fixedShape)` returns false to stop early. Returns false if stopped.
+    /// `visit(movingShape, fixedShape, movingIndex)` returns false to stop early. Returns false if stopped.
     template <typename Visit>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
-        return forEachCandidate(tf, grow, visit, [](const PieceTree::Node&, double, double) { return false; });
+        return forEachCandidate(tf, grow, visit,
+                                [](const PieceTree::Slab&, double, double, std::size_t) { return false; });
     }
 
-    /// The same, and a node is also skipped when `skip(node, down, up)` says so, given the moving piece's
-    /// extent [down, up] along the node's slab normal.
+    /// The same, and a node is also skipped when `skip(slab, down, up, movingIndex)` says so for one of its
+    /// slabs or the three axis slabs of its box, given the moving piece's extent [down, up] along the slab normal.
     template <typename Visit, typename Skip>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip) const {
         thread_local std::vector<int> stack;
         if (fixedTree.empty()) return true;
         const btVector3 margin(grow, grow, grow);
         const btMatrix3x3& basis = tf.getBasis();
-        for (const auto& shape : moving) {
+        for (std::size_t m = 0; m < moving.size(); ++m) {
+            const auto& shape = moving[m];
             btVector3 lo, hi;
             shape->getAabb(tf, lo, hi);
-            lo -= margin;
-            hi += margin;
+            const btVector3 glo = lo - margin, ghi = hi + margin;
             stack.clear();
             stack.push_back(0);
             while (!stack.empty()) {
                 const PieceTree::Node& node = fixedTree.node(stack.back());
                 stack.pop_back();
-                if (node.min.x() > hi.x() || node.max.x() < lo.x() || node.min.y() > hi.y() || node.max.y() < lo.y() ||
-                    node.min.z() > hi.z() || node.max.z() < lo.z())
+                if (node.min.x() > ghi.x() || node.max.x() < glo.x() || node.min.y() > ghi.y() ||
+                    node.max.y() < glo.y() || node.min.z() > ghi.z() || node.max.z() < glo.z())
                     continue;
-                if (!node.normal.isZero()) {
-                    // The moving piece's extent along the slab normal (support points, in its own frame).
-                    const btVector3 local = node.normal * basis;  // = basis^T normal
-                    const double up = node.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
-                    const double down = node.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
-                    if (down > node.hi + grow || up < node.lo - grow || skip(node, down, up)) continue;
+                bool outside = false;
+                for (int a = 0; a < 3 && !outside; ++a) {
+                    btVector3 axis(0, 0, 0);
+                    axis[a] = 1;
+                    outside = skip(PieceTree::Slab{axis, node.min[a], node.max[a]}, lo[a], hi[a], m);
                 }
+                for (int k = 0; k < node.slabCount && !outside; ++k) {
+                    // The moving piece's extent along the slab normal (support points, in its own frame).
+                    const PieceTree::Slab& slab = node.slabs[static_cast<std::size_t>(k)];
+                    const btVector3 local = slab.normal * basis;  // = basis^T normal
+                    const double up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
+                    const double down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                    outside = down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, m);
+                }
+                if (outside) continue;
                 if (node.piece >= 0) {
                     const btConvexHullShape& piece = *fixed[static_cast<std::size_t>(node.piece)];
                     if (outsideAnEdge(*shape, tf, piece, grow)) continue;
-                    if (!visit(*shape, piece)) return false;
+                    if (!visit(*shape, piece, m)) return false;
                     continue;
                 }
                 stack.push_back(node.left);
@@ -229,18 +111,37 @@ struct CollisionChecker::Impl {
 
 using detail::pairDepth;
 
-CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance)
-    : scene_(std::move(scene)), tolerance_(penetrationTolerance), impl_(std::make_unique<Impl>()) {
-    if (!scene_) throw InputError("collision checker", "no scene given");
-    if (!(tolerance_ > 0) || !std::isfinite(tolerance_))
-        throw InputError("penetration tolerance", "must be a positive finite number, got " + std::to_string(tolerance_),
+namespace {
+void checkTolerance(double tolerance) {
+    if (!(tolerance > 0) || !std::isfinite(tolerance))
+        throw InputError("penetration tolerance", "must be a positive finite number, got " + std::to_string(tolerance),
                          "pass a value > 0 (scene units)");
+}
+}  // namespace
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance)
+    : scene_(std::move(scene)), tolerance_(penetrationTolerance) {
+    if (!scene_) throw InputError("collision checker", "no scene given");
+    checkTolerance(tolerance_);
     scene_->validate();
-    impl_->center = scene_->rotationCenter();
-    for (const auto& piece : scene_->moving().pieces) impl_->moving.push_back(makeHullShape(piece.points));
+    auto impl = std::make_shared<Impl>();
+    impl->center = scene_->rotationCenter();
+    for (const auto& piece : scene_->moving().pieces) {
+        impl->moving.push_back(makeHullShape(piece.points));
+        double r = 0.0;
+        for (const auto& p : piece.points) r = std::max(r, (p - impl->center).norm());
+        impl->movingRadius.push_back(r);
+        impl->radius = std::max(impl->radius, r);
+    }
     for (std::size_t i = 1; i < scene_->parts.size(); ++i)
-        for (const auto& piece : scene_->parts[i].pieces) impl_->fixed.push_back(makeHullShape(piece.points));
-    impl_->fixedTree.build(impl_->fixed);
+        for (const auto& piece : scene_->parts[i].pieces) impl->fixed.push_back(makeHullShape(piece.points));
+    impl->fixedTree.build(impl->fixed);
+    impl_ = std::move(impl);
+}
+
+CollisionChecker::CollisionChecker(const CollisionChecker& structures, double penetrationTolerance)
+    : scene_(structures.scene_), tolerance_(penetrationTolerance), impl_(structures.impl_) {
+    checkTolerance(tolerance_);
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -251,7 +152,7 @@ bool CollisionChecker::isValid(const Pose& pose) const {
     // Boxes and slabs that overlap the piece by less than the tolerance (grow = -tolerance) are skipped: a
     // translation shorter than the tolerance separates every pair in them, so none is deeper than it. Near
     // a contact this keeps the tree walk from descending to every triangle of a finely tessellated wall.
-    return impl_->forEachCandidate(tf, -tolerance_, [&](const btConvexShape& m, const btConvexShape& f) {
+    return impl_->forEachCandidate(tf, -tolerance_, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
         return pairDepth(m, tf, f, impl_->identity) <= tolerance_;
     });
 }
@@ -260,7 +161,7 @@ double CollisionChecker::penetrationDepth(const Pose& pose) const {
     queries_.fetch_add(1, std::memory_order_relaxed);
     const btTransform tf = detail::movingTransform(pose, impl_->center);
     double deepest = 0.0;
-    impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f) {
+    impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
         deepest = std::max(deepest, pairDepth(m, tf, f, impl_->identity));
         return true;
     });
@@ -274,7 +175,7 @@ template <typename Impl>
 double distanceQuery(const Impl& impl, const Pose& pose, double searchRadius, double stopDepth) {
     const btTransform tf = detail::movingTransform(pose, impl.center);
     double best = searchRadius;
-    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
+    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl.identity, result)) {
             best = std::min(best, static_cast<double>(result.distance));
@@ -304,17 +205,17 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
     double travel = searchRadius;
     // A node whose slab the piece lies in front of (or behind) cannot be reached sooner than that gap over the
     // approach rate along the slab normal: every pair in it has at least that much free travel.
-    auto beyondReach = [&](const PieceTree::Node& node, double down, double up) {
-        const double rate = -node.normal.dot(u);
-        if (down > node.hi) return rate <= 0 || (down - node.hi) >= travel * rate;
-        if (up < node.lo) return rate >= 0 || (node.lo - up) >= -travel * rate;
+    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, std::size_t) {
+        const double rate = -slab.normal.dot(u);
+        if (down > slab.hi) return rate <= 0 || (down - slab.hi) >= travel * rate;
+        if (up < slab.lo) return rate >= 0 || (slab.lo - up) >= -travel * rate;
         return false;
     };
-    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f) {
+    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl_->identity, result)) {
-            // result.normal points from the fixed piece to the moving one: approach rate = -u . normal.
-            const double rate = -u.dot(result.normal);
+            // GJK's normal, in the moving piece's frame, points from the fixed piece to the moving one.
+            const double rate = -u.dot(tf.getBasis() * result.normal);
             if (rate > 1e-12) travel = std::min(travel, static_cast<double>(result.distance) / rate);
             return true;
         }
@@ -324,6 +225,57 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
             return false;
         }
         travel = std::min(travel, 0.0);
+        return true;
+    }, beyondReach);
+    return travel;
+}
+
+double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin,
+                                       double searchRadius, double depthLimit) const {
+    queries_.fetch_add(1, std::memory_order_relaxed);
+    const Impl& impl = *impl_;
+    const btTransform tf = detail::movingTransform(pose, impl.center);
+    const btVector3 v = toBt(velocity);
+    const double speed = velocity.norm() + spin * impl.radius;  // no point of the moving part moves faster
+    if (!(speed > 0)) return isValid(pose) ? std::numeric_limits<double>::infinity() : -penetrationDepth(pose);
+    const double negligible = 1e-12 * speed;
+    // Pairs not examined are more than searchRadius apart: none gets deeper than depthLimit sooner than this.
+    double travel = (searchRadius + depthLimit) / speed;
+    // Over a parameter step s a point of moving piece m moves by s v plus at most s spin r_m (the slerp turns
+    // at a constant rate), so the piece's gap to anything along a unit n closes at most at -n.v + spin r_m.
+    auto closing = [&](const btVector3& n, std::size_t m) { return -n.dot(v) + spin * impl.movingRadius[m]; };
+    // A slab the piece lies at most depthLimit into, on either side: every pair in it is less deep than the
+    // piece's overlap with the slab (pushing the piece out of the slab separates them all), and that overlap
+    // grows no faster than the closing rate.
+    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, std::size_t m) {
+        for (int side = 0; side < 2; ++side) {
+            const double gap = side == 0 ? down - slab.hi : slab.lo - up;
+            if (gap < -depthLimit) continue;
+            const double rate = closing(side == 0 ? slab.normal : -slab.normal, m);
+            if (rate <= negligible || gap + depthLimit >= travel * rate) return true;
+        }
+        return false;
+    };
+    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m) {
+        // The signed distance sd of two convex sets is convex along a translation, so it stays above its
+        // tangent: sd(s) >= sd(0) - s rate with rate = -n.v (n the unit normal from the fixed piece to the moving
+        // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
+        // within depthLimit until (sd + depthLimit) / rate.
+        btGjkEpaSolver2::sResults result;
+        double sd = 0.0, rate = velocity.norm() + spin * impl.movingRadius[m];  // EPA failed (touching): any way
+        if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
+            sd = result.distance;
+            rate = closing(tf.getBasis() * result.normal, m);
+        } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity), result,
+                                                false)) {
+            sd = std::min(0.0, static_cast<double>(result.distance));
+            if (-sd > tolerance_) {
+                travel = sd;
+                return false;
+            }
+            rate = closing(tf.getBasis() * result.normal, m);
+        }
+        if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
         return true;
     }, beyondReach);
     return travel;

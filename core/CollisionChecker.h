@@ -14,6 +14,8 @@ class CollisionChecker {
 public:
     /// `penetrationTolerance` (> 0, scene units): pairs penetrating less than this count as touching.
     CollisionChecker(std::shared_ptr<const Scene> scene, double penetrationTolerance);
+    /// The same scene and collision structures as `structures` (shared, not rebuilt), another tolerance.
+    CollisionChecker(const CollisionChecker& structures, double penetrationTolerance);
     ~CollisionChecker();
     CollisionChecker(const CollisionChecker&) = delete;
     CollisionChecker& operator=(const CollisionChecker&) = delete;
@@ -37,6 +39,16 @@ public:
     /// piece is in front of limits it by the slab gap / approach rate instead (also conservative). A tolerated contact gives 0; a pair
     /// deeper than the tolerance gives a negative value.
     double freeTravel(const Pose& pose, const Eigen::Vector3d& dir, double searchRadius) const;
+    /// How far (in the motion's parameter) the moving part can go from `pose` along a straight motion, one unit
+    /// of which translates it by `velocity` and turns it by `spin` radians (slerp: a constant rate about the
+    /// rotation centre), with no pair ever deeper than `depthLimit` (<= the tolerance) on the way. Per pair:
+    /// (signed distance + depthLimit) / closing rate, the rate being the approach speed along the pair's normal
+    /// (the signed distance of two convex sets is convex along a translation, so the bound is sound, and exact
+    /// for a face sliding on a face: closing rate 0, no limit) plus spin x the piece's radius. Pairs beyond
+    /// `searchRadius` give (searchRadius + depthLimit) / (top point speed). Negative (minus the depth) when a pair
+    /// is deeper than the tolerance.
+    double contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin, double searchRadius,
+                         double depthLimit) const;
 
     double penetrationTolerance() const { return tolerance_; }
     const Scene& scene() const { return *scene_; }
@@ -49,7 +61,7 @@ public:
 private:
     std::shared_ptr<const Scene> scene_;
     double tolerance_;
-    std::unique_ptr<Impl> impl_;
+    std::shared_ptr<const Impl> impl_;
     mutable std::atomic<std::uint64_t> queries_{0};
 };
 

@@ -26,10 +26,11 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
     const double total = displacementBound(s1, s2);
     if (!(total > 0)) return checker_->isValid(a) ? 1.0 : 0.0;
-    // A pure translation can use the directional bound (gap / approach rate); a rotation only the gap.
-    const bool translation = !rotation_ || a.rotation.angularDistance(b.rotation) < 1e-12;
-    const Eigen::Vector3d dir = (b.translation - a.translation) / std::max(1e-300, (b.translation - a.translation).norm());
+    // Per unit of the motion parameter: the translation and the turn (slerp: a constant rate).
+    const Eigen::Vector3d velocity = b.translation - a.translation;
+    const double spin = rotation_ ? a.rotation.angularDistance(b.rotation) : 0.0;
     const double tol = checker_->penetrationTolerance();
+    const double limit = (1.0 - kContactDepthMargin) * tol, blocked = kMinContactAdvance * tol;
     ob::State* test = si_->allocState();
     double t = 0.0, lastValid = 0.0;
     Pose pose = a;
@@ -39,16 +40,20 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     for (;;) {
         if (stop_ && stop_()) {  // the planner's time is up: this motion is not proven valid
             ++stopped_;
-            break;  // lastValid < 1 here: the loop ends as soon as t = 1 is validated
+            break;
         }
-        const double free = translation ? checker_->freeTravel(pose, dir, radius) : checker_->clearance(pose, radius);
-        if (free < -tol) break;  // deeper than the tolerance: t is not valid
+        const double travel = checker_->contactTravel(pose, velocity, spin, radius, limit);
+        if (travel < 0) break;  // deeper than the tolerance: t is not valid (only at t = 0: s1 itself)
         lastValid = t;
-        if (t >= 1.0) break;
-        const double reach = std::max(free, 0.0);
+        // Every pose up to reach (point displacement) further on is no deeper than `limit`.
+        const double reach = std::min(travel * total, maxStep_);
+        if (t + reach / total >= 1.0) {
+            lastValid = 1.0;
+            break;
+        }
+        if (reach < blocked) break;  // a pair would get deeper than the limit within a sliver: blocked here
         radius = reach >= radius ? std::min(maxStep_, 2.0 * radius) : std::min(maxStep_, std::max(4.0 * tol, 2.0 * reach));
-        const double advance = std::min(maxStep_, reach + tol);
-        t = std::min(1.0, t + advance / total);
+        t += reach / total;
         si_->getStateSpace()->interpolate(s1, s2, t, test);
         pose = poseFromState(test, rotation_);
     }

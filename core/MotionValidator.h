@@ -9,16 +9,25 @@
 
 namespace unbolt {
 
-/// Checks a straight motion (linear in translation, slerp in rotation) by conservative advancement.
-/// At each checked pose a bound b on the free travel is computed: for a pure translation the smallest
-/// gap / approach-rate over the nearby piece pairs (CollisionChecker::freeTravel), for a rotation the
-/// signed distance itself. The next pose is b + tolerance further on (so one tolerance while in tolerated
-/// contact, where b = 0) and never more than `maxStep` (<= half the thinnest solid convex piece, so no wall
-/// is stepped over). Between checks the depth stays within the tolerance while the part is clear, and
-/// within twice the tolerance while it slides in contact. A stop condition (setStop: the planner's
-/// termination condition) is polled at every step: a motion cut short by it is reported invalid.
+/// Checks a straight motion (linear in translation, slerp in rotation) by conservative advancement on the
+/// convex pieces: at each checked pose CollisionChecker::contactTravel bounds how far the motion can go with no
+/// pair deeper than (1 - kContactDepthMargin) x tolerance anywhere on the way (per pair: signed distance plus
+/// that limit, over the closing rate along the pair's normal plus spin x the piece's radius), and the walk
+/// advances by that bound, at most `maxStep` (<= half the thinnest solid convex piece). So the depth stays
+/// within the tolerance at every pose of an accepted motion, not just the checked ones (a path made of accepted
+/// motions passes checkPath), and a face sliding on a face (closing rate 0) goes in long steps. When the bound
+/// falls below kMinContactAdvance x tolerance the motion is blocked there: the last valid pose is the last one
+/// checked, where some pair is within kMinContactAdvance x tolerance of the depth limit (for a flat contact:
+/// within (kContactDepthMargin + kMinContactAdvance) x tolerance / closing rate of the first invalid pose).
+/// A stop condition (setStop: the planner's termination condition) is polled at every step: a motion cut
+/// short by it is reported invalid.
 class SceneMotionValidator : public ompl::base::MotionValidator {
 public:
+    /// Between checks the depth stays below (1 - this) x tolerance: room for the GJK/EPA rounding.
+    static constexpr double kContactDepthMargin = 1e-6;
+    /// A motion whose next certified advance is shorter than this x tolerance is blocked at that pose.
+    static constexpr double kMinContactAdvance = 1e-3;
+
     /// `radius`: largest distance of the moving part's points from its rotation centre (SE(3) only).
     SceneMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
                          bool rotation, double maxStep, double radius);

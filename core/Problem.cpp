@@ -115,14 +115,13 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
                              "pass a value > 0 in scene units, or --adaptive-tolerance");
         tolerance = *options.penetrationTolerance;
     }
-    // Measure the start depth with a tiny tolerance first, then apply the rule.
-    {
-        CollisionChecker probe(scene, 1e-12 * problem.scale);
-        problem.startDepth = probe.penetrationDepth(Pose{});
-    }
+    // Measure the start depth first (penetrationDepth does not depend on the tolerance), then apply the rule;
+    // the collision structures are built once and shared.
+    const CollisionChecker structures(scene, tolerance > 0 && std::isfinite(tolerance) ? tolerance : problem.scale);
+    problem.startDepth = structures.penetrationDepth(Pose{});
     if (options.adaptiveTolerance) tolerance = problem.startDepth + options.toleranceFraction * problem.scale;
     problem.tolerance = tolerance;
-    problem.checker = std::make_shared<CollisionChecker>(scene, tolerance);
+    problem.checker = std::make_shared<CollisionChecker>(structures, tolerance);
 
     ob::StateSpacePtr space;
     if (problem.rotation) {
