@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 namespace unbolt::detail {
 
@@ -24,6 +26,23 @@ void PieceTree::build(const std::vector<std::unique_ptr<btConvexHullShape>>& sha
                                                   .cross(s.getUnscaledPoints()[2] - s.getUnscaledPoints()[0])
                                             : btVector3(0, 0, 0);
         units_[i] = normals_[i].length2() > 0 ? normals_[i].normalized() : btVector3(0, 0, 0);
+    }
+    // Facets: flat pieces in one plane (unit normal and offset equal to ~1e-9 of the pieces' extent).
+    facet_.assign(shapes.size(), -1);
+    {
+        double extent = 0;
+        for (std::size_t i = 0; i < shapes.size(); ++i) extent = std::max(extent, centroids_[i].length());
+        const double q = 1e-9 * std::max(1.0, extent);
+        std::map<std::array<long long, 4>, int> ids;
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            if (units_[i].isZero()) continue;
+            const btVector3& n = units_[i];
+            const double d = n.dot(shapes[i]->getUnscaledPoints()[0]);
+            const std::array<long long, 4> key{std::llround(n.x() / 1e-9), std::llround(n.y() / 1e-9),
+                                               std::llround(n.z() / 1e-9), std::llround(d / q)};
+            facet_[i] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+        }
+        stamp_.assign(ids.size() + 1, -1);
     }
     nodes_.reserve(2 * shapes.size());
     if (!shapes.empty()) build(order, 0, static_cast<int>(order.size()));
@@ -112,14 +131,27 @@ int PieceTree::build(std::vector<int>& order, int begin, int end) {
         return b - a;
     };
     const btVector3 spread = cmax - cmin;
+    // A split through a facet (a CAD wall's coplanar triangles, one column of a cylinder over all its rings)
+    // costs more: the facet is skipped as one flat slab only while it stays in one node.
+    auto cutFraction = [&](std::vector<int>& ord, int from, int m, int to) {
+        ++stampRound_;
+        for (int i = from; i < m; ++i)
+            if (facet_[ord[i]] >= 0) stamp_[facet_[ord[i]]] = stampRound_;
+        int cut = 0;
+        for (int i = m; i < to; ++i) cut += facet_[ord[i]] >= 0 && stamp_[facet_[ord[i]]] == stampRound_;
+        return static_cast<double>(cut) / (to - m);
+    };
     int best = spread.maxAxis();
-    double thinnest = 1e300;
+    double thinnest = 1e300;  // no split better than facing every way: the widest centroid axis
     for (int k = 0; k < 6; ++k) {
         const std::vector<btVector3>& key = k < 3 ? centroids_ : units_;
         const int axis = k % 3;
         std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
                          [&](int a, int b) { return key[a][axis] < key[b][axis]; });
-        const double thick = std::max(slab(begin, mid), slab(mid, end));
+        // (Cutting across a node at least twice as long that way as it is wide is allowed: a long bore's walls.)
+        const bool elongated = k < 3 && spread[axis] >= 2.0 * std::max(spread[(axis + 1) % 3], spread[(axis + 2) % 3]);
+        const double cut = elongated ? 0.0 : cutFraction(order, begin, mid, end);
+        const double thick = cut > 0.5 ? 1e300 * (1.0 + cut) : std::max(slab(begin, mid), slab(mid, end)) * (1.0 + cut);
         if (thick < thinnest) {
             thinnest = thick;
             best = k;

@@ -38,6 +38,8 @@ private:
 
     const std::vector<std::unique_ptr<btConvexHullShape>>* shapes_ = nullptr;
     std::vector<btVector3> centroids_, normals_, units_;
+    std::vector<int> facet_, stamp_;  ///< each piece's facet (-1: not flat); scratch marks while splitting
+    int stampRound_ = 0;
     std::vector<Node> nodes_;
 };
 
