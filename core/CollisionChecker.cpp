@@ -15,6 +15,9 @@ using detail::toBt;
 
 using detail::PieceTree;
 
+/// Below this fraction of the tolerance a GJK gap's normal (witness difference / distance) is not trusted.
+constexpr double kTrustedGap = 1e-6;
+
 /// For a flat (triangle) fixed piece: true when the moving piece lies beyond one of the triangle's edges,
 /// in the triangle's plane, by more than `grow` (the separating axes GJK would find for a piece beside the
 /// triangle, at three support queries instead of a GJK run; with grow = -tolerance, a translation shorter
@@ -214,8 +217,9 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
     impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl_->identity, result)) {
-            // GJK's normal, in the moving piece's frame, points from the fixed piece to the moving one.
-            const double rate = -u.dot(tf.getBasis() * result.normal);
+            // GJK's normal, in the moving piece's frame, points from the fixed piece to the moving one (not
+            // trusted at a gap down at the rounding: then the approach rate is taken as 1).
+            const double rate = result.distance > kTrustedGap * tolerance_ ? -u.dot(tf.getBasis() * result.normal) : 1.0;
             if (rate > 1e-12) travel = std::min(travel, static_cast<double>(result.distance) / rate);
             return true;
         }
@@ -265,7 +269,9 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         double sd = 0.0, rate = velocity.norm() + spin * impl.movingRadius[m];  // EPA failed (touching): any way
         if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
             sd = result.distance;
-            rate = closing(tf.getBasis() * result.normal, m);
+            // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
+            // down at the rounding of the coordinates (then the pair closes at most at the top speed).
+            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, m);
         } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity), result,
                                                 false)) {
             sd = std::min(0.0, static_cast<double>(result.distance));
