@@ -17,16 +17,18 @@ namespace unbolt {
 /// within the tolerance at every pose of an accepted motion, not just the checked ones (a path made of accepted
 /// motions passes checkPath), and a face sliding on a face (closing rate 0) goes in long steps. When the bound
 /// falls below kMinContactAdvance x tolerance the motion is blocked there: the last valid pose is the last one
-/// checked, where some pair is within kMinContactAdvance x tolerance of the depth limit (for a flat contact:
-/// within (kContactDepthMargin + kMinContactAdvance) x tolerance / closing rate of the first invalid pose).
+/// checked. A contact approached along a straight line (the bound exact) is stopped at the depth limit itself,
+/// kContactDepthMargin x tolerance / closing rate before the first invalid pose; elsewhere within
+/// kMinContactAdvance x tolerance of where the bound reaches the limit. (The floor keeps a turn in contact, whose
+/// bound is looser, from creeping at ever smaller steps.)
 /// A stop condition (setStop: the planner's termination condition) is polled at every step: a motion cut
 /// short by it is reported invalid.
 class SceneMotionValidator : public ompl::base::MotionValidator {
 public:
     /// Between checks the depth stays below (1 - this) x tolerance: room for the GJK/EPA rounding.
     static constexpr double kContactDepthMargin = 1e-6;
-    /// A motion whose next certified advance is shorter than this x tolerance is blocked at that pose.
-    static constexpr double kMinContactAdvance = 1e-3;
+    /// A motion whose next certified advance (point displacement) is shorter than this x tolerance is blocked there.
+    static constexpr double kMinContactAdvance = 0.1;
 
     /// `radius`: largest distance of the moving part's points from its rotation centre (SE(3) only).
     SceneMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,
