@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/BulletShapes.h"
@@ -90,11 +91,22 @@ struct CollisionChecker::Impl {
                     outside = skip(PieceTree::Slab{axis, node.min[a], node.max[a]}, lo[a], hi[a], m);
                 }
                 for (int k = 0; k < node.slabCount && !outside; ++k) {
-                    // The moving piece's extent along the slab normal (support points, in its own frame).
                     const PieceTree::Slab& slab = node.slabs[static_cast<std::size_t>(k)];
-                    const btVector3 local = slab.normal * basis;  // = basis^T normal
-                    const double up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
-                    const double down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                    double down, up;
+                    if (k < node.exactSlabs) {
+                        // The moving piece's extent along the slab normal (support points, in its own frame).
+                        const btVector3 local = slab.normal * basis;  // = basis^T normal
+                        up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
+                        down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                    } else {
+                        // A principal axis: its box's extent (no support query; wider, so still sound).
+                        const btVector3& n = slab.normal;
+                        const double c = n.dot(0.5 * (lo + hi));
+                        const double h = 0.5 * (std::abs(n.x()) * (hi.x() - lo.x()) + std::abs(n.y()) * (hi.y() - lo.y()) +
+                                                std::abs(n.z()) * (hi.z() - lo.z()));
+                        down = c - h;
+                        up = c + h;
+                    }
                     outside = down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, m);
                 }
                 if (outside) continue;

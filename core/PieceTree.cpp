@@ -77,6 +77,7 @@ int PieceTree::build(std::vector<int>& order, int begin, int end) {
     // (skipped when within ~2.6 degrees of a coordinate axis: the box already bounds that way).
     std::vector<btVector3> axes;
     if (normal.length2() > 0) axes.push_back(normal.normalized());
+    node.exactSlabs = static_cast<int>(axes.size());
     if (end - begin > 1 && count > 1) {
         const Eigen::Vector3d mean = sum / count;
         const Eigen::Matrix3d cov = second / count - mean * mean.transpose();

@@ -24,6 +24,8 @@ public:
         btVector3 min, max;
         std::array<Slab, 4> slabs;
         int slabCount = 0;
+        int exactSlabs = 0;  ///< the first this many (the mean-normal slab) are tested with the piece's own extent,
+                             ///< the principal axes with its box's
         int left = -1, right = -1;  ///< children, or -1 for a leaf
         int piece = -1;             ///< a leaf's piece
     };
