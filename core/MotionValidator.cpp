@@ -47,7 +47,9 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
         lastValid = t;
         // Every pose up to reach (point displacement) further on is no deeper than `limit`.
         const double reach = std::min(travel * total, maxStep_);
-        if (t + reach / total >= 1.0) {
+        // (Also done when what is left is within the depth margin: every pose there is within the tolerance,
+        // so a motion re-checked to its own last valid pose is valid despite the rounding of t.)
+        if (t + reach / total >= 1.0 || (1.0 - t) * total <= tol - limit) {
             lastValid = 1.0;
             break;
         }

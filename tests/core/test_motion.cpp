@@ -143,8 +143,8 @@ TEST(MotionValidator, LastValidPoseOfAHeadOnMotionIsAtTheContact) {
 namespace {
 
 /// Seeded random motions among a few boxes and two fins, the start in tolerated contact about half the time;
-/// every accepted motion and every motion's valid part is within the tolerance at every brute-force pose, and
-/// a path of accepted motions passes checkPath (default and fine steps).
+/// every accepted motion and every motion's valid part is within the tolerance at every brute-force pose, the
+/// valid part is itself accepted, and a path of accepted motions passes checkPath (default and fine steps).
 void checkAgainstBruteForce(bool rotation, unsigned seed) {
     Part fixed = boxPart("plate", {-2, -2, -1}, {2, 2, 0});
     for (const auto& piece : boxPart("post", {0.2, -0.2, 0}, {0.5, 0.2, 0.5}).pieces) fixed.pieces.push_back(piece);
@@ -172,6 +172,10 @@ void checkAgainstBruteForce(bool rotation, unsigned seed) {
         const auto [ok, last] = check(p, a, b);
         (ok ? accepted : rejected)++;
         EXPECT_LE(bruteMaxDepth(p, a, last, 0.05 * kTol), kTol) << "seed " << seed << " motion " << i;
+        // The motion to its own last valid pose is valid (planners add that pose and re-check the edge).
+        if (!ok) {
+            EXPECT_TRUE(check(p, a, last).first) << "motion " << i;
+        }
         if (ok) {
             EXPECT_TRUE(checkPath(p, {a, b}).valid) << "motion " << i;
             EXPECT_TRUE(checkPath(p, {a, b}, 0.1 * kTol).valid) << "motion " << i;
