@@ -186,7 +186,10 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
         ci.m_spinningFriction = 0;
         ci.m_restitution = 0;
         auto body = std::make_unique<btRigidBody>(ci);
-        if (surface) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+        // The seam correction in R^3 only: with a turning part it pushed the exported bayonet's lug 0.24 mm into
+        // the groove (a turned contact's clamped normal is not the face's); its mesh there replays as is.
+        if (surface && !problem.rotation)
+            body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
         m.world->addRigidBody(body.get());
         m.fixedBodies.push_back(std::move(body));
     };
