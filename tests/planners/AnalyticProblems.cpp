@@ -61,13 +61,13 @@ private:
     bool se3_;
 };
 
+}  // namespace
+
 void finish(const ob::SpaceInformationPtr& si, double resolution) {
     si->setStateValidityCheckingResolution(resolution);
     si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
     si->setup();
 }
-
-}  // namespace
 
 bool tunnelFree(const TunnelSpec& spec, double x, double y) {
     const double ay = std::abs(y);

@@ -80,6 +80,8 @@ AnalyticProblem makeKeyInLock(double turn = 0.6, double clearance = 0.05, double
                               double push = 0.0);
 /// Rotation vector (world frame, radians) of an SE(3) state's orientation.
 void rotationVector(const ompl::base::State* state, double* rv);
+/// The common end of every analytic problem's setup: validity resolution, discrete motion validator, setup().
+void finish(const ompl::base::SpaceInformationPtr& si, double resolution);
 /// Rotation angle about z of an SE(3) state's orientation (radians, from its rotation vector).
 double turnAboutZ(const ompl::base::State* state);
 

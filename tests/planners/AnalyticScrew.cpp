@@ -4,7 +4,6 @@
 #include <cmath>
 #include <memory>
 
-#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
@@ -47,10 +46,7 @@ AnalyticProblem makeScrew(const ScrewSpec& spec) {
         return screwFree(spec, x, rv);
     });
     // Resolution: a fifth of the smaller play, translation and radians added (SE(3)'s distance).
-    si->setStateValidityCheckingResolution(0.2 * std::min(spec.clearance * spec.unit, spec.cAngle) /
-                                           space->getMaximumExtent());
-    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
-    si->setup();
+    finish(si, 0.2 * std::min(spec.clearance * spec.unit, spec.cAngle) / space->getMaximumExtent());
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<ob::SE3StateSpace> start(space);
     start->setXYZ(0, 0, 0);

@@ -48,6 +48,11 @@ inline std::shared_ptr<MabRrt> expectSolves(const AnalyticProblem& p, std::uint_
 }
 
 // mabrrt without its axis probes: what is left when no coordinate axis is the way out.
+/// Runs `planner` until it has made `n` iterations (or solved).
+inline void solveIterations(MabRrt& planner, std::size_t n) {
+    planner.solve(ompl::base::PlannerTerminationCondition([&] { return planner.iterations() >= n; }));
+}
+
 inline MabRrtParams withoutAxisProbes(bool reanchor = false) {
     MabRrtParams params;
     params.axisProbes = false;

@@ -444,11 +444,11 @@ TEST(MabRrt, SameSeedSameTreeWithConnectArmsAndReanchoring) {
         auto a = build();
         // Stopped by an iteration count, not a clock: both runs make the same iterations.
         auto pa = makePlanner(a, withoutAxisProbes(true));
-        pa->solve(ob::PlannerTerminationCondition([&] { return pa->iterations() >= 1500; }));
+        solveIterations(*pa, 1500);
         test::seed(77);
         auto b = build();
         auto pb = makePlanner(b, withoutAxisProbes(true));
-        pb->solve(ob::PlannerTerminationCondition([&] { return pb->iterations() >= 1500; }));
+        solveIterations(*pb, 1500);
         const auto first = vertexCoordinates(a, *pa), second = vertexCoordinates(b, *pb);
         ASSERT_GT(first.size(), 3u);
         EXPECT_EQ(first, second);
@@ -465,7 +465,7 @@ TEST(MabRrt, RStarNeverRunsAheadOfTheTree) {
     test::seed(81);
     auto p = unreachableBore();
     auto planner = makePlanner(p, params);
-    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 3000; }));
+    solveIterations(*planner, 3000);
     ob::PlannerData data(p.si);
     planner->getPlannerData(data);
     double reach = 0.0;
@@ -505,7 +505,7 @@ TEST(MabRrt, WithoutSlidesARandomFrameMissesTheRotatedLPassage) {
     params.probeSlides = 0;
     params.connectSlides = false;
     auto planner = makePlanner(p, params);
-    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 200; }));
+    solveIterations(*planner, 200);
     EXPECT_FALSE(p.pdef->hasExactSolution());
     EXPECT_EQ(planner->stats().slides, 0u);
 }

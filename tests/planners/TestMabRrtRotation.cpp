@@ -68,7 +68,7 @@ TEST(MabRrt, WithoutRotationTheKeyStaysLocked) {
     MabRrtParams params;
     params.rotation = false;
     auto planner = makePlanner(p, params);
-    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 3000; }));
+    solveIterations(*planner, 3000);
     EXPECT_FALSE(planner->rotationInUse());
     EXPECT_EQ(planner->axis().size(), 3);
     EXPECT_FALSE(p.pdef->hasExactSolution());
@@ -150,7 +150,7 @@ TEST(MabRrt, WithoutTheScrewWalkTheNutStaysOn) {
     params.screwWalk = false;
     auto planner = makePlanner(p, params);
     planner->setProbeDirections(frameOf(test::identityRotation()));
-    planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 2000; }));
+    solveIterations(*planner, 2000);
     EXPECT_FALSE(p.pdef->hasExactSolution());
     EXPECT_EQ(planner->stats().screwSteps, 0u);
     EXPECT_FALSE(MabRrtParams::paper().screwWalk);
@@ -231,7 +231,7 @@ TEST(MabRrt, RotationParameterLeavesRnPlanningUnchanged) {
             params.rotation = rotation;
             params.rotationArm = rotation;
             auto planner = makePlanner(p, params);
-            planner->solve(ob::PlannerTerminationCondition([&] { return planner->iterations() >= 1000; }));
+            solveIterations(*planner, 1000);
             EXPECT_FALSE(planner->rotationInUse());
             trees.push_back(vertexCoordinates(p, *planner));
         }
