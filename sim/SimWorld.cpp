@@ -29,6 +29,9 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); 
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
+/// A surface piece: one triangle of the part's mesh (simulated in the part's static triangle mesh).
+bool surfaceTriangle(const ConvexPiece& piece) { return piece.flat() && piece.points.size() == 3; }
+
 /// Bullet's contact-added hook for the surface meshes: a contact on a triangle near an edge it shares with a
 /// neighbour gets a normal within the range of the two faces (Bullet's internal-edge utility), so a part sliding
 /// across the seam of two coplanar triangles is not pushed back by the seam.
@@ -130,7 +133,7 @@ struct SimWorld::Impl {
     btBvhTriangleMeshShape* makeSurfaceMesh(const Part& part) {
         auto mesh = std::make_unique<btTriangleMesh>(true, false);
         for (const auto& piece : part.pieces)
-            if (piece.flat() && piece.points.size() == 3)
+            if (surfaceTriangle(piece))
                 mesh->addTriangle(bt(piece.points[0] / L), bt(piece.points[1] / L), bt(piece.points[2] / L), false);
         if (mesh->getNumTriangles() == 0) return nullptr;
         auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
@@ -201,7 +204,7 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
             addFixed(surface, true);
             Part solid;  // the part's solid pieces stay convex hulls
             for (const auto& piece : part.pieces)
-                if (!(piece.flat() && piece.points.size() == 3)) solid.pieces.push_back(piece);
+                if (!surfaceTriangle(piece)) solid.pieces.push_back(piece);
             if (!solid.pieces.empty()) addFixed(m.makeCompound(solid, Eigen::Vector3d::Zero(), options.polyhedralContacts), false);
         } else {
             addFixed(m.makeCompound(part, Eigen::Vector3d::Zero(), options.polyhedralContacts), false);
