@@ -12,6 +12,7 @@ struct DisassembledGoal::Hulls {
     Aabb fixedBox;      ///< the fixed parts' mesh bounds (the nesting test)
     Aabb fixedHullBox;  ///< the fixed hull's box (the prefilter: it holds every fixed point, pieces included)
     Eigen::Vector3d center;
+    double radius = 0.0;  ///< Scene::movingRadius(), kept (it is O(vertices))
 };
 
 namespace {
@@ -40,6 +41,7 @@ DisassembledGoal::DisassembledGoal(const ompl::base::SpaceInformationPtr& si, st
     hulls_->fixedHullBox.add(detail::toEigen(lo));
     hulls_->fixedHullBox.add(detail::toEigen(hi));
     hulls_->center = scene_->rotationCenter();
+    hulls_->radius = scene_->movingRadius();
 }
 
 DisassembledGoal::~DisassembledGoal() = default;
@@ -106,7 +108,7 @@ double DisassembledGoal::displacementToGoal(const ompl::base::State* st, bool* s
 }
 
 double DisassembledGoal::sweep(const ompl::base::State* a, const ompl::base::State* b) const {
-    return pointTravel(poseOf_(a), poseOf_(b), scene_->movingRadius());
+    return pointTravel(poseOf_(a), poseOf_(b), hulls_->radius);
 }
 
 bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance) const {

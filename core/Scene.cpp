@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/Errors.h"
 
 namespace unbolt {
@@ -23,6 +25,46 @@ double Scene::scale() const {
     Aabb box;
     for (const auto& p : parts) box.add(p.bounds());
     return box.largestExtent();
+}
+
+Eigen::Vector3d Scene::rotationCenter() const {
+    const Part& part = moving();
+    // Area-weighted moments of the triangles (welding-independent, frame-covariant), about the box centre o so
+    // the numbers stay of the part's size far from the origin.
+    const Eigen::Vector3d o = part.bounds().center();
+    double area = 0.0;
+    Eigen::Vector3d first = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+    for (const auto& t : part.mesh.triangles) {
+        const Eigen::Vector3d a = part.mesh.vertices[static_cast<std::size_t>(t[0])] - o;
+        const Eigen::Vector3d b = part.mesh.vertices[static_cast<std::size_t>(t[1])] - o;
+        const Eigen::Vector3d c = part.mesh.vertices[static_cast<std::size_t>(t[2])] - o;
+        const double A = 0.5 * (b - a).cross(c - a).norm();
+        const Eigen::Vector3d g = (a + b + c) / 3.0;
+        area += A;
+        first += A * g;
+        // integral of x x^T over the triangle: A/12 (sum of v v^T + 9 g g^T)
+        second += A / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + 9.0 * g * g.transpose());
+    }
+    if (!(area > 0)) return o;
+    const Eigen::Vector3d mean = first / area;
+    const Eigen::Matrix3d cov = second / area - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    if (solver.info() != Eigen::Success) return o;
+    const Eigen::Matrix3d axes = solver.eigenvectors();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    auto extend = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d q = axes.transpose() * (p - o - mean);
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+    };
+    for (const auto& v : part.mesh.vertices) extend(v);
+    for (const auto& piece : part.pieces)
+        for (const auto& p : piece.points) extend(p);
+    // Where the two agree to rounding (an axis-aligned symmetric part), the box centre: bit-stable across units.
+    const Eigen::Vector3d offset = mean + axes * (0.5 * (lo + hi));
+    return offset.norm() <= 1e-9 * part.bounds().largestExtent() ? o : Eigen::Vector3d(o + offset);
 }
 
 double Scene::movingRadius() const {

@@ -36,8 +36,9 @@ struct Part {
     Aabb bounds() const;
 };
 
-/// Pose of the moving part relative to its assembled pose: x' = R (x - c) + c + t, where c is the
-/// centre of the moving part's assembled bounding box (rotations turn the part about itself).
+/// Pose of the moving part relative to its assembled pose: x' = R (x - c) + c + t, where c is
+/// Scene::rotationCenter(), the centre of the moving part's box along its principal axes (rotations turn the
+/// part about itself).
 struct Pose {
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
@@ -74,8 +75,13 @@ struct Scene {
     Aabb fixedBounds() const;
     /// Scene scale L: the largest extent of the assembly's bounding box.
     double scale() const;
-    /// Rotation centre c of the moving part (centre of its assembled bounding box).
-    Eigen::Vector3d rotationCenter() const { return moving().bounds().center(); }
+    /// Rotation centre c of the moving part: the centre of its bounding box along the principal axes of its
+    /// surface (area-weighted second moments of the triangles). It moves with the part (the same point of the
+    /// part in any frame the assembly is exported in, unlike the axis-aligned box's centre) and is the
+    /// centre of symmetry of a centrally symmetric part (a nut, a pin) whatever axes the solver picks, and the
+    /// box centre of a part mirror-symmetric about its own axes (a key).
+    /// O(triangles); callers on hot paths keep it.
+    Eigen::Vector3d rotationCenter() const;
     /// Largest distance of a moving-part point (mesh vertex or piece point) from rotationCenter(): a
     /// rotation by angle a moves no point further than a * movingRadius().
     double movingRadius() const;

@@ -209,3 +209,66 @@ TEST(Problem, Se3SpaceOnRequest) {
     // Turning the cube 0.3 rad inside the cup (0.1 clearance) collides.
     EXPECT_FALSE(p.si->isValid(s.get()));
 }
+
+namespace {
+/// An L of two boxes plus a centred tab, as one mesh: no symmetry at all.
+Part lPart() {
+    Mesh m = boxMesh({0, 0, 0}, {24, 4, 3});
+    m.append(boxMesh({0, 4, 0}, {4, 24, 3}));
+    m.append(boxMesh({10, -2, 1}, {13, 0, 2}));
+    Part p;
+    p.name = "l";
+    p.mesh = m;
+    p.pieces.push_back(ConvexPiece::fromMesh(boxMesh({0, 0, 0}, {24, 4, 3})));
+    p.pieces.push_back(ConvexPiece::fromMesh(boxMesh({0, 4, 0}, {4, 24, 3})));
+    p.pieces.push_back(ConvexPiece::fromMesh(boxMesh({10, -2, 1}, {13, 0, 2})));
+    return p;
+}
+Part moved(const Part& part, const Eigen::Isometry3d& x) {
+    Part p = part;
+    for (auto& v : p.mesh.vertices) v = x * v;
+    for (auto& piece : p.pieces)
+        for (auto& q : piece.points) q = x * q;
+    return p;
+}
+}  // namespace
+
+TEST(Scene, RotationCentreMovesWithThePartInAnyFrame) {
+    const Part fixed = boxPart("floor", {-50, -50, -10}, {50, 50, -5});
+    const auto base = twoPartScene(lPart(), fixed);
+    const Eigen::Vector3d c = base->rotationCenter();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 5; ++k) {
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        x.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
+        x.pretranslate(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 1000.0);
+        const auto turned = twoPartScene(moved(lPart(), x), fixed);
+        // The same point of the part, which the axis-aligned box's centre is not.
+        EXPECT_LT((turned->rotationCenter() - x * c).norm(), 1e-9 * 1000.0) << "frame " << k;
+        EXPECT_GT((turned->moving().bounds().center() - x * base->moving().bounds().center()).norm(), 0.1);
+        EXPECT_NEAR(turned->movingRadius(), base->movingRadius(), 1e-9 * 1000.0);
+    }
+}
+
+TEST(Scene, RotationCentreOfASymmetricPartIsItsCentreOfSymmetry) {
+    // A key: blade, round shank and bow, mirror-symmetric about x = 0 and y = 0; its box centre is (0, 0, 0).
+    Mesh key = boxMesh({-1.2, -4, -10}, {1.2, 4, -0.5});
+    key.append(prismMesh(1.2, -1.0, 7.0, 16));
+    key.append(boxMesh({-1.5, -8, 7}, {1.5, 8, 10}));
+    Part part;
+    part.name = "key";
+    part.mesh = key;
+    part.pieces.push_back(ConvexPiece::fromMesh(key));
+    const Part fixed = boxPart("floor", {-50, -50, -30}, {50, 50, -25});
+    const Eigen::Vector3d axisCentre(0, 0, 0);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 5; ++k) {
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        x.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
+        x.pretranslate(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 50.0);
+        const auto s = twoPartScene(moved(part, x), fixed);
+        EXPECT_LT((s->rotationCenter() - x * axisCentre).norm(), 1e-9 * 50.0) << "frame " << k;
+    }
+}
