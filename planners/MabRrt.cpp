@@ -95,6 +95,9 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<bool>("rotation_arm", this, &MabRrt::setRotationArm, &MabRrt::getRotationArm, "0,1");
     declareParam<bool>("turn_probes", this, &MabRrt::setTurnProbes, &MabRrt::getTurnProbes, "0,1");
     declareParam<double>("turn_probe_min", this, &MabRrt::setTurnProbeMin, &MabRrt::getTurnProbeMin);
+    declareParam<unsigned int>("turn_pivot_slides", this, &MabRrt::setTurnPivotSlides, &MabRrt::getTurnPivotSlides,
+                               "0:1:64");
+    declareParam<bool>("turn_scan_walks_last", this, &MabRrt::setWalksAfterProbes, &MabRrt::getWalksAfterProbes, "0,1");
     declareParam<unsigned int>("connect_end_probes", this, &MabRrt::setConnectEndProbes,
                                &MabRrt::getConnectEndProbes, "0:1:1000");
     declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
@@ -150,6 +153,7 @@ void MabRrt::clear() {
     rStar_ = 0.0;
     initialised_ = false;
     probed_ = false;
+    scanWalkAxes_.clear();
     screwProbed_ = false;
     frame_.resize(0, 0);
     cylinderMisses_ = 0;
@@ -433,7 +437,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
     if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
-        if (!scanStartTurns(ptc)) probeAxes(ptc);  // turn_scan first (SE(3)): MabRrtRotation.cpp
+        if (!scanStartTurns(ptc) && !probeAxes(ptc)) runScanWalks(ptc);  // turn_scan first (SE(3)): MabRrtRotation.cpp
     }
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());

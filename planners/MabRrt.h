@@ -237,6 +237,10 @@ public:
     bool getTurnProbes() const { return p_.turnProbes; }
     void setTurnProbeMin(double v) { p_.turnProbeMin = v; }
     double getTurnProbeMin() const { return p_.turnProbeMin; }
+    void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
+    void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
+    bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
+    unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
     void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
     unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
     void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }
@@ -325,8 +329,11 @@ private:
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
-    /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal.
+    /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
+    /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
     bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
+    /// The screw walks scanStartTurns left due, if any (once).
+    void runScanWalks(const ompl::base::PlannerTerminationCondition& ptc);
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
     void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,
@@ -386,6 +393,8 @@ private:
     const DisplacementView* pv_{&view_};  // the view probe() and the slides use
     Eigen::MatrixXd frame_;               // the probes' frame (drawn once): one direction per column
     Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
+    std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
+    double scanWalkSpacing_{0.0};
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
     const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;

@@ -86,6 +86,11 @@ struct MabRrtParams {
     bool turnProbes{true};         ///< "turn_probes": the axis probes also turn about each translation leg's
                                    ///< direction, both ways (push, turn, pull; a key; a bayonet)
     double turnProbeMin{0.02};     ///< "turn_probe_min": a shorter turn (radians) is not a new node
+    unsigned int turnPivotSlides{16};  ///< "turn_pivot_slides": a blocked turn probe slides up to this many times in
+                                       ///< (translation, turn_radius x rotation vector), while each slide gains
+                                       ///< turn_probe_min, so it may move while it turns: the turn's pivot follows
+                                       ///< the walls, wherever the part's rotation centre is (0: it slides in
+                                       ///< rotation only, probe_slides times)
     unsigned int connectEndProbes{12};  ///< "connect_end_probes": a connect arm that moved (in SE(3)) probes on
                                         ///< from its end, at most this many probes (turn, then pull); 0 = off
 
@@ -114,6 +119,9 @@ struct MabRrtParams {
                                      ///< its angles (spacing: the smallest blocked turn, the angular play) for one
                                      ///< where the part, just past its blocked pull along that axis, is valid (a
                                      ///< keyway at any angle), then turn there and pull
+    bool walksAfterProbes{true};     ///< "turn_scan_walks_last": the screw walks the turn scan finds due (a free turn
+                                     ///< whose pulls stay blocked) run after the axis probes, which take a tilt
+                                     ///< (turn_pivot_slides) without them (off: at once, before the probes)
 
     // --- fewer, cheaper probe checks (issue 14); paper() turns each off ---
     double backoffContacts{2.0};  ///< "axis_probe_backoff_contacts": a leg's node is also at least this many contact
@@ -145,6 +153,7 @@ struct MabRrtParams {
         p.rotation = false;
         p.rotationArm = false;
         p.turnProbes = false;
+        p.turnPivotSlides = 0;
         p.connectEndProbes = 0;
         p.screwWalk = false;
         p.turnScan = false;

@@ -371,15 +371,40 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         for (const Eigen::VectorXd& about : turnAxes) {
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
             turnView.setReference(node.motion->state);
+            // turn_pivot_slides: the turn probed in (translation, turn_radius x rotation vector), where its
+            // slides may translate (a pivot elsewhere than the rotation centre) and lengths are point travel.
+            DisplacementView pivotView(si_->getStateSpace().get(), DisplacementView::Mode::Full);
+            pivotView.setReference(node.motion->state);
+            pivotView.setRotationScale(turnRadius());
+            const bool pivots = p_.turnPivotSlides > 0 && pivotView.supported();
             for (const double sgn : {1.0, -1.0}) {
                 if (goalMotion_ != nullptr) goto done;
                 if (spent()) goto nextNode;  // the deferred slides may still run
                 ++stats_.axisProbes;
                 ++stats_.turnProbes;
-                pv_ = &turnView;
                 double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
-                Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
-                                       probeBackoff() / turnRadius(), 0.0, &angle);
+                Motion* m = nullptr;
+                if (pivots) {
+                    // One slide at a time, while each gains turn_probe_min (a jammed turn stops at once).
+                    pv_ = &pivotView;
+                    Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
+                    d.tail(3) = sgn * about.normalized();
+                    m = node.motion;
+                    for (unsigned int k = 0; k < p_.turnPivotSlides && goalMotion_ == nullptr; ++k) {
+                        double travel = 0.0;
+                        Eigen::VectorXd next;
+                        Motion* end = slideProbe(m, d, kTagAxisProbe, 1, probeBackoff(), 0.0, &travel, &next);
+                        const double gained = turnView.get(end->state).norm() - turnView.get(m->state).norm();
+                        m = end;
+                        d = next;
+                        if (!(gained >= p_.turnProbeMin)) break;
+                    }
+                    angle = turnView.get(m->state).norm();
+                } else {
+                    pv_ = &turnView;
+                    m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
+                                   probeBackoff() / turnRadius(), 0.0, &angle);
+                }
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;

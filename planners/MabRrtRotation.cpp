@@ -227,14 +227,29 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     // 3. A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
-        screwWalks(ptc, walkAxes, p_.screwWalkResolution * axialPlay);
-        solved = goalMotion_ != nullptr;
+        scanWalkAxes_ = walkAxes;
+        scanWalkSpacing_ = p_.screwWalkResolution * axialPlay;
+        if (!p_.walksAfterProbes) {
+            runScanWalks(ptc);
+            solved = goalMotion_ != nullptr;
+        }
     }
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
     OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
                 motionChecks_ - checks0, stats_.scanStates, play, solved ? "solved" : "not solved", since(t0));
     return solved;
+}
+
+void MabRrt::runScanWalks(const ob::PlannerTerminationCondition& ptc) {
+    if (scanWalkAxes_.empty() || goalMotion_ != nullptr || ptc()) return;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = motionChecks_;
+    const std::vector<Eigen::Vector3d> axes = std::move(scanWalkAxes_);
+    scanWalkAxes_.clear();
+    screwWalks(ptc, axes, scanWalkSpacing_);
+    stats_.axisProbeSeconds += since(t0);
+    stats_.axisProbeChecks += motionChecks_ - checks0;
 }
 
 }  // namespace unbolt::planners

@@ -242,7 +242,7 @@ double turnAboutZ(const ob::State* state) {
     return rv[2];
 }
 
-AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth, double push) {
+AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth, double push, double axisOffset) {
     auto space = std::make_shared<ob::SE3StateSpace>();
     ob::RealVectorBounds b(3);
     b.setLow(-20.0);
@@ -251,7 +251,11 @@ AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([=](const ob::State* s) {  // captures the space, not si (no ownership cycle)
         const auto* st = s->as<ob::SE3StateSpace::StateType>();
-        const double x = st->getX(), y = st->getY(), z = st->getZ();
+        // The axis point a = (axisOffset, 0, 0) at R a + t - a: R's first column, minus e_x, times the offset.
+        const auto& q = st->rotation();
+        const double x = st->getX() + axisOffset * (-2.0 * (q.y * q.y + q.z * q.z)),
+                     y = st->getY() + axisOffset * 2.0 * (q.x * q.y + q.w * q.z),
+                     z = st->getZ() + axisOffset * 2.0 * (q.x * q.z - q.w * q.y);
         if (!space->satisfiesBounds(s)) return false;
         if (z >= depth) return true;
         double rv[3];

@@ -76,8 +76,10 @@ std::array<double, 9> identityRotation();
 /// move in z in [-push - c, c]; at the bottom (|z + push| <= c) it may turn about z in [-cAngle, turn + cAngle];
 /// turned (within cAngle of `turn`) it may pull out along +z. Goal: z >= depth. push = 0: turn, then pull (a
 /// key); push > 0: push, turn, pull (a bayonet). No pure translation from the start reaches the goal.
+/// `axisOffset` > 0: the key's axis runs through the body's point (axisOffset, 0, 0), not through the origin
+/// (the pose's rotation centre): the limits apply to that point, so a turn about the centre leaves the keyway.
 AnalyticProblem makeKeyInLock(double turn = 0.6, double clearance = 0.05, double cAngle = 0.02, double depth = 10.0,
-                              double push = 0.0);
+                              double push = 0.0, double axisOffset = 0.0);
 /// Rotation vector (world frame, radians) of an SE(3) state's orientation.
 void rotationVector(const ompl::base::State* state, double* rv);
 /// The common end of every analytic problem's setup: validity resolution, discrete motion validator, setup().

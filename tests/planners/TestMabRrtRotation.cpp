@@ -220,6 +220,43 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
     }
 }
 
+TEST(MabRrt, PivotSlidesTurnAKeyWhoseAxisMissesTheRotationCentre) {
+    // The key's axis runs 3 mm beside the pose's rotation centre (a part whose box centre is off its axis):
+    // a turn about the centre leaves the 0.05 mm keyway at once. A turn probe that slides in translation too
+    // (turn_pivot_slides) follows the keyway's walls round the real axis, then pulls: no RRT iteration.
+    std::size_t checks[2] = {0, 0};
+    bool solved[2] = {false, false};
+    for (const unsigned int slides : {4u, 0u}) {
+        SCOPED_TRACE("turn_pivot_slides " + std::to_string(slides));
+        test::seed(1600);
+        auto p = test::makeKeyInLock(0.4, 0.05, 0.02, 10.0, 0.0, 3.0);
+        MabRrtParams params;
+        params.turnPivotSlides = slides;
+        auto planner = makePlanner(p, params);
+        planner->setProbeDirections(frameOf(test::identityRotation()));
+        solveIterations(*planner, 200);
+        const int k = slides > 0 ? 0 : 1;
+        solved[k] = p.pdef->hasExactSolution();
+        checks[k] = planner->motionChecks();
+        if (slides > 0) {
+            ASSERT_TRUE(solved[k]);
+            EXPECT_EQ(planner->iterations(), 0u);
+            const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+            double turned = 0.0;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i) {
+                turned = std::max(turned, test::turnAboutZ(path->getState(i)));
+                if (i + 1 < path->getStateCount()) {
+                    ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
+                }
+            }
+            EXPECT_GT(turned, 0.38);
+        }
+    }
+    std::printf("off-axis key: pivot slides %s in %zu motion checks; without: %s in %zu (200 iterations at most)\n",
+                solved[0] ? "solved" : "not solved", checks[0], solved[1] ? "solved" : "not solved", checks[1]);
+    EXPECT_TRUE(!solved[1] || checks[0] < checks[1]);
+}
+
 TEST(MabRrt, RotationParameterLeavesRnPlanningUnchanged) {
     // In R^3 there is no SO(3): rotation on or off, the same seed grows the same tree.
     for (Builder build : {+[] { return test::makeTiltedBore(0.5); }, +[] { return test::makeLPassage(); }}) {
