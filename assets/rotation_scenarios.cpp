@@ -6,7 +6,7 @@
 // quadrilateral between two rays), sized so that a turn by ANY angle keeps the stated gap: a part's
 // outermost vertices lie on a circle whose radius is the mating hole's apothem minus c, and its inner
 // surfaces' apothem is the mating peg's vertex radius plus c. Poses follow Scene.h (rotation about the
-// moving part's bounding-box centre); turnedAbout() converts "turn about this point of the part".
+// moving part's rotation centre, Scene::rotationCenter); turnedAbout() converts "turn about this point of the part".
 #include <cmath>
 #include <limits>
 

@@ -95,6 +95,10 @@ TEST(Cli, PlanUsesSe3ForARotationScenarioAndOnRequest) {
     runUnbolt("plan --scenario t-bolt" + common + b.string());
     runUnbolt("plan --scenario t-bolt --rotation" + common + c.string());
     EXPECT_EQ(readJson(a / "result.json").at("state_space"), "SE3");
+    const auto centre = readJson(a / "result.json").at("rotation_center");  // what path.csv's turns are about
+    const Eigen::Vector3d expected = unbolt::assets::makeScenario("key-lock").scene->rotationCenter();
+    ASSERT_EQ(centre.size(), 3u);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(centre[static_cast<std::size_t>(i)].get<double>(), expected[i], 1e-12);
     EXPECT_EQ(readJson(b / "result.json").at("state_space"), "R3");
     EXPECT_EQ(readJson(c / "result.json").at("state_space"), "SE3");
 }

@@ -216,6 +216,10 @@ int runPlan(const std::vector<std::string>& argv) {
     result["scenario"] = loaded.label;
     result["seed"] = seed;
     result["state_space"] = problem.rotation ? "SE3" : "R3";
+    {
+        const Eigen::Vector3d c = loaded.scene->rotationCenter();  // what path.csv's rotations turn about
+        result["rotation_center"] = {c.x(), c.y(), c.z()};
+    }
     result["units"] = loaded.scene->units;
     result["penetration_tolerance"] = problem.tolerance;
     result["start_depth"] = problem.startDepth;
