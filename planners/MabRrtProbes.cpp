@@ -371,8 +371,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         for (const Eigen::VectorXd& about : turnAxes) {
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
             turnView.setReference(node.motion->state);
-            // turn_pivot_slides: the turn probed in (translation, turn_radius x rotation vector), where its
-            // slides may translate (a pivot elsewhere than the rotation centre) and lengths are point travel.
+            // turn_pivot_slides: (translation, turn_radius x rotation vector), lengths are point travel.
             DisplacementView pivotView(si_->getStateSpace().get(), DisplacementView::Mode::Full);
             pivotView.setReference(node.motion->state);
             pivotView.setRotationScale(turnRadius());
@@ -383,9 +382,12 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 ++stats_.axisProbes;
                 ++stats_.turnProbes;
                 double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
-                Motion* m = nullptr;
-                if (pivots) {
-                    // One slide at a time, while each gains turn_probe_min (a jammed turn stops at once).
+                pv_ = &turnView;
+                Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
+                                       probeBackoff() / turnRadius(), 0.0, &angle);
+                if (pivots && angle < p_.turnProbeMin) {
+                    // Jammed about the rotation centre: again from the node, one slide at a time in the joint
+                    // view (it may translate: a pivot elsewhere), while each slide gains turn_probe_min.
                     pv_ = &pivotView;
                     Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
                     d.tail(3) = sgn * about.normalized();
@@ -400,10 +402,6 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                         if (!(gained >= p_.turnProbeMin)) break;
                     }
                     angle = turnView.get(m->state).norm();
-                } else {
-                    pv_ = &turnView;
-                    m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
-                                   probeBackoff() / turnRadius(), 0.0, &angle);
                 }
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
