@@ -7,10 +7,12 @@
 //   pipe   a 48-gon rod (circumradius 4) in a pipe (bore apothem 4.1, outside 8, 200 long), closed and
 //          non-convex, its walls cut into rings of slivers the way CAD exporters do;
 //   gear   a 24-tooth spur gear (root 20, tip 24, 10 thick), closed and non-convex, a box in a tooth gap;
-//   shell  an open tube (radius 4.1, 200 long, no caps) around the same rod.
+//   shell  an open tube (radius 4.1, 200 long, no caps) around the same rod;
+//   soup   a large moving part: an open tube (apothem 4.0, 60 long, no caps: one surface piece per triangle, as an
+//          exported STL soup gives) of the given size inside the pipe of 10,000 triangles.
 // Columns: triangles of the big part, cold and warm load (s, loadAssembly), problem build (s: makeProblem),
 // triangle-verdict build (s), peak resident memory of the child (MB, getrusage ru_maxrss), pieces of the big
-// part, mean CollisionChecker::isValid time (us) over seeded poses within the clearance and beyond (all, the
+// part (moving: of the moving part), mean CollisionChecker::isValid time (us) over seeded poses within the clearance and beyond (all, the
 // valid ones, the invalid ones, the valid fraction) and mean TriangleChecker::penetrationDepth time (us).
 //
 // Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] [--queries 2000]
@@ -81,8 +83,16 @@ Case makeCase(const std::string& shape, long n) {
         c.probe = prismMesh(4.0, 70.0, 130.0, 48);
         c.queryRadius = 0.15;
         c.queryAlong = 60.0;
+    } else if (shape == "soup") {
+        c.part = pipeMesh(4.1, 8.0, 200.0, segmentsFor(10000), 25);
+        const int seg = segmentsFor(n);
+        const int rings = std::max(1, static_cast<int>(std::lround(static_cast<double>(n) / (2.0 * seg))));
+        c.probe = openTubeMesh(4.0, 60.0, seg, rings);
+        for (auto& v : c.probe.vertices) v.z() += 70.0;
+        c.queryRadius = 0.15;
+        c.queryAlong = 60.0;
     } else {
-        throw std::runtime_error("unknown shape " + shape + " (pipe, gear, shell)");
+        throw std::runtime_error("unknown shape " + shape + " (pipe, gear, shell, soup)");
     }
     return c;
 }
@@ -91,7 +101,7 @@ struct Row {
     long triangles = 0;
     double cold = 0, warm = 0, problem = 0, verdict = 0, queryUs = 0, triangleUs = 0;
     double validUs = 0, invalidUs = 0, validFraction = 0;
-    std::size_t pieces = 0;
+    std::size_t pieces = 0, movingPieces = 0;
 };
 
 /// Runs in the child: everything but the memory figure.
@@ -107,6 +117,7 @@ Row measure(const fs::path& dir) {
     row.warm = since(t0);
     row.triangles = static_cast<long>(scene->parts[1].mesh.triangles.size());
     row.pieces = scene->parts[1].pieces.size();
+    row.movingPieces = scene->parts[0].pieces.size();
     if (again->parts[1].pieces.size() != row.pieces) throw std::runtime_error("the cache changed the pieces");
     t0 = Clock::now();
     const ExtractionProblem problem = makeProblem(scene);
@@ -157,7 +168,7 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string sizes = "1000,10000,100000,300000", shapes = "pipe,gear,shell";
+    std::string sizes = "1000,10000,100000,300000", shapes = "pipe,gear,shell";  // soup on request
     int queries = 2000;
     fs::path root = fs::temp_directory_path() / "unbolt-bench-load";
     for (int i = 1; i < argc; ++i) {
@@ -174,13 +185,13 @@ int main(int argc, char** argv) {
         else if (a == "--queries") queries = std::stoi(value());
         else if (a == "--dir") root = value();
         else {
-            std::printf("usage: bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] "
+            std::printf("usage: bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell,soup] "
                         "[--queries 2000] [--dir DIR]\n");
             return a == "--help" ? 0 : 2;
         }
     }
-    std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
-                "problem_s", "verdict_s", "peak_MB", "pieces", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
+    std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
+                "problem_s", "verdict_s", "peak_MB", "pieces", "moving", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
     for (const auto& shape : split(shapes))
         for (const auto& size : split(sizes)) {
             const Case c = makeCase(shape, std::stol(size));
@@ -216,9 +227,9 @@ int main(int argc, char** argv) {
                 std::printf("%-6s %9s failed\n", shape.c_str(), size.c_str());
                 continue;
             }
-            std::printf("%-6s %9ld %8.3f %8.3f %9.3f %9.3f %8.0f %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n", shape.c_str(),
-                        row.triangles, row.cold, row.warm, row.problem, row.verdict, usage.ru_maxrss / 1024.0, row.pieces,
-                        row.queryUs, row.validUs, row.invalidUs, row.validFraction, row.triangleUs);
+            std::printf("%-6s %9ld %8.3f %8.3f %9.3f %9.3f %8.0f %8zu %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n",
+                        shape.c_str(), row.triangles, row.cold, row.warm, row.problem, row.verdict,
+                        usage.ru_maxrss / 1024.0, row.pieces, row.movingPieces, row.queryUs, row.validUs, row.invalidUs, row.validFraction, row.triangleUs);
             std::fflush(stdout);
         }
     return 0;

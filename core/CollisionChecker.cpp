@@ -44,12 +44,70 @@ bool outsideAnEdge(const btConvexShape& piece, const btTransform& tf, const btCo
     return false;
 }
 
+/// A separating-axis candidate of one piece, in the piece's own frame: a unit direction and the piece's extent
+/// [lo, hi] along it. A piece's axes are its face normals (a flat piece: its normal and in-plane edge normals),
+/// n and -n once.
+struct PieceAxis {
+    btVector3 n;
+    double lo, hi;
+};
+
+/// At most this many axes are kept per piece (any subset is sound: a pair separated along one is separated).
+constexpr std::size_t kMaxPieceAxes = 32;
+/// Moving pieces with at most this many axes also test them against every fixed node's box (a box: 3).
+constexpr std::size_t kNodePieceAxes = 8;
+
+std::vector<PieceAxis> pieceAxes(const ConvexPiece& piece) {
+    std::vector<btVector3> dirs;
+    auto add = [&](const Eigen::Vector3d& v) {
+        const double len = v.norm();
+        if (!(len > 0) || !std::isfinite(len)) return;
+        const btVector3 n = toBt(v / len);
+        for (const btVector3& d : dirs)
+            if (std::abs(d.dot(n)) > 1 - 1e-12) return;
+        if (dirs.size() < kMaxPieceAxes) dirs.push_back(n);
+    };
+    const auto& p = piece.points;
+    if (p.size() == 3) {
+        const Eigen::Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]);
+        add(normal);
+        for (int e = 0; e < 3; ++e) add((p[(e + 1) % 3] - p[e]).cross(normal));
+    } else {
+        for (const auto& t : piece.triangles) add((p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]));
+    }
+    std::vector<PieceAxis> axes;
+    for (const btVector3& n : dirs) {
+        PieceAxis a{n, 1e300, -1e300};
+        for (const auto& q : p) {
+            const double d = n.dot(toBt(q));
+            a.lo = std::min(a.lo, d);
+            a.hi = std::max(a.hi, d);
+        }
+        axes.push_back(a);
+    }
+    return axes;
+}
+
+/// Extent [lo, hi] of a hull's points along `dir` (in the hull's frame).
+inline void hullExtent(const btConvexHullShape& shape, const btVector3& dir, double& lo, double& hi) {
+    lo = 1e300;
+    hi = -1e300;
+    for (int k = 0; k < shape.getNumPoints(); ++k) {
+        const double d = dir.dot(shape.getUnscaledPoints()[k]);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+}
+
 struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
+    std::vector<std::vector<PieceAxis>> movingAxes, fixedAxes;  // each piece's face normals (pieceAxes)
     std::vector<double> movingRadius;  // per moving piece: largest distance of its points from `center`
+    std::vector<double> movingNodeRadius;  // per movingTree node: the largest of its pieces'
     double radius = 0.0;               // over all moving pieces
-    PieceTree fixedTree;
+    PieceTree fixedTree;               // over the fixed pieces, in world coordinates
+    PieceTree movingTree;              // over the moving pieces, in the moving part's (assembled) frame
     Eigen::Vector3d center;
     btTransform identity = btTransform::getIdentity();
 
@@ -59,65 +117,162 @@ struct CollisionChecker::Impl {
     /// `visit(movingShape, fixedShape, movingIndex)` returns false to stop early. Returns false if stopped.
     template <typename Visit>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
-        return forEachCandidate(tf, grow, visit,
-                                [](const PieceTree::Slab&, double, double, std::size_t) { return false; });
+        return forEachCandidate(tf, grow, visit, [](const PieceTree::Slab&, double, double, double) { return false; });
     }
 
-    /// The same, and a node is also skipped when `skip(slab, down, up, movingIndex)` says so for one of its
-    /// slabs or the three axis slabs of its box, given the moving piece's extent [down, up] along the slab normal.
+    /// The moving tree node's box placed at the query's pose: an oriented box (world centre, local half sizes)
+    /// and its world AABB.
+    struct Placed {
+        btVector3 center, half, lo, hi;
+    };
+
+    /// The same, and a node pair is also skipped when `skip(slab, down, up, radius)` says so for a slab that bounds
+    /// every point of the fixed node, given the moving node's extent [down, up] along the slab normal and the
+    /// largest distance `radius` of a moving node's point from the rotation centre. The walk descends both trees
+    /// (node pairs, the larger node split first); a pair is skipped when one of these proves it further apart
+    /// than `grow`: the boxes, the fixed node's slabs against the moving node's oriented box (at a moving leaf
+    /// its support points along the mean-normal slab), the moving node's box axes and slabs against the fixed
+    /// node's box, and at two leaves the triangle's edges and both pieces' face normals.
     template <typename Visit, typename Skip>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip) const {
-        thread_local std::vector<int> stack;
-        if (fixedTree.empty()) return true;
-        const btVector3 margin(grow, grow, grow);
+        if (fixedTree.empty() || movingTree.empty()) return true;
+        thread_local std::vector<std::pair<int, int>> stack;
+        thread_local std::vector<Placed> placed;
+        thread_local std::vector<std::uint64_t> stamp;
+        thread_local std::uint64_t round = 0;
+        ++round;
+        if (static_cast<int>(placed.size()) < movingTree.size()) {
+            placed.resize(static_cast<std::size_t>(movingTree.size()));
+            stamp.resize(placed.size(), 0);
+        }
         const btMatrix3x3& basis = tf.getBasis();
-        for (std::size_t m = 0; m < moving.size(); ++m) {
-            const auto& shape = moving[m];
-            btVector3 lo, hi;
-            shape->getAabb(tf, lo, hi);
-            const btVector3 glo = lo - margin, ghi = hi + margin;
-            stack.clear();
-            stack.push_back(0);
-            while (!stack.empty()) {
-                const PieceTree::Node& node = fixedTree.node(stack.back());
-                stack.pop_back();
-                if (node.min.x() > ghi.x() || node.max.x() < glo.x() || node.min.y() > ghi.y() ||
-                    node.max.y() < glo.y() || node.min.z() > ghi.z() || node.max.z() < glo.z())
-                    continue;
-                bool outside = false;
-                for (int a = 0; a < 3 && !outside; ++a) {
-                    btVector3 axis(0, 0, 0);
-                    axis[a] = 1;
-                    outside = skip(PieceTree::Slab{axis, node.min[a], node.max[a]}, lo[a], hi[a], m);
+        const btVector3& origin = tf.getOrigin();
+        auto place = [&](int mi) -> const Placed& {
+            Placed& p = placed[static_cast<std::size_t>(mi)];
+            if (stamp[static_cast<std::size_t>(mi)] == round) return p;
+            stamp[static_cast<std::size_t>(mi)] = round;
+            const PieceTree::Node& m = movingTree.node(mi);
+            p.center = tf(0.5 * (m.min + m.max));
+            p.half = 0.5 * (m.max - m.min);
+            const btVector3 ext(basis[0].absolute().dot(p.half), basis[1].absolute().dot(p.half),
+                                basis[2].absolute().dot(p.half));
+            p.lo = p.center - ext;
+            p.hi = p.center + ext;
+            return p;
+        };
+        // Projections of the placed moving box and of the fixed node's box on a world direction.
+        auto movingExtent = [&](const Placed& p, const btVector3& n, double& down, double& up) {
+            const btVector3 local = n * basis;  // = basis^T n
+            const double c = n.dot(p.center);
+            const double h = std::abs(local.x()) * p.half.x() + std::abs(local.y()) * p.half.y() +
+                             std::abs(local.z()) * p.half.z();
+            down = c - h;
+            up = c + h;
+        };
+        auto fixedExtent = [](const PieceTree::Node& f, const btVector3& n, double& lo, double& hi) {
+            const btVector3 c = 0.5 * (f.min + f.max), h = 0.5 * (f.max - f.min);
+            const double r = std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z();
+            lo = n.dot(c) - r;
+            hi = n.dot(c) + r;
+        };
+        auto apart = [&](const PieceTree::Slab& slab, double down, double up, double r) {
+            return down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, r);
+        };
+        // True when the node pair can be skipped.
+        auto prune = [&](const PieceTree::Node& f, int mi) {
+            const PieceTree::Node& m = movingTree.node(mi);
+            const Placed& p = place(mi);
+            const double r = movingNodeRadius[static_cast<std::size_t>(mi)];
+            if (f.min.x() > p.hi.x() + grow || f.max.x() < p.lo.x() - grow || f.min.y() > p.hi.y() + grow ||
+                f.max.y() < p.lo.y() - grow || f.min.z() > p.hi.z() + grow || f.max.z() < p.lo.z() - grow)
+                return true;
+            for (int a = 0; a < 3; ++a) {
+                btVector3 axis(0, 0, 0);
+                axis[a] = 1;
+                if (skip(PieceTree::Slab{axis, f.min[a], f.max[a]}, p.lo[a], p.hi[a], r)) return true;
+            }
+            const btConvexHullShape* shape = m.piece >= 0 ? moving[static_cast<std::size_t>(m.piece)].get() : nullptr;
+            for (int k = 0; k < f.slabCount; ++k) {
+                const PieceTree::Slab& slab = f.slabs[static_cast<std::size_t>(k)];
+                double down, up;
+                if (shape && k < f.exactSlabs) {
+                    // The moving piece's extent along the slab normal (support points, in its own frame).
+                    const btVector3 local = slab.normal * basis;
+                    up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
+                    down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                } else {
+                    movingExtent(p, slab.normal, down, up);  // its oriented box's (wider, so still sound)
                 }
-                for (int k = 0; k < node.slabCount && !outside; ++k) {
-                    const PieceTree::Slab& slab = node.slabs[static_cast<std::size_t>(k)];
+                if (apart(slab, down, up, r)) return true;
+            }
+            // The moving node's own bounds (its box's axes and its slabs, placed) against the fixed node's box.
+            auto movingBound = [&](const btVector3& localNormal, double lo, double hi) {
+                const btVector3 n = basis * localNormal;
+                const double offset = n.dot(origin);
+                PieceTree::Slab slab{n, 0, 0};
+                fixedExtent(f, n, slab.lo, slab.hi);
+                return apart(slab, lo + offset, hi + offset, r);
+            };
+            for (int a = 0; a < 3; ++a) {
+                btVector3 axis(0, 0, 0);
+                axis[a] = 1;
+                if (movingBound(axis, m.min[a], m.max[a])) return true;
+            }
+            for (int k = 0; k < m.slabCount; ++k) {
+                const PieceTree::Slab& slab = m.slabs[static_cast<std::size_t>(k)];
+                if (movingBound(slab.normal, slab.lo, slab.hi)) return true;
+            }
+            if (shape) {
+                const auto& axes = movingAxes[static_cast<std::size_t>(m.piece)];
+                if (axes.size() <= kNodePieceAxes)
+                    for (const PieceAxis& a : axes)
+                        if (movingBound(a.n, a.lo, a.hi)) return true;
+            }
+            return false;
+        };
+        // Two leaves: the triangle's edges, then both pieces' face normals (exact extents of both).
+        auto pruneLeaves = [&](int fp, int mp) {
+            const btConvexHullShape& fs = *fixed[static_cast<std::size_t>(fp)];
+            const btConvexHullShape& ms = *moving[static_cast<std::size_t>(mp)];
+            if (outsideAnEdge(ms, tf, fs, grow)) return true;
+            const double r = movingRadius[static_cast<std::size_t>(mp)];
+            for (const PieceAxis& a : movingAxes[static_cast<std::size_t>(mp)]) {
+                PieceTree::Slab slab{basis * a.n, 0, 0};
+                hullExtent(fs, slab.normal, slab.lo, slab.hi);
+                const double offset = slab.normal.dot(origin);
+                if (apart(slab, a.lo + offset, a.hi + offset, r)) return true;
+            }
+            if (fs.getNumPoints() > 3)  // a flat fixed piece's axes were tested: its plane and outsideAnEdge
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(fp)]) {
                     double down, up;
-                    if (k < node.exactSlabs) {
-                        // The moving piece's extent along the slab normal (support points, in its own frame).
-                        const btVector3 local = slab.normal * basis;  // = basis^T normal
-                        up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
-                        down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
-                    } else {
-                        // A principal axis: its box's extent (no support query; wider, so still sound).
-                        const btVector3& n = slab.normal;
-                        const double c = n.dot(0.5 * (lo + hi));
-                        const double h = 0.5 * (std::abs(n.x()) * (hi.x() - lo.x()) + std::abs(n.y()) * (hi.y() - lo.y()) +
-                                                std::abs(n.z()) * (hi.z() - lo.z()));
-                        down = c - h;
-                        up = c + h;
-                    }
-                    outside = down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, m);
+                    hullExtent(ms, a.n * basis, down, up);
+                    const double offset = a.n.dot(origin);
+                    if (apart(PieceTree::Slab{a.n, a.lo, a.hi}, down + offset, up + offset, r)) return true;
                 }
-                if (outside) continue;
-                if (node.piece >= 0) {
-                    const btConvexHullShape& piece = *fixed[static_cast<std::size_t>(node.piece)];
-                    if (outsideAnEdge(*shape, tf, piece, grow)) continue;
-                    if (!visit(*shape, piece, m)) return false;
-                    continue;
-                }
-                stack.push_back(node.left);
-                stack.push_back(node.right);
+            return false;
+        };
+        auto sizeOf = [](const PieceTree::Node& n) { return (n.max - n.min).length2(); };
+        stack.clear();
+        stack.emplace_back(0, 0);
+        while (!stack.empty()) {
+            const auto [fi, mi] = stack.back();
+            stack.pop_back();
+            const PieceTree::Node& f = fixedTree.node(fi);
+            const PieceTree::Node& m = movingTree.node(mi);
+            if (prune(f, mi)) continue;
+            if (f.piece >= 0 && m.piece >= 0) {
+                if (pruneLeaves(f.piece, m.piece)) continue;
+                if (!visit(*moving[static_cast<std::size_t>(m.piece)], *fixed[static_cast<std::size_t>(f.piece)],
+                           static_cast<std::size_t>(m.piece)))
+                    return false;
+                continue;
+            }
+            if (m.piece >= 0 || (f.piece < 0 && sizeOf(f) >= sizeOf(m))) {
+                stack.emplace_back(f.left, mi);
+                stack.emplace_back(f.right, mi);
+            } else {
+                stack.emplace_back(fi, m.left);
+                stack.emplace_back(fi, m.right);
             }
         }
         return true;
@@ -143,14 +298,27 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
     impl->center = scene_->rotationCenter();
     for (const auto& piece : scene_->moving().pieces) {
         impl->moving.push_back(makeHullShape(piece.points));
+        impl->movingAxes.push_back(pieceAxes(piece));
         double r = 0.0;
         for (const auto& p : piece.points) r = std::max(r, (p - impl->center).norm());
         impl->movingRadius.push_back(r);
         impl->radius = std::max(impl->radius, r);
     }
     for (std::size_t i = 1; i < scene_->parts.size(); ++i)
-        for (const auto& piece : scene_->parts[i].pieces) impl->fixed.push_back(makeHullShape(piece.points));
+        for (const auto& piece : scene_->parts[i].pieces) {
+            impl->fixed.push_back(makeHullShape(piece.points));
+            impl->fixedAxes.push_back(pieceAxes(piece));
+        }
     impl->fixedTree.build(impl->fixed);
+    impl->movingTree.build(impl->moving);
+    impl->movingNodeRadius.assign(static_cast<std::size_t>(impl->movingTree.size()), 0.0);
+    for (int i = impl->movingTree.size() - 1; i >= 0; --i) {  // children come after their parent
+        const PieceTree::Node& n = impl->movingTree.node(i);
+        impl->movingNodeRadius[static_cast<std::size_t>(i)] =
+            n.piece >= 0 ? impl->movingRadius[static_cast<std::size_t>(n.piece)]
+                         : std::max(impl->movingNodeRadius[static_cast<std::size_t>(n.left)],
+                                    impl->movingNodeRadius[static_cast<std::size_t>(n.right)]);
+    }
     impl_ = std::move(impl);
 }
 
@@ -220,7 +388,7 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
     double travel = searchRadius;
     // A node whose slab the piece lies in front of (or behind) cannot be reached sooner than that gap over the
     // approach rate along the slab normal: every pair in it has at least that much free travel.
-    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, std::size_t) {
+    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, double) {
         const double rate = -slab.normal.dot(u);
         if (down > slab.hi) return rate <= 0 || (down - slab.hi) >= travel * rate;
         if (up < slab.lo) return rate >= 0 || (slab.lo - up) >= -travel * rate;
@@ -259,15 +427,15 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
     double travel = (searchRadius + depthLimit) / speed;
     // Over a parameter step s a point of moving piece m moves by s v plus at most s spin r_m (the slerp turns
     // at a constant rate), so the piece's gap to anything along a unit n closes at most at -n.v + spin r_m.
-    auto closing = [&](const btVector3& n, std::size_t m) { return -n.dot(v) + spin * impl.movingRadius[m]; };
+    auto closing = [&](const btVector3& n, double r) { return -n.dot(v) + spin * r; };
     // A slab the piece lies at most depthLimit into, on either side: every pair in it is less deep than the
     // piece's overlap with the slab (pushing the piece out of the slab separates them all), and that overlap
     // grows no faster than the closing rate.
-    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, std::size_t m) {
+    auto beyondReach = [&](const PieceTree::Slab& slab, double down, double up, double r) {
         for (int side = 0; side < 2; ++side) {
             const double gap = side == 0 ? down - slab.hi : slab.lo - up;
             if (gap < -depthLimit) continue;
-            const double rate = closing(side == 0 ? slab.normal : -slab.normal, m);
+            const double rate = closing(side == 0 ? slab.normal : -slab.normal, r);
             if (rate <= negligible || gap + depthLimit >= travel * rate) return true;
         }
         return false;
@@ -283,7 +451,7 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
             sd = result.distance;
             // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
             // down at the rounding of the coordinates (then the pair closes at most at the top speed).
-            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, m);
+            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, impl.movingRadius[m]);
         } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity), result,
                                                 false)) {
             sd = std::min(0.0, static_cast<double>(result.distance));
@@ -291,7 +459,7 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
                 travel = sd;
                 return false;
             }
-            rate = closing(tf.getBasis() * result.normal, m);
+            rate = closing(tf.getBasis() * result.normal, impl.movingRadius[m]);
         }
         if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
         return true;

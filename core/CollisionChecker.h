@@ -8,8 +8,9 @@
 namespace unbolt {
 
 /// Thread-safe penetration queries. Fixed pieces live in a bounding-volume tree (boxes and slabs along the
-/// pieces' mean normal, CollisionChecker.cpp); each query culls candidate piece pairs with it and runs GJK
-/// (and EPA on overlap) directly on each candidate pair.
+/// pieces' mean normal, CollisionChecker.cpp), the moving part's pieces in another in the moving part's frame;
+/// each query descends both at once (node pairs), culls candidate piece pairs with the nodes' boxes and slabs
+/// and both pieces' face normals, and runs GJK (and EPA on overlap) directly on each candidate pair.
 class CollisionChecker {
 public:
     /// `penetrationTolerance` (> 0, scene units): pairs penetrating less than this count as touching.

@@ -24,8 +24,8 @@ target_link_libraries(unbolt_test_geometry PUBLIC unbolt::core)
 unbolt_add_test(test_core
     SOURCES core/test_mesh.cpp core/test_collision.cpp core/test_goal_problem.cpp
             core/test_assembly_folder.cpp core/test_decomposition.cpp core/test_atomic_file.cpp
-            core/test_trust.cpp core/test_load.cpp core/test_motion.cpp
-    LIBS unbolt_test_geometry unbolt::core)
+            core/test_trust.cpp core/test_load.cpp core/test_motion.cpp core/test_collision_tree.cpp
+    LIBS unbolt_test_geometry unbolt::core unbolt::bullet)
 
 unbolt_add_test(test_core_peg
     SOURCES core/test_peg_in_bore.cpp

@@ -33,6 +33,7 @@ public:
     void build(const std::vector<std::unique_ptr<btConvexHullShape>>& shapes);
 
     bool empty() const { return nodes_.empty(); }
+    int size() const { return static_cast<int>(nodes_.size()); }
     const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
 
 private:
