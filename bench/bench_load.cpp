@@ -12,7 +12,7 @@
 //          exported STL soup gives) of the given size inside the pipe of 10,000 triangles.
 // Columns: triangles of the big part, cold and warm load (s, loadAssembly), problem build (s: makeProblem),
 // triangle-verdict build (s), peak resident memory of the child (MB, getrusage ru_maxrss), pieces of the big
-// part (moving: of the moving part), mean CollisionChecker::isValid time (us) over seeded poses within the clearance and beyond (all, the
+// part (moving: of the moving part), mean CollisionChecker::isValid time (us, thread CPU time) over seeded poses within the clearance and beyond (all, the
 // valid ones, the invalid ones, the valid fraction) and mean TriangleChecker::penetrationDepth time (us).
 //
 // Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] [--queries 2000]
@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -45,6 +46,13 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// This thread's CPU time (s): the query times, so that other processes on a shared machine do not count.
+double cpuNow() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 /// Segments of a cylinder of about `triangles` triangles: finer circles for bigger meshes, as CAD does.
 int segmentsFor(long triangles) { return triangles < 5000 ? 48 : triangles < 50000 ? 96 : triangles < 200000 ? 192 : 384; }
@@ -140,9 +148,9 @@ void queryTimes(const fs::path& dir, const Case& c, int queries, Row& row) {
     double validTime = 0, invalidTime = 0;
     std::size_t valid = 0;
     for (const auto& p : poses) {
-        const auto t0 = Clock::now();
+        const double t0 = cpuNow();
         const bool ok = problem.checker->isValid(p);
-        (ok ? validTime : invalidTime) += since(t0);
+        (ok ? validTime : invalidTime) += cpuNow() - t0;
         valid += ok;
     }
     row.queryUs = 1e6 * (validTime + invalidTime) / queries;
@@ -150,10 +158,10 @@ void queryTimes(const fs::path& dir, const Case& c, int queries, Row& row) {
     row.invalidUs = valid < poses.size() ? 1e6 * invalidTime / static_cast<double>(poses.size() - valid) : 0.0;
     row.validFraction = static_cast<double>(valid) / static_cast<double>(poses.size());
     const int tq = std::max(1, queries / 10);
-    auto t0 = Clock::now();
+    const double t0 = cpuNow();
     double sink = 0;
     for (int i = 0; i < tq; ++i) sink += triangles.penetrationDepth(poses[static_cast<std::size_t>(i)]);
-    row.triangleUs = 1e6 * since(t0) / tq;
+    row.triangleUs = 1e6 * (cpuNow() - t0) / tq;
     if (sink < 0 || valid > poses.size()) std::printf("?");
 }
 
@@ -192,6 +200,7 @@ int main(int argc, char** argv) {
     }
     std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
                 "problem_s", "verdict_s", "peak_MB", "pieces", "moving", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
+    std::fflush(stdout);  // (not again from each forked child)
     for (const auto& shape : split(shapes))
         for (const auto& size : split(sizes)) {
             const Case c = makeCase(shape, std::stol(size));

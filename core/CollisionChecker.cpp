@@ -54,7 +54,7 @@ struct PieceAxis {
 
 /// At most this many axes are kept per piece (any subset is sound: a pair separated along one is separated).
 constexpr std::size_t kMaxPieceAxes = 32;
-/// Moving pieces with at most this many axes also test them against every fixed node's box (a box: 3).
+/// Moving pieces with at most this many axes also test them against a fixed leaf's box before the exact tests.
 constexpr std::size_t kNodePieceAxes = 8;
 
 std::vector<PieceAxis> pieceAxes(const ConvexPiece& piece) {
@@ -160,20 +160,42 @@ struct CollisionChecker::Impl {
             p.hi = p.center + ext;
             return p;
         };
-        // Projections of the placed moving box and of the fixed node's box on a world direction.
-        auto movingExtent = [&](const Placed& p, const btVector3& n, double& down, double& up) {
+        // A node's extent along a direction n: the projection of its box, narrowed by its mean-normal slab (s, [lo, hi])
+        // when it has one: with n = a s + w, n.x = a (s.x) + w.x, the first term within a [lo, hi], the second
+        // within the box's projection on w (two patches of a curved wall facing each other: both thin that way).
+        auto narrow = [](const btVector3& n, const btVector3& s, double slo, double shi, const btVector3& c,
+                         const btVector3& half, const btMatrix3x3* rot, double& lo, double& hi) {
+            const double a = n.dot(s);
+            const btVector3 w = n - a * s;
+            const btVector3 wl = rot ? w * *rot : w;  // w in the box's frame
+            const double r = std::abs(wl.x()) * half.x() + std::abs(wl.y()) * half.y() + std::abs(wl.z()) * half.z();
+            const double wc = w.dot(c);
+            lo = std::max(lo, wc - r + std::min(a * slo, a * shi));
+            hi = std::min(hi, wc + r + std::max(a * slo, a * shi));
+        };
+        // The placed moving node (its oriented box and mean-normal slab) on a world direction.
+        auto movingExtent = [&](const PieceTree::Node& m, const Placed& p, const btVector3& n, bool narrowed, double& down,
+                                double& up) {
             const btVector3 local = n * basis;  // = basis^T n
             const double c = n.dot(p.center);
             const double h = std::abs(local.x()) * p.half.x() + std::abs(local.y()) * p.half.y() +
                              std::abs(local.z()) * p.half.z();
             down = c - h;
             up = c + h;
+            if (narrowed && m.exactSlabs > 0) {
+                const PieceTree::Slab& s = m.slabs[0];
+                const btVector3 sw = basis * s.normal;
+                const double offset = sw.dot(origin);
+                narrow(n, sw, s.lo + offset, s.hi + offset, p.center, p.half, &basis, down, up);
+            }
         };
-        auto fixedExtent = [](const PieceTree::Node& f, const btVector3& n, double& lo, double& hi) {
+        // The fixed node (its box and mean-normal slab) on a world direction.
+        auto fixedExtent = [&](const PieceTree::Node& f, const btVector3& n, bool narrowed, double& lo, double& hi) {
             const btVector3 c = 0.5 * (f.min + f.max), h = 0.5 * (f.max - f.min);
             const double r = std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z();
             lo = n.dot(c) - r;
             hi = n.dot(c) + r;
+            if (narrowed && f.exactSlabs > 0) narrow(n, f.slabs[0].normal, f.slabs[0].lo, f.slabs[0].hi, c, h, nullptr, lo, hi);
         };
         auto apart = [&](const PieceTree::Slab& slab, double down, double up, double r) {
             return down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, r);
@@ -186,13 +208,9 @@ struct CollisionChecker::Impl {
             if (f.min.x() > p.hi.x() + grow || f.max.x() < p.lo.x() - grow || f.min.y() > p.hi.y() + grow ||
                 f.max.y() < p.lo.y() - grow || f.min.z() > p.hi.z() + grow || f.max.z() < p.lo.z() - grow)
                 return true;
-            for (int a = 0; a < 3; ++a) {
-                btVector3 axis(0, 0, 0);
-                axis[a] = 1;
-                if (skip(PieceTree::Slab{axis, f.min[a], f.max[a]}, p.lo[a], p.hi[a], r)) return true;
-            }
             const btConvexHullShape* shape = m.piece >= 0 ? moving[static_cast<std::size_t>(m.piece)].get() : nullptr;
-            for (int k = 0; k < f.slabCount; ++k) {
+            // The fixed node's slabs (the mean normal's first) against the moving node.
+            auto fixedSlab = [&](int k) {
                 const PieceTree::Slab& slab = f.slabs[static_cast<std::size_t>(k)];
                 double down, up;
                 if (shape && k < f.exactSlabs) {
@@ -201,32 +219,48 @@ struct CollisionChecker::Impl {
                     up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
                     down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
                 } else {
-                    movingExtent(p, slab.normal, down, up);  // its oriented box's (wider, so still sound)
+                    movingExtent(m, p, slab.normal, k < f.exactSlabs, down, up);  // its oriented box's (wider, so still sound)
                 }
-                if (apart(slab, down, up, r)) return true;
-            }
-            // The moving node's own bounds (its box's axes and its slabs, placed) against the fixed node's box.
-            auto movingBound = [&](const btVector3& localNormal, double lo, double hi) {
+                return apart(slab, down, up, r);
+            };
+            // The moving node's own bounds (its box's axes and its slabs, placed) against the fixed node.
+            auto movingBound = [&](const btVector3& localNormal, double lo, double hi, bool narrowed) {
                 const btVector3 n = basis * localNormal;
                 const double offset = n.dot(origin);
                 PieceTree::Slab slab{n, 0, 0};
-                fixedExtent(f, n, slab.lo, slab.hi);
+                fixedExtent(f, n, narrowed, slab.lo, slab.hi);
                 return apart(slab, lo + offset, hi + offset, r);
             };
+            for (int k = 0; k < f.exactSlabs; ++k)
+                if (fixedSlab(k)) return true;
+            for (int k = 0; k < m.exactSlabs; ++k)
+                if (movingBound(m.slabs[static_cast<std::size_t>(k)].normal, m.slabs[static_cast<std::size_t>(k)].lo,
+                                m.slabs[static_cast<std::size_t>(k)].hi, true))
+                    return true;
             for (int a = 0; a < 3; ++a) {
                 btVector3 axis(0, 0, 0);
                 axis[a] = 1;
-                if (movingBound(axis, m.min[a], m.max[a])) return true;
+                if (skip(PieceTree::Slab{axis, f.min[a], f.max[a]}, p.lo[a], p.hi[a], r)) return true;
             }
-            for (int k = 0; k < m.slabCount; ++k) {
+            for (int k = f.exactSlabs; k < f.slabCount; ++k)
+                if (fixedSlab(k)) return true;
+            // A moving piece against an inner fixed node: the fixed node's bounds only (its own box axes and face
+            // normals there cost more than the nodes they cut: gear 1k 3.9 -> 5.4 us); they are tested at the leaves.
+            if (shape && f.piece < 0) return false;
+            for (int a = 0; a < 3; ++a) {
+                btVector3 axis(0, 0, 0);
+                axis[a] = 1;
+                if (movingBound(axis, m.min[a], m.max[a], false)) return true;
+            }
+            for (int k = m.exactSlabs; k < m.slabCount; ++k) {
                 const PieceTree::Slab& slab = m.slabs[static_cast<std::size_t>(k)];
-                if (movingBound(slab.normal, slab.lo, slab.hi)) return true;
+                if (movingBound(slab.normal, slab.lo, slab.hi, false)) return true;
             }
             if (shape) {
                 const auto& axes = movingAxes[static_cast<std::size_t>(m.piece)];
                 if (axes.size() <= kNodePieceAxes)
                     for (const PieceAxis& a : axes)
-                        if (movingBound(a.n, a.lo, a.hi)) return true;
+                        if (movingBound(a.n, a.lo, a.hi, false)) return true;
             }
             return false;
         };
