@@ -244,6 +244,14 @@ struct CollisionChecker::Impl {
             }
             for (int k = f.exactSlabs; k < f.slabCount; ++k)
                 if (fixedSlab(k)) return true;
+            // A fixed piece against an inner moving node: also the piece's face normals (a triangle's plane and
+            // in-plane edge normals), its exact extents against the moving node's (narrowed) oriented box.
+            if (f.piece >= 0 && !shape)
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(f.piece)]) {
+                    double down, up;
+                    movingExtent(m, p, a.n, true, down, up);
+                    if (apart(PieceTree::Slab{a.n, a.lo, a.hi}, down, up, r)) return true;
+                }
             // A moving piece against an inner fixed node: the fixed node's bounds only (its own box axes and face
             // normals there cost more than the nodes they cut: gear 1k 3.9 -> 5.4 us); they are tested at the leaves.
             if (shape && f.piece < 0) return false;
