@@ -15,8 +15,10 @@
 // part (moving: of the moving part), mean CollisionChecker::isValid time (us, thread CPU time) over seeded poses within the clearance and beyond (all, the
 // valid ones, the invalid ones, the valid fraction) and mean TriangleChecker::penetrationDepth time (us).
 //
-// Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] [--queries 2000]
+// Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell,soup] [--queries 2000]
 //      [--dir /tmp/unbolt-bench-load]
+//      build/bench/bench_load --assembly FOLDER [--queries 2000]   (query times on a user's assembly folder; the
+//      triangles and pieces columns are of the first fixed part)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -178,7 +180,7 @@ std::vector<std::string> split(const std::string& s) {
 int main(int argc, char** argv) {
     std::string sizes = "1000,10000,100000,300000", shapes = "pipe,gear,shell";  // soup on request
     int queries = 2000;
-    fs::path root = fs::temp_directory_path() / "unbolt-bench-load";
+    fs::path root = fs::temp_directory_path() / "unbolt-bench-load", assembly;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -192,15 +194,31 @@ int main(int argc, char** argv) {
         else if (a == "--shapes") shapes = value();
         else if (a == "--queries") queries = std::stoi(value());
         else if (a == "--dir") root = value();
+        else if (a == "--assembly") assembly = value();
         else {
             std::printf("usage: bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell,soup] "
-                        "[--queries 2000] [--dir DIR]\n");
+                        "[--queries 2000] [--dir DIR] [--assembly FOLDER]\n");
             return a == "--help" ? 0 : 2;
         }
     }
     std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
                 "problem_s", "verdict_s", "peak_MB", "pieces", "moving", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
     std::fflush(stdout);  // (not again from each forked child)
+    if (!assembly.empty()) {
+        // A user's assembly folder (loaded, cached as usual): the query times only, poses within 2e-3 L of the start.
+        auto scene = loadAssembly(assembly);
+        Case c;
+        c.queryRadius = c.queryAlong = 2e-3 * scene->scale();
+        Row row;
+        row.triangles = static_cast<long>(scene->parts[1].mesh.triangles.size());
+        row.pieces = scene->parts[1].pieces.size();
+        row.movingPieces = scene->parts[0].pieces.size();
+        queryTimes(assembly, c, queries, row);
+        std::printf("%-6s %9ld %8s %8s %9s %9s %8s %8zu %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n", "folder", row.triangles, "-",
+                    "-", "-", "-", "-", row.pieces, row.movingPieces, row.queryUs, row.validUs, row.invalidUs,
+                    row.validFraction, row.triangleUs);
+        return 0;
+    }
     for (const auto& shape : split(shapes))
         for (const auto& size : split(sizes)) {
             const Case c = makeCase(shape, std::stol(size));

@@ -309,7 +309,13 @@ struct CollisionChecker::Impl {
                     return false;
                 continue;
             }
-            if (m.piece >= 0 || (f.piece < 0 && sizeOf(f) >= sizeOf(m))) {
+            // Two inner nodes of about one size (diagonals within 2x) are split at once, else the larger one.
+            if (f.piece < 0 && m.piece < 0 && sizeOf(f) < 4 * sizeOf(m) && sizeOf(m) < 4 * sizeOf(f)) {
+                stack.emplace_back(f.left, m.left);
+                stack.emplace_back(f.left, m.right);
+                stack.emplace_back(f.right, m.left);
+                stack.emplace_back(f.right, m.right);
+            } else if (m.piece >= 0 || (f.piece < 0 && sizeOf(f) >= sizeOf(m))) {
                 stack.emplace_back(f.left, mi);
                 stack.emplace_back(f.right, mi);
             } else {
