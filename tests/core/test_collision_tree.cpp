@@ -254,7 +254,7 @@ TEST(CollisionTree, ManyPieceMovingPartMatchesBruteForce) {
     for (auto& v : tube.vertices) v.z() += 90.0;
     auto scene = test::twoPartScene(surfacePart("tube", tube), surfacePart("pipe", pipeMesh(4.1, 8.0, 200.0, 24, 10)));
     ASSERT_GT(scene->parts[0].pieces.size(), 200u);
-    compareWithBruteForce(scene, 0.005, 0.5, 0.03, 8, 7);
+    compareWithBruteForce(scene, 0.005, 0.5, 0.03, 5, 7);
 }
 
 TEST(CollisionTree, ManyPieceMovingPartAgainstSolidPieces) {
