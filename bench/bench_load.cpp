@@ -7,19 +7,24 @@
 //   pipe   a 48-gon rod (circumradius 4) in a pipe (bore apothem 4.1, outside 8, 200 long), closed and
 //          non-convex, its walls cut into rings of slivers the way CAD exporters do;
 //   gear   a 24-tooth spur gear (root 20, tip 24, 10 thick), closed and non-convex, a box in a tooth gap;
-//   shell  an open tube (radius 4.1, 200 long, no caps) around the same rod.
+//   shell  an open tube (radius 4.1, 200 long, no caps) around the same rod;
+//   soup   a large moving part: an open tube (apothem 4.0, 60 long, no caps: one surface piece per triangle, as an
+//          exported STL soup gives) of the given size inside the pipe of 10,000 triangles.
 // Columns: triangles of the big part, cold and warm load (s, loadAssembly), problem build (s: makeProblem),
 // triangle-verdict build (s), peak resident memory of the child (MB, getrusage ru_maxrss), pieces of the big
-// part, mean CollisionChecker::isValid time (us) over seeded poses within the clearance and beyond (all, the
+// part (moving: of the moving part), mean CollisionChecker::isValid time (us, thread CPU time) over seeded poses within the clearance and beyond (all, the
 // valid ones, the invalid ones, the valid fraction) and mean TriangleChecker::penetrationDepth time (us).
 //
-// Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] [--queries 2000]
+// Run: build/bench/bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell,soup] [--queries 2000]
 //      [--dir /tmp/unbolt-bench-load]
+//      build/bench/bench_load --assembly FOLDER [--queries 2000]   (query times on a user's assembly folder; the
+//      triangles and pieces columns are of the first fixed part)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -43,6 +48,13 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// This thread's CPU time (s): the query times, so that other processes on a shared machine do not count.
+double cpuNow() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 /// Segments of a cylinder of about `triangles` triangles: finer circles for bigger meshes, as CAD does.
 int segmentsFor(long triangles) { return triangles < 5000 ? 48 : triangles < 50000 ? 96 : triangles < 200000 ? 192 : 384; }
@@ -81,8 +93,16 @@ Case makeCase(const std::string& shape, long n) {
         c.probe = prismMesh(4.0, 70.0, 130.0, 48);
         c.queryRadius = 0.15;
         c.queryAlong = 60.0;
+    } else if (shape == "soup") {
+        c.part = pipeMesh(4.1, 8.0, 200.0, segmentsFor(10000), 25);
+        const int seg = segmentsFor(n);
+        const int rings = std::max(1, static_cast<int>(std::lround(static_cast<double>(n) / (2.0 * seg))));
+        c.probe = openTubeMesh(4.0, 60.0, seg, rings);
+        for (auto& v : c.probe.vertices) v.z() += 70.0;
+        c.queryRadius = 0.15;
+        c.queryAlong = 60.0;
     } else {
-        throw std::runtime_error("unknown shape " + shape + " (pipe, gear, shell)");
+        throw std::runtime_error("unknown shape " + shape + " (pipe, gear, shell, soup)");
     }
     return c;
 }
@@ -91,7 +111,7 @@ struct Row {
     long triangles = 0;
     double cold = 0, warm = 0, problem = 0, verdict = 0, queryUs = 0, triangleUs = 0;
     double validUs = 0, invalidUs = 0, validFraction = 0;
-    std::size_t pieces = 0;
+    std::size_t pieces = 0, movingPieces = 0;
 };
 
 /// Runs in the child: everything but the memory figure.
@@ -107,6 +127,7 @@ Row measure(const fs::path& dir) {
     row.warm = since(t0);
     row.triangles = static_cast<long>(scene->parts[1].mesh.triangles.size());
     row.pieces = scene->parts[1].pieces.size();
+    row.movingPieces = scene->parts[0].pieces.size();
     if (again->parts[1].pieces.size() != row.pieces) throw std::runtime_error("the cache changed the pieces");
     t0 = Clock::now();
     const ExtractionProblem problem = makeProblem(scene);
@@ -129,9 +150,9 @@ void queryTimes(const fs::path& dir, const Case& c, int queries, Row& row) {
     double validTime = 0, invalidTime = 0;
     std::size_t valid = 0;
     for (const auto& p : poses) {
-        const auto t0 = Clock::now();
+        const double t0 = cpuNow();
         const bool ok = problem.checker->isValid(p);
-        (ok ? validTime : invalidTime) += since(t0);
+        (ok ? validTime : invalidTime) += cpuNow() - t0;
         valid += ok;
     }
     row.queryUs = 1e6 * (validTime + invalidTime) / queries;
@@ -139,10 +160,10 @@ void queryTimes(const fs::path& dir, const Case& c, int queries, Row& row) {
     row.invalidUs = valid < poses.size() ? 1e6 * invalidTime / static_cast<double>(poses.size() - valid) : 0.0;
     row.validFraction = static_cast<double>(valid) / static_cast<double>(poses.size());
     const int tq = std::max(1, queries / 10);
-    auto t0 = Clock::now();
+    const double t0 = cpuNow();
     double sink = 0;
     for (int i = 0; i < tq; ++i) sink += triangles.penetrationDepth(poses[static_cast<std::size_t>(i)]);
-    row.triangleUs = 1e6 * since(t0) / tq;
+    row.triangleUs = 1e6 * (cpuNow() - t0) / tq;
     if (sink < 0 || valid > poses.size()) std::printf("?");
 }
 
@@ -157,9 +178,9 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string sizes = "1000,10000,100000,300000", shapes = "pipe,gear,shell";
+    std::string sizes = "1000,10000,100000,300000", shapes = "pipe,gear,shell";  // soup on request
     int queries = 2000;
-    fs::path root = fs::temp_directory_path() / "unbolt-bench-load";
+    fs::path root = fs::temp_directory_path() / "unbolt-bench-load", assembly;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -173,14 +194,31 @@ int main(int argc, char** argv) {
         else if (a == "--shapes") shapes = value();
         else if (a == "--queries") queries = std::stoi(value());
         else if (a == "--dir") root = value();
+        else if (a == "--assembly") assembly = value();
         else {
-            std::printf("usage: bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell] "
-                        "[--queries 2000] [--dir DIR]\n");
+            std::printf("usage: bench_load [--sizes 1000,10000,100000,300000] [--shapes pipe,gear,shell,soup] "
+                        "[--queries 2000] [--dir DIR] [--assembly FOLDER]\n");
             return a == "--help" ? 0 : 2;
         }
     }
-    std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
-                "problem_s", "verdict_s", "peak_MB", "pieces", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
+    std::printf("%-6s %9s %8s %8s %9s %9s %8s %8s %8s %9s %9s %10s %6s %9s\n", "shape", "triangles", "cold_s", "warm_s",
+                "problem_s", "verdict_s", "peak_MB", "pieces", "moving", "query_us", "valid_us", "invalid_us", "valid", "tri_us");
+    std::fflush(stdout);  // (not again from each forked child)
+    if (!assembly.empty()) {
+        // A user's assembly folder (loaded, cached as usual): the query times only, poses within 2e-3 L of the start.
+        auto scene = loadAssembly(assembly);
+        Case c;
+        c.queryRadius = c.queryAlong = 2e-3 * scene->scale();
+        Row row;
+        row.triangles = static_cast<long>(scene->parts[1].mesh.triangles.size());
+        row.pieces = scene->parts[1].pieces.size();
+        row.movingPieces = scene->parts[0].pieces.size();
+        queryTimes(assembly, c, queries, row);
+        std::printf("%-6s %9ld %8s %8s %9s %9s %8s %8zu %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n", "folder", row.triangles, "-",
+                    "-", "-", "-", "-", row.pieces, row.movingPieces, row.queryUs, row.validUs, row.invalidUs,
+                    row.validFraction, row.triangleUs);
+        return 0;
+    }
     for (const auto& shape : split(shapes))
         for (const auto& size : split(sizes)) {
             const Case c = makeCase(shape, std::stol(size));
@@ -216,9 +254,9 @@ int main(int argc, char** argv) {
                 std::printf("%-6s %9s failed\n", shape.c_str(), size.c_str());
                 continue;
             }
-            std::printf("%-6s %9ld %8.3f %8.3f %9.3f %9.3f %8.0f %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n", shape.c_str(),
-                        row.triangles, row.cold, row.warm, row.problem, row.verdict, usage.ru_maxrss / 1024.0, row.pieces,
-                        row.queryUs, row.validUs, row.invalidUs, row.validFraction, row.triangleUs);
+            std::printf("%-6s %9ld %8.3f %8.3f %9.3f %9.3f %8.0f %8zu %8zu %9.2f %9.2f %10.2f %6.2f %9.2f\n",
+                        shape.c_str(), row.triangles, row.cold, row.warm, row.problem, row.verdict,
+                        usage.ru_maxrss / 1024.0, row.pieces, row.movingPieces, row.queryUs, row.validUs, row.invalidUs, row.validFraction, row.triangleUs);
             std::fflush(stdout);
         }
     return 0;
