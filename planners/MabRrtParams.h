@@ -86,11 +86,10 @@ struct MabRrtParams {
     bool turnProbes{true};         ///< "turn_probes": the axis probes also turn about each translation leg's
                                    ///< direction, both ways (push, turn, pull; a key; a bayonet)
     double turnProbeMin{0.02};     ///< "turn_probe_min": a shorter turn (radians) is not a new node
-    unsigned int turnPivotSlides{16};  ///< "turn_pivot_slides": a turn probe jammed about the rotation centre (less
-                                       ///< than turn_probe_min) is probed again, sliding up to this many times in
-                                       ///< (translation, turn_radius x rotation vector) while each slide gains
-                                       ///< turn_probe_min: it may move while it turns, so the turn's pivot follows
-                                       ///< the walls, wherever the rotation centre is (0: rotation-only slides only)
+    unsigned int turnPivotSlides{16};  ///< "turn_pivot_slides": where a turn probe about the rotation centre stops,
+                                       ///< it goes on, sliding up to this many times in (translation, turn_radius x
+                                       ///< rotation vector) while each slide gains turn_probe_min: it may move while
+                                       ///< it turns (a pivot elsewhere); that end is probed after the plain one's
     unsigned int connectEndProbes{12};  ///< "connect_end_probes": a connect arm that moved (in SE(3)) probes on
                                         ///< from its end, at most this many probes (turn, then pull); 0 = off
 

@@ -385,29 +385,36 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                 pv_ = &turnView;
                 Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
                                        probeBackoff() / turnRadius(), 0.0, &angle);
-                if (pivots && angle < p_.turnProbeMin) {
-                    // Jammed about the rotation centre: again from the node, one slide at a time in the joint
-                    // view (it may translate: a pivot elsewhere), while each slide gains turn_probe_min.
+                Motion* pivoted = nullptr;
+                if (pivots && goalMotion_ == nullptr) {
+                    // Stopped about the rotation centre: on from its end (from the node if it jammed), one slide
+                    // at a time in the joint view (it may translate: a pivot elsewhere), while each slide gains
+                    // turn_probe_min. Its end is probed after the plain turn's.
                     pv_ = &pivotView;
                     Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
                     d.tail(3) = sgn * about.normalized();
-                    m = node.motion;
+                    Motion* const from = angle < p_.turnProbeMin ? node.motion : m;
+                    Motion* end = from;
                     for (unsigned int k = 0; k < p_.turnPivotSlides && goalMotion_ == nullptr; ++k) {
                         double travel = 0.0;
                         Eigen::VectorXd next;
-                        Motion* end = slideProbe(m, d, kTagAxisProbe, 1, probeBackoff(), 0.0, &travel, &next);
-                        const double gained = turnView.get(end->state).norm() - turnView.get(m->state).norm();
-                        m = end;
+                        Motion* leg = slideProbe(end, d, kTagAxisProbe, 1, probeBackoff(), 0.0, &travel, &next);
+                        const double gained = turnView.get(leg->state).norm() - turnView.get(end->state).norm();
+                        end = leg;
                         d = next;
                         if (!(gained >= p_.turnProbeMin)) break;
                     }
-                    angle = turnView.get(m->state).norm();
+                    const double pivotAngle = turnView.get(end->state).norm();
+                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin) pivoted = end;
+                    OMPL_DEBUG("%s: turn probe: pivot slides on to %g", getName().c_str(), sgn * pivotAngle);
                 }
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;
+                if (angle >= p_.turnProbeMin) queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
+                if (pivoted != nullptr)
+                    queue.push_back({pivoted, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
                 if (angle < p_.turnProbeMin) continue;
-                queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
                 // A turn that went on freely may have passed the orientation that lets the part out (a key at
                 // 90 deg): stops every turn_probe_stop radians on the way, each probed along the turn's axis.
                 if (!(p_.turnProbeStop > 0.0) || node.depth + 1 >= depthLimit) continue;
