@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/CollisionChecker.h"
 #include "core/DisassembledGoal.h"
 #include "core/TriangleChecker.h"
 
@@ -35,66 +36,106 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
 
 namespace {
 
-/// Walks the path, measuring depth(pose) where the parts meet. `apart(pose)` is a lower bound on the
-/// distance between the parts (0 when they touch or cross): where it is d > 0 no pose within d + tolerance of
-/// displacement can be deeper than the tolerance (depth grows no faster than displacement), so the walk skips
-/// that far; where they meet it steps by `step` (so a corner clipped between two checks shows).
-template <typename Apart, typename Depth>
-PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step, Apart&& apart,
-                         Depth&& depth) {
+/// What one probe of a pose along a motion gives: the depth there (pieces: measured only where `travel` proves
+/// nothing, see walkPath) and how far in the motion's parameter every pose provably stays within the tolerance.
+struct Probe {
+    double depth = 0.0;
+    double travel = 0.0;
+};
+
+/// Walks the path with `probe(pose, velocity, angularVelocity, searchRadius, segmentLength)`: from each probed
+/// pose it advances as far as the probe proves every pose within the tolerance, and never less than `floor`
+/// of moving-point displacement (where the bound proves nothing, e.g. a contact already at the tolerance, the
+/// poses are sampled that densely and each is measured). The search radius starts at a few tolerances and
+/// doubles while the proof reaches it (as the planner's motion validator does), up to `maxRadius`.
+template <typename ProbeFn>
+PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double floor,
+                         double maxRadius, ProbeFn&& probe) {
     PathCheckResult result;
     if (path.empty()) {
         result.valid = false;
         return result;
     }
-    if (!(step > 0)) step = std::min(problem.tolerance, problem.motionStep);
-    const double radius = problem.scene->movingRadius();
-    auto measure = [&](const Pose& pose, long segment) {
+    const double tol = problem.tolerance;
+    if (!(floor > 0)) floor = kPathCheckFloor * std::min(tol, problem.motionStep);
+    const double pointRadius = problem.scene->movingRadius();
+    const double minRadius = std::min(maxRadius, 4.0 * tol);
+    double radius = minRadius;
+    auto record = [&](const Probe& pr, long segment) {
         ++result.posesChecked;
-        const double gap = apart(pose);
-        const double d = gap > 0 ? 0.0 : depth(pose);
-        result.maxDepth = std::max(result.maxDepth, d);
-        if (d > problem.tolerance && result.valid) {
+        result.maxDepth = std::max(result.maxDepth, pr.depth);
+        if (pr.depth > tol && result.valid) {
             result.valid = false;
             result.firstInvalidSegment = segment;
         }
-        return gap;
     };
-    double gap = measure(path.front(), 0);
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
         const Pose& a = path[i];
         const Pose& b = path[i + 1];
-        const double bound = pointTravel(a, b, radius);
+        const double length = pointTravel(a, b, pointRadius);
+        if (!(length > 0)) continue;
+        // Per unit of the segment's parameter: the translation and the slerp's constant world angular velocity.
+        const Eigen::Vector3d velocity = b.translation - a.translation;
+        Eigen::Quaterniond turn = b.rotation * a.rotation.conjugate();
+        if (turn.w() < 0) turn.coeffs() = -turn.coeffs();  // the shorter way, as slerp turns
+        const Eigen::AngleAxisd aa(turn.normalized());
+        const Eigen::Vector3d angular = aa.angle() * aa.axis();
         double t = 0.0;
-        while (t < 1.0) {
-            const double advance = gap > 0 ? gap + problem.tolerance : step;
-            t = bound > 0 ? std::min(1.0, t + advance / bound) : 1.0;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            gap = measure(p, static_cast<long>(i));
+        Pose pose = a;
+        for (;;) {
+            const Probe pr = probe(pose, velocity, angular, radius, length);
+            // The segment's first pose is the previous segment's last: it counts for that one.
+            record(pr, static_cast<long>(t > 0 || i == 0 ? i : i - 1));
+            const double reach = pr.travel * length;  // moving-point displacement proved within the tolerance
+            if (t + std::max(reach, floor) / length >= 1.0) break;
+            radius = reach >= radius ? std::min(maxRadius, 2.0 * radius)
+                                     : std::min(maxRadius, std::max(minRadius, 2.0 * reach));
+            t += std::max(reach, floor) / length;
+            pose.translation = (1 - t) * a.translation + t * b.translation;
+            pose.rotation = a.rotation.slerp(t, b.rotation);
         }
     }
+    // The last pose (of every segment, once: the next segment starts there).
+    record(probe(path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), minRadius, 1.0),
+           static_cast<long>(path.size() > 1 ? path.size() - 2 : 0));
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
     result.endsInGoal = goal && goal->isDisassembled(path.back());
     return result;
 }
 
+/// How far the walks search for pairs at most (a wider gap is skipped in steps of it).
+double maxSearchRadius(const ExtractionProblem& problem) {
+    return std::min(0.05 * problem.scale, 64.0 * problem.tolerance);
+}
+
 }  // namespace
 
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
-    // Gaps are looked for only this far: a wider one is skipped in steps of it (few candidate pairs each).
-    const double searchRadius = std::min(0.05 * problem.scale, 16.0 * problem.tolerance);
-    return walkPath(
-        problem, path, step, [&](const Pose& p) { return std::max(0.0, problem.checker->signedDistance(p, searchRadius)); },
-        [&](const Pose& p) { return problem.checker->penetrationDepth(p); });
+    const CollisionChecker& checker = *problem.checker;
+    const double tol = problem.tolerance;
+    if (!(step > 0)) step = kPathCheckFloor * std::min(tol, problem.motionStep);
+    return walkPath(problem, path, step, maxSearchRadius(problem),
+                    [&](const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w, double radius, double length) {
+                        Probe pr;
+                        const double travel = checker.contactTravel(p, v, w.norm(), radius, tol);
+                        if (travel < 0) {
+                            pr.depth = -travel;  // deeper than the tolerance
+                        } else {
+                            pr.travel = travel;
+                            // Where the bound proves less than the floor the pose itself is measured.
+                            if (travel * length < step) pr.depth = checker.penetrationDepth(p);
+                        }
+                        return pr;
+                    });
 }
 
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path, double step) {
     const TriangleChecker triangles(problem.scene, problem.tolerance);
-    return walkPath(
-        problem, path, step, [&](const Pose& p) { return triangles.distance(p, 0.5); },  // a lower bound, faster
-        [&](const Pose& p) { return triangles.penetrationDepth(p); });
+    return walkPath(problem, path, step, maxSearchRadius(problem),
+                    [&](const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w, double radius, double) {
+                        const TriangleChecker::Travel tr = triangles.contactTravel(p, v, w, radius, problem.tolerance);
+                        return Probe{tr.depth, tr.travel};
+                    });
 }
 
 }  // namespace unbolt

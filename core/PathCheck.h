@@ -21,14 +21,22 @@ struct PathCheckResult {
 void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
                       const std::function<void(const Pose&, std::size_t, double)>& visit);
 
-/// Checks every segment with the problem's tolerance on the convex pieces (the planner's collision model):
-/// where the parts are d apart the walk skips d + tolerance of moving-point displacement (nothing in between
-/// can be deeper than the tolerance), where they meet it steps by `step` (<= 0 means the penetration
-/// tolerance, so a corner clipped between two checks shows).
+/// The walks' default floor, as a fraction of min(tolerance, motionStep): the largest gap between two measured
+/// poses where the bound proves nothing.
+inline constexpr double kPathCheckFloor = 0.1;
+
+/// Checks every segment with the problem's tolerance on the convex pieces (the planner's collision model). From
+/// each probed pose the walk advances as far as CollisionChecker::contactTravel proves every pose within the
+/// tolerance (per pair: signed distance plus the tolerance over the pair's closing rate), and at least `step`
+/// of moving-point displacement (<= 0: kPathCheckFloor x min(tolerance, motionStep)); where the proof is shorter
+/// than `step` the pose is measured (a corner clipped between two proofs shows as a pose deeper than the
+/// tolerance). So a valid result means: every pose provably within the tolerance, except stretches sampled
+/// every `step` where each sample is. maxDepth is the deepest measured pose (measured where the proof is short).
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
 
-/// The same walk on the ORIGINAL triangle meshes (TriangleChecker, FCL distances), independent of the
-/// convex pieces: what a path must also pass to count as solved.
+/// The same walk on the ORIGINAL triangle meshes (TriangleChecker::contactTravel: per triangle pair the best
+/// separating axis, the vertices' exact rates on the motion and the curvature of a turn), independent of the
+/// convex pieces: what a path must also pass to count as solved. Every probed pose is measured.
 PathCheckResult checkPathOnTriangles(const ExtractionProblem& problem, const std::vector<Pose>& path,
                                      double step = 0.0);
 

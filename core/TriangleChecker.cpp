@@ -2,8 +2,11 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 #include <unordered_map>
 
@@ -168,6 +171,86 @@ double separationDepth(const Tri& a, const Tri& b) {
     return std::isfinite(smallest) ? smallest : 0.0;
 }
 
+
+/// FCL's distance traversal turned into a range query: every triangle pair whose bounding volumes (OBBRSS) come
+/// within `range` is visited (FCL prunes a pair of volumes farther apart than that, and nothing else).
+template <typename Visit>
+class RangeNode : public fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> {
+public:
+    RangeNode(double range, Visit& visit) : range_(range), visit_(visit) {}
+    void preprocess() override {}   // (FCL seeds its best distance from one pair here: not wanted)
+    void postprocess() override {}
+    bool canStop(double c) const override { return c > range_; }
+    void leafTesting(int b1, int b2) const override {
+        visit_(this->model1->getBV(b1).primitiveId(), this->model2->getBV(b2).primitiveId());
+    }
+
+private:
+    double range_;
+    Visit& visit_;
+};
+
+/// The motion of the moving part from a pose, per unit of its parameter s: the rotation centre translates by
+/// v, the part turns at the constant world angular velocity w about it.
+struct Motion {
+    Eigen::Vector3d v, w, axis;  ///< axis: w's direction (zero when w is)
+    double spin;                 ///< |w|
+};
+
+/// Largest s >= 0 with g - rate s - k s^2 >= -limit (k >= 0), infinity when it holds for every s, -1 when it
+/// fails at s = 0.
+double gapTravel(double g, double rate, double k, double limit) {
+    const double c = g + limit;
+    if (c < 0) return -1.0;
+    if (k <= 0) return rate > 0 ? c / rate : std::numeric_limits<double>::infinity();
+    const double root = std::sqrt(rate * rate + 4 * k * c);
+    return rate < 0 ? (root - rate) / (2 * k) : (root + rate > 0 ? 2 * c / (root + rate) : 0.0);
+}
+
+/// How far along `m` the pair (moving a, its vertices' offsets `off` from the moving rotation centre; fixed
+/// b) provably stays within `limit` of depth: the best of its separating axes (see contactTravel). Sets
+/// `crossing` when no axis separates the pair at s = 0.
+double pairTravel(const Tri& a, const Tri& off, const Tri& b, const Motion& m, double limit, bool& crossing) {
+    std::array<Eigen::Vector3d, 11> axes;
+    int n = 0;
+    axes[n++] = (a[1] - a[0]).cross(a[2] - a[0]);
+    axes[n++] = (b[1] - b[0]).cross(b[2] - b[0]);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) axes[n++] = (a[(i + 1) % 3] - a[i]).cross(b[(j + 1) % 3] - b[j]);
+    const double scale = axes[0].norm() + axes[1].norm() + 1e-300;  // as separationDepth skips axes
+    // A vertex's offset turns on a circle of radius |off_perp| about the axis: its projection on u has second
+    // derivative at most |off_perp| |u_perp| spin^2 (per unit s^2, u_perp: u across the axis).
+    double perp = 0.0;
+    for (const auto& o : off) perp = std::max(perp, (o - o.dot(m.axis) * m.axis).norm());
+    const double k0 = 0.5 * perp * m.spin * m.spin;
+    std::array<Eigen::Vector3d, 3> vel;  // each vertex's velocity at s = 0
+    for (int i = 0; i < 3; ++i) vel[static_cast<std::size_t>(i)] = m.v + m.w.cross(off[static_cast<std::size_t>(i)]);
+    double best = -1.0;
+    crossing = true;
+    for (const auto& axis : axes) {
+        const double len = axis.norm();
+        if (len < 1e-12 * scale) continue;
+        const Eigen::Vector3d u = axis / len;
+        // Only u's part across the turn's axis sees the circle: a turn about u itself keeps every projection.
+        const double k = k0 * (u - u.dot(m.axis) * m.axis).norm();
+        double alo = std::numeric_limits<double>::infinity(), ahi = -alo, blo = alo, bhi = -alo, vlo = alo, vhi = -alo;
+        for (int i = 0; i < 3; ++i) {
+            const double p = u.dot(a[static_cast<std::size_t>(i)]), q = u.dot(b[static_cast<std::size_t>(i)]);
+            const double r = u.dot(vel[static_cast<std::size_t>(i)]);
+            alo = std::min(alo, p);
+            ahi = std::max(ahi, p);
+            blo = std::min(blo, q);
+            bhi = std::max(bhi, q);
+            vlo = std::min(vlo, r);
+            vhi = std::max(vhi, r);
+        }
+        if (alo - bhi > 0 || blo - ahi > 0) crossing = false;
+        // a above b along u: its lowest vertex comes down at most at -vlo; below: its highest goes up at vhi.
+        best = std::max({best, gapTravel(alo - bhi, -vlo, k, limit), gapTravel(blo - ahi, vhi, k, limit)});
+    }
+    return best;
+}
+
 }  // namespace
 
 double trianglePairDepth(const Tri& a, bool aClosed, const Tri& b, bool bClosed) {
@@ -185,6 +268,9 @@ struct TriangleChecker::Impl {
     std::vector<char> movingClosed, fixedClosed;
     std::shared_ptr<Model> movingModel, fixedModel;
     Eigen::Vector3d center;
+    std::vector<Tri> movingTris, fixedTris;  ///< moving: offsets from `center` in the assembled pose
+    double movingRadius = 0.0;  ///< largest vertex offset from `center`
+    double pad = 0.0;           ///< added to the pruning distance, above the rounding of the coordinates
 
     fcl::Transform3d transform(const Pose& pose) const {
         fcl::Transform3d tf = fcl::Transform3d::Identity();
@@ -229,6 +315,18 @@ TriangleChecker::TriangleChecker(std::shared_ptr<const Scene> scene, double pene
     impl_->movingModel = buildModel(impl_->moving);
     impl_->fixedModel = buildModel(impl_->fixed);
     impl_->center = scene_->rotationCenter();
+    auto trianglesOf = [](const Mesh& mesh, const Eigen::Vector3d& origin) {
+        std::vector<Tri> out;
+        out.reserve(mesh.triangles.size());
+        for (const auto& t : mesh.triangles)
+            out.push_back({mesh.vertices[t[0]] - origin, mesh.vertices[t[1]] - origin, mesh.vertices[t[2]] - origin});
+        return out;
+    };
+    impl_->movingTris = trianglesOf(impl_->moving, impl_->center);
+    impl_->fixedTris = trianglesOf(impl_->fixed, Eigen::Vector3d::Zero());
+    for (const auto& t : impl_->movingTris)
+        for (const auto& p : t) impl_->movingRadius = std::max(impl_->movingRadius, p.norm());
+    impl_->pad = 1e-9 * std::max(scene_->scale(), 1e-300);
 }
 
 TriangleChecker::~TriangleChecker() = default;
@@ -267,6 +365,45 @@ std::size_t TriangleChecker::crossingPairs(const Pose& pose) const {
         return true;
     });
     return n;
+}
+
+}  // namespace unbolt
+
+namespace unbolt {
+
+TriangleChecker::Travel TriangleChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity,
+                                                       const Eigen::Vector3d& angularVelocity, double searchRadius,
+                                                       double depthLimit) const {
+    const Impl& impl = *impl_;
+    Motion m{velocity, angularVelocity, Eigen::Vector3d::Zero(), angularVelocity.norm()};
+    if (m.spin > 0) m.axis = angularVelocity / m.spin;
+    const Eigen::Matrix3d rot = pose.rotation.toRotationMatrix();
+    const Eigen::Vector3d origin = impl.center + pose.translation;  // the moving rotation centre
+    const double speed = velocity.norm() + m.spin * impl.movingRadius;  // no point moves faster
+    Travel out;
+    // Pairs not examined are more than searchRadius apart: none gets deeper than depthLimit sooner than this.
+    out.travel = speed > 0 ? (searchRadius + depthLimit) / speed : std::numeric_limits<double>::infinity();
+    bool proved = true;
+    auto visit = [&](int mi, int fi) {
+        const auto mt = static_cast<std::size_t>(mi), ft = static_cast<std::size_t>(fi);
+        const Tri& local = impl.movingTris[mt];
+        const Tri off{rot * local[0], rot * local[1], rot * local[2]};
+        const Tri a{origin + off[0], origin + off[1], origin + off[2]};
+        const Tri& b = impl.fixedTris[ft];
+        bool crossing = false;
+        const double t = pairTravel(a, off, b, m, depthLimit, crossing);
+        if (crossing) out.depth = std::max(out.depth, trianglePairDepth(a, impl.movingClosed[mt], b, impl.fixedClosed[ft]));
+        if (t < 0) proved = false;
+        out.travel = std::min(out.travel, std::max(0.0, t));
+    };
+    RangeNode<decltype(visit)> node(searchRadius + impl.pad, visit);
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::detail::initialize(node, *impl.movingModel, impl.transform(pose), *impl.fixedModel, fcl::Transform3d::Identity(),
+                            request, result);
+    fcl::detail::distance(&node, nullptr, 2);
+    if (!proved) out.travel = 0.0;
+    return out;
 }
 
 }  // namespace unbolt

@@ -32,6 +32,25 @@ public:
     bool touches(const Pose& pose) const;
     /// Number of triangle pairs whose surfaces cross at `pose`.
     std::size_t crossingPairs(const Pose& pose) const;
+
+    /// What the triangle pairs allow along a straight motion from `pose`: per unit of the motion parameter the
+    /// part translates by `velocity` and turns at the constant world-frame angular velocity `angularVelocity`
+    /// (rad per unit; slerp) about its moving rotation centre.
+    struct Travel {
+        double depth = 0.0;   ///< penetrationDepth(pose)
+        double travel = 0.0;  ///< no pair is deeper than depthLimit for parameters in [0, travel] (0: no proof)
+    };
+    /// One pass over the triangle pairs within `searchRadius` (bounding-volume trees): the pose's depth, and
+    /// how far the motion provably keeps every pair within `depthLimit`. Per pair and per separating axis u of
+    /// the pair (both normals, the nine edge cross products): the pair's depth is at most its overlap along u
+    /// (the penetration depth of two triangles is their overlap along one of those axes, and no more than along
+    /// any direction), and the gap along a fixed u changes by at most (closing rate) s + (w_perp spin^2 / 2) s^2
+    /// (the exact first-order rate of each vertex on the slerp, plus the curvature of its circle), so sliding
+    /// along a face, even while turning, is bounded by the curvature instead of the top point speed. The best
+    /// axis counts per pair, the smallest pair bound counts; pairs beyond searchRadius count as closing at the
+    /// top point speed.
+    Travel contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, const Eigen::Vector3d& angularVelocity,
+                         double searchRadius, double depthLimit) const;
     double penetrationTolerance() const { return tolerance_; }
 
     struct Impl;
