@@ -24,3 +24,6 @@ target_link_libraries(bench_goal PRIVATE unbolt::assets unbolt::core benchmark::
 # core: load time, peak memory, pieces and query time of CAD-sized meshes (pipe, gear, open shell; 1k-300k triangles)
 add_executable(bench_load bench_load.cpp)
 target_link_libraries(bench_load PRIVATE unbolt::core)
+# core: the final re-validation of a saved path, pieces and triangles timed apart
+add_executable(bench_revalid bench_revalid.cpp)
+target_link_libraries(bench_revalid PRIVATE unbolt::sim unbolt::assets unbolt::core)

@@ -105,7 +105,7 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
 
 /// How far the walks search for pairs at most (a wider gap is skipped in steps of it).
 double maxSearchRadius(const ExtractionProblem& problem) {
-    return std::min(0.05 * problem.scale, 64.0 * problem.tolerance);
+    return std::min(0.05 * problem.scale, 256.0 * problem.tolerance);
 }
 
 }  // namespace

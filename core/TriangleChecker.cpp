@@ -173,20 +173,23 @@ double separationDepth(const Tri& a, const Tri& b) {
 
 
 /// FCL's distance traversal turned into a range query: every triangle pair whose bounding volumes (OBBRSS) come
-/// within `range` is visited (FCL prunes a pair of volumes farther apart than that, and nothing else).
+/// within `range` is visited, except volumes apart (distance c > 0: nothing in them crosses) that cannot limit
+/// the travel found so far: no pair c apart gets deeper than `limit` before (c + limit) / speed.
 template <typename Visit>
 class RangeNode : public fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> {
 public:
-    RangeNode(double range, Visit& visit) : range_(range), visit_(visit) {}
+    RangeNode(double range, double limit, double speed, const double& travel, Visit& visit)
+        : range_(range), limit_(limit), speed_(speed), travel_(travel), visit_(visit) {}
     void preprocess() override {}   // (FCL seeds its best distance from one pair here: not wanted)
     void postprocess() override {}
-    bool canStop(double c) const override { return c > range_; }
+    bool canStop(double c) const override { return c > range_ || (c > 0 && c + limit_ >= travel_ * speed_); }
     void leafTesting(int b1, int b2) const override {
         visit_(this->model1->getBV(b1).primitiveId(), this->model2->getBV(b2).primitiveId());
     }
 
 private:
-    double range_;
+    double range_, limit_, speed_;
+    const double& travel_;
     Visit& visit_;
 };
 
@@ -396,7 +399,7 @@ TriangleChecker::Travel TriangleChecker::contactTravel(const Pose& pose, const E
         if (t < 0) proved = false;
         out.travel = std::min(out.travel, std::max(0.0, t));
     };
-    RangeNode<decltype(visit)> node(searchRadius + impl.pad, visit);
+    RangeNode<decltype(visit)> node(searchRadius + impl.pad, depthLimit + impl.pad, speed, out.travel, visit);
     fcl::DistanceRequestd request;
     fcl::DistanceResultd result;
     fcl::detail::initialize(node, *impl.movingModel, impl.transform(pose), *impl.fixedModel, fcl::Transform3d::Identity(),
