@@ -99,6 +99,26 @@ TEST(Revalidation, TriangleTravelIsTheGapOverTheClosingRate) {
     EXPECT_EQ(tri.contactTravel(at(1.3 + 0.6 * kTol, 0, 0), {0, 1, 0}, none, radius, limit).travel, 0.0);
 }
 
+TEST(Revalidation, TriangleTravelOfATurnCountsTheCurvatureOfEachVertexCircle) {
+    // Two radial fins (in the plane y = 0, from radius 1 to 1.1) turn about z around a post whose faces are
+    // 0.5 tol inside them: the fins' vertices move along the faces at first (no closing rate), but their
+    // circles bend into the post. The first pose deeper than the limit is at 1 - cos(angle) = 0.5 tol + limit.
+    Part fins = finPart({1, 0, -0.1}, {1, 0, 0.1}, {1.1, 0, 0});
+    merge(fins, finPart({-1, 0, 0.1}, {-1, 0, -0.1}, {-1.1, 0, 0}));
+    const double gap = 0.5 * kTol, limit = 0.5 * kTol;
+    auto scene = twoPartScene(fins, boxPart("post", {-1 + gap, -0.5, -1}, {1 - gap, 0.5, 1}));
+    const TriangleChecker tri(scene, kTol);
+    const double firstDeep = std::acos(1 - gap - limit);
+    const TriangleChecker::Travel r = tri.contactTravel(Pose(), Eigen::Vector3d::Zero(), {0, 0, 1}, 1.0, limit);
+    EXPECT_EQ(r.depth, 0.0);
+    EXPECT_LE(r.travel, firstDeep);
+    EXPECT_GT(r.travel, 0.9 * firstDeep);  // the circle's own curvature: the bound is nearly tight
+    // The walks: a turn to 0.1 rad (the vertices just reach the faces) passes, one to 0.3 rad (4 tol deep) not.
+    const ExtractionProblem p = makeProblem(scene, withTolerance(true));
+    EXPECT_TRUE(checkPathOnTriangles(p, {Pose(), turnedAbout(0.1, Eigen::Vector3d::UnitZ())}).valid);
+    EXPECT_FALSE(checkPathOnTriangles(p, {Pose(), turnedAbout(0.3, Eigen::Vector3d::UnitZ())}).valid);
+}
+
 TEST(Revalidation, RejectsAFinClippedBetweenTwoValidPosesInR3) {
     // A box 2.8 tol wide in x slides over a fin standing 2 tol into it: both ends 0.9 tol deep, 1.4 tol halfway.
     const double x0 = 0.5;
