@@ -26,10 +26,7 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
         const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
         for (int k = 1; k <= n; ++k) {
             const double t = static_cast<double>(k) / n;
-            Pose p;
-            p.translation = (1 - t) * a.translation + t * b.translation;
-            p.rotation = a.rotation.slerp(t, b.rotation);
-            visit(p, i, t);
+            visit(interpolate(a, b, t), i, t);
         }
     }
 }
@@ -91,8 +88,7 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
             radius = reach >= radius ? std::min(maxRadius, 2.0 * radius)
                                      : std::min(maxRadius, std::max(minRadius, 2.0 * reach));
             t += std::max(reach, floor) / length;
-            pose.translation = (1 - t) * a.translation + t * b.translation;
-            pose.rotation = a.rotation.slerp(t, b.rotation);
+            pose = interpolate(a, b, t);
         }
     }
     // The last pose (of every segment, once: the next segment starts there).

@@ -140,17 +140,23 @@ std::pair<double, double> reach(const Tri& x, const Tri& y) {
     return {behind, front};
 }
 
-/// The shortest translation that separates the two triangles (separating-axis theorem over the 11 axes of
-/// two triangles: both normals and the nine edge cross products). It never exceeds the penetration depth of
-/// any convex solids the triangles bound, so on an exact decomposition the verdict never reads deeper than
-/// the pieces did.
-double separationDepth(const Tri& a, const Tri& b) {
+/// The candidate separating axes of two triangles (unnormalised): both normals, then the nine edge cross products.
+std::array<Eigen::Vector3d, 11> separatingAxes(const Tri& a, const Tri& b) {
     std::array<Eigen::Vector3d, 11> axes;
     int n = 0;
     axes[n++] = (a[1] - a[0]).cross(a[2] - a[0]);
     axes[n++] = (b[1] - b[0]).cross(b[2] - b[0]);
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) axes[n++] = (a[(i + 1) % 3] - a[i]).cross(b[(j + 1) % 3] - b[j]);
+    return axes;
+}
+
+/// The shortest translation that separates the two triangles (separating-axis theorem over the 11 axes of
+/// two triangles: both normals and the nine edge cross products). It never exceeds the penetration depth of
+/// any convex solids the triangles bound, so on an exact decomposition the verdict never reads deeper than
+/// the pieces did.
+double separationDepth(const Tri& a, const Tri& b) {
+    const std::array<Eigen::Vector3d, 11> axes = separatingAxes(a, b);
     const double scale = axes[0].norm() + axes[1].norm() + 1e-300;
     double smallest = std::numeric_limits<double>::infinity();
     for (const auto& axis : axes) {
@@ -214,12 +220,7 @@ double gapTravel(double g, double rate, double k, double limit) {
 /// b) provably stays within `limit` of depth: the best of its separating axes (see contactTravel). Sets
 /// `crossing` when no axis separates the pair at s = 0.
 double pairTravel(const Tri& a, const Tri& off, const Tri& b, const Motion& m, double limit, bool& crossing) {
-    std::array<Eigen::Vector3d, 11> axes;
-    int n = 0;
-    axes[n++] = (a[1] - a[0]).cross(a[2] - a[0]);
-    axes[n++] = (b[1] - b[0]).cross(b[2] - b[0]);
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) axes[n++] = (a[(i + 1) % 3] - a[i]).cross(b[(j + 1) % 3] - b[j]);
+    const std::array<Eigen::Vector3d, 11> axes = separatingAxes(a, b);
     const double scale = axes[0].norm() + axes[1].norm() + 1e-300;  // as separationDepth skips axes
     // A vertex's offset turns on a circle of radius |off_perp| about the axis: its projection on u has second
     // derivative at most |off_perp| |u_perp| spin^2 (per unit s^2, u_perp: u across the axis).

@@ -23,19 +23,12 @@ namespace {
 
 constexpr double kTol = 0.01;
 
-Pose lerp(const Pose& a, const Pose& b, double t) {
-    Pose p;
-    p.translation = (1 - t) * a.translation + t * b.translation;
-    p.rotation = a.rotation.slerp(t, b.rotation);
-    return p;
-}
-
 /// Deepest penetration over poses sampled along a -> b so that no point moves more than `step` between two.
 double bruteMaxDepth(const ExtractionProblem& p, const Pose& a, const Pose& b, double step) {
     const double bound = pointTravel(a, b, p.scene->movingRadius());
     const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
     double deepest = 0.0;
-    for (int k = 0; k <= n; ++k) deepest = std::max(deepest, p.checker->penetrationDepth(lerp(a, b, double(k) / n)));
+    for (int k = 0; k <= n; ++k) deepest = std::max(deepest, p.checker->penetrationDepth(interpolate(a, b, double(k) / n)));
     return deepest;
 }
 
@@ -104,7 +97,7 @@ TEST(MotionValidator, RejectsAMotionThatClipsAFinBetweenTwoValidPoses) {
     const Pose a = at(x0 - 2.8 * kTol + 0.9 * kTol, 0, 0), b = at(x0 - 0.9 * kTol, 0, 0);
     ASSERT_NEAR(p.checker->penetrationDepth(a), 0.9 * kTol, 1e-9);
     ASSERT_NEAR(p.checker->penetrationDepth(b), 0.9 * kTol, 1e-9);
-    ASSERT_NEAR(p.checker->penetrationDepth(lerp(a, b, 0.5)), 1.4 * kTol, 1e-9);
+    ASSERT_NEAR(p.checker->penetrationDepth(interpolate(a, b, 0.5)), 1.4 * kTol, 1e-9);
     const auto [ok, last] = check(p, a, b);
     EXPECT_FALSE(ok);
     EXPECT_LE(bruteMaxDepth(p, a, last, 0.01 * kTol), kTol);

@@ -19,13 +19,6 @@ namespace {
 
 constexpr double kTol = 0.01;
 
-Pose lerp(const Pose& a, const Pose& b, double t) {
-    Pose p;
-    p.translation = (1 - t) * a.translation + t * b.translation;
-    p.rotation = a.rotation.slerp(t, b.rotation);
-    return p;
-}
-
 Pose turnedAbout(double angle, const Eigen::Vector3d& axis, const Pose& base = Pose()) {
     Pose p = base;
     p.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized())) * base.rotation;
@@ -63,7 +56,7 @@ double denseMaxDepth(const ExtractionProblem& p, const std::vector<Pose>& path, 
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
         const double bound = pointTravel(path[i], path[i + 1], p.scene->movingRadius());
         const int n = std::max(1, static_cast<int>(std::ceil(bound / step)));
-        for (int k = 1; k <= n; ++k) deepest = std::max(deepest, depth(lerp(path[i], path[i + 1], double(k) / n)));
+        for (int k = 1; k <= n; ++k) deepest = std::max(deepest, depth(interpolate(path[i], path[i + 1], double(k) / n)));
     }
     return deepest;
 }
@@ -131,8 +124,8 @@ TEST(Revalidation, RejectsAFinClippedBetweenTwoValidPosesInR3) {
         ASSERT_NEAR(p.checker->penetrationDepth(end), 0.9 * kTol, 1e-9);
         ASSERT_NEAR(tri.penetrationDepth(end), 0.9 * kTol, 1e-9);
     }
-    ASSERT_NEAR(p.checker->penetrationDepth(lerp(a, b, 0.5)), 1.4 * kTol, 1e-9);
-    ASSERT_NEAR(tri.penetrationDepth(lerp(a, b, 0.5)), 1.4 * kTol, 1e-9);
+    ASSERT_NEAR(p.checker->penetrationDepth(interpolate(a, b, 0.5)), 1.4 * kTol, 1e-9);
+    ASSERT_NEAR(tri.penetrationDepth(interpolate(a, b, 0.5)), 1.4 * kTol, 1e-9);
     const PathCheckResult pieces = checkPath(p, {a, b}), triangles = checkPathOnTriangles(p, {a, b});
     EXPECT_FALSE(pieces.valid);
     EXPECT_FALSE(triangles.valid);
@@ -160,8 +153,8 @@ TEST(Revalidation, RejectsAFinClippedBetweenTwoValidPosesWhileTurning) {
         ASSERT_LT(p.checker->penetrationDepth(end), 0.95 * kTol);
         ASSERT_LT(tri.penetrationDepth(end), 0.95 * kTol);
     }
-    ASSERT_GT(p.checker->penetrationDepth(lerp(a, b, 0.5)), 1.3 * kTol);
-    ASSERT_GT(tri.penetrationDepth(lerp(a, b, 0.5)), 1.2 * kTol);
+    ASSERT_GT(p.checker->penetrationDepth(interpolate(a, b, 0.5)), 1.3 * kTol);
+    ASSERT_GT(tri.penetrationDepth(interpolate(a, b, 0.5)), 1.2 * kTol);
     EXPECT_FALSE(checkPath(p, {a, b}).valid);
     EXPECT_FALSE(checkPathOnTriangles(p, {a, b}).valid);
     // A turn that keeps the fin at least 0.7 tol off the bar's mid-plane (0.7 tol deep at most) is accepted.
