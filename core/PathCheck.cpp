@@ -55,6 +55,10 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
     }
     const double tol = problem.tolerance;
     if (!(floor > 0)) floor = kPathCheckFloor * std::min(tol, problem.motionStep);
+    // Once a pose is deeper than the tolerance the verdict stands: the rest of that segment is walked in the old
+    // coarser steps, for maxDepth only (deep stretches prove nothing, and floor steps across them cost 10x), and
+    // the walk ends with that segment.
+    const double coarse = std::max(floor, std::min(tol, problem.motionStep));
     const double pointRadius = problem.scene->movingRadius();
     const double minRadius = std::min(maxRadius, 4.0 * tol);
     double radius = minRadius;
@@ -84,16 +88,19 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
             // The segment's first pose is the previous segment's last: it counts for that one.
             record(pr, static_cast<long>(t > 0 || i == 0 ? i : i - 1));
             const double reach = pr.travel * length;  // moving-point displacement proved within the tolerance
-            if (t + std::max(reach, floor) / length >= 1.0) break;
+            const double advance = std::max(reach, result.valid ? floor : coarse);
+            if (t + advance / length >= 1.0) break;
             radius = reach >= radius ? std::min(maxRadius, 2.0 * radius)
                                      : std::min(maxRadius, std::max(minRadius, 2.0 * reach));
-            t += std::max(reach, floor) / length;
+            t += advance / length;
             pose = interpolate(a, b, t);
         }
+        if (!result.valid) break;
     }
     // The last pose (of every segment, once: the next segment starts there).
-    record(probe(path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), minRadius, 1.0),
-           static_cast<long>(path.size() > 1 ? path.size() - 2 : 0));
+    if (result.valid)
+            record(probe(path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), minRadius, 1.0),
+               static_cast<long>(path.size() > 1 ? path.size() - 2 : 0));
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
     result.endsInGoal = goal && goal->isDisassembled(path.back());
     return result;

@@ -131,6 +131,11 @@ TEST(Revalidation, RejectsAFinClippedBetweenTwoValidPosesInR3) {
     EXPECT_FALSE(triangles.valid);
     EXPECT_EQ(triangles.firstInvalidSegment, 0);
     EXPECT_GT(triangles.maxDepth, kTol);
+    // The verdict stands after the first invalid segment: a longer path is walked no further.
+    const std::vector<Pose> longer = {a, b, at(x0 + 0.5, 0, 0), at(x0 + 0.5, 0, 1)};
+    EXPECT_EQ(checkPathOnTriangles(p, longer).posesChecked, triangles.posesChecked);
+    EXPECT_EQ(checkPath(p, longer).posesChecked, pieces.posesChecked);
+    EXPECT_EQ(checkPath(p, longer).firstInvalidSegment, 0);
     // A lower fin (0.8 tol) is passed: both walks accept it.
     auto low = twoPartScene(boxPart("box", {0, -1, 0}, {2.8 * kTol, 1, 1}),
                             finPart({x0, -3, 0.8 * kTol}, {x0, 3, 0.8 * kTol}, {x0, 0, -5}));
