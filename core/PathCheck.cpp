@@ -55,10 +55,10 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
     }
     const double tol = problem.tolerance;
     if (!(floor > 0)) floor = kPathCheckFloor * std::min(tol, problem.motionStep);
-    // Once a pose is deeper than the tolerance the verdict stands: the rest of that segment is walked in the old
-    // coarser steps, for maxDepth only (deep stretches prove nothing, and floor steps across them cost 10x), and
-    // the walk ends with that segment.
-    const double coarse = std::max(floor, std::min(tol, problem.motionStep));
+    // Once a pose is deeper than the tolerance the verdict stands: the rest of that segment is sampled in steps
+    // that start at the old walk's step and double, for maxDepth only (deep stretches prove nothing, and floor
+    // steps across them cost 10x the old walk), and the walk ends with that segment.
+    double coarse = std::max(floor, std::min(tol, problem.motionStep));
     const double pointRadius = problem.scene->movingRadius();
     const double minRadius = std::min(maxRadius, 4.0 * tol);
     double radius = minRadius;
@@ -88,7 +88,11 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
             // The segment's first pose is the previous segment's last: it counts for that one.
             record(pr, static_cast<long>(t > 0 || i == 0 ? i : i - 1));
             const double reach = pr.travel * length;  // moving-point displacement proved within the tolerance
-            const double advance = std::max(reach, result.valid ? floor : coarse);
+            double advance = std::max(reach, floor);
+            if (!result.valid) {
+                advance = std::max(reach, coarse);
+                coarse *= 2;
+            }
             if (t + advance / length >= 1.0) break;
             radius = reach >= radius ? std::min(maxRadius, 2.0 * radius)
                                      : std::min(maxRadius, std::max(minRadius, 2.0 * reach));

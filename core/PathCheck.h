@@ -40,8 +40,8 @@ inline constexpr double kPathCheckFloor = 0.1;
 /// than `step` the pose is measured (a corner clipped between two proofs shows as a pose deeper than the
 /// tolerance). So a valid result means: every pose provably within the tolerance, except stretches sampled
 /// every `step` where each sample is. After the first pose deeper than the tolerance the rest of its segment is
-/// walked in steps of min(tolerance, motionStep) and the walk ends there: maxDepth is the deepest measured pose up
-/// to the end of the first invalid segment (measured where the proof is short).
+/// sampled in steps from min(tolerance, motionStep) doubling, and the walk ends there: maxDepth is the deepest
+/// measured pose up to the end of the first invalid segment (measured where the proof is short).
 PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Pose>& path, double step = 0.0);
 
 /// The same walk on the ORIGINAL triangle meshes (TriangleChecker::contactTravel: per triangle pair the best
