@@ -24,6 +24,19 @@ using namespace unbolt::planners::test::mabrrt;
 
 namespace {
 
+/// The largest turn about z along the solution path; every motion of it must pass the validator.
+double turnOfValidSolution(const test::AnalyticProblem& p) {
+    const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
+    double turned = 0.0;
+    for (std::size_t i = 0; i < path->getStateCount(); ++i) {
+        turned = std::max(turned, test::turnAboutZ(path->getState(i)));
+        if (i + 1 < path->getStateCount()) {
+            EXPECT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1))) << "motion " << i;
+        }
+    }
+    return turned;
+}
+
 TEST(MabRrt, TurnsTheKeyThenPullsItOut) {
     // Rotation in MAB-RRT: the angular scale search finds w* on the same validity band, the PCA over
     // (translation, rho x rotation vector) and the rotation arm find the turn; no pure translation solves it.
@@ -198,14 +211,7 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
             planner->setProbeDirections(frameOf(test::identityRotation()));
             planner->solve(10.0);
             ASSERT_TRUE(p.pdef->hasExactSolution());
-            const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
-            double turned = 0.0;
-            for (std::size_t i = 0; i < path->getStateCount(); ++i) {
-                turned = std::max(turned, test::turnAboutZ(path->getState(i)));
-                if (i + 1 < path->getStateCount()) {
-                    ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
-                }
-            }
+            const double turned = turnOfValidSolution(p);
             EXPECT_NEAR(turned, turn, 0.02);
             checks[scan ? 0 : 1] = planner->motionChecks();
             if (scan) {
@@ -241,14 +247,7 @@ TEST(MabRrt, PivotSlidesTurnAKeyWhoseAxisMissesTheRotationCentre) {
         if (slides > 0) {
             ASSERT_TRUE(solved[k]);
             EXPECT_EQ(planner->iterations(), 0u);
-            const auto path = p.pdef->getSolutionPath()->as<og::PathGeometric>();
-            double turned = 0.0;
-            for (std::size_t i = 0; i < path->getStateCount(); ++i) {
-                turned = std::max(turned, test::turnAboutZ(path->getState(i)));
-                if (i + 1 < path->getStateCount()) {
-                    ASSERT_TRUE(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
-                }
-            }
+            const double turned = turnOfValidSolution(p);
             EXPECT_GT(turned, 0.38);
         }
     }
