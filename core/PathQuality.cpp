@@ -11,6 +11,7 @@
 
 #include "core/DisassembledGoal.h"
 #include "core/Errors.h"
+#include "core/MotionValidator.h"
 
 namespace unbolt {
 
@@ -120,6 +121,14 @@ SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr&
     budgeted->setMotionValidator(std::make_shared<BudgetedMotionValidator>(budgeted, si->getMotionValidator(), over));
     budgeted->setup();
     og::PathSimplifier simplifier(budgeted);
+    // A single long motion (a shortcut across a helix on a big mesh) is cut short too, when the budget ends.
+    struct StopWhileSimplifying {
+        SceneMotionValidator* v;
+        ~StopWhileSimplifying() {
+            if (v) v->setStop({});
+        }
+    } stopping{dynamic_cast<SceneMotionValidator*>(si->getMotionValidator().get())};
+    if (stopping.v) stopping.v->setStop(over);
     bool done = path.getStateCount() < 3;
     while (!done && stats.rounds < kSimplifyMaxRounds && !over()) {
         ++stats.rounds;

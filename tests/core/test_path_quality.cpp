@@ -14,6 +14,7 @@
 #include "assets/Scenarios.h"
 #include "core/DisassembledGoal.h"
 #include "core/Errors.h"
+#include "core/MotionValidator.h"
 #include "core/PathQuality.h"
 #include "core/Problem.h"
 #include "planners/MabRrt.h"
@@ -195,6 +196,39 @@ TEST(Clearance, SmallestGapAlongThePathAndWhereItIs) {
     const ClearanceResult far = minimumClearance(problem, {test::at(-5, 0, 0), test::at(-4, 0, 0)}, 0.05, 0.5);
     EXPECT_TRUE(far.bounded);
     EXPECT_DOUBLE_EQ(far.minimum, 0.5);
+}
+
+TEST(Simplify, TheBudgetAlsoCutsAMotionShortMidway) {
+    // One shortcut can be a long motion (across a helix, on a big mesh): the budget is polled inside it too,
+    // not only between motions, and the problem's validator is left without a stop afterwards.
+    ProblemOptions po;
+    po.penetrationTolerance = 1e-3;
+    Part slab = test::boxPart("floor", {-10, -10, -2}, {10, 10, -1});  // and a ceiling: the bounds hold the start
+    const Part ceiling = test::boxPart("ceiling", {-10, -10, 5}, {10, 10, 6});
+    slab.mesh.append(ceiling.mesh);
+    slab.pieces.push_back(ceiling.pieces.front());
+    const ExtractionProblem problem =
+        makeProblem(test::twoPartScene(test::boxPart("moving", {0, 0, 0}, {1, 1, 1}), slab), po);
+    og::PathGeometric path(problem.si);
+    for (const Pose& p : {test::at(0, 0, 0), test::at(-0.5, 2.5, 0), test::at(0, 5, 0)}) {
+        ob::State* s = problem.si->allocState();
+        problem.setState(s, p);
+        path.append(s);
+        problem.si->freeState(s);
+    }
+    ASSERT_GE(problem.validator->displacementBound(path.getState(0), path.getState(2)), 4 * problem.validator->maxStep());
+    const std::size_t stopped0 = problem.validator->stoppedMotions();
+    int polls = 0;
+    SimplifyOptions options;
+    options.timeLimit = 100.0;
+    options.stop = [&polls] { return ++polls > 3; };  // spent a few polls into the first shortcut's walk
+    const SimplifyStats stats = simplifyPath(problem.si, nullptr, path, options);
+    EXPECT_EQ(stats.stoppedBy, "budget");
+    const std::size_t stopped = problem.validator->stoppedMotions();
+    EXPECT_GT(stopped, stopped0);  // cut inside the walk (refusing between motions never reaches the validator)
+    EXPECT_EQ(path.getStateCount(), 3u);
+    EXPECT_TRUE(problem.si->checkMotion(path.getState(0), path.getState(2)));  // no stop left behind
+    EXPECT_EQ(problem.validator->stoppedMotions(), stopped);
 }
 
 std::vector<std::vector<double>> parseCsv(const std::string& text, std::string& header) {
