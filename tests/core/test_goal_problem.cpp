@@ -224,6 +224,14 @@ Part lPart() {
     p.pieces.push_back(ConvexPiece::fromMesh(boxMesh({10, -2, 1}, {13, 0, 2})));
     return p;
 }
+/// A seeded rigid transform: a random rotation and an offset of up to `offset` along each axis.
+Eigen::Isometry3d randomFrame(std::mt19937& rng, double offset) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    x.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
+    x.pretranslate(Eigen::Vector3d(u(rng), u(rng), u(rng)) * offset);
+    return x;
+}
 Part moved(const Part& part, const Eigen::Isometry3d& x) {
     Part p = part;
     for (auto& v : p.mesh.vertices) v = x * v;
@@ -238,11 +246,8 @@ TEST(Scene, RotationCentreMovesWithThePartInAnyFrame) {
     const auto base = twoPartScene(lPart(), fixed);
     const Eigen::Vector3d c = base->rotationCenter();
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int k = 0; k < 5; ++k) {
-        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-        x.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
-        x.pretranslate(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 1000.0);
+        const Eigen::Isometry3d x = randomFrame(rng, 1000.0);
         const auto turned = twoPartScene(moved(lPart(), x), fixed);
         // The same point of the part, which the axis-aligned box's centre is not.
         EXPECT_LT((turned->rotationCenter() - x * c).norm(), 1e-9 * 1000.0) << "frame " << k;
@@ -263,11 +268,8 @@ TEST(Scene, RotationCentreOfASymmetricPartIsItsCentreOfSymmetry) {
     const Part fixed = boxPart("floor", {-50, -50, -30}, {50, 50, -25});
     const Eigen::Vector3d axisCentre(0, 0, 0);
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int k = 0; k < 5; ++k) {
-        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-        x.rotate(Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized());
-        x.pretranslate(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 50.0);
+        const Eigen::Isometry3d x = randomFrame(rng, 50.0);
         const auto s = twoPartScene(moved(part, x), fixed);
         EXPECT_LT((s->rotationCenter() - x * axisCentre).norm(), 1e-9 * 50.0) << "frame " << k;
     }
