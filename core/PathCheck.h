@@ -15,14 +15,6 @@ struct PathCheckResult {
     std::size_t posesChecked = 0;
 };
 
-/// The pose at t in [0, 1] of the straight motion a -> b (linear translation, slerp).
-inline Pose interpolate(const Pose& a, const Pose& b, double t) {
-    Pose p;
-    p.translation = (1 - t) * a.translation + t * b.translation;
-    p.rotation = a.rotation.slerp(t, b.rotation);
-    return p;
-}
-
 /// Calls visit(pose, segment, t) for the first pose of `path` (segment 0, t 0) and then, per segment
 /// i, at sub-steps t = k/n, k = 1..n, with n chosen so that no point of the moving part (radius `radius`
 /// about its rotation centre) moves more than `step` between two visits (linear translation, slerp).

@@ -50,6 +50,14 @@ inline double pointTravel(const Pose& a, const Pose& b, double radius) {
     return (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
 }
 
+/// The pose at t in [0, 1] of the straight motion a -> b (linear translation, slerp).
+inline Pose interpolate(const Pose& a, const Pose& b, double t) {
+    Pose p;
+    p.translation = (1 - t) * a.translation + t * b.translation;
+    p.rotation = a.rotation.slerp(t, b.rotation);
+    return p;
+}
+
 /// One timed stage of loading a scene (what `info` and --log-level debug show).
 struct LoadStage {
     std::string name;  ///< e.g. "read 1.obj", "tolerance", "pieces 1.obj"

@@ -40,10 +40,7 @@ struct Reference {
         *segment = static_cast<long>(i);
         const double len = s[i + 1] - s[i];
         const double u = len > 0 ? (t - s[i]) / len : 1.0;
-        Pose p;
-        p.translation = (1 - u) * poses[i].translation + u * poses[i + 1].translation;
-        p.rotation = poses[i].rotation.slerp(u, poses[i + 1].rotation);
-        return p;
+        return interpolate(poses[i], poses[i + 1], u);
     }
 };
 

@@ -19,11 +19,7 @@ Pose poseAlong(const std::vector<Pose>& path, double s, double radius) {
     const double target = std::clamp(s, 0.0, 1.0) * cum.back();
     for (std::size_t i = 1; i < path.size(); ++i)
         if (cum[i] >= target && cum[i] > cum[i - 1]) {
-            const double t = (target - cum[i - 1]) / (cum[i] - cum[i - 1]);
-            Pose p;
-            p.translation = (1 - t) * path[i - 1].translation + t * path[i].translation;
-            p.rotation = path[i - 1].rotation.slerp(t, path[i].rotation);
-            return p;
+            return interpolate(path[i - 1], path[i], (target - cum[i - 1]) / (cum[i] - cum[i - 1]));
         }
     return path.back();
 }
@@ -48,12 +44,7 @@ Aabb pathBounds(const Scene& scene, const std::vector<Pose>& path) {
     for (std::size_t i = 0; i < path.size(); ++i) {
         box.add(movingBox(scene, path[i]));
         if (i == 0 || path[i].rotation.angularDistance(path[i - 1].rotation) == 0) continue;
-        for (int k = 1; k < 16; ++k) {
-            Pose p;
-            p.translation = path[i - 1].translation + (k / 16.0) * (path[i].translation - path[i - 1].translation);
-            p.rotation = path[i - 1].rotation.slerp(k / 16.0, path[i].rotation);
-            box.add(movingBox(scene, p));
-        }
+        for (int k = 1; k < 16; ++k) box.add(movingBox(scene, interpolate(path[i - 1], path[i], k / 16.0)));
     }
     return box;
 }
