@@ -31,7 +31,8 @@ Eigen::Vector3d Scene::rotationCenter() const {
     const Part& part = moving();
     // Area-weighted moments of the triangles (welding-independent, frame-covariant), about the box centre o so
     // the numbers stay of the part's size far from the origin.
-    const Eigen::Vector3d o = part.bounds().center();
+    const Aabb box = part.bounds();
+    const Eigen::Vector3d o = box.center();
     double area = 0.0;
     Eigen::Vector3d first = Eigen::Vector3d::Zero();
     Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
@@ -64,7 +65,7 @@ Eigen::Vector3d Scene::rotationCenter() const {
         for (const auto& p : piece.points) extend(p);
     // Where the two agree to rounding (an axis-aligned symmetric part), the box centre: bit-stable across units.
     const Eigen::Vector3d offset = mean + axes * (0.5 * (lo + hi));
-    return offset.norm() <= 1e-9 * part.bounds().largestExtent() ? o : Eigen::Vector3d(o + offset);
+    return offset.norm() <= 1e-9 * box.largestExtent() ? o : Eigen::Vector3d(o + offset);
 }
 
 double Scene::movingRadius() const {

@@ -238,9 +238,9 @@ public:
     void setTurnProbeMin(double v) { p_.turnProbeMin = v; }
     double getTurnProbeMin() const { return p_.turnProbeMin; }
     void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
+    unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
     void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
     bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
-    unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
     void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
     unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
     void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }

@@ -227,10 +227,11 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     // 3. A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
-        scanWalkAxes_ = walkAxes;
-        scanWalkSpacing_ = p_.screwWalkResolution * axialPlay;
-        if (!p_.walksAfterProbes) {
-            runScanWalks(ptc);
+        if (p_.walksAfterProbes) {
+            scanWalkAxes_ = walkAxes;
+            scanWalkSpacing_ = p_.screwWalkResolution * axialPlay;
+        } else {  // at once (its time and checks count in this scan's)
+            screwWalks(ptc, walkAxes, p_.screwWalkResolution * axialPlay);
             solved = goalMotion_ != nullptr;
         }
     }
