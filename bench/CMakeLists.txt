@@ -27,3 +27,6 @@ target_link_libraries(bench_load PRIVATE unbolt::core)
 # core: the final re-validation of a saved path, pieces and triangles timed apart
 add_executable(bench_revalid bench_revalid.cpp)
 target_link_libraries(bench_revalid PRIVATE unbolt::sim unbolt::assets unbolt::core)
+# planners: planning time alone of scenarios x planners, in one process (the loop to profile)
+add_executable(bench_solve bench_solve.cpp)
+target_link_libraries(bench_solve PRIVATE unbolt::baselines unbolt::assets unbolt::core)

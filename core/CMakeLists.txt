@@ -4,6 +4,7 @@ add_library(unbolt_core
     AtomicFile.cpp
     CollisionChecker.cpp
     PieceTree.cpp
+    PieceAxes.cpp
     ConvexPiece.cpp
     Decomposition.cpp
     LoadProgress.cpp

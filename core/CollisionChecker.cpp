@@ -1,12 +1,12 @@
 #include "core/CollisionChecker.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
+#include "core/detail/PieceAxes.h"
 #include "core/detail/PieceTree.h"
 
 namespace unbolt {
@@ -14,95 +14,23 @@ namespace unbolt {
 using detail::makeHullShape;
 using detail::toBt;
 
+using detail::PieceAxes;
+using detail::PieceAxis;
 using detail::PieceTree;
+using detail::hullExtent;
+using detail::outsideAnEdge;
+using detail::pieceAxes;
+using detail::vertexDeeper;
+using detail::kNodePieceAxes;
 
 /// Below this fraction of the tolerance a GJK gap's normal (witness difference / distance) is not trusted.
 constexpr double kTrustedGap = 1e-6;
-
-/// For a flat (triangle) fixed piece: true when the moving piece lies beyond one of the triangle's edges,
-/// in the triangle's plane, by more than `grow` (the separating axes GJK would find for a piece beside the
-/// triangle, at three support queries instead of a GJK run; with grow = -tolerance, a translation shorter
-/// than the tolerance separates them).
-bool outsideAnEdge(const btConvexShape& piece, const btTransform& tf, const btConvexHullShape& triangle, double grow) {
-    if (triangle.getNumPoints() != 3) return false;
-    const btVector3* p = triangle.getUnscaledPoints();
-    const btVector3 n = (p[1] - p[0]).cross(p[2] - p[0]);
-    if (n.length2() <= 0) return false;
-    for (int e = 0; e < 3; ++e) {
-        const btVector3& a = p[e];
-        const btVector3& b = p[(e + 1) % 3];
-        const btVector3& c = p[(e + 2) % 3];
-        btVector3 out = (b - a).cross(n);
-        if (out.dot(c - a) > 0) out = -out;
-        const double len = out.length();
-        if (len <= 0) continue;
-        out /= len;
-        const btVector3 local = out * tf.getBasis();
-        const double down = out.dot(tf(piece.localGetSupportingVertexWithoutMargin(-local)));
-        if (down > out.dot(a) + grow) return true;
-    }
-    return false;
-}
-
-/// A separating-axis candidate of one piece, in the piece's own frame: a unit direction and the piece's extent
-/// [lo, hi] along it. A piece's axes are its face normals (a flat piece: its normal and in-plane edge normals),
-/// n and -n once.
-struct PieceAxis {
-    btVector3 n;
-    double lo, hi;
-};
-
-/// At most this many axes are kept per piece (any subset is sound: a pair separated along one is separated).
-constexpr std::size_t kMaxPieceAxes = 32;
-/// Moving pieces with at most this many axes also test them against a fixed leaf's box before the exact tests.
-constexpr std::size_t kNodePieceAxes = 8;
-
-std::vector<PieceAxis> pieceAxes(const ConvexPiece& piece) {
-    std::vector<btVector3> dirs;
-    auto add = [&](const Eigen::Vector3d& v) {
-        const double len = v.norm();
-        if (!(len > 0) || !std::isfinite(len)) return;
-        const btVector3 n = toBt(v / len);
-        for (const btVector3& d : dirs)
-            if (std::abs(d.dot(n)) > 1 - 1e-12) return;
-        if (dirs.size() < kMaxPieceAxes) dirs.push_back(n);
-    };
-    const auto& p = piece.points;
-    if (p.size() == 3) {
-        const Eigen::Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]);
-        add(normal);
-        for (int e = 0; e < 3; ++e) add((p[(e + 1) % 3] - p[e]).cross(normal));
-    } else {
-        for (const auto& t : piece.triangles) add((p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]));
-    }
-    std::vector<PieceAxis> axes;
-    for (const btVector3& n : dirs) {
-        PieceAxis a{n, 1e300, -1e300};
-        for (const auto& q : p) {
-            const double d = n.dot(toBt(q));
-            a.lo = std::min(a.lo, d);
-            a.hi = std::max(a.hi, d);
-        }
-        axes.push_back(a);
-    }
-    return axes;
-}
-
-/// Extent [lo, hi] of a hull's points along `dir` (in the hull's frame).
-inline void hullExtent(const btConvexHullShape& shape, const btVector3& dir, double& lo, double& hi) {
-    lo = 1e300;
-    hi = -1e300;
-    for (int k = 0; k < shape.getNumPoints(); ++k) {
-        const double d = dir.dot(shape.getUnscaledPoints()[k]);
-        lo = std::min(lo, d);
-        hi = std::max(hi, d);
-    }
-}
+constexpr double kAxisRadiusShare = 0.9;  // a turn's axis bounds are used when the part is this much tighter about it
 
 struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
-    std::vector<std::vector<PieceAxis>> movingAxes, fixedAxes;  // each piece's face normals (pieceAxes)
+    std::vector<PieceAxes> movingAxes, fixedAxes;  // each piece's face normals (pieceAxes)
     std::vector<double> movingRadius;  // per moving piece: largest distance of its points from `center`
     std::vector<double> movingNodeRadius;  // per movingTree node: the largest of its pieces'
     double radius = 0.0;               // over all moving pieces
@@ -114,7 +42,7 @@ struct CollisionChecker::Impl {
     /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow` and whose
     /// slabs do not prove them further apart than `grow` (such a pair is separated, so it could only report
     /// "no penetration" and a distance above `grow`, which no query keeps).
-    /// `visit(movingShape, fixedShape, movingIndex)` returns false to stop early. Returns false if stopped.
+    /// `visit(movingShape, fixedShape, movingIndex, fixedIndex)` returns false to stop early. Returns false if stopped.
     template <typename Visit>
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit) const {
         return forEachCandidate(tf, grow, visit, [](const PieceTree::Slab&, double, double, double) { return false; });
@@ -124,7 +52,20 @@ struct CollisionChecker::Impl {
     /// and its world AABB.
     struct Placed {
         btVector3 center, half, lo, hi;
+        double radius;  // largest distance of the node's points from the centre (or the spin axis)
     };
+
+    /// Largest distance of a box's points (the moving part's frame) from the line through `center` along the
+    /// unit `axis`: at a corner (the distance to a line is convex).
+    double boxAxisRadius(const btVector3& lo, const btVector3& hi, const btVector3& axis) const {
+        double r2 = 0.0;
+        for (int i = 0; i < 8; ++i) {
+            const btVector3 d = btVector3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()) -
+                                toBt(center);
+            r2 = std::max(r2, d.length2() - d.dot(axis) * d.dot(axis));
+        }
+        return std::sqrt(std::max(0.0, r2));
+    }
 
     /// The same, and a node pair is also skipped when `skip(slab, down, up, radius)` says so for a slab that bounds
     /// every point of the fixed node, given the moving node's extent [down, up] along the slab normal and the
@@ -133,8 +74,12 @@ struct CollisionChecker::Impl {
     /// than `grow`: the boxes, the fixed node's slabs against the moving node's oriented box (at a moving leaf
     /// its support points along the mean-normal slab), the moving node's box axes and slabs against the fixed
     /// node's box, and at two leaves the triangle's edges and both pieces' face normals.
+    /// `spinAxis` (a unit vector in the moving part's frame, or null): the radius passed to `skip` is then the
+    /// node's largest distance from the line through the rotation centre along it (a turn about that line moves
+    /// no point faster than spin x that), at most the distance from the centre.
     template <typename Visit, typename Skip>
-    bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip) const {
+    bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip,
+                          const btVector3* spinAxis = nullptr) const {
         if (fixedTree.empty() || movingTree.empty()) return true;
         thread_local std::vector<std::pair<int, int>> stack;
         thread_local std::vector<Placed> placed;
@@ -158,6 +103,8 @@ struct CollisionChecker::Impl {
                                 basis[2].absolute().dot(p.half));
             p.lo = p.center - ext;
             p.hi = p.center + ext;
+            p.radius = movingNodeRadius[static_cast<std::size_t>(mi)];
+            if (spinAxis) p.radius = std::min(p.radius, boxAxisRadius(m.min, m.max, *spinAxis));
             return p;
         };
         // A node's extent along a direction n: the projection of its box, narrowed by its mean-normal slab (s, [lo, hi])
@@ -204,7 +151,7 @@ struct CollisionChecker::Impl {
         auto prune = [&](const PieceTree::Node& f, int mi) {
             const PieceTree::Node& m = movingTree.node(mi);
             const Placed& p = place(mi);
-            const double r = movingNodeRadius[static_cast<std::size_t>(mi)];
+            const double r = p.radius;
             if (f.min.x() > p.hi.x() + grow || f.max.x() < p.lo.x() - grow || f.min.y() > p.hi.y() + grow ||
                 f.max.y() < p.lo.y() - grow || f.min.z() > p.hi.z() + grow || f.max.z() < p.lo.z() - grow)
                 return true;
@@ -247,7 +194,7 @@ struct CollisionChecker::Impl {
             // A fixed piece against an inner moving node: also the piece's face normals (a triangle's plane and
             // in-plane edge normals), its exact extents against the moving node's (narrowed) oriented box.
             if (f.piece >= 0 && !shape)
-                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(f.piece)]) {
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(f.piece)].axes) {
                     double down, up;
                     movingExtent(m, p, a.n, true, down, up);
                     if (apart(PieceTree::Slab{a.n, a.lo, a.hi}, down, up, r)) return true;
@@ -265,7 +212,7 @@ struct CollisionChecker::Impl {
                 if (movingBound(slab.normal, slab.lo, slab.hi, false)) return true;
             }
             if (shape) {
-                const auto& axes = movingAxes[static_cast<std::size_t>(m.piece)];
+                const auto& axes = movingAxes[static_cast<std::size_t>(m.piece)].axes;
                 if (axes.size() <= kNodePieceAxes)
                     for (const PieceAxis& a : axes)
                         if (movingBound(a.n, a.lo, a.hi, false)) return true;
@@ -273,19 +220,18 @@ struct CollisionChecker::Impl {
             return false;
         };
         // Two leaves: the triangle's edges, then both pieces' face normals (exact extents of both).
-        auto pruneLeaves = [&](int fp, int mp) {
+        auto pruneLeaves = [&](int fp, int mp, double r) {
             const btConvexHullShape& fs = *fixed[static_cast<std::size_t>(fp)];
             const btConvexHullShape& ms = *moving[static_cast<std::size_t>(mp)];
             if (outsideAnEdge(ms, tf, fs, grow)) return true;
-            const double r = movingRadius[static_cast<std::size_t>(mp)];
-            for (const PieceAxis& a : movingAxes[static_cast<std::size_t>(mp)]) {
+            for (const PieceAxis& a : movingAxes[static_cast<std::size_t>(mp)].axes) {
                 PieceTree::Slab slab{basis * a.n, 0, 0};
                 hullExtent(fs, slab.normal, slab.lo, slab.hi);
                 const double offset = slab.normal.dot(origin);
                 if (apart(slab, a.lo + offset, a.hi + offset, r)) return true;
             }
             if (fs.getNumPoints() > 3)  // a flat fixed piece's axes were tested: its plane and outsideAnEdge
-                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(fp)]) {
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(fp)].axes) {
                     double down, up;
                     hullExtent(ms, a.n * basis, down, up);
                     const double offset = a.n.dot(origin);
@@ -303,9 +249,9 @@ struct CollisionChecker::Impl {
             const PieceTree::Node& m = movingTree.node(mi);
             if (prune(f, mi)) continue;
             if (f.piece >= 0 && m.piece >= 0) {
-                if (pruneLeaves(f.piece, m.piece)) continue;
+                if (pruneLeaves(f.piece, m.piece, place(mi).radius)) continue;
                 if (!visit(*moving[static_cast<std::size_t>(m.piece)], *fixed[static_cast<std::size_t>(f.piece)],
-                           static_cast<std::size_t>(m.piece)))
+                           static_cast<std::size_t>(m.piece), static_cast<std::size_t>(f.piece)))
                     return false;
                 continue;
             }
@@ -383,8 +329,16 @@ bool CollisionChecker::isValid(const Pose& pose) const {
     // Boxes and slabs that overlap the piece by less than the tolerance (grow = -tolerance) are skipped: a
     // translation shorter than the tolerance separates every pair in them, so none is deeper than it. Near
     // a contact this keeps the tree walk from descending to every triangle of a finely tessellated wall.
-    return impl_->forEachCandidate(tf, -tolerance_, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
-        return pairDepth(m, tf, f, impl_->identity) <= tolerance_;
+    const Impl& impl = *impl_;
+    return impl.forEachCandidate(tf, -tolerance_, [&](const btConvexShape& m, const btConvexShape& f, std::size_t mi,
+                                                      std::size_t fi) {
+        btGjkEpaSolver2::sResults result;
+        if (detail::pairDistance(m, tf, f, impl.identity, result)) return true;
+        // Overlapping: a vertex deeper than the tolerance inside the other piece proves the pair deeper (no EPA).
+        if (vertexDeeper(static_cast<const btConvexHullShape&>(m), tf, impl.fixedAxes[fi], tolerance_) ||
+            vertexDeeper(static_cast<const btConvexHullShape&>(f), tf.inverse(), impl.movingAxes[mi], tolerance_))
+            return false;
+        return detail::overlapDepth(m, tf, f, impl.identity) <= tolerance_;
     });
 }
 
@@ -392,7 +346,7 @@ double CollisionChecker::penetrationDepth(const Pose& pose) const {
     queries_.fetch_add(1, std::memory_order_relaxed);
     const btTransform tf = detail::movingTransform(pose, impl_->center);
     double deepest = 0.0;
-    impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
+    impl_->forEachCandidate(tf, 0.0, [&](const btConvexShape& m, const btConvexShape& f, std::size_t, std::size_t) {
         deepest = std::max(deepest, pairDepth(m, tf, f, impl_->identity));
         return true;
     });
@@ -406,7 +360,7 @@ template <typename Impl>
 double distanceQuery(const Impl& impl, const Pose& pose, double searchRadius, double stopDepth) {
     const btTransform tf = detail::movingTransform(pose, impl.center);
     double best = searchRadius;
-    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
+    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t, std::size_t) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl.identity, result)) {
             best = std::min(best, static_cast<double>(result.distance));
@@ -442,7 +396,7 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
         if (up < slab.lo) return rate >= 0 || (slab.lo - up) >= -travel * rate;
         return false;
     };
-    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t) {
+    impl_->forEachCandidate(tf, searchRadius, [&](const btConvexShape& m, const btConvexShape& f, std::size_t, std::size_t) {
         btGjkEpaSolver2::sResults result;
         if (detail::pairDistance(m, tf, f, impl_->identity, result)) {
             // GJK's normal, in the moving piece's frame, points from the fixed piece to the moving one (not
@@ -464,11 +418,48 @@ double CollisionChecker::freeTravel(const Pose& pose, const Eigen::Vector3d& dir
 
 double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin,
                                        double searchRadius, double depthLimit) const {
+    return contactTravel(pose, velocity, spin, nullptr, searchRadius, depthLimit);
+}
+
+double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity,
+                                       const Eigen::Vector3d& angularVelocity, double searchRadius,
+                                       double depthLimit) const {
+    const double spin = angularVelocity.norm();
+    if (!(spin > 0)) return contactTravel(pose, velocity, 0.0, nullptr, searchRadius, depthLimit);
+    // The turn's axis in the part's frame: a slerp turns about a fixed world axis, which the part carries along.
+    const Eigen::Vector3d axis = pose.rotation.conjugate() * (angularVelocity / spin);
+    return contactTravel(pose, velocity, spin, &axis, searchRadius, depthLimit);
+}
+
+
+double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin,
+                                       const Eigen::Vector3d* bodyAxis, double searchRadius, double depthLimit) const {
     queries_.fetch_add(1, std::memory_order_relaxed);
     const Impl& impl = *impl_;
     const btTransform tf = detail::movingTransform(pose, impl.center);
     const btVector3 v = toBt(velocity);
-    const double speed = velocity.norm() + spin * impl.radius;  // no point of the moving part moves faster
+    const btVector3 axis = bodyAxis ? toBt(*bodyAxis) : btVector3(0, 0, 0);
+    // The axis bounds are used only when they bound the whole part tighter than its distance from the centre
+    // (its box's corners about the axis): else the pairs' bounds would outrun the tree nodes' (a nut about its
+    // own axis: 11% longer steps for 4x the pairs visited per query).
+    const double partRadius =
+        bodyAxis && spin > 0 && !impl.movingTree.empty()
+            ? std::min(impl.radius, impl.boxAxisRadius(impl.movingTree.node(0).min, impl.movingTree.node(0).max, axis))
+            : impl.radius;
+    const btVector3* spinAxis = partRadius < kAxisRadiusShare * impl.radius ? &axis : nullptr;
+    // A piece's distance from the turn's axis (its points': a hull's farthest is a vertex), at most from the centre.
+    const auto pieceRadius = [&](const btConvexShape& shape, std::size_t m) {
+        double r = impl.movingRadius[m];
+        if (!spinAxis) return r;
+        const auto& hull = static_cast<const btConvexHullShape&>(shape);
+        double r2 = 0.0;
+        for (int k = 0; k < hull.getNumPoints(); ++k) {
+            const btVector3 d = hull.getUnscaledPoints()[k] - toBt(impl.center);
+            r2 = std::max(r2, d.length2() - d.dot(axis) * d.dot(axis));
+        }
+        return std::min(r, std::sqrt(std::max(0.0, r2)));
+    };
+    const double speed = velocity.norm() + spin * partRadius;  // no point of the moving part moves faster  // no point of the moving part moves faster
     if (!(speed > 0)) return isValid(pose) ? std::numeric_limits<double>::infinity() : -penetrationDepth(pose);
     const double negligible = 1e-12 * speed;
     // Pairs not examined are more than searchRadius apart: none gets deeper than depthLimit sooner than this.
@@ -488,18 +479,19 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         }
         return false;
     };
-    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m) {
+    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t) {
         // The signed distance sd of two convex sets is convex along a translation, so it stays above its
         // tangent: sd(s) >= sd(0) - s rate with rate = -n.v (n the unit normal from the fixed piece to the moving
         // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
         // within depthLimit until (sd + depthLimit) / rate.
         btGjkEpaSolver2::sResults result;
-        double sd = 0.0, rate = velocity.norm() + spin * impl.movingRadius[m];  // EPA failed (touching): any way
+        const double rm = pieceRadius(ms, m);
+        double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
         if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
             sd = result.distance;
             // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
             // down at the rounding of the coordinates (then the pair closes at most at the top speed).
-            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, impl.movingRadius[m]);
+            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, rm);
         } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity), result,
                                                 false)) {
             sd = std::min(0.0, static_cast<double>(result.distance));
@@ -507,11 +499,11 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
                 travel = sd;
                 return false;
             }
-            rate = closing(tf.getBasis() * result.normal, impl.movingRadius[m]);
+            rate = closing(tf.getBasis() * result.normal, rm);
         }
         if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
         return true;
-    }, beyondReach);
+    }, beyondReach, spinAxis);
     return travel;
 }
 

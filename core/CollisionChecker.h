@@ -50,6 +50,11 @@ public:
     /// is deeper than the tolerance.
     double contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin, double searchRadius,
                          double depthLimit) const;
+    /// The same for a turn given as an angular velocity (world frame, radians per unit of the parameter, about
+    /// the rotation centre): a point then moves at most spin x its distance from the turn's axis, not from the
+    /// centre (a key turned about its own axis: several times fewer steps).
+    double contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, const Eigen::Vector3d& angularVelocity,
+                         double searchRadius, double depthLimit) const;
 
     double penetrationTolerance() const { return tolerance_; }
     const Scene& scene() const { return *scene_; }
@@ -60,6 +65,10 @@ public:
     struct Impl;
 
 private:
+    /// bodyAxis: the turn's unit axis in the part's frame, or null (then a point's distance from the centre).
+    double contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin, const Eigen::Vector3d* bodyAxis,
+                         double searchRadius, double depthLimit) const;
+
     std::shared_ptr<const Scene> scene_;
     double tolerance_;
     std::shared_ptr<const Impl> impl_;

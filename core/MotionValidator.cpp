@@ -28,7 +28,7 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     if (!(total > 0)) return checker_->isValid(a) ? 1.0 : 0.0;
     // Per unit of the motion parameter: the translation and the turn (slerp: a constant rate).
     const Eigen::Vector3d velocity = b.translation - a.translation;
-    const double spin = rotation_ ? a.rotation.angularDistance(b.rotation) : 0.0;
+    const Eigen::Vector3d angular = rotation_ ? angularVelocity(a, b) : Eigen::Vector3d::Zero();
     const double tol = checker_->penetrationTolerance();
     const double limit = (1.0 - kContactDepthMargin) * tol, blocked = kMinContactAdvance * tol;
     ob::State* test = si_->allocState();
@@ -42,7 +42,7 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
             ++stopped_;
             break;
         }
-        const double travel = checker_->contactTravel(pose, velocity, spin, radius, limit);
+        const double travel = checker_->contactTravel(pose, velocity, angular, radius, limit);
         if (travel < 0) break;  // deeper than the tolerance: t is not valid (only at t = 0: s1 itself)
         lastValid = t;
         // Every pose up to reach (point displacement) further on is no deeper than `limit`.

@@ -77,10 +77,7 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
         if (!(length > 0)) continue;
         // Per unit of the segment's parameter: the translation and the slerp's constant world angular velocity.
         const Eigen::Vector3d velocity = b.translation - a.translation;
-        Eigen::Quaterniond turn = b.rotation * a.rotation.conjugate();
-        if (turn.w() < 0) turn.coeffs() = -turn.coeffs();  // the shorter way, as slerp turns
-        const Eigen::AngleAxisd aa(turn.normalized());
-        const Eigen::Vector3d angular = aa.angle() * aa.axis();
+        const Eigen::Vector3d angular = angularVelocity(a, b);
         double t = 0.0;
         Pose pose = a;
         for (;;) {
@@ -124,7 +121,7 @@ PathCheckResult checkPath(const ExtractionProblem& problem, const std::vector<Po
     return walkPath(problem, path, step, maxSearchRadius(problem),
                     [&](const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w, double radius, double length) {
                         Probe pr;
-                        const double travel = checker.contactTravel(p, v, w.norm(), radius, tol);
+                        const double travel = checker.contactTravel(p, v, w, radius, tol);
                         if (travel < 0) {
                             pr.depth = -travel;  // deeper than the tolerance
                         } else {

@@ -50,6 +50,14 @@ inline double pointTravel(const Pose& a, const Pose& b, double radius) {
     return (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
 }
 
+/// The constant world angular velocity of the slerp a -> b, per unit of its parameter (the shorter way).
+inline Eigen::Vector3d angularVelocity(const Pose& a, const Pose& b) {
+    Eigen::Quaterniond turn = b.rotation * a.rotation.conjugate();
+    if (turn.w() < 0) turn.coeffs() = -turn.coeffs();
+    const Eigen::AngleAxisd aa(turn.normalized());
+    return aa.angle() * aa.axis();
+}
+
 /// The pose at t in [0, 1] of the straight motion a -> b (linear translation, slerp).
 inline Pose interpolate(const Pose& a, const Pose& b, double t) {
     Pose p;

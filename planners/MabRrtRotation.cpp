@@ -17,6 +17,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: steps of a quarter spacing each way
 constexpr int kPlayBisections = 8;  // a blocked turn's end: within turn_probe_stop / 2^8
 constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested without turn_probe_stop (pi/12)
+constexpr int kFreeTurnHalvings = 3;  // a turn valid at turn_probe_stop is free if valid at its halves down to / 2^3
 constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
 }  // namespace
 
@@ -132,7 +133,14 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
         for (int k = 0; k < 2; ++k) {
             const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
             double lo = 0.0, hi = first;
-            if (turnedValid(first, dir)) {
+            // A valid state at `first` may have jumped a wall (a foot turned past a plate's edge): the turn is
+            // free only when the states at first / 2, first / 4, ... are valid too.
+            bool free = turnedValid(first, dir);
+            for (int j = 1; j <= kFreeTurnHalvings && free; ++j) {
+                free = turnedValid(std::ldexp(first, -j), dir);
+                if (!free) hi = std::ldexp(first, -j);
+            }
+            if (free) {
                 lo = 0.9 * M_PI;
             } else {
                 for (int j = 0; j < kPlayBisections; ++j) {
@@ -142,6 +150,8 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                 if (lo > 0.0) play = std::min(play, lo);
             }
             reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = lo;
+            OMPL_DEBUG("%s: turn scan: axis %ld (%g %g %g) %c: reach %g", getName().c_str(), static_cast<long>(c),
+                       givenDirections_(0, c), givenDirections_(1, c), givenDirections_(2, c), k == 0 ? '+' : '-', lo);
         }
     pv_ = &probeView_;
     if (!std::isfinite(play)) play = p_.turnProbeMin;

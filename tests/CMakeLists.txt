@@ -25,7 +25,7 @@ unbolt_add_test(test_core
     SOURCES core/test_mesh.cpp core/test_collision.cpp core/test_goal_problem.cpp
             core/test_assembly_folder.cpp core/test_decomposition.cpp core/test_atomic_file.cpp
             core/test_trust.cpp core/test_load.cpp core/test_motion.cpp core/test_collision_tree.cpp
-            core/test_revalid.cpp
+            core/test_revalid.cpp core/test_piece_axes.cpp
     LIBS unbolt_test_geometry unbolt::core unbolt::bullet)
 
 unbolt_add_test(test_core_peg

@@ -222,6 +222,15 @@ void compareWithBruteForce(const std::shared_ptr<Scene>& scene, double tolerance
             for (int k = 1; k <= 8; ++k)
                 ASSERT_LE(brute.depth(moved(pose, velocity, axis, spin, travel * k / 8)), limit * (1 + 1e-9))
                     << "contactTravel " << travel;
+            // Turning about the part's own long axis z (as it is posed): the tree's nodes are bounded by their
+            // distance from that axis; still no pose along the bound deeper than the limit.
+            const Eigen::Vector3d own = pose.rotation * Eigen::Vector3d::UnitZ();
+            const double spinOwn = 20 * spin;
+            const double travelOwn = checker.contactTravel(pose, velocity, (spinOwn * own).eval(), radius, limit);
+            ASSERT_GE(travelOwn, 0.0);
+            for (int k = 1; k <= 8; ++k)
+                ASSERT_LE(brute.depth(moved(pose, velocity, own, spinOwn, travelOwn * k / 8)), limit * (1 + 1e-9))
+                    << "contactTravel about the part's axis " << travelOwn;
         }
     }
     // The poses cover both verdicts and motions that contact limits.

@@ -1,0 +1,144 @@
+// The checker's cheap certificates (core/PieceAxes.cpp, CollisionChecker::contactTravel):
+// - a piece's face-normal slabs prove a point deep inside it only when they are all its faces (a closed mesh
+//   whose every triangle is a hull face); a dented "convex" mesh, an open one or a triangle proves nothing;
+// - a turn about the part's own axis advances by the points' distance from that axis, soundly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/BulletShapes.h"
+#include "core/CollisionChecker.h"
+#include "core/detail/PieceAxes.h"
+#include "tests/core/TestGeometry.h"
+
+using namespace unbolt;
+
+namespace {
+
+Mesh cube(double side) { return boxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(side)); }
+
+int vertexAt(const Mesh& m, const Eigen::Vector3d& p) {
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+        if ((m.vertices[i] - p).norm() < 1e-12) return static_cast<int>(i);
+    return -1;
+}
+
+/// A one-point hull at p (the point whose depth vertexDeeper judges).
+std::unique_ptr<btConvexHullShape> pointShape(const Eigen::Vector3d& p) { return detail::makeHullShape({p}); }
+
+}  // namespace
+
+TEST(PieceAxes, OnlyAClosedMeshOfHullFacesIsComplete) {
+    EXPECT_TRUE(detail::pieceAxes(ConvexPiece::fromMesh(cube(10))).complete);
+    EXPECT_TRUE(detail::pieceAxes(ConvexPiece::fromPoints(cube(10).vertices)).complete);
+
+    // A corner pushed in: the mesh is not convex, its hull has a face (x + y + z = 20) no triangle has.
+    Mesh dented = cube(10);
+    const int corner = vertexAt(dented, Eigen::Vector3d::Constant(10));
+    ASSERT_GE(corner, 0);
+    dented.vertices[static_cast<std::size_t>(corner)] = Eigen::Vector3d::Constant(6);
+    EXPECT_FALSE(detail::pieceAxes(ConvexPiece::fromMesh(dented)).complete);
+
+    // An open box (one face's two triangles dropped): its slabs do not close it.
+    Mesh open = cube(10);
+    open.triangles.resize(open.triangles.size() - 2);
+    EXPECT_FALSE(detail::pieceAxes(ConvexPiece::fromMesh(open)).complete);
+
+    const auto flat = ConvexPiece::fromTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    EXPECT_FALSE(detail::pieceAxes(flat).complete);
+}
+
+TEST(PieceAxes, AVertexIsDeeperOnlyPastTheDepthFromEveryFace) {
+    const detail::PieceAxes axes = detail::pieceAxes(ConvexPiece::fromMesh(cube(1)));
+    ASSERT_TRUE(axes.complete);
+    const btTransform id = btTransform::getIdentity();
+    // 0.05 from the bottom face, 0.5 from the others.
+    const auto p = pointShape({0.5, 0.5, 0.05});
+    EXPECT_TRUE(detail::vertexDeeper(*p, id, axes, 0.04));
+    EXPECT_FALSE(detail::vertexDeeper(*p, id, axes, 0.06));
+    // Placed by the transform: lifted 0.1, it is 0.15 deep.
+    btTransform up = id;
+    up.setOrigin(btVector3(0, 0, 0.1));
+    EXPECT_TRUE(detail::vertexDeeper(*p, up, axes, 0.14));
+    EXPECT_FALSE(detail::vertexDeeper(*p, up, axes, 0.16));
+    // Outside: never.
+    EXPECT_FALSE(detail::vertexDeeper(*pointShape({0.5, 0.5, 1.2}), id, axes, 0.0));
+}
+
+TEST(PieceAxes, ADentedConvexPieceKeepsTheHullsVerdict) {
+    // The dented cube above as one "convex" piece (the checker uses its hull). A small box in the corner the
+    // hull cuts off, its lowest corner 0.4 tolerances through the hull's face x + y + z = 20: within the
+    // tolerance, so valid, though that corner lies well inside the cube's six face slabs (the face no triangle
+    // has is what bounds it).
+    Mesh dented = cube(10);
+    dented.vertices[static_cast<std::size_t>(vertexAt(dented, Eigen::Vector3d::Constant(10)))] =
+        Eigen::Vector3d::Constant(6);
+    Part fixed;
+    fixed.name = "dented";
+    fixed.source = "test";
+    fixed.mesh = dented;
+    fixed.pieces.push_back(ConvexPiece::fromMesh(dented));
+    const double tol = 0.01;
+    const double tip = 20.0 / 3.0 - 0.4 * tol / std::sqrt(3.0);
+    Mesh probe = boxMesh(Eigen::Vector3d::Constant(tip), Eigen::Vector3d::Constant(tip + 0.5));
+    Part moving;
+    moving.name = "probe";
+    moving.source = "test";
+    moving.mesh = probe;
+    moving.pieces.push_back(ConvexPiece::fromMesh(probe));
+    const CollisionChecker checker(test::twoPartScene(moving, fixed), tol);
+    EXPECT_TRUE(checker.isValid(Pose{}));
+    EXPECT_NEAR(checker.penetrationDepth(Pose{}), 0.4 * tol, 0.05 * tol);
+    // 3 tolerances through: invalid.
+    const double in = -2.6 * tol / std::sqrt(3.0);
+    EXPECT_FALSE(checker.isValid(test::at(in, in, in)));
+}
+
+TEST(ContactTravel, ATurnAboutThePartsOwnAxisGoesByTheDistanceFromIt) {
+    // A square rod 1 x 1 x 20 in a square channel 1.2 x 1.2 (four walls): turned about its own axis z it first
+    // touches at 13.1 deg (corner radius 0.707 reaching the wall at 0.6). From the centre its points are up to
+    // 10.05 away: the scalar bound steps ~14x shorter.
+    Part walls;
+    walls.name = "channel";
+    walls.source = "test";
+    for (const auto& [lo, hi] : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+             {{0.6, -2, -10}, {2, 2, 10}}, {{-2, -2, -10}, {-0.6, 2, 10}}, {{-0.6, 0.6, -10}, {0.6, 2, 10}},
+             {{-0.6, -2, -10}, {0.6, -0.6, 10}}}) {
+        walls.pieces.push_back(ConvexPiece::fromMesh(boxMesh(lo, hi)));
+        walls.mesh = boxMesh(lo, hi);
+    }
+    const auto scene =
+        test::twoPartScene(test::boxPart("rod", {-0.5, -0.5, -10}, {0.5, 0.5, 10}), walls);
+    const double tol = 0.001, limit = 0.5 * tol, radius = 1.0;
+    const CollisionChecker checker(scene, tol);
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), still = Eigen::Vector3d::Zero();
+    const double scalar = checker.contactTravel(Pose{}, still, 1.0, radius, limit);
+    const double axial = checker.contactTravel(Pose{}, still, z, radius, limit);
+    const double contact = M_PI / 4 - std::acos(0.6 / std::sqrt(0.5));
+    EXPECT_GT(axial, 10 * scalar);
+    EXPECT_LT(axial, contact);  // sound: short of the first contact
+    EXPECT_GT(axial, 0.5 * contact);
+
+    // Seeded turns about axes near z with some translation, from poses turned a little: every pose along
+    // what the bound allows is within the limit.
+    std::mt19937_64 rng(15);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int trial = 0; trial < 40; ++trial) {
+        Pose p;
+        p.rotation = Eigen::AngleAxisd(0.15 * g(rng), z);
+        p.translation = Eigen::Vector3d(0.03 * g(rng), 0.03 * g(rng), 0.0);
+        if (!checker.isValid(p) || checker.penetrationDepth(p) > limit) continue;
+        const Eigen::Vector3d axis = (z + 0.05 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+        const Eigen::Vector3d w = (trial % 2 ? 1.0 : -1.0) * axis, v = 0.02 * Eigen::Vector3d(g(rng), g(rng), 0);
+        const double travel = checker.contactTravel(p, v, w, radius, limit);
+        ASSERT_GE(travel, checker.contactTravel(p, v, w.norm(), radius, limit) - 1e-12);
+        for (int k = 1; k <= 64; ++k) {
+            const double s = travel * k / 64;
+            Pose q = p;
+            q.translation += s * v;
+            q.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(s, w)) * p.rotation;
+            ASSERT_LE(checker.penetrationDepth(q), limit * (1 + 1e-9)) << "trial " << trial << " at " << s;
+        }
+    }
+}
