@@ -85,7 +85,8 @@ struct MabRrtParams {
 
     bool turnProbes{true};         ///< "turn_probes": the axis probes also turn about each translation leg's
                                    ///< direction, both ways (push, turn, pull; a key; a bayonet)
-    double turnProbeMin{0.02};     ///< "turn_probe_min": a shorter turn (radians) is not a new node
+    double turnProbeMin{0.02};     ///< "turn_probe_min": a shorter turn (radians) is not a new node, nor one moving the
+                                   ///< part less than axis_probe_min_travel (angle x turn_radius); pivot slides gain it
     unsigned int turnPivotSlides{16};  ///< "turn_pivot_slides": where a turn probe about the rotation centre stops,
                                        ///< it goes on, sliding up to this many times in (translation, turn_radius x
                                        ///< rotation vector) while each slide gains turn_probe_min: it may move while

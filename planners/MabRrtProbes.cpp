@@ -294,6 +294,9 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
     const unsigned int n = pv_->dimension();
     const double scaleOf = sceneScaleOrExtent();
     const double minTravel = p_.axisProbeMinFraction * scaleOf;
+    // A turn is a new node only past turn_probe_min and past the angle that moves the part by axis_probe_min_travel
+    // (turn play inside a wide clearance, like translation play, does not branch the search).
+    const double minTurn = std::max(p_.turnProbeMin, minTravel / turnRadius());
     if (frame_.size() == 0) frame_ = probeFrameMatrix();
     const bool turns = p_.turnProbes && rotationPossible_ && n == 3;
     struct Node {
@@ -405,16 +408,16 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                         if (!(gained >= p_.turnProbeMin)) break;
                     }
                     const double pivotAngle = turnView.get(end->state).norm();
-                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin) pivoted = end;
+                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin && pivotAngle >= minTurn) pivoted = end;
                     OMPL_DEBUG("%s: turn probe: pivot slides on to %g", getName().c_str(), sgn * pivotAngle);
                 }
                 pv_ = &probeView_;
                 OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
                 if (goalMotion_ != nullptr) goto done;
-                if (angle >= p_.turnProbeMin) queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
+                if (angle >= minTurn) queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
                 if (pivoted != nullptr)
                     queue.push_back({pivoted, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
-                if (angle < p_.turnProbeMin) continue;
+                if (angle < minTurn) continue;
                 // A turn that went on freely may have passed the orientation that lets the part out (a key at
                 // 90 deg): stops every turn_probe_stop radians on the way, each probed along the turn's axis.
                 if (!(p_.turnProbeStop > 0.0) || node.depth + 1 >= depthLimit) continue;

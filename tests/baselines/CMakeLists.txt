@@ -4,3 +4,6 @@ unbolt_add_test(test_planner_contract
 unbolt_add_test(test_geometric_baselines
     SOURCES test_sampler_rrt.cpp test_matevec_trrt.cpp
     LIBS unbolt::baselines unbolt::assets unbolt::core)
+unbolt_add_test(test_rotation_clearances
+    SOURCES test_rotation_clearances.cpp
+    LIBS unbolt::baselines unbolt::assets unbolt::core)

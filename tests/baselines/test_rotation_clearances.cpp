@@ -1,0 +1,54 @@
+// mabrrt on the four rotation scenarios at their smallest tested and their largest clearance: each solved within
+// a fixed budget of collision queries, with a path that holds and turns the part. A turn no longer than the
+// clearance's play once became a probe node of its own (turn_probe_min was an absolute 0.02 rad): at 0.2 mm
+// and above, the bayonet's play turns filled the probe budget and the real push-turn-pull was never reached.
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <string>
+#include <tuple>
+
+#include "assets/Scenarios.h"
+#include "tests/baselines/PlannerTestUtil.h"
+
+using namespace unbolt;
+namespace ob = ompl::base;
+
+class RotationClearance : public ::testing::TestWithParam<std::tuple<std::string, bool>> {};
+
+TEST_P(RotationClearance, MabRrtSolvesWithinABudgetAndTurnsThePart) {
+    const auto& [name, widest] = GetParam();
+    ompl::RNG::setSeed(21);
+    double clearance = 0.05;
+    for (const auto& info : assets::builtinScenarios())
+        if (info.name == name && widest) clearance = info.maxClearance;
+    const assets::Scenario scenario = assets::makeScenario(name, clearance);
+    ProblemOptions options;
+    options.rotation = true;
+    ExtractionProblem p = makeProblem(scenario.scene, options);
+    ob::PlannerPtr planner = test::makePlanner("mabrrt", p);
+    const auto* checker = p.checker.get();
+    const std::uint64_t from = checker->queryCount();
+    const ob::PlannerStatus status =
+        planner->solve(ob::PlannerTerminationCondition([=] { return checker->queryCount() - from >= 60000; }));
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << name << " at " << clearance << " mm";
+    test::expectValidSolution(p);
+    double turned = 0.0;
+    for (const auto* s : p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
+        turned = std::max(turned, p.poseOf(s).rotation.angularDistance(Eigen::Quaterniond::Identity()));
+    EXPECT_GT(turned, 5.0 * M_PI / 180.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtin, RotationClearance,
+                         ::testing::Combine(::testing::Values("bayonet", "nut-bolt", "key-lock", "l-bracket"),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                             std::string n = std::get<0>(info.param) + (std::get<1>(info.param) ? "_widest" : "_narrow");
+                             for (char& ch : n)
+                                 if (ch == '-') ch = '_';
+                             return n;
+                         });
