@@ -154,6 +154,7 @@ void MabRrt::clear() {
     initialised_ = false;
     probed_ = false;
     scanWalkAxes_.clear();
+    scanReach_.clear();
     screwProbed_ = false;
     frame_.resize(0, 0);
     cylinderMisses_ = 0;

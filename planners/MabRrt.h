@@ -395,6 +395,7 @@ private:
     Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
     std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
     double scanWalkSpacing_{0.0};
+    std::vector<std::array<double, 2>> scanReach_;  // the turn scan's reach about each start turn axis, + and -
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
     const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;

@@ -2,8 +2,8 @@
 // and the breadth-first axis probes before Alg. 1 (frame: world axes, a random frame, or principal axes).
 #include "planners/MabRrt.h"
 
-#include <chrono>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -358,6 +358,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         const Node node = queue[q];
         const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
         std::vector<Eigen::VectorXd> turnAxes;
+        std::size_t startAxes = 0;  // the last this many of turnAxes: the start's, in the given directions' order
         for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr; ++k) {
             if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
             if (spent()) goto nextNode;
@@ -369,9 +370,10 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) turnAxes.push_back(node.incoming);
         if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
             givenDirections_.cols() > 0 && depthLimit > 1)
-            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c, ++startAxes)
                 turnAxes.push_back(frame_.col(c));
-        for (const Eigen::VectorXd& about : turnAxes) {
+        for (std::size_t t = 0; t < turnAxes.size(); ++t) {
+            const Eigen::VectorXd& about = turnAxes[t];
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
             turnView.setReference(node.motion->state);
             // turn_pivot_slides: (translation, turn_radius x rotation vector), lengths are point travel.
@@ -379,7 +381,11 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             pivotView.setReference(node.motion->state);
             pivotView.setRotationScale(turnRadius());
             const bool pivots = p_.turnPivotSlides > 0 && pivotView.supported();
-            for (const double sgn : {1.0, -1.0}) {
+            // From the start, the sense the turn scan saw turn further goes first (a bracket tilting one way).
+            const std::size_t c = t - (turnAxes.size() - startAxes);
+            const bool minusFirst = node.motion == root_ && t >= turnAxes.size() - startAxes && c < scanReach_.size() &&
+                                    scanReach_[c][1] > scanReach_[c][0];
+            for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0}) {
                 if (goalMotion_ != nullptr) goto done;
                 if (spent()) goto nextNode;  // the deferred slides may still run
                 ++stats_.axisProbes;

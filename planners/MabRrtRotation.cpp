@@ -18,7 +18,8 @@ constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: step
 constexpr int kPlayBisections = 8;  // a blocked turn's end: within turn_probe_stop / 2^8
 constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested without turn_probe_stop (pi/12)
 constexpr int kFreeTurnHalvings = 3;  // a turn valid at turn_probe_stop is free if valid at its halves down to / 2^3
-constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
+constexpr int kScanAttempts = 2;
+constexpr int kScanTurnStride = 8;  // the scan tests the plain turn every this many spacings (its pulls: every one)     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
 }  // namespace
 
 bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
@@ -196,6 +197,12 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
                 const double angle = sgn * i * play;
                 if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
+                // Only a turn that gets there can use a hit: where the part turned (not pulled) is invalid, the
+                // turn stops short of it, so no angle past it is reached (tested every few spacings).
+                if (i % kScanTurnStride == 0 && !turnedValid(angle, a)) {
+                    r[static_cast<std::size_t>(k)] = std::abs(angle);
+                    continue;
+                }
                 for (const Pull& pull : pulls) {
                     if (solved || attempts >= kScanAttempts || !posed(angle, pull)) continue;
                     double lo = angle, hi = angle;
@@ -234,6 +241,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(target);
     si_->freeState(reached);
     pv_ = saved;
+    scanReach_ = reach;
     // 3. A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
