@@ -130,6 +130,21 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
         ++stats_.scanStates;
         return si_->isValid(target);
     };
+    // A blocked sense's bracket [lo, hi] of where the turn stops, bisected to first / 2^kPlayBisections; one
+    // that cannot matter stops early: at least the play found so far (not a new smallest) and below 4 x it (its
+    // axis is not scanned for it). Refined later if the play drops or its axis is scanned after all.
+    std::vector<std::array<double, 2>> upper(static_cast<std::size_t>(axes));
+    const double resolution = std::ldexp(first, -kPlayBisections);
+    const auto bisect = [&](Eigen::Index c, int k, bool early) {
+        const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
+        double& lo = reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)];
+        double& hi = upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)];
+        while (hi - lo > 1.5 * resolution && !(early && lo >= play && hi <= 4.0 * play)) {
+            const double mid = 0.5 * (lo + hi);
+            (turnedValid(mid, dir) ? lo : hi) = mid;
+        }
+        if (lo > 0.0) play = std::min(play, lo);
+    };
     for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
         for (int k = 0; k < 2; ++k) {
             const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
@@ -141,19 +156,25 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                 free = turnedValid(std::ldexp(first, -j), dir);
                 if (!free) hi = std::ldexp(first, -j);
             }
-            if (free) {
-                lo = 0.9 * M_PI;
-            } else {
-                for (int j = 0; j < kPlayBisections; ++j) {
-                    const double mid = 0.5 * (lo + hi);
-                    (turnedValid(mid, dir) ? lo : hi) = mid;
-                }
-                if (lo > 0.0) play = std::min(play, lo);
-            }
-            reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = lo;
-            OMPL_DEBUG("%s: turn scan: axis %ld (%g %g %g) %c: reach %g", getName().c_str(), static_cast<long>(c),
-                       givenDirections_(0, c), givenDirections_(1, c), givenDirections_(2, c), k == 0 ? '+' : '-', lo);
+            reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = free ? 0.9 * M_PI : lo;
+            upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = free ? 0.9 * M_PI : hi;
+            if (!free) bisect(c, k, true);
         }
+    // The play is final: a sense stopped early whose bracket now straddles 4 x play, or whose axis another sense
+    // qualifies for the scan, is bisected on (the scan's limit is its reach).
+    for (Eigen::Index c = 0; c < axes && !ptc(); ++c) {
+        const auto& r = reach[static_cast<std::size_t>(c)];
+        const bool scanned = std::max(r[0], r[1]) >= 4.0 * play;
+        for (int k = 0; k < 2; ++k) {
+            const double lo = r[static_cast<std::size_t>(k)], hi = upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)];
+            if (scanned || (lo < 4.0 * play && hi > 4.0 * play)) bisect(c, k, false);
+        }
+    }
+    for (Eigen::Index c = 0; c < axes; ++c)
+        for (int k = 0; k < 2; ++k)
+            OMPL_DEBUG("%s: turn scan: axis %ld (%g %g %g) %c: reach %g", getName().c_str(), static_cast<long>(c),
+                       givenDirections_(0, c), givenDirections_(1, c), givenDirections_(2, c), k == 0 ? '+' : '-',
+                       reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
     pv_ = &probeView_;
     if (!std::isfinite(play)) play = p_.turnProbeMin;
     bool solved = false;
