@@ -55,16 +55,22 @@ struct CollisionChecker::Impl {
         double radius;  // largest distance of the node's points from the centre (or the spin axis)
     };
 
-    /// Largest distance of a box's points (the moving part's frame) from the line through `center` along the
-    /// unit `axis`: at a corner (the distance to a line is convex).
-    double boxAxisRadius(const btVector3& lo, const btVector3& hi, const btVector3& axis) const {
+    /// Largest distance of `points` (the moving part's frame) from the line through `center` along the unit `axis`.
+    double axisRadius(const btVector3* points, int count, const btVector3& axis) const {
         double r2 = 0.0;
-        for (int i = 0; i < 8; ++i) {
-            const btVector3 d = btVector3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()) -
-                                toBt(center);
+        for (int i = 0; i < count; ++i) {
+            const btVector3 d = points[i] - toBt(center);
             r2 = std::max(r2, d.length2() - d.dot(axis) * d.dot(axis));
         }
         return std::sqrt(std::max(0.0, r2));
+    }
+
+    /// The same for a box's points: at a corner (the distance to a line is convex).
+    double boxAxisRadius(const btVector3& lo, const btVector3& hi, const btVector3& axis) const {
+        btVector3 corners[8];
+        for (int i = 0; i < 8; ++i)
+            corners[i] = btVector3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+        return axisRadius(corners, 8, axis);
     }
 
     /// The same, and a node pair is also skipped when `skip(slab, down, up, radius)` says so for a slab that bounds
@@ -431,7 +437,6 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
     return contactTravel(pose, velocity, spin, &axis, searchRadius, depthLimit);
 }
 
-
 double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& velocity, double spin,
                                        const Eigen::Vector3d* bodyAxis, double searchRadius, double depthLimit) const {
     queries_.fetch_add(1, std::memory_order_relaxed);
@@ -452,14 +457,9 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         double r = impl.movingRadius[m];
         if (!spinAxis) return r;
         const auto& hull = static_cast<const btConvexHullShape&>(shape);
-        double r2 = 0.0;
-        for (int k = 0; k < hull.getNumPoints(); ++k) {
-            const btVector3 d = hull.getUnscaledPoints()[k] - toBt(impl.center);
-            r2 = std::max(r2, d.length2() - d.dot(axis) * d.dot(axis));
-        }
-        return std::min(r, std::sqrt(std::max(0.0, r2)));
+        return std::min(r, impl.axisRadius(hull.getUnscaledPoints(), hull.getNumPoints(), axis));
     };
-    const double speed = velocity.norm() + spin * partRadius;  // no point of the moving part moves faster  // no point of the moving part moves faster
+    const double speed = velocity.norm() + spin * partRadius;  // no point of the moving part moves faster
     if (!(speed > 0)) return isValid(pose) ? std::numeric_limits<double>::infinity() : -penetrationDepth(pose);
     const double negligible = 1e-12 * speed;
     // Pairs not examined are more than searchRadius apart: none gets deeper than depthLimit sooner than this.

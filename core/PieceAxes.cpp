@@ -113,5 +113,4 @@ bool vertexDeeper(const btConvexHullShape& shape, const btTransform& tf, const P
     return false;
 }
 
-
 }  // namespace unbolt::detail

@@ -18,8 +18,8 @@ constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: step
 constexpr int kPlayBisections = 8;  // a blocked turn's end: within turn_probe_stop / 2^8
 constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested without turn_probe_stop (pi/12)
 constexpr int kFreeTurnHalvings = 3;  // a turn valid at turn_probe_stop is free if valid at its halves down to / 2^3
-constexpr int kScanAttempts = 2;
-constexpr int kScanTurnStride = 8;  // the scan tests the plain turn every this many spacings (its pulls: every one)     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
+constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
+constexpr int kScanTurnStride = 8;  // the scan tests the plain turn every this many spacings (its pulls: every one)
 }  // namespace
 
 bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
