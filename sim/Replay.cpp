@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -74,6 +75,8 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     const Reference ref(poses, world.movingRadius());
     const double dt = simOptions.dt;
     double advance = options.stepFraction * problem.scale;
+    if (options.maxStepTolerances > 0.0 && problem.tolerance > 0.0)
+        advance = std::min(advance, options.maxStepTolerances * problem.tolerance);
     const std::size_t settle = static_cast<std::size_t>(std::max(0, options.settleSteps));
     if (ref.length() / advance + settle > static_cast<double>(options.maxSteps))
         advance = ref.length() / static_cast<double>(std::max<std::size_t>(1, options.maxSteps - settle));

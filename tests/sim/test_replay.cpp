@@ -113,6 +113,26 @@ TEST(Replay, ALugPassesALedgeAtTheClearance) {
     EXPECT_FALSE(replayPath(p, s.referencePoses, {}, bulletDefault).followed);
 }
 
+TEST(Replay, ATightPassageIsReplayedAtMostATolerancePerStep) {
+    // bayonet at 0.05 mm (tolerance 0.005): the path mabrrt planned (seed 1) pushes to 0.01 above the groove's
+    // floor and turns there. At the default 5e-4 L a step (2.5 tolerances) the servo lagged at the corners and
+    // Bullet's contacts pushed the lug 0.067 mm off (follow tolerance 0.025); one tolerance a step follows.
+    const assets::Scenario s = assets::makeScenario("bayonet", 0.05);
+    ProblemOptions o;
+    o.rotation = true;
+    ExtractionProblem p = makeProblem(s.scene, o);
+    const Eigen::Quaterniond turned(0.93870374560969805, 0, 0, -0.34472493089175205);
+    const std::vector<Pose> path{at(0, 0, 0), at(0, 0, -2.04), Pose{Eigen::Vector3d(0, 0, -2.04), turned},
+                                 Pose{Eigen::Vector3d(0, 0, 19.2), turned}};
+    const ReplayResult r = replayPath(p, path);
+    EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " of " << r.followTolerance;
+    ReplayOptions uncapped;
+    uncapped.maxStepTolerances = 0.0;
+    const ReplayResult fast = replayPath(p, path, uncapped);
+    EXPECT_FALSE(fast.followed) << "err " << fast.maxTrackingError;
+    EXPECT_LT(fast.steps, r.steps);
+}
+
 namespace {
 /// A 6 x 6 x 4 box resting on a floor of surface triangles (a 60 x 20 grid of 1.5-unit cells, diagonals
 /// alternating), both turned by `turn`: the slide crosses ~100 seams of the floor.

@@ -25,7 +25,8 @@ const char* kReplayHelp =
     "  --path FILE                  the path (header x,y,z or x,y,z,qx,qy,qz,qw, one state per line); without it a\n"
     "                               built-in scenario replays its reference path\n"
     "  --follow-factor F            followed = tracking error <= F x penetration tolerance (default 5)\n"
-    "  --speed-fraction F           reference advance per 1 ms step, fraction of L (default 5e-4)\n"
+    "  --speed-fraction F           reference advance per 1 ms step, fraction of L (default 5e-4, and at most one\n"
+    "                               penetration tolerance: a tight passage replays slower; given, it is kept as is)\n"
     "  --out DIR                    also write DIR/replay.json and DIR/replay_path.csv (simulated poses)\n";
 
 }  // namespace
@@ -112,6 +113,7 @@ int runReplay(const std::vector<std::string>& argv) {
     sim::ReplayOptions options;
     options.followFactor = args.number("follow-factor", options.followFactor, 1e-6, 1e9);
     options.stepFraction = args.number("speed-fraction", options.stepFraction, 1e-9, 1.0);
+    if (args.has("speed-fraction")) options.maxStepTolerances = 0.0;  // the speed asked for
     const auto outDir = args.get("out");
     options.keepTrajectory = outDir.has_value();
     const LoadedScene loaded = loadScene(args);
