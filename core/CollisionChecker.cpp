@@ -464,9 +464,18 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
     const double negligible = 1e-12 * speed;
     // Pairs not examined are more than searchRadius apart: none gets deeper than depthLimit sooner than this.
     double travel = (searchRadius + depthLimit) / speed;
-    // Over a parameter step s a point of moving piece m moves by s v plus at most s spin r_m (the slerp turns
-    // at a constant rate), so the piece's gap to anything along a unit n closes at most at -n.v + spin r_m.
-    auto closing = [&](const btVector3& n, double r) { return -n.dot(v) + spin * r; };
+    // Over a parameter step s a point p of moving piece m moves at v + w x (p - c) (the slerp turns at a constant
+    // rate w about a fixed world axis), so the piece's gap to anything along a fixed unit n (the width of the slab
+    // between them, which the signed distance never falls below, equal to it along GJK's or EPA's normal) closes
+    // at most at -n.v + spin |n x w^| r_m: (w x (p - c)) . n is (p - c) . (n x w), and n x w is normal to w, so
+    // only p's distance from the turn's axis counts (r_m bounds it). A wall whose normal is along the axis
+    // bounds the turn only by the translation: a part turning between parallel walls (a bayonet's lug under its
+    // groove's ceiling, a bracket's leg in a slot).
+    const btVector3 worldAxis = bodyAxis ? tf.getBasis() * axis : btVector3(0, 0, 0);
+    auto closing = [&](const btVector3& n, double r) {
+        const double across = bodyAxis ? std::min(1.0, static_cast<double>(n.cross(worldAxis).length())) : 1.0;
+        return -n.dot(v) + spin * r * across;
+    };
     // A slab the piece lies at most depthLimit into, on either side: every pair in it is less deep than the
     // piece's overlap with the slab (pushing the piece out of the slab separates them all), and that overlap
     // grows no faster than the closing rate.

@@ -142,3 +142,56 @@ TEST(ContactTravel, ATurnAboutThePartsOwnAxisGoesByTheDistanceFromIt) {
         }
     }
 }
+
+TEST(ContactTravel, ATurnAboutAWallsNormalIsNotBoundByThatWall) {
+    // A plate 4 x 4 x 1 between a floor and a ceiling 0.05 away, side walls 0.5 from its edges. Turned about z
+    // (the floor's normal) no point moves toward the floor or the ceiling: only the side walls bound the turn
+    // (gap 0.5 over a corner radius of 2.87: 0.17 rad; first contact at 17.1 deg). The bound that ignores the
+    // direction stops at the floor's 0.05 / 2.87.
+    Part walls;
+    walls.name = "slot";
+    walls.source = "test";
+    for (const auto& [lo, hi] : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+             {{-4, -4, 0.55}, {4, 4, 1.5}}, {{-4, -4, -1.5}, {4, 4, -0.55}}, {{2.5, -4, -0.55}, {4, 4, 0.55}},
+             {{-4, -4, -0.55}, {-2.5, 4, 0.55}}, {{-2.5, 2.5, -0.55}, {2.5, 4, 0.55}},
+             {{-2.5, -4, -0.55}, {2.5, -2.5, 0.55}}}) {
+        walls.pieces.push_back(ConvexPiece::fromMesh(boxMesh(lo, hi)));
+        walls.mesh = boxMesh(lo, hi);
+    }
+    const auto scene = test::twoPartScene(test::boxPart("plate", {-2, -2, -0.5}, {2, 2, 0.5}), walls);
+    const double tol = 0.001, limit = 0.5 * tol, radius = 2.0;
+    const CollisionChecker checker(scene, tol);
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), still = Eigen::Vector3d::Zero();
+    const double scalar = checker.contactTravel(Pose{}, still, 1.0, radius, limit);
+    const double axial = checker.contactTravel(Pose{}, still, z, radius, limit);
+    const double corner = std::sqrt(8.25), contact = M_PI / 4 - std::acos(2.5 / std::sqrt(8.0));
+    EXPECT_NEAR(scalar, (0.05 + limit) / corner, 1e-3);
+    EXPECT_GT(axial, 0.9 * (0.5 + limit) / corner);
+    EXPECT_LT(axial, contact);  // sound: short of the first contact
+
+    // Seeded turns (about axes near z, and about any axis) with some translation: every pose along what the
+    // bound allows is within the limit.
+    std::mt19937_64 rng(16);
+    std::normal_distribution<double> g(0.0, 1.0);
+    int tested = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        Pose p;
+        p.rotation = Eigen::AngleAxisd(0.3 * g(rng), z);
+        p.translation = Eigen::Vector3d(0.1 * g(rng), 0.1 * g(rng), 0.02 * g(rng));
+        if (!checker.isValid(p) || checker.penetrationDepth(p) > limit) continue;
+        const Eigen::Vector3d noise(g(rng), g(rng), g(rng));
+        const Eigen::Vector3d axis = trial % 3 == 0 ? noise.normalized() : (z + 0.02 * noise).normalized();
+        const Eigen::Vector3d w = (trial % 2 ? 1.0 : -1.0) * axis, v = 0.05 * Eigen::Vector3d(g(rng), g(rng), g(rng));
+        const double travel = checker.contactTravel(p, v, w, radius, limit);
+        ASSERT_GE(travel, 0.0);
+        ++tested;
+        for (int k = 1; k <= 64; ++k) {
+            const double s = travel * k / 64;
+            Pose q = p;
+            q.translation += s * v;
+            q.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(s, w)) * p.rotation;
+            ASSERT_LE(checker.penetrationDepth(q), limit * (1 + 1e-9)) << "trial " << trial << " at " << s;
+        }
+    }
+    EXPECT_GT(tested, 30);
+}
