@@ -109,8 +109,9 @@ struct MabRrtParams {
     unsigned int screwWalkSearch{12};  ///< "screw_walk_search": axial offsets tried each way per blocked step
     double screwWalkResolution{0.25};  ///< "screw_walk_resolution": the offsets' spacing, x r* of the translation
                                        ///< scale search (the local play's scale; scene units and pitch follow)
-    bool screwWalkCentre{true};      ///< "screw_walk_centre": a corrected step goes to the middle of its free
-                                     ///< offsets (clearance both ways along the axis for the replay)
+    bool screwWalkCentre{true};      ///< "screw_walk_centre": a corrected step, or a free one whose neighbour offset
+                                     ///< is blocked (grazing a flank), goes to the middle of its free offsets (ends
+                                     ///< found by states, the middle checked as a motion): clearance for the replay
     double se3ProbeClearance{3.0};   ///< "se3_probe_clearance": in SE(3), a blocked probe leg's node (translation or
                                      ///< turn) backs off at least this x contact_length (a contact the validator
                                      ///< accepts is up to 2 tolerances deep): turns start and end clear; 0 = off

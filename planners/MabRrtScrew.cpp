@@ -96,6 +96,12 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
         place(from, u, dtheta, dz);
         return si_->satisfiesBounds(target) && timedCheckMotion(from->state, target);
     };
+    // The state alone (the free interval's ends: the middle is then checked as a motion).
+    const auto clear = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        place(from, u, dtheta, dz);
+        ++stats_.scanStates;
+        return si_->satisfiesBounds(target) && si_->isValid(target);
+    };
     // One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
     const auto turnStep = [&](Walk& w, int halvings) {
         for (int h = 0; h <= halvings; ++h) {
@@ -111,10 +117,14 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
                 }
             }
             if (!found) continue;
-            if (off != 0.0 && p_.screwWalkCentre) {  // the middle of the free offsets: clear both ways
+            // A step free where the pitch put it may still graze a flank (valid within the tolerance: the walk
+            // drifts into it until a step is blocked): one neighbour offset blocked says it is within s of one.
+            const bool grazing = off == 0.0 && p_.screwWalkCentre && K > 0 &&
+                                 !(clear(w.node, w.axis, dth, base + s) && clear(w.node, w.axis, dth, base - s));
+            if ((off != 0.0 || grazing) && p_.screwWalkCentre) {  // the middle of the free offsets: clear both ways
                 double lo = off, hi = off;
-                for (unsigned int j = 0; j < K && free(w.node, w.axis, dth, base + hi + s); ++j) hi += s;
-                for (unsigned int j = 0; j < K && free(w.node, w.axis, dth, base + lo - s); ++j) lo -= s;
+                for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + hi + s); ++j) hi += s;
+                for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + lo - s); ++j) lo -= s;
                 const double mid = 0.5 * (lo + hi);
                 if (mid != off && free(w.node, w.axis, dth, base + mid)) off = mid;
             }

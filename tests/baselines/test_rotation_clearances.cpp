@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "assets/Scenarios.h"
+#include "core/PathQuality.h"
 #include "tests/baselines/PlannerTestUtil.h"
 
 using namespace unbolt;
@@ -52,3 +53,27 @@ INSTANTIATE_TEST_SUITE_P(Builtin, RotationClearance,
                                  if (ch == '-') ch = '_';
                              return n;
                          });
+
+TEST(RotationClearance, TheNutsScrewWalkKeepsOffTheFlanks) {
+    // nut-bolt at 0.2 mm: a walk step free where the pitch put it may lie in the tolerance band of a flank (valid,
+    // 0.01-0.02 mm into it); the replay's contacts then pushed the nut off and it jammed (tracking error 4.1 mm,
+    // seed 1). A free step with a blocked neighbour offset is centred too: 2 of the path's 278 states lie within
+    // a quarter clearance of the bolt, 14 of 274 without it (the facet corners' narrow windows stay).
+    ompl::RNG::setSeed(21);
+    const assets::Scenario scenario = assets::makeScenario("nut-bolt", 0.2);
+    ProblemOptions options;
+    options.rotation = true;
+    ExtractionProblem p = makeProblem(scenario.scene, options);
+    ob::PlannerPtr planner = test::makePlanner("mabrrt", p);
+    const auto* checker = p.checker.get();
+    const std::uint64_t from = checker->queryCount();
+    ASSERT_EQ(planner->solve(ob::PlannerTerminationCondition([=] { return checker->queryCount() - from >= 60000; })),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    std::size_t near = 0, states = 0;
+    for (const auto* s : p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates()) {
+        if (minimumClearance(p, {p.poseOf(s)}).minimum < 0.25 * scenario.clearance) ++near;
+        ++states;
+    }
+    EXPECT_GT(states, 100u);  // the walk's path, not a shortcut
+    EXPECT_LE(near, states / 50) << near << " of " << states << " states within a quarter clearance of the bolt";
+}
