@@ -110,7 +110,7 @@ public:
         std::size_t screwSteps{0};       ///< steps of the screw walks (SE(3)); their checks are in growthChecks
         std::size_t screwChecks{0};      ///< motion checks of the screw walks
         double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
-        std::size_t scanStates{0};       ///< single-state validity tests of the turn scans
+        std::size_t scanStates{0};       ///< single-state validity tests of the turn scans and the screw walks
         double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
         std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
         double refineSeconds{0.0};       ///< inside checkMotion of those steps
