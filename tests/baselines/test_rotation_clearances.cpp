@@ -19,6 +19,22 @@
 using namespace unbolt;
 namespace ob = ompl::base;
 
+namespace {
+ProblemOptions rotating() {
+    ProblemOptions options;
+    options.rotation = true;
+    return options;
+}
+
+/// mabrrt on `p` until solved or 60,000 collision queries.
+ob::PlannerStatus solveWithinBudget(ExtractionProblem& p) {
+    ob::PlannerPtr planner = test::makePlanner("mabrrt", p);
+    const auto* checker = p.checker.get();
+    const std::uint64_t from = checker->queryCount();
+    return planner->solve(ob::PlannerTerminationCondition([=] { return checker->queryCount() - from >= 60000; }));
+}
+}  // namespace
+
 class RotationClearance : public ::testing::TestWithParam<std::tuple<std::string, bool>> {};
 
 TEST_P(RotationClearance, MabRrtSolvesWithinABudgetAndTurnsThePart) {
@@ -27,16 +43,8 @@ TEST_P(RotationClearance, MabRrtSolvesWithinABudgetAndTurnsThePart) {
     double clearance = 0.05;
     for (const auto& info : assets::builtinScenarios())
         if (info.name == name && widest) clearance = info.maxClearance;
-    const assets::Scenario scenario = assets::makeScenario(name, clearance);
-    ProblemOptions options;
-    options.rotation = true;
-    ExtractionProblem p = makeProblem(scenario.scene, options);
-    ob::PlannerPtr planner = test::makePlanner("mabrrt", p);
-    const auto* checker = p.checker.get();
-    const std::uint64_t from = checker->queryCount();
-    const ob::PlannerStatus status =
-        planner->solve(ob::PlannerTerminationCondition([=] { return checker->queryCount() - from >= 60000; }));
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << name << " at " << clearance << " mm";
+    ExtractionProblem p = makeProblem(assets::makeScenario(name, clearance).scene, rotating());
+    ASSERT_EQ(solveWithinBudget(p), ob::PlannerStatus::EXACT_SOLUTION) << name << " at " << clearance << " mm";
     test::expectValidSolution(p);
     double turned = 0.0;
     for (const auto* s : p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates())
@@ -61,14 +69,8 @@ TEST(RotationClearance, TheNutsScrewWalkKeepsOffTheFlanks) {
     // a quarter clearance of the bolt, 14 of 274 without it (the facet corners' narrow windows stay).
     ompl::RNG::setSeed(21);
     const assets::Scenario scenario = assets::makeScenario("nut-bolt", 0.2);
-    ProblemOptions options;
-    options.rotation = true;
-    ExtractionProblem p = makeProblem(scenario.scene, options);
-    ob::PlannerPtr planner = test::makePlanner("mabrrt", p);
-    const auto* checker = p.checker.get();
-    const std::uint64_t from = checker->queryCount();
-    ASSERT_EQ(planner->solve(ob::PlannerTerminationCondition([=] { return checker->queryCount() - from >= 60000; })),
-              ob::PlannerStatus::EXACT_SOLUTION);
+    ExtractionProblem p = makeProblem(scenario.scene, rotating());
+    ASSERT_EQ(solveWithinBudget(p), ob::PlannerStatus::EXACT_SOLUTION);
     std::size_t near = 0, states = 0;
     for (const auto* s : p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates()) {
         if (minimumClearance(p, {p.poseOf(s)}).minimum < 0.25 * scenario.clearance) ++near;

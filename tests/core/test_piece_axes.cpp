@@ -27,6 +27,17 @@ int vertexAt(const Mesh& m, const Eigen::Vector3d& p) {
 /// A one-point hull at p (the point whose depth vertexDeeper judges).
 std::unique_ptr<btConvexHullShape> pointShape(const Eigen::Vector3d& p) { return detail::makeHullShape({p}); }
 
+/// Every pose at 64 points along p + s (v, w), s in (0, travel], is at most `limit` deep.
+void expectWithinAlong(const CollisionChecker& checker, const Pose& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                       double travel, double limit, int trial) {
+    for (int k = 1; k <= 64; ++k) {
+        const double s = travel * k / 64;
+        Pose q = p;
+        q.translation += s * v;
+        q.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(s, w)) * p.rotation;
+        ASSERT_LE(checker.penetrationDepth(q), limit * (1 + 1e-9)) << "trial " << trial << " at " << s;
+    }
+}
 }  // namespace
 
 TEST(PieceAxes, OnlyAClosedMeshOfHullFacesIsComplete) {
@@ -133,13 +144,8 @@ TEST(ContactTravel, ATurnAboutThePartsOwnAxisGoesByTheDistanceFromIt) {
         const Eigen::Vector3d w = (trial % 2 ? 1.0 : -1.0) * axis, v = 0.02 * Eigen::Vector3d(g(rng), g(rng), 0);
         const double travel = checker.contactTravel(p, v, w, radius, limit);
         ASSERT_GE(travel, checker.contactTravel(p, v, w.norm(), radius, limit) - 1e-12);
-        for (int k = 1; k <= 64; ++k) {
-            const double s = travel * k / 64;
-            Pose q = p;
-            q.translation += s * v;
-            q.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(s, w)) * p.rotation;
-            ASSERT_LE(checker.penetrationDepth(q), limit * (1 + 1e-9)) << "trial " << trial << " at " << s;
-        }
+        expectWithinAlong(checker, p, v, w, travel, limit, trial);
+        if (::testing::Test::HasFatalFailure()) return;
     }
 }
 
@@ -185,13 +191,8 @@ TEST(ContactTravel, ATurnAboutAWallsNormalIsNotBoundByThatWall) {
         const double travel = checker.contactTravel(p, v, w, radius, limit);
         ASSERT_GE(travel, 0.0);
         ++tested;
-        for (int k = 1; k <= 64; ++k) {
-            const double s = travel * k / 64;
-            Pose q = p;
-            q.translation += s * v;
-            q.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(s, w)) * p.rotation;
-            ASSERT_LE(checker.penetrationDepth(q), limit * (1 + 1e-9)) << "trial " << trial << " at " << s;
-        }
+        expectWithinAlong(checker, p, v, w, travel, limit, trial);
+        if (::testing::Test::HasFatalFailure()) return;
     }
     EXPECT_GT(tested, 30);
 }
