@@ -12,8 +12,8 @@ namespace unbolt::sim {
 
 struct ReplayOptions {
     double stepFraction = 5e-4;   ///< reference advance per simulation step, fraction of L (0.5 L/s at dt 1e-3)
-    /// ... and at most this many penetration tolerances (the servo lags a step or two at a corner, and Bullet's
-    /// contacts push a fast part: at 2.5 tolerances a step a 0.05 mm bayonet strayed 0.067 mm; 0 = no cap)
+    /// ... and at most this many penetration tolerances (a fast part is pushed off where it crosses the seams of
+    /// adjacent pieces near a wall: at 2.5 tolerances a step a 0.05 mm bayonet's lug strayed 0.067 mm; 0 = no cap)
     double maxStepTolerances = 1.0;
     double trackingGain = 0.5;    ///< fraction of the tracking error the servo removes per step (1 = deadbeat)
     double maxForceFactor = 1e3;  ///< tracking force limit, in default push forces (SimWorld::pushForce)
