@@ -119,9 +119,10 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
             if (!found) continue;
             // A step free where the pitch put it may still graze a flank (valid within the tolerance: the walk
             // drifts into it until a step is blocked): one neighbour offset blocked says it is within s of one.
-            const bool grazing = off == 0.0 && p_.screwWalkCentre && K > 0 &&
-                                 !(clear(w.node, w.axis, dth, base + s) && clear(w.node, w.axis, dth, base - s));
-            if ((off != 0.0 || grazing) && p_.screwWalkCentre) {  // the middle of the free offsets: clear both ways
+            const bool centre = p_.screwWalkCentre &&
+                                (off != 0.0 ||
+                                 (K > 0 && !(clear(w.node, w.axis, dth, base + s) && clear(w.node, w.axis, dth, base - s))));
+            if (centre) {  // the middle of the free offsets: clear both ways
                 double lo = off, hi = off;
                 for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + hi + s); ++j) hi += s;
                 for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + lo - s); ++j) lo -= s;

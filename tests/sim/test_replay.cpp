@@ -115,8 +115,8 @@ TEST(Replay, ALugPassesALedgeAtTheClearance) {
 
 TEST(Replay, ATightPassageIsReplayedAtMostATolerancePerStep) {
     // bayonet at 0.05 mm (tolerance 0.005): the path mabrrt planned (seed 1) pushes to 0.01 above the groove's
-    // floor and turns there. At the default 5e-4 L a step (2.5 tolerances) the servo lagged at the corners and
-    // Bullet's contacts pushed the lug 0.067 mm off (follow tolerance 0.025); one tolerance a step follows.
+    // floor and turns there. At the default 5e-4 L a step (2.5 tolerances) Bullet's contacts pushed the lug 0.067
+    // mm off where it crossed the seams of the socket's pieces (follow tolerance 0.025); one tolerance a step follows.
     const assets::Scenario s = assets::makeScenario("bayonet", 0.05);
     ProblemOptions o;
     o.rotation = true;
