@@ -39,6 +39,7 @@ public:
                      std::pair<ompl::base::State*, double>& lastValid) const override;
 
     double maxStep() const { return maxStep_; }
+    const CollisionChecker& checker() const { return *checker_; }
     /// Polled at every step of every motion; when it returns true the motion is cut short (invalid).
     /// Empty: never. Set it to the planner's termination condition while planning, so a long motion on
     /// a big mesh cannot overrun the time limit.

@@ -118,7 +118,8 @@ SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr&
     // the path invalid.
     auto budgeted = std::make_shared<ob::SpaceInformation>(si->getStateSpace());
     budgeted->setStateValidityChecker(si->getStateValidityChecker());
-    budgeted->setMotionValidator(std::make_shared<BudgetedMotionValidator>(budgeted, si->getMotionValidator(), over));
+    const ob::MotionValidatorPtr inner = options.validator ? options.validator : si->getMotionValidator();
+    budgeted->setMotionValidator(std::make_shared<BudgetedMotionValidator>(budgeted, inner, over));
     budgeted->setup();
     og::PathSimplifier simplifier(budgeted);
     // A single long motion (a shortcut across a helix on a big mesh) is cut short too, when the budget ends.
@@ -127,21 +128,34 @@ SimplifyStats simplifyPath(const ob::SpaceInformationPtr& si, const ob::GoalPtr&
         ~StopWhileSimplifying() {
             if (v) v->setStop({});
         }
-    } stopping{dynamic_cast<SceneMotionValidator*>(si->getMotionValidator().get())};
+    } stopping{dynamic_cast<SceneMotionValidator*>(inner.get())};
     if (stopping.v) stopping.v->setStop(over);
-    bool done = path.getStateCount() < 3;
+    // OMPL's passes check motions with the path's own space information, not the simplifier's: the path is
+    // simplified as a copy on `budgeted`, then copied back.
+    og::PathGeometric work(budgeted);
+    for (const ob::State* state : path.getStates()) work.append(state);
+    bool done = work.getStateCount() < 3;
     while (!done && stats.rounds < kSimplifyMaxRounds && !over()) {
         ++stats.rounds;
-        bool changed = simplifier.reduceVertices(path);
-        changed = simplifier.shortcutPath(path) || changed;
-        changed = simplifier.collapseCloseVertices(path) || changed;
-        done = !changed || path.getStateCount() < 3;
+        bool changed = simplifier.reduceVertices(work);
+        changed = simplifier.shortcutPath(work) || changed;
+        changed = simplifier.collapseCloseVertices(work) || changed;
+        done = !changed || work.getStateCount() < 3;
     }
-    if (options.smooth && path.getStateCount() >= 3 && !over())
-        simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+    if (options.smooth && work.getStateCount() >= 3 && !over())
+        simplifier.smoothBSpline(work, 3, work.length() / 100.0);
+    const ob::SpaceInformationPtr owner = path.getSpaceInformation();
+    path = og::PathGeometric(owner);
+    for (const ob::State* state : work.getStates()) path.append(state);
     if (stats.stoppedBy.empty()) stats.stoppedBy = "converged";
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return stats;
+}
+
+std::shared_ptr<SceneMotionValidator> shortcutValidator(const ExtractionProblem& problem, double depthShare) {
+    auto checker = std::make_shared<CollisionChecker>(*problem.checker, depthShare * problem.tolerance);
+    return std::make_shared<SceneMotionValidator>(problem.si, std::move(checker), problem.rotation, problem.motionStep,
+                                                  problem.scene->movingRadius());
 }
 
 ClearanceResult minimumClearance(const ExtractionProblem& problem, const std::vector<Pose>& path, double step,

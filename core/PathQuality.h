@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/MotionValidator.h"
 #include "core/PathCheck.h"  // forEachPoseAlong
 #include "core/Problem.h"
 
@@ -25,7 +26,20 @@ struct SimplifyOptions {
     double timeLimit = 1.0;       ///< seconds; checked between OMPL's simplification passes
     bool smooth = false;          ///< B-spline smoothing at the end (adds states: it subdivides the path)
     std::function<bool()> stop;   ///< optional extra stop (e.g. a collision-check budget); checked with the clock
+    /// The validator every new motion (shortcut) must pass; null: si's. `plan` passes one with a stricter
+    /// tolerance (see shortcutValidator), so shortcuts keep off the walls the raw path kept off.
+    ompl::base::MotionValidatorPtr validator;
 };
+
+/// A shortcut may penetrate at most this share of the penetration tolerance (`plan`'s simplification). A
+/// shortcut that grazes a flank within the full tolerance is valid, but its replay drags on the contact (an
+/// exported nut-bolt soup's simplified path ran 0.76 tolerance into the thread and did not follow).
+constexpr double kShortcutDepthShare = 0.05;
+
+/// A motion validator of `problem` whose checker shares its collision structures but accepts at most
+/// `depthShare` x problem.tolerance of penetration.
+std::shared_ptr<SceneMotionValidator> shortcutValidator(const ExtractionProblem& problem,
+                                                        double depthShare = kShortcutDepthShare);
 
 struct SimplifyStats {
     double seconds = 0.0;

@@ -173,6 +173,42 @@ TEST(Simplify, ZeroBudgetRefusesEveryShortcut) {
     EXPECT_EQ(path.getStateCount(), 2u) << "the straight line (0,0)-(40,0) runs inside the tunnel";
 }
 
+/// Refuses every motion, and counts them.
+class RefusingValidator : public ob::MotionValidator {
+public:
+    using ob::MotionValidator::MotionValidator;
+    bool checkMotion(const ob::State*, const ob::State*) const override { return ++calls_, false; }
+    bool checkMotion(const ob::State* s1, const ob::State*, std::pair<ob::State*, double>& last) const override {
+        if (last.first) si_->copyState(last.first, s1);
+        last.second = 0.0;
+        return ++calls_, false;
+    }
+    mutable int calls_ = 0;
+};
+
+TEST(Simplify, EveryShortcutIsCheckedByTheGivenValidator) {
+    // OMPL's passes check motions with the path's own space information: the option must still be what decides.
+    const assets::Environment2D tunnel = assets::makeTunnel(5.0);
+    const assets::Problem2D problem = assets::makeProblem2D(tunnel);
+    og::PathGeometric path(problem.si);
+    ob::ScopedState<ob::RealVectorStateSpace> s(problem.si->getStateSpace());
+    for (const auto& p : {assets::Vec2(0, 0), assets::Vec2(10, 1), assets::Vec2(20, -1), assets::Vec2(40, 0)}) {
+        s[0] = p.x();
+        s[1] = p.y();
+        path.append(s.get());
+    }
+    og::PathGeometric copy(path);
+    auto refusing = std::make_shared<RefusingValidator>(problem.si);
+    SimplifyOptions options;
+    options.validator = refusing;
+    simplifyPath(problem.si, nullptr, path, options);
+    EXPECT_GT(refusing->calls_, 0);
+    EXPECT_EQ(path.getStateCount(), 4u);
+    EXPECT_EQ(path.getSpaceInformation(), problem.si);  // the caller's path, on its own space
+    simplifyPath(problem.si, nullptr, copy, {});
+    EXPECT_EQ(copy.getStateCount(), 2u) << "without it, the straight line (0,0)-(40,0) is taken";
+}
+
 // A unit cube moving along x beside a fixed cube whose near face is at x = 2.
 ExtractionProblem cubeProblem() {
     auto scene = test::twoPartScene(test::boxPart("moving", {0, 0, 0}, {1, 1, 1}),
@@ -229,6 +265,33 @@ TEST(Simplify, TheBudgetAlsoCutsAMotionShortMidway) {
     EXPECT_EQ(path.getStateCount(), 3u);
     EXPECT_TRUE(problem.si->checkMotion(path.getState(0), path.getState(2)));  // no stop left behind
     EXPECT_EQ(problem.validator->stoppedMotions(), stopped);
+}
+
+TEST(Simplify, TheShortcutValidatorKeepsShortcutsOffTheWalls) {
+    // A path around the fixed cube's corner whose shortcut would pass half a tolerance inside its face: the
+    // problem's own validator takes it, the shortcut validator (kShortcutDepthShare) does not.
+    const ExtractionProblem problem = cubeProblem();
+    const double tol = problem.tolerance, graze = 1.0 + 0.5 * tol;  // the moving cube's face at x = 2 + tol / 2
+    const std::vector<Pose> raw = {test::at(graze, -1.2, 0), test::at(0.5, 0, 0), test::at(graze, 1.2, 0)};
+    const auto simplified = [&](const SimplifyOptions& options) {
+        og::PathGeometric path(problem.si);
+        for (const Pose& p : raw) {
+            ob::State* st = problem.si->allocState();
+            problem.setState(st, p);
+            EXPECT_TRUE(problem.si->satisfiesBounds(st));
+            path.append(st);
+            problem.si->freeState(st);
+        }
+        simplifyPath(problem.si, nullptr, path, options);
+        std::vector<Pose> poses;
+        for (const ob::State* st : path.getStates()) poses.push_back(problem.poseOf(st));
+        return minimumClearance(problem, poses, 0.01, 1.0).minimum;
+    };
+    ASSERT_GT(minimumClearance(problem, raw, 0.01, 1.0).minimum, 0.0);
+    EXPECT_LT(simplified({}), -0.25 * tol);  // the grazing shortcut, within the tolerance
+    SimplifyOptions strict;
+    strict.validator = shortcutValidator(problem);
+    EXPECT_GE(simplified(strict), -kShortcutDepthShare * tol);
 }
 
 std::vector<std::vector<double>> parseCsv(const std::string& text, std::string& header) {

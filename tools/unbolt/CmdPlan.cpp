@@ -125,20 +125,26 @@ void writeChecks(const FinalCheck& check, nlohmann::json& j) {
     j["triangle_check"] = checkJson(check.triangles, "original triangle meshes");
 }
 
-/// Simplifies a raw path that passed the final check; keeps the simplified one only if it passes it too
-/// and is no longer. Writes result["simplification"]; returns the path to keep and its check.
+/// Collision queries of a simplification: the goal cut's (the problem's checker) and the shortcuts'.
+std::uint64_t simplifyQueries(const ExtractionProblem& problem, const SceneMotionValidator& shortcuts) {
+    return problem.checker->queryCount() + shortcuts.checker().queryCount();
+}
+
+/// Simplifies a raw path that passed the final check (options.validator: a SceneMotionValidator, see
+/// shortcutValidator); keeps the simplified one only if it passes it too and is no longer. Writes result["simplification"]; returns the path to keep and its check.
 std::pair<std::vector<Pose>, FinalCheck> simplifyChecked(const ExtractionProblem& problem,
                                                          const ompl::geometric::PathGeometric& raw,
                                                          const std::vector<Pose>& rawPoses, const FinalCheck& rawCheck,
                                                          const SimplifyOptions& options, nlohmann::json& result) {
     ompl::geometric::PathGeometric path(raw);
-    const std::uint64_t checks0 = problem.checker->queryCount();
+    const auto& shortcuts = dynamic_cast<const SceneMotionValidator&>(*options.validator);
+    const std::uint64_t checks0 = simplifyQueries(problem, shortcuts);
     const SimplifyStats stats = simplifyPath(problem.si, problem.pdef->getGoal(), path, options);
     std::vector<Pose> poses = posesOf(problem, path.getStates());
     nlohmann::json& j = result["simplification"];
     j = {{"time_s", stats.seconds},   {"budget_s", options.timeLimit}, {"rounds", stats.rounds},
          {"stopped_by", stats.stoppedBy}, {"cut_at_goal", stats.truncated},
-         {"collision_checks", problem.checker->queryCount() - checks0},
+         {"collision_checks", simplifyQueries(problem, shortcuts) - checks0},
          {"length", lengthOf(poses)},  {"states", poses.size()}};
     FinalCheck check = finalCheck(problem, poses);
     check.seconds += rawCheck.seconds;  // validate_s covers both final checks
@@ -307,10 +313,13 @@ int runPlan(const std::vector<std::string>& argv) {
             SimplifyOptions options;
             options.timeLimit = simplifyTime;
             options.smooth = args.flag("smooth");
+            const std::shared_ptr<SceneMotionValidator> shortcuts = shortcutValidator(problem);
+            options.validator = shortcuts;
             if (maxChecks > 0) {  // reproducible under any load, like the planning
-                const std::uint64_t from = problem.checker->queryCount(), budget = static_cast<std::uint64_t>(maxChecks);
-                const auto* checker = problem.checker.get();
-                options.stop = [=] { return checker->queryCount() - from >= budget; };
+                const std::uint64_t from = simplifyQueries(problem, *shortcuts), budget = static_cast<std::uint64_t>(maxChecks);
+                const ExtractionProblem* p = &problem;
+                const SceneMotionValidator* v = shortcuts.get();
+                options.stop = [=] { return simplifyQueries(*p, *v) - from >= budget; };
             }
             std::tie(path, check) = simplifyChecked(problem, *rawPath, path, check, options, result);
         } else {
