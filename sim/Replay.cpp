@@ -12,6 +12,7 @@
 namespace unbolt::sim {
 
 namespace {
+constexpr double kClearSearchSteps = 8.0;  // the clearance query looks this many reference advances far
 
 /// The path as a function of arc length (translation + radius x rotation angle), linear / slerp per segment.
 struct Reference {
@@ -84,6 +85,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     const std::size_t total = moveSteps + settle;
     const double maxForce = options.maxForceFactor * world.pushForce();
     const double radius = world.movingRadius();
+    const double clearSearch = kClearSearchSteps * advance;
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
 
     world.reset(poses.front());
@@ -120,8 +122,13 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
         out.maxTrackingError = std::max(out.maxTrackingError, e);
         out.maxOrientationError = std::max(out.maxOrientationError, now.rotation.angularDistance(target.rotation));
         if (e > out.followTolerance && out.firstDeviationSegment < 0) out.firstDeviationSegment = segment;
-        if (options.depthEvery > 0 && (k % static_cast<std::size_t>(options.depthEvery) == 0 || k + 1 == total))
-            out.maxPenetration = std::max(out.maxPenetration, problem.checker->penetrationDepth(now));
+        if (options.depthEvery > 0 && (k % static_cast<std::size_t>(options.depthEvery) == 0 || k + 1 == total)) {
+            // One query gives the depth (0 unless some pair overlaps) and the clearance that lets the next step
+            // skip Bullet's narrowphase (SimOptions::clearSkipFactor), searched a few steps' advance far.
+            const double clearance = problem.checker->signedDistance(now, clearSearch);
+            if (clearance < 0) out.maxPenetration = std::max(out.maxPenetration, problem.checker->penetrationDepth(now));
+            world.setClearance(clearance);
+        }
         out.maxBulletDepth = std::max(out.maxBulletDepth, world.lastContactDepth());
         out.maxContactImpulse = std::max(out.maxContactImpulse, world.lastContactImpulse());
         out.totalContactImpulse += world.lastContactImpulse();
@@ -130,6 +137,7 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
             (k % static_cast<std::size_t>(options.recordEvery) == 0 || k + 1 == total))
             out.trajectory.push_back(now);
     }
+    out.clearSteps = world.skippedSteps();
     out.finalPose = world.pose();
     out.finalTrackingError = pointTravel(out.finalPose, poses.back(), radius);
     out.finalOrientationError = out.finalPose.rotation.angularDistance(poses.back().rotation);

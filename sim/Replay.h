@@ -47,6 +47,7 @@ struct ReplayResult {
     double maxContactImpulse = 0.0;   ///< largest per-step sum of contact normal impulses, unit mass x L / s
     double totalContactImpulse = 0.0; ///< sum over the run, unit mass x L / s
     std::size_t contactSteps = 0;     ///< steps with at least one touching contact
+    std::size_t clearSteps = 0;       ///< steps proven clear by the exact pieces: Bullet's narrowphase skipped
     std::size_t steps = 0;
     double simulatedTime = 0.0;       ///< s
     double wallTime = 0.0;            ///< s

@@ -51,11 +51,33 @@ bool adjustInternalEdges(btManifoldPoint& cp, const btCollisionObjectWrapper* w0
 }
 }  // namespace
 
+/// A dispatcher that can leave out the moving part's pairs for one step (SimWorld::setClearance).
+struct SkippingDispatcher : btCollisionDispatcher {
+    using btCollisionDispatcher::btCollisionDispatcher;
+    const btCollisionObject* moving = nullptr;
+    bool skip = false;
+    static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& d, const btDispatcherInfo& info) {
+        auto& self = static_cast<SkippingDispatcher&>(d);
+        const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+        const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+        if (self.skip && (a == self.moving || b == self.moving)) {
+            // Proven clear by more than the step can travel: a point kept from an earlier step could not act.
+            if (pair.m_algorithm) {
+                btManifoldArray manifolds;
+                pair.m_algorithm->getAllContactManifolds(manifolds);
+                for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+            }
+            return;
+        }
+        btCollisionDispatcher::defaultNearCallback(pair, d, info);
+    }
+};
+
 struct SimWorld::Impl {
     double L = 1.0;       // scene scale: internal length = scene length / L
     Eigen::Vector3d c;    // rotation centre (scene units)
     btDefaultCollisionConfiguration config;
-    std::unique_ptr<btCollisionDispatcher> dispatcher;
+    std::unique_ptr<SkippingDispatcher> dispatcher;
     std::unique_ptr<btDbvtBroadphase> broadphase;
     std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
     std::unique_ptr<btDiscreteDynamicsWorld> world;
@@ -167,7 +189,8 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     m.edgeDistance = options.edgeFraction * problem.tolerance / m.L;
     radius_ = scene.movingRadius();
 
-    m.dispatcher = std::make_unique<btCollisionDispatcher>(&m.config);
+    m.dispatcher = std::make_unique<SkippingDispatcher>(&m.config);
+    m.dispatcher->setNearCallback(&SkippingDispatcher::nearCallback);
     m.broadphase = std::make_unique<btDbvtBroadphase>();
     m.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
     m.world = std::make_unique<btDiscreteDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(), m.solver.get(), &m.config);
@@ -231,6 +254,7 @@ SimWorld::SimWorld(const ExtractionProblem& problem, const SimOptions& options)
     m.moving->setCcdSweptSphereRadius(0.5 * ccd);
     m.ccdThreshold = ccd;
     m.movingShape = shape;
+    m.dispatcher->moving = m.moving.get();
     m.world->addRigidBody(m.moving.get());
     m.a = problem.si->allocState();
     m.b = problem.si->allocState();
@@ -259,6 +283,7 @@ void SimWorld::reset(const Pose& pose) {
     m.moving->setInterpolationAngularVelocity(btVector3(0, 0, 0));
     m.moving->clearForces();
     m.moving->updateInertiaTensor();
+    clearance_ = -1.0;
     // Contacts cached for the old pose would act at the new one.
     m.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(m.moving->getBroadphaseHandle(),
                                                                              m.dispatcher.get());
@@ -316,8 +341,13 @@ SimStatus SimWorld::step(const Eigen::Vector3d& force, const Eigen::Vector3d& to
                                    m.moving->getInvInertiaTensorWorld() * bt(torque / (m.L * m.L)) * options_.dt
                              : btVector3(0, 0, 0);
     const double reach = (v1.length() + w1.length() * radius_ / m.L) * options_.dt;
+    // Proven clear (setClearance): no piece can come within its margins of a fixed one in this step.
+    m.dispatcher->skip = options_.clearSkipFactor > 0 && std::isfinite(reach) &&
+                         clearance_ / m.L > options_.clearSkipFactor * reach + 2.0 * m.margin;
+    clearance_ = -1.0;
+    if (m.dispatcher->skip) ++skipped_;
     bool clamped = false;
-    if (m.ccdThreshold > 0 && reach > m.ccdThreshold && std::isfinite(reach)) {
+    if (!m.dispatcher->skip && m.ccdThreshold > 0 && reach > m.ccdThreshold && std::isfinite(reach)) {
         const btTransform from = m.moving->getWorldTransform();
         btTransform to;
         btTransformUtil::integrateTransform(from, v1, w1, options_.dt, to);

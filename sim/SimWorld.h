@@ -37,6 +37,10 @@ struct SimOptions {
     double ccdFraction = 0.5;     ///< CCD: a step moving the part more than this x its thinnest piece is swept (every
                                   ///< piece, own sweep: Bullet's CCD skips compound bodies) and cut at the impact
     double recordFraction = 1.0;  ///< frames record a pose every this x the problem's motion step of displacement
+    /// A step whose reach (farthest point's displacement) x this, plus the pieces' margins, is below the clearance
+    /// given by setClearance skips Bullet's narrowphase for the moving part (and drops its stale contact points):
+    /// no contact can act in it. 0 = never skip.
+    double clearSkipFactor = 2.0;
 };
 
 enum class SimStatus { Ok, NonFinite, Exploded };
@@ -72,6 +76,11 @@ public:
 
     /// One step of dt under `force` (and `torque` in SE(3); ignored in R^3, where rotation is locked).
     SimStatus step(const Eigen::Vector3d& force, const Eigen::Vector3d& torque = Eigen::Vector3d::Zero());
+    /// The moving part's smallest distance to the fixed parts at its current pose, measured on the exact pieces
+    /// (CollisionChecker::signedDistance; a lower bound is fine), for the next step only (see clearSkipFactor).
+    void setClearance(double clearance) { clearance_ = clearance; }
+    /// Steps whose narrowphase was skipped because setClearance proved them clear.
+    std::uint64_t skippedSteps() const { return skipped_; }
     /// frameSkip steps from rest under a constant force, recording and validating poses (see FrameResult).
     FrameResult frame(const Eigen::Vector3d& force, const Eigen::Vector3d& torque = Eigen::Vector3d::Zero());
 
@@ -110,6 +119,8 @@ private:
     double lastImpulse_ = 0.0, lastDepth_ = 0.0;
     std::size_t lastContacts_ = 0;
     std::uint64_t steps_ = 0;
+    double clearance_ = -1.0;  // scene units; < 0: unknown
+    std::uint64_t skipped_ = 0;
 };
 
 }  // namespace unbolt::sim

@@ -1,6 +1,6 @@
 unbolt_add_test(test_sim
     SOURCES test_sim_world.cpp test_replay.cpp test_path_file.cpp
-    LIBS unbolt::sim unbolt::assets unbolt::core)
+    LIBS unbolt::sim unbolt::assets unbolt::core unbolt_test_geometry)
 
 unbolt_add_test(test_physics_planners
     SOURCES test_physics_planners.cpp

@@ -52,6 +52,29 @@ TEST(Replay, FlagsAPathThroughAWall) {
     EXPECT_GT(r.maxContactImpulse, 0.0);  // the wall pushed back
 }
 
+TEST(Replay, StepsProvenClearSkipTheNarrowphaseAndAWallStillStops) {
+    // A unit cube driven 2 along x into a fixed cube whose face is 1 away: the first stretch is proven clear
+    // by the exact pieces (SimOptions::clearSkipFactor), the wall still stops the part.
+    ProblemOptions o;
+    o.penetrationTolerance = 1e-3;
+    const ExtractionProblem p = makeProblem(test::twoPartScene(test::boxPart("moving", {0, 0, 0}, {1, 1, 1}),
+                                                               test::boxPart("fixed", {2, 0, 0}, {3, 1, 1})), o);
+    const std::vector<Pose> into{at(0, 0, 0), at(2, 0, 0)};
+    const ReplayResult r = replayPath(p, into);
+    EXPECT_GT(r.clearSteps, r.steps / 4);
+    EXPECT_LT(r.clearSteps, r.steps);
+    EXPECT_FALSE(r.followed);
+    EXPECT_GT(r.contactSteps, 0u);
+    EXPECT_LT(r.finalPose.translation.x(), 1.0 + r.followTolerance);  // stopped at the face, not through it
+    SimOptions never;
+    never.clearSkipFactor = 0.0;
+    const ReplayResult all = replayPath(p, into, {}, never);
+    EXPECT_EQ(all.clearSteps, 0u);
+    EXPECT_EQ(all.followed, r.followed);
+    EXPECT_NEAR(all.finalPose.translation.x(), r.finalPose.translation.x(), p.tolerance);
+    EXPECT_NEAR(all.maxTrackingError, r.maxTrackingError, p.tolerance);
+}
+
 TEST(Replay, ConfirmsTheTBoltReferencePath) {
     const assets::Scenario s = assets::makeScenario("t-bolt");
     ExtractionProblem p = makeProblem(s.scene);
@@ -110,6 +133,7 @@ TEST(Replay, ALugPassesALedgeAtTheClearance) {
     EXPECT_TRUE(r.physical) << "err " << r.maxTrackingError << " orientation " << r.maxOrientationError;
     SimOptions bulletDefault;
     bulletDefault.breakingFraction = 0.0;
+    bulletDefault.clearSkipFactor = 0.0;  // a step proven clear drops stale points too (see the test below)
     EXPECT_FALSE(replayPath(p, s.referencePoses, {}, bulletDefault).followed);
 }
 

@@ -56,6 +56,7 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
             {"max_contact_impulse", r.maxContactImpulse},
             {"total_contact_impulse", r.totalContactImpulse},
             {"contact_steps", r.contactSteps},
+            {"clear_steps", r.clearSteps},
             {"steps", r.steps},
             {"simulated_time_s", r.simulatedTime},
             {"wall_time_s", r.wallTime},
@@ -83,12 +84,12 @@ std::string replaySummary(const sim::ReplayResult& r, const std::string& units) 
     char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "replay       %s: %s, max penetration %.3g %s, %s (status %s)\n"
-                  "             tracking error max %.3g %s (tolerance %.3g), %zu steps, %zu in contact, "
+                  "             tracking error max %.3g %s (tolerance %.3g), %zu steps, %zu in contact, %zu proven clear, "
                   "max contact impulse %.3g m L/s\n"
                   "             simulated: %s\n",
                   r.physical ? "PHYSICAL" : "NOT PHYSICAL", r.followed ? "followed" : "did NOT follow",
                   r.maxPenetration, units.c_str(), r.separated ? "separated" : "NOT separated", r.status.c_str(),
-                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.maxContactImpulse,
+                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.clearSteps, r.maxContactImpulse,
                   r.geometry.c_str());
     std::string out = buf;
     if (r.referenceTurn > 0.0 || r.maxOrientationError > 0.0) {
