@@ -149,9 +149,8 @@ TEST(Simplify, GoalCutSkipsNoGoalPoseOnBuiltinPulls) {
     }
 }
 
-TEST(Simplify, ZeroBudgetRefusesEveryShortcut) {
-    const assets::Environment2D tunnel = assets::makeTunnel(5.0);
-    const assets::Problem2D problem = assets::makeProblem2D(tunnel);
+/// Four states zigzagging through the tunnel of makeTunnel(5): the straight line (0,0)-(40,0) shortcuts them.
+og::PathGeometric zigzagThroughTheTunnel(const assets::Problem2D& problem) {
     og::PathGeometric path(problem.si);
     ob::ScopedState<ob::RealVectorStateSpace> s(problem.si->getStateSpace());
     for (const auto& p : {assets::Vec2(0, 0), assets::Vec2(10, 1), assets::Vec2(20, -1), assets::Vec2(40, 0)}) {
@@ -159,6 +158,13 @@ TEST(Simplify, ZeroBudgetRefusesEveryShortcut) {
         s[1] = p.y();
         path.append(s.get());
     }
+    return path;
+}
+
+TEST(Simplify, ZeroBudgetRefusesEveryShortcut) {
+    const assets::Environment2D tunnel = assets::makeTunnel(5.0);
+    const assets::Problem2D problem = assets::makeProblem2D(tunnel);
+    og::PathGeometric path = zigzagThroughTheTunnel(problem);
     SimplifyOptions options;
     options.timeLimit = 0.0;
     const SimplifyStats stats = simplifyPath(problem.si, problem.pdef->getGoal(), path, options);
@@ -190,13 +196,7 @@ TEST(Simplify, EveryShortcutIsCheckedByTheGivenValidator) {
     // OMPL's passes check motions with the path's own space information: the option must still be what decides.
     const assets::Environment2D tunnel = assets::makeTunnel(5.0);
     const assets::Problem2D problem = assets::makeProblem2D(tunnel);
-    og::PathGeometric path(problem.si);
-    ob::ScopedState<ob::RealVectorStateSpace> s(problem.si->getStateSpace());
-    for (const auto& p : {assets::Vec2(0, 0), assets::Vec2(10, 1), assets::Vec2(20, -1), assets::Vec2(40, 0)}) {
-        s[0] = p.x();
-        s[1] = p.y();
-        path.append(s.get());
-    }
+    og::PathGeometric path = zigzagThroughTheTunnel(problem);
     og::PathGeometric copy(path);
     auto refusing = std::make_shared<RefusingValidator>(problem.si);
     SimplifyOptions options;
