@@ -131,7 +131,8 @@ std::uint64_t simplifyQueries(const ExtractionProblem& problem, const SceneMotio
 }
 
 /// Simplifies a raw path that passed the final check (options.validator: a SceneMotionValidator, see
-/// shortcutValidator); keeps the simplified one only if it passes it too and is no longer. Writes result["simplification"]; returns the path to keep and its check.
+/// shortcutValidator); keeps the simplified one only if it passes it too and is no longer. Writes
+/// result["simplification"]; returns the path to keep and its check.
 std::pair<std::vector<Pose>, FinalCheck> simplifyChecked(const ExtractionProblem& problem,
                                                          const ompl::geometric::PathGeometric& raw,
                                                          const std::vector<Pose>& rawPoses, const FinalCheck& rawCheck,
