@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/DisassembledGoal.h"
 #include "core/Errors.h"
@@ -12,7 +13,8 @@
 namespace unbolt::sim {
 
 namespace {
-constexpr double kClearSearchSteps = 8.0;  // the clearance query looks this many reference advances far
+constexpr double kClearSearchSteps = 32.0;  // the clearance query looks this many reference advances far
+constexpr double kClearRequerySteps = 4.0;  // ... and is asked again once its bound is below this many advances
 
 /// The path as a function of arc length (translation + radius x rotation angle), linear / slerp per segment.
 struct Reference {
@@ -85,7 +87,10 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     const std::size_t total = moveSteps + settle;
     const double maxForce = options.maxForceFactor * world.pushForce();
     const double radius = world.movingRadius();
-    const double clearSearch = kClearSearchSteps * advance;
+    const double clearSearch = kClearSearchSteps * advance, requery = kClearRequerySteps * advance;
+    // A lower bound of the clearance at the current pose: the last query's, less every point's travel since
+    // (the distance between the parts changes by at most the farthest point's displacement).
+    double clearBound = -std::numeric_limits<double>::infinity();
     const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
 
     world.reset(poses.front());
@@ -118,16 +123,21 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
         }
         target = next;
         const Pose now = world.pose();
+        clearBound -= pointTravel(x, now, radius);
         const double e = pointTravel(now, target, radius);  // tracking error: the farthest point's offset
         out.maxTrackingError = std::max(out.maxTrackingError, e);
         out.maxOrientationError = std::max(out.maxOrientationError, now.rotation.angularDistance(target.rotation));
         if (e > out.followTolerance && out.firstDeviationSegment < 0) out.firstDeviationSegment = segment;
         if (options.depthEvery > 0 && (k % static_cast<std::size_t>(options.depthEvery) == 0 || k + 1 == total)) {
-            // One query gives the depth (0 unless some pair overlaps) and the clearance that lets the next step
-            // skip Bullet's narrowphase (SimOptions::clearSkipFactor), searched a few steps' advance far.
-            const double clearance = problem.checker->signedDistance(now, clearSearch);
-            if (clearance < 0) out.maxPenetration = std::max(out.maxPenetration, problem.checker->penetrationDepth(now));
-            world.setClearance(clearance);
+            // One query gives the depth (0 unless some pair overlaps) and the clearance that lets the next steps
+            // skip Bullet's narrowphase (SimOptions::clearSkipFactor); while its bound stays above `requery`
+            // the depth is proven 0 without asking again.
+            if (!(clearBound > requery)) {
+                clearBound = problem.checker->signedDistance(now, clearSearch);
+                if (clearBound < 0)
+                    out.maxPenetration = std::max(out.maxPenetration, problem.checker->penetrationDepth(now));
+            }
+            world.setClearance(clearBound);
         }
         out.maxBulletDepth = std::max(out.maxBulletDepth, world.lastContactDepth());
         out.maxContactImpulse = std::max(out.maxContactImpulse, world.lastContactImpulse());
