@@ -130,15 +130,15 @@ std::uint64_t simplifyQueries(const ExtractionProblem& problem, const SceneMotio
     return problem.checker->queryCount() + shortcuts.checker().queryCount();
 }
 
-/// Simplifies a raw path that passed the final check (options.validator: a SceneMotionValidator, see
-/// shortcutValidator); keeps the simplified one only if it passes it too and is no longer. Writes
-/// result["simplification"]; returns the path to keep and its check.
+/// Simplifies a raw path that passed the final check (`shortcuts`: options.validator, see shortcutValidator,
+/// whose queries count in the simplification's); keeps the simplified one only if it passes it too and is no
+/// longer. Writes result["simplification"]; returns the path to keep and its check.
 std::pair<std::vector<Pose>, FinalCheck> simplifyChecked(const ExtractionProblem& problem,
                                                          const ompl::geometric::PathGeometric& raw,
                                                          const std::vector<Pose>& rawPoses, const FinalCheck& rawCheck,
-                                                         const SimplifyOptions& options, nlohmann::json& result) {
+                                                         const SimplifyOptions& options,
+                                                         const SceneMotionValidator& shortcuts, nlohmann::json& result) {
     ompl::geometric::PathGeometric path(raw);
-    const auto& shortcuts = dynamic_cast<const SceneMotionValidator&>(*options.validator);
     const std::uint64_t checks0 = simplifyQueries(problem, shortcuts);
     const SimplifyStats stats = simplifyPath(problem.si, problem.pdef->getGoal(), path, options);
     std::vector<Pose> poses = posesOf(problem, path.getStates());
@@ -322,7 +322,7 @@ int runPlan(const std::vector<std::string>& argv) {
                 const SceneMotionValidator* v = shortcuts.get();
                 options.stop = [=] { return simplifyQueries(*p, *v) - from >= budget; };
             }
-            std::tie(path, check) = simplifyChecked(problem, *rawPath, path, check, options, result);
+            std::tie(path, check) = simplifyChecked(problem, *rawPath, path, check, options, *shortcuts, result);
         } else {
             result["simplification"] = {{"kept", "raw"},
                                         {"reason", solved ? "nothing to simplify (one state)" : "not solved"}};
