@@ -155,6 +155,8 @@ void MabRrt::clear() {
     probed_ = false;
     scanWalkAxes_.clear();
     scanReach_.clear();
+    scanTilts_.clear();
+    scanPlay_ = 0.0;
     screwProbed_ = false;
     frame_.resize(0, 0);
     cylinderMisses_ = 0;
@@ -438,7 +440,8 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
     if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
-        if (!scanStartTurns(ptc) && !probeAxes(ptc)) runScanWalks(ptc);  // turn_scan first (SE(3)): MabRrtRotation.cpp
+        // turn_scan first (SE(3)), its tilts after the probes: MabRrtRotation.cpp
+        if (!scanStartTurns(ptc) && !probeAxes(ptc) && !scanTilts(ptc)) runScanWalks(ptc);
     }
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());

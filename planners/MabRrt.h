@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -111,6 +112,7 @@ public:
         std::size_t screwChecks{0};      ///< motion checks of the screw walks
         double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
         std::size_t scanStates{0};       ///< single-state validity tests of the turn scans and the screw walks
+        std::size_t turnScanPulls{0};    ///< of them: the turn scan's turned and pulled states (the keyway search)
         double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
         std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
         double refineSeconds{0.0};       ///< inside checkMotion of those steps
@@ -239,6 +241,8 @@ public:
     double getTurnProbeMin() const { return p_.turnProbeMin; }
     void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
     unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
+    void setTiltScanFirst(unsigned int v) { p_.tiltScanFirst = v; }
+    unsigned int getTiltScanFirst() const { return p_.tiltScanFirst; }
     void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
     bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
     void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
@@ -332,6 +336,16 @@ private:
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
     /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
     bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
+    /// turn_scan_tilt_first: the rest of the scan about the axes turning freely one way only, after the axis
+    /// probes (scanStartTurns scanned their first spacings); true if it reached the goal.
+    bool scanTilts(const ompl::base::PlannerTerminationCondition& ptc);
+    /// The turn scan's pulls about the given start turn axes (indices into the given directions): the angle a
+    /// pull along the axis needs (spacings `from` to `to`, both ways), turned there and pulled; true if that
+    /// reached the goal (MabRrtRotation.cpp).
+    bool scanPulls(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes,
+                   int from = 1, int to = std::numeric_limits<int>::max());
+    /// The start turned by the rotation vector `turn` (turnView's, relative to the start) is valid (in `scratch`).
+    bool turnedValidAt(const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
     /// The screw walks scanStartTurns left due, if any (once).
     void runScanWalks(const ompl::base::PlannerTerminationCondition& ptc);
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
@@ -396,6 +410,8 @@ private:
     std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
     double scanWalkSpacing_{0.0};
     std::vector<std::array<double, 2>> scanReach_;  // the turn scan's reach about each start turn axis, + and -
+    double scanPlay_{0.0};                          // the turn scan's angular play (its spacing)
+    std::vector<Eigen::Index> scanTilts_;           // turn_scan_tilt_first: start turn axes still to scan
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
     const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;

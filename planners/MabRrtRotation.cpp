@@ -105,17 +105,22 @@ void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
     screwWalks(ptc);  // a helix: turn and rise together (a nut)
 }
 
+bool MabRrt::turnedValidAt(const DisplacementView& turnView, ob::State* scratch, const Eigen::VectorXd& turn) {
+    si_->copyState(scratch, root_->state);
+    turnView.set(scratch, turn);
+    ++stats_.scanStates;
+    return si_->isValid(scratch);
+}
+
 bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     if (!p_.turnScan || !p_.turnProbes || !rotationPossible_ || p_.probeFrame != MabRrtParams::kFrameGiven ||
         givenDirections_.rows() != 3 || givenDirections_.cols() == 0 || goalMotion_ != nullptr)
         return false;
     const auto t0 = Clock::now();
     const std::size_t checks0 = motionChecks_;
-    const DisplacementView* saved = pv_;
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
     ob::State* target = si_->allocState();
-    ob::State* reached = si_->allocState();
     const auto axes = std::min<Eigen::Index>(givenDirections_.cols(), p_.startTurnAxes);
     // 1. Single states, no motions (a long free turn is the validator's dearest motion): turned by
     //    turn_probe_stop each way about each axis. Valid: a free turn (up to 0.9 pi; the turn kept is checked
@@ -125,10 +130,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     double play = std::numeric_limits<double>::infinity();
     const double first = p_.turnProbeStop > 0.0 ? p_.turnProbeStop : kFirstTurn;
     const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
-        si_->copyState(target, root_->state);
-        turnView.set(target, angle * a);
-        ++stats_.scanStates;
-        return si_->isValid(target);
+        return turnedValidAt(turnView, target, angle * a);
     };
     // A blocked sense's bracket [lo, hi] of where the turn stops, bisected to first / 2^kPlayBisections; one
     // that cannot matter stops early: at least the play found so far (not a new smallest) and below 4 x it (its
@@ -175,16 +177,65 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             OMPL_DEBUG("%s: turn scan: axis %ld (%g %g %g) %c: reach %g", getName().c_str(), static_cast<long>(c),
                        givenDirections_(0, c), givenDirections_(1, c), givenDirections_(2, c), k == 0 ? '+' : '-',
                        reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
-    pv_ = &probeView_;
     if (!std::isfinite(play)) play = p_.turnProbeMin;
+    si_->freeState(target);
+    scanReach_ = reach;
+    scanPlay_ = play;
+    // 2. The axes that turn freely (4 spacings or more) are scanned. One that turns freely one way only (a tilt,
+    //    or a key) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
+    std::vector<Eigen::Index> scanned;
+    scanTilts_.clear();
+    for (Eigen::Index c = 0; c < axes; ++c) {
+        const auto& r = reach[static_cast<std::size_t>(c)];
+        if (std::max(r[0], r[1]) < 4.0 * play) continue;
+        (std::min(r[0], r[1]) < 4.0 * play ? scanTilts_ : scanned).push_back(c);
+    }
+    const int tiltFirst = static_cast<int>(std::min<unsigned int>(p_.tiltScanFirst, std::numeric_limits<int>::max() - 1));
+    const bool solved = scanPulls(ptc, scanned) || scanPulls(ptc, scanTilts_, 1, tiltFirst);
+    stats_.axisProbeSeconds += since(t0);
+    stats_.axisProbeChecks += motionChecks_ - checks0;
+    OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
+                motionChecks_ - checks0, stats_.scanStates, play, solved ? "solved" : "not solved", since(t0));
+    return solved;
+}
+
+bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
+    if (scanTilts_.empty() || goalMotion_ != nullptr || ptc()) return goalMotion_ != nullptr;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = motionChecks_;
+    const std::vector<Eigen::Index> axes = std::move(scanTilts_);
+    scanTilts_.clear();
+    const int tiltFirst = static_cast<int>(std::min<unsigned int>(p_.tiltScanFirst, std::numeric_limits<int>::max() - 1));
+    const bool solved = scanPulls(ptc, axes, tiltFirst + 1);
+    stats_.axisProbeSeconds += since(t0);
+    stats_.axisProbeChecks += motionChecks_ - checks0;
+    OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", getName().c_str(), motionChecks_ - checks0,
+                solved ? "solved" : "not solved", since(t0));
+    return solved;
+}
+
+bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes, int from,
+                       int to) {
+    if (axes.empty() || from > to) return false;
+    const DisplacementView* saved = pv_;
+    DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+    turnView.setReference(root_->state);
+    ob::State* target = si_->allocState();
+    ob::State* reached = si_->allocState();
+    const double play = scanPlay_;
+    auto& reach = scanReach_;
+    const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
+        return turnedValidAt(turnView, target, angle * a);
+    };
+    pv_ = &probeView_;
     bool solved = false;
     std::vector<Eigen::Vector3d> walkAxes;  // the free turns' axes, for screw walks if the scans fail
     double axialPlay = std::numeric_limits<double>::infinity();
-    // 2. About an axis that turns freely (4 spacings or more), the pulls along it from the start: where one is
-    //    blocked, the part just past that contact is valid only at the angle that lets it through.
-    for (Eigen::Index c = 0; c < axes && !solved && !ptc(); ++c) {
+    // About each axis (one that turns freely), the pulls along it from the start: where one is blocked, the part
+    // just past that contact is valid only at the angle that lets it through.
+    for (std::size_t ai = 0; ai < axes.size() && !solved && !ptc(); ++ai) {
+        const Eigen::Index c = axes[ai];
         auto& r = reach[static_cast<std::size_t>(c)];
-        if (std::max(r[0], r[1]) < 4.0 * play) continue;
         const Eigen::VectorXd a = givenDirections_.col(c);
         struct Pull {
             Eigen::VectorXd dir;
@@ -209,11 +260,12 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             turnView.set(target, angle * a);
             probeView_.set(target, probeView_.get(root_->state) + pull.depth * pull.dir);
             ++stats_.scanStates;
+            ++stats_.turnScanPulls;
             return si_->isValid(target);
         };
         const double limit = std::max(r[0], r[1]);
         int attempts = 0;
-        for (int i = 1; i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
+        for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
             for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
                 const double angle = sgn * i * play;
@@ -262,22 +314,18 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(target);
     si_->freeState(reached);
     pv_ = saved;
-    scanReach_ = reach;
-    // 3. A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
+    // A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
-        if (p_.walksAfterProbes) {
-            scanWalkAxes_ = walkAxes;
-            scanWalkSpacing_ = p_.screwWalkResolution * axialPlay;
+        if (p_.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
+            const double spacing = p_.screwWalkResolution * axialPlay;
+            scanWalkSpacing_ = scanWalkAxes_.empty() ? spacing : std::min(scanWalkSpacing_, spacing);
+            scanWalkAxes_.insert(scanWalkAxes_.end(), walkAxes.begin(), walkAxes.end());
         } else {  // at once (its time and checks count in this scan's)
             screwWalks(ptc, walkAxes, p_.screwWalkResolution * axialPlay);
             solved = goalMotion_ != nullptr;
         }
     }
-    stats_.axisProbeSeconds += since(t0);
-    stats_.axisProbeChecks += motionChecks_ - checks0;
-    OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
-                motionChecks_ - checks0, stats_.scanStates, play, solved ? "solved" : "not solved", since(t0));
     return solved;
 }
 

@@ -33,6 +33,8 @@ void MabRrt::declareScrewParams() {
     declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
     declareParam<double>("se3_probe_clearance", this, &MabRrt::setSe3ProbeClearance, &MabRrt::getSe3ProbeClearance);
     declareParam<bool>("turn_scan", this, &MabRrt::setTurnScan, &MabRrt::getTurnScan, "0,1");
+    declareParam<unsigned int>("turn_scan_tilt_first", this, &MabRrt::setTiltScanFirst, &MabRrt::getTiltScanFirst,
+                               "0:1:100000");
 }
 
 void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes,

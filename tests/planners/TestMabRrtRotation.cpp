@@ -207,6 +207,7 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
             auto p = test::makeKeyInLock(turn);
             MabRrtParams params;
             params.turnScan = scan;
+            params.tiltScanFirst = 100000;  // this key turns one way only: scanned before the probes
             auto planner = makePlanner(p, params);
             planner->setProbeDirections(frameOf(test::identityRotation()));
             planner->solve(10.0);
@@ -223,6 +224,30 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
         }
         std::printf("key at %.2f rad: %zu motion checks with the turn scan, %zu without\n", turn, checks[0], checks[1]);
         EXPECT_LT(checks[0], checks[1]);
+    }
+}
+
+TEST(MabRrt, AOneWayTurnIsScannedAfterTheProbes) {
+    // Keys that turn one way only. At their stop (1.0 rad) the turn probes take the key out, with no scan of the
+    // pulls; turning on 0.8 rad past a keyway at 1.0 rad (not a multiple of turn_probe_stop), the probes miss it
+    // and the scan after them (turn_scan_tilt_first = 0) finds it, before any RRT iteration.
+    for (const double overturn : {0.0, 0.8}) {
+        SCOPED_TRACE("overturn " + std::to_string(overturn));
+        test::seed(1550);
+        auto p = test::makeKeyInLock(1.0, 0.05, 0.02, 10.0, 0.0, 0.0, overturn);
+        MabRrtParams params;
+        ASSERT_EQ(params.tiltScanFirst, 0u);
+        auto planner = makePlanner(p, params);
+        planner->setProbeDirections(frameOf(test::identityRotation()));
+        planner->solve(10.0);
+        ASSERT_TRUE(p.pdef->hasExactSolution());
+        EXPECT_NEAR(turnOfValidSolution(p), 1.0, 0.02);
+        EXPECT_EQ(planner->iterations(), 0u);
+        if (overturn == 0.0) {
+            EXPECT_EQ(planner->stats().turnScanPulls, 0u);  // solved by the probes: the scan's pulls never ran
+        } else {
+            EXPECT_GT(planner->stats().turnScanPulls, 0u);
+        }
     }
 }
 
