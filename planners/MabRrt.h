@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -336,8 +337,8 @@ private:
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
     /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
     bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
-    /// turn_scan_tilt_first: the rest of the scan about the axes turning freely one way only, after the axis
-    /// probes (scanStartTurns scanned their first spacings); true if it reached the goal.
+    /// turn_scan_tilt_first: the rest of the scan about the axes that turn but not freely both ways, after the
+    /// axis probes (scanStartTurns scanned their first spacings); true if it reached the goal.
     bool scanTilts(const ompl::base::PlannerTerminationCondition& ptc);
     /// The turn scan's pulls about the given start turn axes (indices into the given directions): the angle a
     /// pull along the axis needs (spacings `from` to `to`, both ways), turned there and pulled; true if that
@@ -366,9 +367,12 @@ private:
     /// distance from `from`, *finalDir the last leg's direction.
     /// `deferBelow` > 0: a first leg blocked before this travel returns at once (`from`, no creep, no slide) and
     /// sets *deferred (the caller slides it later, if still needed).
+    /// `gains` (optional): asked after each slide leg whether it gained enough (from where the last one ended,
+    /// to the leg's end); the slides stop at the first that did not.
+    using SlideGain = std::function<bool(const Motion* from, const Motion* to)>;
     Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
                        double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr, double deferBelow = 0.0,
-                       bool* deferred = nullptr);
+                       bool* deferred = nullptr, const SlideGain& gains = {});
     /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
     /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
     /// `wallSide` (optional): receives u, the unit direction into the wall.

@@ -124,10 +124,10 @@ struct MabRrtParams {
                                      ///< whose pulls stay blocked) run after the axis probes, which take a tilt
                                      ///< (turn_pivot_slides) without them (off: at once, before the probes)
 
-    unsigned int tiltScanFirst{0};   ///< "turn_scan_tilt_first": about an axis the turn scan finds turning freely one
-                                     ///< way only (a tilt: a bracket leaning out against one side; or a lock's key),
-                                     ///< at most this many spacings are scanned before the axis probes (whose turn
-                                     ///< probes take a tilt), the rest after them if they fail (large: all before)
+    unsigned int tiltScanFirst{0};   ///< "turn_scan_tilt_first": about an axis the turn scan finds turning, but not
+                                     ///< freely both ways (a tilt: a bracket leaning out against one side; a lock's
+                                     ///< key turning to its stop), at most this many spacings are scanned before the
+                                     ///< axis probes (whose turn probes take both), the rest after them if they fail
 
     // --- fewer, cheaper probe checks (issue 14); paper() turns each off ---
     double backoffContacts{2.0};  ///< "axis_probe_backoff_contacts": a leg's node is also at least this many contact

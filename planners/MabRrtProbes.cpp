@@ -19,6 +19,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 constexpr double kHalfPi = 1.5707963267948966;
 /// A tangent more than this far (radians) from the blocked direction turns back: not a slide.
 constexpr double kMaxSlideTurn = 1.4;
+/// A pivot slides' end is a node only past this many of the turn scan's angular plays (as its free turns):
+/// turn play is not a node.
+constexpr double kPivotPlays = 4.0;
 }  // namespace
 
 double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
@@ -202,7 +205,7 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
 
 MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, int tag, unsigned int slides,
                                    double backoff, double refineFrom, double* travel, Eigen::VectorXd* finalDir,
-                                   double deferBelow, bool* deferred) {
+                                   double deferBelow, bool* deferred, const SlideGain& gains) {
     if (deferred != nullptr) *deferred = false;
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
@@ -210,6 +213,7 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     const Eigen::VectorXd x0 = pv_->get(from->state);
     Eigen::VectorXd dir = dir0;
     Motion* node = from;
+    Motion* gainFrom = from;  // `gains` is asked over each slide leg (the first one: with the probe before it)
     for (unsigned int s = 0;; ++s) {
         bool clear = false;
         const bool mayDefer = s == 0 && deferBelow > 0.0 && slides > 0;
@@ -239,6 +243,10 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
         if (placed) {
             node = addMotion(reached, node, tag);
             if (checkGoal(node)) break;
+        }
+        if (s > 0 && gains) {
+            if (!gains(gainFrom, node)) break;
+            gainFrom = node;
         }
         if (!slide) break;
         ++stats_.slides;
@@ -403,18 +411,16 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
                     Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
                     d.tail(3) = sgn * about.normalized();
                     Motion* const from = angle < p_.turnProbeMin ? node.motion : m;
-                    Motion* end = from;
-                    for (unsigned int k = 0; k < p_.turnPivotSlides && goalMotion_ == nullptr; ++k) {
-                        double travel = 0.0;
-                        Eigen::VectorXd next;
-                        Motion* leg = slideProbe(end, d, kTagAxisProbe, 1, probeBackoff(), 0.0, &travel, &next);
-                        const double gained = turnView.get(leg->state).norm() - turnView.get(end->state).norm();
-                        end = leg;
-                        d = next;
-                        if (!(gained >= p_.turnProbeMin)) break;
-                    }
+                    const auto gains = [&](const Motion* a, const Motion* b) {
+                        return turnView.get(b->state).norm() - turnView.get(a->state).norm() >= p_.turnProbeMin;
+                    };
+                    double travel = 0.0;
+                    Motion* end = slideProbe(from, d, kTagAxisProbe, p_.turnPivotSlides, probeBackoff(), 0.0, &travel,
+                                             nullptr, 0.0, nullptr, gains);
                     const double pivotAngle = turnView.get(end->state).norm();
-                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin && pivotAngle >= minTurn) pivoted = end;
+                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin && pivotAngle >= minTurn &&
+                        pivotAngle >= kPivotPlays * scanPlay_)
+                        pivoted = end;
                     OMPL_DEBUG("%s: turn probe: pivot slides on to %g", getName().c_str(), sgn * pivotAngle);
                 }
                 pv_ = &probeView_;

@@ -181,14 +181,14 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(target);
     scanReach_ = reach;
     scanPlay_ = play;
-    // 2. The axes that turn freely (4 spacings or more) are scanned. One that turns freely one way only (a tilt,
-    //    or a key) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
+    // 2. The axes that turn (4 spacings or more) are scanned. One that does not turn freely both ways (a tilt, or
+    //    a key to its stop) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
     std::vector<Eigen::Index> scanned;
     scanTilts_.clear();
     for (Eigen::Index c = 0; c < axes; ++c) {
         const auto& r = reach[static_cast<std::size_t>(c)];
         if (std::max(r[0], r[1]) < 4.0 * play) continue;
-        (std::min(r[0], r[1]) < 4.0 * play ? scanTilts_ : scanned).push_back(c);
+        (std::min(r[0], r[1]) < first ? scanTilts_ : scanned).push_back(c);
     }
     const int tiltFirst = static_cast<int>(std::min<unsigned int>(p_.tiltScanFirst, std::numeric_limits<int>::max() - 1));
     const bool solved = scanPulls(ptc, scanned) || scanPulls(ptc, scanTilts_, 1, tiltFirst);

@@ -243,7 +243,7 @@ double turnAboutZ(const ob::State* state) {
 }
 
 AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth, double push, double axisOffset,
-                              double overturn) {
+                              double overturn, double underturn) {
     auto space = std::make_shared<ob::SE3StateSpace>();
     ob::RealVectorBounds b(3);
     b.setLow(-20.0);
@@ -263,7 +263,8 @@ AnalyticProblem makeKeyInLock(double turn, double c, double cAngle, double depth
         rotationVector(s, rv);
         if (std::abs(x) > c || std::abs(y) > c || std::hypot(rv[0], rv[1]) > cAngle) return false;
         const bool channel = z >= -push - c && z <= c && std::abs(rv[2]) <= cAngle;
-        const bool turning = std::abs(z + push) <= c && rv[2] >= -cAngle && rv[2] <= turn + overturn + cAngle;
+        const bool turning = std::abs(z + push) <= c && rv[2] >= -underturn - cAngle &&
+                             rv[2] <= turn + overturn + cAngle;
         const bool pulling = z >= -push - c && std::abs(rv[2] - turn) <= cAngle;
         return channel || turning || pulling;
     });

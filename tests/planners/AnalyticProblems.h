@@ -78,9 +78,11 @@ std::array<double, 9> identityRotation();
 /// key); push > 0: push, turn, pull (a bayonet). No pure translation from the start reaches the goal.
 /// `axisOffset` > 0: the key's axis runs through the body's point (axisOffset, 0, 0), not through the origin
 /// (the pose's rotation centre): the limits apply to that point, so a turn about the centre leaves the keyway.
-/// `overturn` > 0: the key turns on past the keyway, up to turn + overturn (the keyway is not at its stop).
+/// `overturn` > 0: the key turns on past the keyway, up to turn + overturn (the keyway is not at its stop);
+/// `underturn` > 0: it also turns the other way, down to -underturn.
 AnalyticProblem makeKeyInLock(double turn = 0.6, double clearance = 0.05, double cAngle = 0.02, double depth = 10.0,
-                              double push = 0.0, double axisOffset = 0.0, double overturn = 0.0);
+                              double push = 0.0, double axisOffset = 0.0, double overturn = 0.0,
+                              double underturn = 0.0);
 /// Rotation vector (world frame, radians) of an SE(3) state's orientation.
 void rotationVector(const ompl::base::State* state, double* rv);
 /// The common end of every analytic problem's setup: validity resolution, discrete motion validator, setup().

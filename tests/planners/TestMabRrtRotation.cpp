@@ -227,14 +227,15 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
     }
 }
 
-TEST(MabRrt, AOneWayTurnIsScannedAfterTheProbes) {
-    // Keys that turn one way only. At their stop (1.0 rad) the turn probes take the key out, with no scan of the
-    // pulls; turning on 0.8 rad past a keyway at 1.0 rad (not a multiple of turn_probe_stop), the probes miss it
-    // and the scan after them (turn_scan_tilt_first = 0) finds it, before any RRT iteration.
-    for (const double overturn : {0.0, 0.8}) {
-        SCOPED_TRACE("overturn " + std::to_string(overturn));
+TEST(MabRrt, ATurnNotFreeBothWaysIsScannedAfterTheProbes) {
+    // Keys that do not turn freely both ways. At their stop (1.0 rad) the turn probes take the key out, with no
+    // scan of the pulls, also for one that turns 0.1 rad the other way (5 plays, less than turn_probe_stop).
+    // Turning on 0.8 rad past a keyway at 1.0 rad (not a multiple of turn_probe_stop), the probes miss it and
+    // the scan after them (turn_scan_tilt_first = 0) finds it, before any RRT iteration.
+    for (const auto& [overturn, underturn] : {std::pair{0.0, 0.0}, std::pair{0.0, 0.1}, std::pair{0.8, 0.0}}) {
+        SCOPED_TRACE("overturn " + std::to_string(overturn) + ", underturn " + std::to_string(underturn));
         test::seed(1550);
-        auto p = test::makeKeyInLock(1.0, 0.05, 0.02, 10.0, 0.0, 0.0, overturn);
+        auto p = test::makeKeyInLock(1.0, 0.05, 0.02, 10.0, 0.0, 0.0, overturn, underturn);
         MabRrtParams params;
         ASSERT_EQ(params.tiltScanFirst, 0u);
         auto planner = makePlanner(p, params);
