@@ -242,6 +242,8 @@ public:
     double getTurnProbeMin() const { return p_.turnProbeMin; }
     void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
     unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
+    void setTiltTurnsFirst(bool v) { p_.tiltTurnsFirst = v; }
+    bool getTiltTurnsFirst() const { return p_.tiltTurnsFirst; }
     void setTiltScanFirst(unsigned int v) { p_.tiltScanFirst = v; }
     unsigned int getTiltScanFirst() const { return p_.tiltScanFirst; }
     void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }

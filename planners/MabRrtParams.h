@@ -128,6 +128,8 @@ struct MabRrtParams {
                                      ///< freely both ways (a tilt: a bracket leaning out against one side; a lock's
                                      ///< key turning to its stop), at most this many spacings are scanned before the
                                      ///< axis probes (whose turn probes take both), the rest after them if they fail
+    bool tiltTurnsFirst{true};       ///< "tilt_turns_first": from the start, the turn probes about those axes (and
+                                     ///< their pivot slides) run before the translation probes (a tilt is the lead)
 
     // --- fewer, cheaper probe checks (issue 14); paper() turns each off ---
     double backoffContacts{2.0};  ///< "axis_probe_backoff_contacts": a leg's node is also at least this many contact

@@ -2,6 +2,7 @@
 // and the breadth-first axis probes before Alg. 1 (frame: world axes, a random frame, or principal axes).
 #include "planners/MabRrt.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -313,8 +314,17 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         unsigned int depth;
         Eigen::VectorXd incoming;  // direction of the translation leg that ended here (empty: none)
         Eigen::VectorXd only;      // a turn stop: probe only along +-this (the turn's axis), else every axis
+        int tilts{0};              // tilt_turns_first at the start: 1 its tilts' turns only, 2 all but those
     };
     std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()}};
+    // tilt_turns_first: from the start, the turns the scan left for later (scanTilts_) go before the translations.
+    const auto isTilt = [&](Eigen::Index c) {
+        return std::find(scanTilts_.begin(), scanTilts_.end(), c) != scanTilts_.end();
+    };
+    if (p_.tiltTurnsFirst && turns && start == root_ && !scanTilts_.empty() && depthLimit > 1) {
+        queue.front().tilts = 2;
+        queue.insert(queue.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), 1});
+    }
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     const auto spent = [&] { return stats_.axisProbes - probes0 >= budget || ptc(); };
@@ -366,8 +376,9 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         const Node node = queue[q];
         const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
         std::vector<Eigen::VectorXd> turnAxes;
-        std::size_t startAxes = 0;  // the last this many of turnAxes: the start's, in the given directions' order
-        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr; ++k) {
+        std::vector<Eigen::Index> startIndex;  // the last turnAxes: the start's, their given directions' indices
+        std::size_t startAxes = 0;             // how many
+        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr && node.tilts != 1; ++k) {
             if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
             if (spent()) goto nextNode;
             ++stats_.axisProbes;
@@ -378,8 +389,12 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) turnAxes.push_back(node.incoming);
         if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
             givenDirections_.cols() > 0 && depthLimit > 1)
-            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c, ++startAxes)
-                turnAxes.push_back(frame_.col(c));
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
+                if (node.tilts == 0 || (node.tilts == 1) == isTilt(c)) {
+                    turnAxes.push_back(frame_.col(c));
+                    startIndex.push_back(c);
+                }
+        startAxes = startIndex.size();
         for (std::size_t t = 0; t < turnAxes.size(); ++t) {
             const Eigen::VectorXd& about = turnAxes[t];
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
@@ -390,9 +405,10 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             pivotView.setRotationScale(turnRadius());
             const bool pivots = p_.turnPivotSlides > 0 && pivotView.supported();
             // From the start, the sense the turn scan saw turn further goes first (a bracket tilting one way).
-            const std::size_t c = t - (turnAxes.size() - startAxes);
-            const bool minusFirst = node.motion == root_ && t >= turnAxes.size() - startAxes && c < scanReach_.size() &&
-                                    scanReach_[c][1] > scanReach_[c][0];
+            const bool fromStart = node.motion == root_ && t >= turnAxes.size() - startAxes;
+            const std::size_t c =
+                fromStart ? static_cast<std::size_t>(startIndex[t - (turnAxes.size() - startAxes)]) : scanReach_.size();
+            const bool minusFirst = fromStart && c < scanReach_.size() && scanReach_[c][1] > scanReach_[c][0];
             for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0}) {
                 if (goalMotion_ != nullptr) goto done;
                 if (spent()) goto nextNode;  // the deferred slides may still run

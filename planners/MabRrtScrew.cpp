@@ -33,6 +33,7 @@ void MabRrt::declareScrewParams() {
     declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
     declareParam<double>("se3_probe_clearance", this, &MabRrt::setSe3ProbeClearance, &MabRrt::getSe3ProbeClearance);
     declareParam<bool>("turn_scan", this, &MabRrt::setTurnScan, &MabRrt::getTurnScan, "0,1");
+    declareParam<bool>("tilt_turns_first", this, &MabRrt::setTiltTurnsFirst, &MabRrt::getTiltTurnsFirst, "0,1");
     declareParam<unsigned int>("turn_scan_tilt_first", this, &MabRrt::setTiltScanFirst, &MabRrt::getTiltScanFirst,
                                "0:1:100000");
 }

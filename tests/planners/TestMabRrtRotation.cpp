@@ -252,6 +252,29 @@ TEST(MabRrt, ATurnNotFreeBothWaysIsScannedAfterTheProbes) {
     }
 }
 
+TEST(MabRrt, TiltTurnsGoBeforeTheTranslationProbes) {
+    // A key that turns one way only, to its stop at 0.8 rad where it pulls out: the scan leaves its axis for
+    // later, and with tilt_turns_first the turn about it is probed before the translations from the start.
+    std::size_t checks[2] = {0, 0};
+    for (const bool first : {true, false}) {
+        SCOPED_TRACE(first ? "tilt turns first" : "translations first");
+        test::seed(1560);
+        auto p = test::makeKeyInLock(0.8, 0.05, 0.02, 10.0, 0.0, 0.0, 0.0, 0.0);
+        MabRrtParams params;
+        params.tiltTurnsFirst = first;
+        auto planner = makePlanner(p, params);
+        planner->setProbeDirections(frameOf(test::identityRotation()));
+        planner->solve(10.0);
+        ASSERT_TRUE(p.pdef->hasExactSolution());
+        EXPECT_NEAR(turnOfValidSolution(p), 0.8, 0.02);
+        EXPECT_EQ(planner->iterations(), 0u);
+        checks[first ? 0 : 1] = planner->motionChecks();
+    }
+    std::printf("one-way key: %zu motion checks with the tilt's turns first, %zu after the translations\n", checks[0],
+                checks[1]);
+    EXPECT_LT(checks[0], checks[1]);
+}
+
 TEST(MabRrt, PivotSlidesTurnAKeyWhoseAxisMissesTheRotationCentre) {
     // The key's axis runs 3 mm beside the pose's rotation centre (a part whose box centre is off its axis):
     // a turn about the centre leaves the 0.05 mm keyway at once. A turn probe that slides in translation too
