@@ -94,6 +94,14 @@ std::vector<Eigen::VectorXd> frameOf(const std::array<double, 9>& r) {
     return out;
 }
 
+// mabrrt with `params` on `p`, probing along the identity frame (the scene's axes), solved for up to 10 s.
+std::shared_ptr<unbolt::planners::MabRrt> solvedInIdentityFrame(const test::AnalyticProblem& p, const MabRrtParams& params) {
+    auto planner = makePlanner(p, params);
+    planner->setProbeDirections(frameOf(test::identityRotation()));
+    planner->solve(10.0);
+    return planner;
+}
+
 // Total turn along a path, summed segment by segment (more than pi in all).
 double pathTurn(const test::AnalyticProblem& p) {
     const auto& states = p.pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
@@ -208,9 +216,7 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
             MabRrtParams params;
             params.turnScan = scan;
             params.tiltScanFirst = 100000;  // this key turns one way only: scanned before the probes
-            auto planner = makePlanner(p, params);
-            planner->setProbeDirections(frameOf(test::identityRotation()));
-            planner->solve(10.0);
+            const auto planner = solvedInIdentityFrame(p, params);
             ASSERT_TRUE(p.pdef->hasExactSolution());
             const double turned = turnOfValidSolution(p);
             EXPECT_NEAR(turned, turn, 0.02);
@@ -238,9 +244,7 @@ TEST(MabRrt, ATurnNotFreeBothWaysIsScannedAfterTheProbes) {
         auto p = test::makeKeyInLock(1.0, 0.05, 0.02, 10.0, 0.0, 0.0, overturn, underturn);
         MabRrtParams params;
         ASSERT_EQ(params.tiltScanFirst, 0u);
-        auto planner = makePlanner(p, params);
-        planner->setProbeDirections(frameOf(test::identityRotation()));
-        planner->solve(10.0);
+        const auto planner = solvedInIdentityFrame(p, params);
         ASSERT_TRUE(p.pdef->hasExactSolution());
         EXPECT_NEAR(turnOfValidSolution(p), 1.0, 0.02);
         EXPECT_EQ(planner->iterations(), 0u);
@@ -262,9 +266,7 @@ TEST(MabRrt, TiltTurnsGoBeforeTheTranslationProbes) {
         auto p = test::makeKeyInLock(0.8, 0.05, 0.02, 10.0, 0.0, 0.0, 0.0, 0.0);
         MabRrtParams params;
         params.tiltTurnsFirst = first;
-        auto planner = makePlanner(p, params);
-        planner->setProbeDirections(frameOf(test::identityRotation()));
-        planner->solve(10.0);
+        const auto planner = solvedInIdentityFrame(p, params);
         ASSERT_TRUE(p.pdef->hasExactSolution());
         EXPECT_NEAR(turnOfValidSolution(p), 0.8, 0.02);
         EXPECT_EQ(planner->iterations(), 0u);
