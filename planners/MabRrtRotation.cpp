@@ -231,8 +231,8 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     bool solved = false;
     std::vector<Eigen::Vector3d> walkAxes;  // the free turns' axes, for screw walks if the scans fail
     double axialPlay = std::numeric_limits<double>::infinity();
-    // About each axis (one that turns freely), the pulls along it from the start: where one is blocked, the part
-    // just past that contact is valid only at the angle that lets it through.
+    // About each axis (one that turns 4 plays or more), the pulls along it from the start: where one is blocked,
+    // the part just past that contact is valid only at the angle that lets it through.
     for (std::size_t ai = 0; ai < axes.size() && !solved && !ptc(); ++ai) {
         const Eigen::Index c = axes[ai];
         auto& r = reach[static_cast<std::size_t>(c)];
@@ -315,7 +315,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     si_->freeState(reached);
     pv_ = saved;
     // A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
-    //    offsets spaced by screw_walk_resolution x the axial play found by the pulls.
+    // offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
         if (p_.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
             const double spacing = p_.screwWalkResolution * axialPlay;
