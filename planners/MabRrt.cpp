@@ -440,8 +440,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
     if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
-        // turn_scan first (SE(3)), its tilts after the probes: MabRrtRotation.cpp
-        if (!scanStartTurns(ptc) && !probeAxes(ptc) && !scanTilts(ptc)) runScanWalks(ptc);
+        if (!scanStartTurns(ptc) && !probeAxes(ptc) && !scanTilts(ptc)) runScanWalks(ptc);  // MabRrtRotation.cpp
     }
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());

@@ -23,6 +23,9 @@ constexpr double kMaxSlideTurn = 1.4;
 /// A pivot slides' end is a node only past this many of the turn scan's angular plays (as its free turns):
 /// turn play is not a node.
 constexpr double kPivotPlays = 4.0;
+/// tilt_turns_first: the start's queue entries. All: as any node; TiltTurns: only the turns about the axes the
+/// scan left for later; Rest: the translations and the other turns.
+enum class StartPass { All, TiltTurns, Rest };
 }  // namespace
 
 double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
@@ -314,7 +317,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         unsigned int depth;
         Eigen::VectorXd incoming;  // direction of the translation leg that ended here (empty: none)
         Eigen::VectorXd only;      // a turn stop: probe only along +-this (the turn's axis), else every axis
-        int tilts{0};              // tilt_turns_first at the start: 1 its tilts' turns only, 2 all but those
+        StartPass pass{StartPass::All};  // tilt_turns_first: the start in two entries
     };
     std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()}};
     // tilt_turns_first: from the start, the turns the scan left for later (scanTilts_) go before the translations.
@@ -322,8 +325,8 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         return std::find(scanTilts_.begin(), scanTilts_.end(), c) != scanTilts_.end();
     };
     if (p_.tiltTurnsFirst && turns && start == root_ && !scanTilts_.empty() && depthLimit > 1) {
-        queue.front().tilts = 2;
-        queue.insert(queue.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), 1});
+        queue.front().pass = StartPass::Rest;
+        queue.insert(queue.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), StartPass::TiltTurns});
     }
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
@@ -377,8 +380,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
         std::vector<Eigen::VectorXd> turnAxes;
         std::vector<Eigen::Index> startIndex;  // the last turnAxes: the start's, their given directions' indices
-        std::size_t startAxes = 0;             // how many
-        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr && node.tilts != 1; ++k) {
+        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr && node.pass != StartPass::TiltTurns; ++k) {
             if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
             if (spent()) goto nextNode;
             ++stats_.axisProbes;
@@ -390,11 +392,10 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
             givenDirections_.cols() > 0 && depthLimit > 1)
             for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
-                if (node.tilts == 0 || (node.tilts == 1) == isTilt(c)) {
+                if (node.pass == StartPass::All || (node.pass == StartPass::TiltTurns) == isTilt(c)) {
                     turnAxes.push_back(frame_.col(c));
                     startIndex.push_back(c);
                 }
-        startAxes = startIndex.size();
         for (std::size_t t = 0; t < turnAxes.size(); ++t) {
             const Eigen::VectorXd& about = turnAxes[t];
             DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
@@ -405,9 +406,9 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             pivotView.setRotationScale(turnRadius());
             const bool pivots = p_.turnPivotSlides > 0 && pivotView.supported();
             // From the start, the sense the turn scan saw turn further goes first (a bracket tilting one way).
-            const bool fromStart = node.motion == root_ && t >= turnAxes.size() - startAxes;
-            const std::size_t c =
-                fromStart ? static_cast<std::size_t>(startIndex[t - (turnAxes.size() - startAxes)]) : scanReach_.size();
+            const std::size_t firstStart = turnAxes.size() - startIndex.size();
+            const bool fromStart = node.motion == root_ && t >= firstStart;
+            const std::size_t c = fromStart ? static_cast<std::size_t>(startIndex[t - firstStart]) : scanReach_.size();
             const bool minusFirst = fromStart && c < scanReach_.size() && scanReach_[c][1] > scanReach_[c][0];
             for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0}) {
                 if (goalMotion_ != nullptr) goto done;

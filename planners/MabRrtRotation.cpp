@@ -20,6 +20,10 @@ constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested with
 constexpr int kFreeTurnHalvings = 3;  // a turn valid at turn_probe_stop is free if valid at its halves down to / 2^3
 constexpr int kScanAttempts = 2;     // turns and pulls from scan hits per axis, at most (a thread has hits everywhere)
 constexpr int kScanTurnStride = 8;  // the scan tests the plain turn every this many spacings (its pulls: every one)
+/// turn_scan_tilt_first as a spacing index (the scan's pulls run from 1 to this before the probes).
+int tiltScanSpacings(const MabRrtParams& p) {
+    return static_cast<int>(std::min<unsigned int>(p.tiltScanFirst, std::numeric_limits<int>::max() - 1));
+}
 }  // namespace
 
 bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
@@ -190,7 +194,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
         if (std::max(r[0], r[1]) < 4.0 * play) continue;
         (std::min(r[0], r[1]) < first ? scanTilts_ : scanned).push_back(c);
     }
-    const int tiltFirst = static_cast<int>(std::min<unsigned int>(p_.tiltScanFirst, std::numeric_limits<int>::max() - 1));
+    const int tiltFirst = tiltScanSpacings(p_);
     const bool solved = scanPulls(ptc, scanned) || scanPulls(ptc, scanTilts_, 1, tiltFirst);
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
@@ -205,7 +209,7 @@ bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
     const std::size_t checks0 = motionChecks_;
     const std::vector<Eigen::Index> axes = std::move(scanTilts_);
     scanTilts_.clear();
-    const int tiltFirst = static_cast<int>(std::min<unsigned int>(p_.tiltScanFirst, std::numeric_limits<int>::max() - 1));
+    const int tiltFirst = tiltScanSpacings(p_);
     const bool solved = scanPulls(ptc, axes, tiltFirst + 1);
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
