@@ -1,7 +1,9 @@
 // Planning time alone, in one process: each scenario x planner solved --runs times (one seeded sequence, each run a
 // fresh problem), printed as the median, the slowest and the collision queries of the solved runs. No re-validation,
 // no simplification: the loop to profile (`perf record bench_solve ...`) when a planner's time is the question.
-//   bench_solve --scenarios key-lock,l-bracket [--planners mabrrt,matevec-trrt] [--runs 20] [--time-limit 10]
+//   bench_solve --scenarios key-lock,l-bracket [--planners mabrrt,matevec-trrt] [--runs 20] [--time-limit 10] [--each]
+// --each also prints every run (to stderr): the process's first solve is the cold one (code and data not yet in
+// the caches: the same instructions, more time), as in `unbolt bench`, whose every run is a fresh process.
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -43,12 +45,18 @@ int main(int argc, char** argv) {
     std::vector<std::string> scenarios{"key-lock", "l-bracket"}, planners{"mabrrt"};
     int runs = 20;
     double timeLimit = 10.0;
+    bool each = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
-            std::printf("usage: bench_solve [--scenarios a,b|all] [--planners x,y] [--runs N] [--time-limit S]\n"
-                        "Median and slowest planning time of the solved runs (one seeded sequence), in one process.\n");
+            std::printf("usage: bench_solve [--scenarios a,b|all] [--planners x,y] [--runs N] [--time-limit S] [--each]\n"
+                        "Median and slowest planning time of the solved runs (one seeded sequence), in one process.\n"
+                        "--each: every run's time and queries too, on stderr (the first one is the cold solve).\n");
             return 0;
+        }
+        if (a == "--each") {
+            each = true;
+            continue;
         }
         if (i + 1 >= argc) {
             std::fprintf(stderr, "%s needs a value (see --help)\n", a.c_str());
@@ -87,6 +95,10 @@ int main(int argc, char** argv) {
                 const auto t0 = std::chrono::steady_clock::now();
                 const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
                 const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                if (each)
+                    std::fprintf(stderr, "run %d %s %s: %s, %.4f ms, %llu queries\n", run, name.c_str(), plannerName.c_str(),
+                                 status.asString().c_str(), 1e3 * s,
+                                 static_cast<unsigned long long>(problem.checker->queryCount() - from));
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
                 ms.push_back(1e3 * s);
                 queries.push_back(static_cast<double>(problem.checker->queryCount() - from));
