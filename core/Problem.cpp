@@ -136,9 +136,10 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     problem.si = std::make_shared<ob::SpaceInformation>(space);
     problem.si->setStateValidityChecker(
         std::make_shared<SceneValidityChecker>(problem.si, problem.checker, problem.rotation));
-    // Longest unchecked step: half the thinnest solid convex piece, so no wall fits between two checks. Flat
-    // surface pieces do not limit it: conservative advancement is exact on them (the gap of two convex sets
-    // is convex along a translation), so kSurfaceStepFraction of L bounds only the search radius.
+    // The motion step: half the thinnest solid convex piece. The validator's steps (and its search radius) grow
+    // to SceneMotionValidator::kFreeSteps of it where the bound proves the way clear. Flat surface pieces do not
+    // limit it: conservative advancement is exact on them (the gap of two convex sets is convex along a
+    // translation), so kSurfaceStepFraction of L bounds only the search radius.
     constexpr double kSurfaceStepFraction = 1e-2;
     const double thinnest = scene->thinnestPiece();
     problem.motionStep = std::isfinite(thinnest) ? 0.5 * thinnest : kSurfaceStepFraction * problem.scale;
@@ -191,7 +192,11 @@ std::string describe(const ExtractionProblem& problem) {
         << (scene.penetrationTolerance ? "the scene's"
                                        : scene.derivedTolerance ? "derived: " + scene.toleranceRule : "1e-3 L")
         << ")\n";
-    out << "motion step  " << problem.motionStep << " (half the thinnest solid piece)\n";
+    const double thinnest = scene.thinnestPiece();
+    out << "motion step  " << problem.motionStep
+        << (!std::isfinite(thinnest)           ? " (1e-2 L: no solid piece)\n"
+            : problem.motionStep > 0.5 * thinnest ? " (floored: the thinnest solid piece is thinner)\n"
+                                                 : " (half the thinnest solid piece)\n");
     for (std::size_t i = 0; i < scene.parts.size(); ++i) {
         const Part& p = scene.parts[i];
         const PartReport& r = p.report;
