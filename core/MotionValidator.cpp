@@ -35,9 +35,8 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     double t = 0.0, lastValid = 0.0;
     Pose pose = a;
     // Search only as far as the next advance can reach (fewer candidate pairs): start at a few
-    // tolerances, double while nothing limits the advance, up to kFreeSteps motion steps.
-    const double longest = kFreeSteps * maxStep_;
-    double radius = std::min(longest, 4.0 * tol);
+    // tolerances, double while nothing limits the advance, up to maxStep.
+    double radius = std::min(maxStep_, 4.0 * tol);
     for (;;) {
         if (stop_ && stop_()) {  // the planner's time is up: this motion is not proven valid
             ++stopped_;
@@ -47,7 +46,7 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
         if (travel < 0) break;  // deeper than the tolerance: t is not valid (only at t = 0: s1 itself)
         lastValid = t;
         // Every pose up to reach (point displacement) further on is no deeper than `limit`.
-        const double reach = std::min(travel * total, longest);
+        const double reach = std::min(travel * total, maxStep_);
         // (Also done when what is left is within the depth margin: every pose there is within the tolerance,
         // so a motion re-checked to its own last valid pose is valid despite the rounding of t.)
         if (t + reach / total >= 1.0 || (1.0 - t) * total <= tol - limit) {
@@ -55,7 +54,7 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
             break;
         }
         if (reach < blocked) break;  // a pair would get deeper than the limit within a sliver: blocked here
-        radius = reach >= radius ? std::min(longest, 2.0 * radius) : std::min(longest, std::max(4.0 * tol, 2.0 * reach));
+        radius = reach >= radius ? std::min(maxStep_, 2.0 * radius) : std::min(maxStep_, std::max(4.0 * tol, 2.0 * reach));
         t += reach / total;
         si_->getStateSpace()->interpolate(s1, s2, t, test);
         pose = poseFromState(test, rotation_);

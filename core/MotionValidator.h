@@ -13,8 +13,8 @@ namespace unbolt {
 /// convex pieces: at each checked pose CollisionChecker::contactTravel bounds how far the motion can go with no
 /// pair deeper than (1 - kContactDepthMargin) x tolerance anywhere on the way (per pair: signed distance plus
 /// that limit, over the closing rate along the pair's normal plus spin x the piece's radius), and the walk
-/// advances by that bound, at most kFreeSteps x `maxStep` (<= half the thinnest solid convex piece). So the depth
-/// stays within the tolerance at every pose of an accepted motion, not just the checked ones (a path made of accepted
+/// advances by that bound, at most `maxStep` (<= half the thinnest solid convex piece). So the depth stays
+/// within the tolerance at every pose of an accepted motion, not just the checked ones (a path made of accepted
 /// motions passes checkPath), and a face sliding on a face (closing rate 0) goes in long steps. When the bound
 /// falls below kMinContactAdvance x tolerance the motion is blocked there: the last valid pose is the last one
 /// checked. A contact approached along a straight line (the bound exact) is stopped at the depth limit itself,
@@ -29,9 +29,6 @@ public:
     static constexpr double kContactDepthMargin = 1e-6;
     /// A motion whose next certified advance (point displacement) is shorter than this x tolerance is blocked there.
     static constexpr double kMinContactAdvance = 0.1;
-    /// Where nothing limits it, a step (and the search radius for candidate pairs, which doubles up to it) spans at
-    /// most this many motion steps (`maxStep`): a free pull goes in few checks (1: one motion step, as before).
-    static constexpr double kFreeSteps = 8.0;
 
     /// `radius`: largest distance of the moving part's points from its rotation centre (SE(3) only).
     SceneMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const CollisionChecker> checker,

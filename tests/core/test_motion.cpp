@@ -121,25 +121,6 @@ TEST(MotionValidator, SlidesAlongAFaceInLongSteps) {
     EXPECT_LE(-last.translation.z(), kTol);
 }
 
-TEST(MotionValidator, AFreePullGoesInStepsOfSeveralMotionSteps) {
-    // A unit box half a unit above a plate moves 80 motion steps along it, nothing in the way: the walk's steps
-    // (and its search radius) grow to kFreeSteps motion steps, so it takes far fewer queries than motion steps.
-    auto scene = twoPartScene(boxPart("box", {0, 0, 0.5}, {1, 1, 1.5}), boxPart("plate", {-50, -5, -1}, {50, 5, 0}));
-    const ExtractionProblem p = makeProblem(scene, withTolerance(false));
-    const double step = p.validator->maxStep(), pull = 80 * step;
-    ASSERT_GT(step, 0.0);
-    const auto before = p.checker->queryCount();
-    EXPECT_TRUE(check(p, at(0, 0, 0), at(pull, 0, 0)).first);
-    const auto queries = p.checker->queryCount() - before;
-    EXPECT_LE(queries, static_cast<std::uint64_t>(pull / (SceneMotionValidator::kFreeSteps * step)) + 12u);
-    EXPECT_LT(queries, 40u);  // one motion step per query would take more than 80
-    // Still sound: a pull that ends in the plate is refused, and stops at the contact.
-    const auto [ok, last] = check(p, at(0, 0, 0), at(pull, 0, -0.6));
-    EXPECT_FALSE(ok);
-    EXPECT_LE(p.checker->penetrationDepth(last), kTol);
-    EXPECT_GT(-last.translation.z(), 0.5 - 2 * kTol);
-}
-
 TEST(MotionValidator, LastValidPoseOfAHeadOnMotionIsAtTheContact) {
     // A unit cube moves 1 unit into a wall 0.5 away: it stops within a small fraction of the tolerance of the
     // first pose deeper than the tolerance (x = 0.5 + tol), on the valid side.
