@@ -136,10 +136,9 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     problem.si = std::make_shared<ob::SpaceInformation>(space);
     problem.si->setStateValidityChecker(
         std::make_shared<SceneValidityChecker>(problem.si, problem.checker, problem.rotation));
-    // The motion step: half the thinnest solid convex piece. The validator's steps (and its search radius) grow
-    // to SceneMotionValidator::kFreeSteps of it where the bound proves the way clear. Flat surface pieces do not
-    // limit it: conservative advancement is exact on them (the gap of two convex sets is convex along a
-    // translation), so kSurfaceStepFraction of L bounds only the search radius.
+    // Longest unchecked step: half the thinnest solid convex piece, so no wall fits between two checks. Flat
+    // surface pieces do not limit it: conservative advancement is exact on them (the gap of two convex sets
+    // is convex along a translation), so kSurfaceStepFraction of L bounds only the search radius.
     constexpr double kSurfaceStepFraction = 1e-2;
     const double thinnest = scene->thinnestPiece();
     problem.motionStep = std::isfinite(thinnest) ? 0.5 * thinnest : kSurfaceStepFraction * problem.scale;
