@@ -49,9 +49,10 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
-            std::printf("usage: bench_solve [--scenarios a,b|all] [--planners x,y] [--runs N] [--time-limit S] [--each]\n"
-                        "Median and slowest planning time of the solved runs (one seeded sequence), in one process.\n"
-                        "--each: every run's time and queries too, on stderr (the first one is the cold solve).\n");
+            std::printf(
+                "usage: bench_solve [--scenarios a,b|all] [--planners x,y] [--runs N] [--time-limit S] [--each]\n"
+                "Median and slowest planning time of the solved runs (one seeded sequence), in one process.\n"
+                "--each: every run's time and queries too, on stderr (the first one is the cold solve).\n");
             return 0;
         }
         if (a == "--each") {
@@ -96,8 +97,8 @@ int main(int argc, char** argv) {
                 const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
                 const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 if (each)
-                    std::fprintf(stderr, "run %d %s %s: %s, %.4f ms, %llu queries\n", run, name.c_str(), plannerName.c_str(),
-                                 status.asString().c_str(), 1e3 * s,
+                    std::fprintf(stderr, "run %d %s %s: %s, %.4f ms, %llu queries\n", run, name.c_str(),
+                                 plannerName.c_str(), status.asString().c_str(), 1e3 * s,
                                  static_cast<unsigned long long>(problem.checker->queryCount() - from));
                 if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
                 ms.push_back(1e3 * s);
