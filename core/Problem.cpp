@@ -142,11 +142,14 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     constexpr double kSurfaceStepFraction = 1e-2;
     const double thinnest = scene->thinnestPiece();
     problem.motionStep = std::isfinite(thinnest) ? 0.5 * thinnest : kSurfaceStepFraction * problem.scale;
+    problem.motionStepSource = std::isfinite(thinnest) ? "half the thinnest solid piece" : "1e-2 L: no solid piece";
     const double floorStep = options.minStepFraction * problem.scale;
     if (!(problem.motionStep >= floorStep)) {
         spdlog::warn("thinnest convex piece is {:.3g}; motion step floored at {:.3g} ({} L)", 2 * problem.motionStep,
                      floorStep, options.minStepFraction);
         problem.motionStep = floorStep;
+        problem.motionStepSource = std::isfinite(thinnest) ? "floored: the thinnest solid piece is thinner"
+                                                           : "floored: no solid piece, and 1e-2 L is below the floor";
     }
     problem.validator = std::make_shared<SceneMotionValidator>(problem.si, problem.checker, problem.rotation,
                                                                problem.motionStep, scene->movingRadius());
@@ -191,11 +194,7 @@ std::string describe(const ExtractionProblem& problem) {
         << (scene.penetrationTolerance ? "the scene's"
                                        : scene.derivedTolerance ? "derived: " + scene.toleranceRule : "1e-3 L")
         << ")\n";
-    const double thinnest = scene.thinnestPiece();
-    out << "motion step  " << problem.motionStep
-        << (!std::isfinite(thinnest)           ? " (1e-2 L: no solid piece)\n"
-            : problem.motionStep > 0.5 * thinnest ? " (floored: the thinnest solid piece is thinner)\n"
-                                                 : " (half the thinnest solid piece)\n");
+    out << "motion step  " << problem.motionStep << " (" << problem.motionStepSource << ")\n";
     for (std::size_t i = 0; i < scene.parts.size(); ++i) {
         const Part& p = scene.parts[i];
         const PartReport& r = p.report;

@@ -43,6 +43,7 @@ struct ExtractionProblem {
     double scale = 1.0;           ///< L
     double tolerance = 0.0;       ///< penetration tolerance used
     double motionStep = 0.0;      ///< longest unchecked step (moving-point displacement), <= half thinnest piece
+    std::string motionStepSource;  ///< where motionStep comes from, as the summary (describe) says it
     StartStatus startStatus = StartStatus::Valid;
     double startDepth = 0.0;      ///< penetration depth at the start
 

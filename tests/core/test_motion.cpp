@@ -189,15 +189,14 @@ TEST(ProblemSummary, SaysWhereTheMotionStepComesFrom) {
         return describe(makeProblem(scene, withTolerance(false)));
     };
     // Two boxes: half the thinner one (the 0.5-thick box), as the summary says.
-    auto boxes = twoPartScene(boxPart("box", {0, 0, 0.5}, {1, 1, 1}), boxPart("plate", {-5, -5, -1}, {5, 5, 0}));
-    EXPECT_NE(summaryOf(boxes).find("motion step  0.25 (half the thinnest solid piece)"), std::string::npos)
-        << summaryOf(boxes);
+    const std::string boxes =
+        summaryOf(twoPartScene(boxPart("box", {0, 0, 0.5}, {1, 1, 1}), boxPart("plate", {-5, -5, -1}, {5, 5, 0})));
+    EXPECT_NE(boxes.find("motion step  0.25 (half the thinnest solid piece)"), std::string::npos) << boxes;
     // Two triangles (surface pieces only): no solid piece to halve.
-    auto fins = twoPartScene(finPart(0.0, 1.0), finPart(5.0, 1.0));
-    EXPECT_NE(summaryOf(fins).find("(1e-2 L: no solid piece)"), std::string::npos) << summaryOf(fins);
+    const std::string fins = summaryOf(twoPartScene(finPart(0.0, 1.0), finPart(5.0, 1.0)));
+    EXPECT_NE(fins.find("(1e-2 L: no solid piece)"), std::string::npos) << fins;
     // A sliver far thinner than 1e-4 L: the step is floored, not half of it.
-    auto sliver =
-        twoPartScene(boxPart("sliver", {0, 0, 0.5}, {1, 1, 0.5 + 1e-7}), boxPart("plate", {-5, -5, -1}, {5, 5, 0}));
-    EXPECT_NE(summaryOf(sliver).find("(floored: the thinnest solid piece is thinner)"), std::string::npos)
-        << summaryOf(sliver);
+    const std::string sliver = summaryOf(
+        twoPartScene(boxPart("sliver", {0, 0, 0.5}, {1, 1, 0.5 + 1e-7}), boxPart("plate", {-5, -5, -1}, {5, 5, 0})));
+    EXPECT_NE(sliver.find("(floored: the thinnest solid piece is thinner)"), std::string::npos) << sliver;
 }
