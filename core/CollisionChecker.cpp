@@ -344,6 +344,11 @@ bool CollisionChecker::isValid(const Pose& pose) const {
         if (vertexDeeper(static_cast<const btConvexHullShape&>(m), tf, impl.fixedAxes[fi], tolerance_) ||
             vertexDeeper(static_cast<const btConvexHullShape&>(f), tf.inverse(), impl.movingAxes[mi], tolerance_))
             return false;
+        // The separating axis theorem on the pieces' faces and edges, before EPA.
+        const detail::AxisDepth byAxes =
+            detail::axisDepth(static_cast<const btConvexHullShape&>(m), tf, impl.movingAxes[mi],
+                              static_cast<const btConvexHullShape&>(f), impl.fixedAxes[fi], tolerance_);
+        if (byAxes != detail::AxisDepth::Unknown) return byAxes == detail::AxisDepth::Shallow;
         return detail::overlapDepth(m, tf, f, impl.identity) <= tolerance_;
     });
 }
@@ -377,6 +382,37 @@ double distanceQuery(const Impl& impl, const Pose& pose, double searchRadius, do
         return depth <= stopDepth;
     });
     return best;
+}
+
+/// contactTravel's verdict on a pair GJK found overlapping, by the separating axis theorem (forEachSatAxis)
+/// instead of EPA. On the whole set of axes the least overlap is the depth, along its axis: deeper than the
+/// tolerance by more than the slack, `travel` is minus the depth; no deeper than the tolerance, `travel` is the
+/// longest any axis proves the pair stays within depthLimit (its gap closes at most at closing(n, r)), at least
+/// what the depth's own axis (EPA's) gives. `known` is false otherwise: EPA decides.
+struct SatTravel {
+    bool known = false;
+    double travel = 0.0;
+};
+template <typename Impl, typename Closing>
+SatTravel satTravel(const Impl& impl, const btConvexShape& ms, const btTransform& tf, const btConvexShape& fs,
+                    std::size_t m, std::size_t f, double tolerance, double depthLimit, double negligible,
+                    const Closing& closing, double r) {
+    double least = std::numeric_limits<double>::infinity(), best = -1.0;
+    const bool whole = detail::forEachSatAxis(
+        static_cast<const btConvexHullShape&>(ms), tf, impl.movingAxes[m], static_cast<const btConvexHullShape&>(fs),
+        impl.fixedAxes[f], [&](const btVector3& n, double gap) {
+            least = std::min(least, -gap);
+            if (gap + depthLimit >= 0) {
+                const double rate = closing(n, r);
+                best = std::max(
+                    best, rate > negligible ? (gap + depthLimit) / rate : std::numeric_limits<double>::infinity());
+            }
+            return true;
+        });
+    if (!whole) return {};
+    if (least > tolerance + impl.movingAxes[m].slack + impl.fixedAxes[f].slack) return {true, -least};
+    if (least <= tolerance && best >= 0.0) return {true, best};
+    return {};
 }
 }  // namespace
 
@@ -488,31 +524,39 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         }
         return false;
     };
-    impl.forEachCandidate(tf, searchRadius, [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t) {
-        // The signed distance sd of two convex sets is convex along a translation, so it stays above its
-        // tangent: sd(s) >= sd(0) - s rate with rate = -n.v (n the unit normal from the fixed piece to the moving
-        // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
-        // within depthLimit until (sd + depthLimit) / rate.
-        btGjkEpaSolver2::sResults result;
-        const double rm = pieceRadius(ms, m);
-        double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
-        if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
-            sd = result.distance;
-            // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
-            // down at the rounding of the coordinates (then the pair closes at most at the top speed).
-            if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, rm);
-        } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity), result,
-                                                false)) {
-            sd = std::min(0.0, static_cast<double>(result.distance));
-            if (-sd > tolerance_) {
-                travel = sd;
-                return false;
+    impl.forEachCandidate(
+        tf, searchRadius,
+        [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi) {
+            // The signed distance sd of two convex sets is convex along a translation, so it stays above its
+            // tangent: sd(s) >= sd(0) - s rate with rate = -n.v (n the unit normal from the fixed piece to the moving
+            // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
+            // within depthLimit until (sd + depthLimit) / rate.
+            btGjkEpaSolver2::sResults result;
+            const double rm = pieceRadius(ms, m);
+            double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
+            if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
+                sd = result.distance;
+                // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
+                // down at the rounding of the coordinates (then the pair closes at most at the top speed).
+                if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, rm);
+            } else if (const SatTravel sat =
+                           satTravel(impl, ms, tf, f, m, fi, tolerance_, depthLimit, negligible, closing, rm);
+                       sat.known) {  // a resting contact, or a deep one, between two small polyhedra: no EPA
+                travel = std::min(travel, sat.travel);
+                return sat.travel >= 0.0;
+            } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity),
+                                                    result, false)) {
+                sd = std::min(0.0, static_cast<double>(result.distance));
+                if (-sd > tolerance_) {
+                    travel = sd;
+                    return false;
+                }
+                rate = closing(tf.getBasis() * result.normal, rm);
             }
-            rate = closing(tf.getBasis() * result.normal, rm);
-        }
-        if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
-        return true;
-    }, beyondReach, spinAxis);
+            if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
+            return true;
+        },
+        beyondReach, spinAxis);
     return travel;
 }
 

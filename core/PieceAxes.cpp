@@ -1,7 +1,9 @@
 #include "core/detail/PieceAxes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/BulletShapes.h"
@@ -71,7 +73,44 @@ PieceAxes pieceAxes(const ConvexPiece& piece) {
     }
     out.complete = true;
     out.slack = 2e-6 * size;
+    // The hull's edges: those whose two triangles lie in different planes (a face's diagonals are not edges).
+    std::vector<std::array<int, 3>> directed;  // (from, to, triangle)
+    for (std::size_t t = 0; t < tris.size(); ++t)
+        for (int e = 0; e < 3; ++e) directed.push_back({tris[t][e], tris[t][(e + 1) % 3], static_cast<int>(t)});
+    std::sort(directed.begin(), directed.end());
+    const auto normalOf = [&](int t) {
+        const auto& tri = tris[static_cast<std::size_t>(t)];
+        return (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
+    };
+    std::vector<btVector3> hullEdges;
+    for (const auto& [a, b, t] : directed) {
+        if (a > b) continue;  // each edge once, from its lower vertex
+        const auto twin = std::lower_bound(directed.begin(), directed.end(), std::array<int, 3>{b, a, -1});
+        if (twin == directed.end() || (*twin)[0] != b || (*twin)[1] != a) continue;
+        if (normalOf(t).cross(normalOf((*twin)[2])).norm() < 1e-9) continue;  // coplanar: a diagonal
+        const Eigen::Vector3d d = p[static_cast<std::size_t>(b)] - p[static_cast<std::size_t>(a)];
+        if (!(d.norm() > 0)) continue;
+        const btVector3 u = toBt(d.normalized());
+        // Only the same direction (to the rounding) is merged: a cross product of nearly parallel edges turns
+        // with either one far faster than they do.
+        if (std::none_of(hullEdges.begin(), hullEdges.end(),
+                         [&](const btVector3& e) { return e.cross(u).length() < 1e-14; }))
+            hullEdges.push_back(u);
+        if (hullEdges.size() > kMaxPieceEdges) return out;
+    }
+    out.edges = std::move(hullEdges);
     return out;
+}
+
+AxisDepth axisDepth(const btConvexHullShape& moving, const btTransform& tf, const PieceAxes& movingAxes,
+                    const btConvexHullShape& fixed, const PieceAxes& fixedAxes, double depth) {
+    double least = std::numeric_limits<double>::infinity();
+    const bool whole = forEachSatAxis(moving, tf, movingAxes, fixed, fixedAxes, [&](const btVector3&, double gap) {
+        least = std::min(least, -gap);
+        return least > depth;  // shallow along this axis: no need for the rest
+    });
+    if (least <= depth) return AxisDepth::Shallow;
+    return whole && least > depth + movingAxes.slack + fixedAxes.slack ? AxisDepth::Deep : AxisDepth::Unknown;
 }
 
 bool outsideAnEdge(const btConvexShape& piece, const btTransform& tf, const btConvexHullShape& triangle, double grow) {

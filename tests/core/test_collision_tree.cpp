@@ -284,3 +284,32 @@ TEST(CollisionTree, ManyPieceMovingPartAgainstSolidPieces) {
     auto scene = test::twoPartScene(surfacePart("tube", tube), blocks);
     compareWithBruteForce(scene, 0.005, 1.0, 0.03, 8, 11);
 }
+
+TEST(CollisionTree, SolidPiecesOnBothSidesMatchBruteForce) {
+    // A plus-shaped solid part (two boxes, slightly turned) among the blocks above: every contact is between
+    // two complete hulls, which the separating axis theorem judges instead of EPA (face and edge contacts).
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.02, Eigen::Vector3d(3, -1, 2).normalized()).toRotationMatrix();
+    Part plus;
+    plus.name = "plus";
+    for (const auto& [lo, hi] : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+             {{-3.5, -1.5, 1}, {3.5, 1.5, 19}}, {{-1.5, -3.5, 2}, {1.5, 3.5, 18}}}) {
+        Mesh b = boxMesh(lo, hi);
+        for (auto& v : b.vertices) v = r * v;
+        plus.pieces.push_back(ConvexPiece::fromMesh(b));
+        plus.mesh = b;
+    }
+    Part blocks;
+    blocks.name = "blocks";
+    for (const auto& [lo, hi] :
+         std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>{{{4.3, -2, 0}, {6, 2, 20}},
+                                                                  {{-6, -2, 0}, {-4.3, 2, 20}},
+                                                                  {{-2, 4.3, 0}, {2, 6, 20}},
+                                                                  {{-2, -6, 5}, {2, -4.3, 15}},
+                                                                  {{-1, -1, 20.1}, {1, 1, 22}}}) {
+        Mesh b = boxMesh(lo, hi);
+        blocks.pieces.push_back(ConvexPiece::fromMesh(b));
+        blocks.mesh = b;
+    }
+    auto scene = test::twoPartScene(plus, blocks);
+    compareWithBruteForce(scene, 0.005, 1.5, 0.03, 10, 23);
+}

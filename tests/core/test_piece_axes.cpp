@@ -1,7 +1,8 @@
 // The checker's cheap certificates (core/PieceAxes.cpp, CollisionChecker::contactTravel):
 // - a piece's face-normal slabs prove a point deep inside it only when they are all its faces (a closed mesh
 //   whose every triangle is a hull face); a dented "convex" mesh, an open one or a triangle proves nothing;
-// - a turn about the part's own axis advances by the points' distance from that axis, soundly.
+// - a turn about the part's own axis advances by the points' distance from that axis, soundly;
+// - the separating axis theorem on two complete pieces (face normals and edge cross products) finds EPA's depth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,6 +105,68 @@ TEST(PieceAxes, ADentedConvexPieceKeepsTheHullsVerdict) {
     // 3 tolerances through: invalid.
     const double in = -2.6 * tol / std::sqrt(3.0);
     EXPECT_FALSE(checker.isValid(test::at(in, in, in)));
+}
+
+TEST(PieceAxes, AHullsEdgesAreTheEdgesBetweenFacesNotTheirDiagonals) {
+    // A cube's 12 triangles have 18 edges in 9 directions; its hull has 12 edges in 3.
+    const detail::PieceAxes box = detail::pieceAxes(ConvexPiece::fromMesh(cube(2)));
+    ASSERT_EQ(box.edges.size(), 3u);
+    for (const btVector3& e : box.edges) EXPECT_NEAR(std::abs(e.x()) + std::abs(e.y()) + std::abs(e.z()), 1.0, 1e-12);
+    // A tetrahedron: 6 edges, no two parallel.
+    const detail::PieceAxes tet =
+        detail::pieceAxes(ConvexPiece::fromPoints({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));
+    EXPECT_EQ(tet.edges.size(), 6u);
+    // A surface triangle is not complete: no edges (its depth is EPA's to judge).
+    EXPECT_TRUE(detail::pieceAxes(ConvexPiece::fromTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0})).edges.empty());
+}
+
+TEST(SeparatingAxes, TheLeastOverlapOverFacesAndEdgeCrossesIsEpasDepth) {
+    // Random convex hulls of 6 points, the moving one turned at random and pushed into the fixed one from a
+    // random side: over the whole set of axes the least overlap is the penetration depth (EPA's, exact on
+    // polytopes), and the face axes alone are not enough (edge-to-edge contacts).
+    std::mt19937_64 rng(20261221);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto hull = [&] {
+        std::vector<Eigen::Vector3d> pts;
+        for (int i = 0; i < 6; ++i) pts.emplace_back(g(rng), g(rng), g(rng));
+        return ConvexPiece::fromPoints(pts);
+    };
+    int whole = 0, byEdges = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const ConvexPiece a = hull(), b = hull();
+        const auto ma = detail::makeHullShape(a.points), fb = detail::makeHullShape(b.points);
+        const detail::PieceAxes axA = detail::pieceAxes(a), axB = detail::pieceAxes(b);
+        ASSERT_TRUE(axA.complete && axB.complete) << "trial " << trial;
+        const Eigen::Quaterniond q(
+            Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized()));
+        Pose pose;
+        pose.rotation = q;
+        pose.translation = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized() * (0.5 + 1.5 * u(rng));
+        const btTransform tf = detail::movingTransform(pose, Eigen::Vector3d::Zero());
+        btGjkEpaSolver2::sResults r;
+        if (detail::pairDistance(*ma, tf, *fb, btTransform::getIdentity(), r)) continue;  // apart
+        const double epa = detail::overlapDepth(*ma, tf, *fb, btTransform::getIdentity());
+        double least = 1e300, leastFaces = 1e300;
+        int visited = 0;
+        const std::size_t faces = axA.axes.size() + axB.axes.size();
+        const bool all = detail::forEachSatAxis(*ma, tf, axA, *fb, axB, [&](const btVector3& n, double gap) {
+            EXPECT_NEAR(n.length(), 1.0, 1e-12);
+            least = std::min(least, -gap);
+            if (static_cast<std::size_t>(visited++) < faces) leastFaces = least;
+            return true;
+        });
+        if (!all) continue;  // two edges nearly parallel (or over the work limit): EPA's case
+        ++whole;
+        EXPECT_NEAR(least, epa, 1e-9) << "trial " << trial;
+        byEdges += leastFaces > epa + 1e-6;
+        // And the verdict against a depth either side of it.
+        EXPECT_EQ(detail::axisDepth(*ma, tf, axA, *fb, axB, epa * 1.01 + 1e-9), detail::AxisDepth::Shallow);
+        EXPECT_EQ(detail::axisDepth(*ma, tf, axA, *fb, axB, epa * 0.99 - 1e-3),
+                  epa * 0.99 - 1e-3 < 0 ? detail::AxisDepth::Shallow : detail::AxisDepth::Deep);
+    }
+    EXPECT_GE(whole, 100);   // of 200 (132 with this seed)
+    EXPECT_GE(byEdges, 30);  // contacts whose depth only an edge cross product gives
 }
 
 TEST(ContactTravel, ATurnAboutThePartsOwnAxisGoesByTheDistanceFromIt) {
