@@ -162,8 +162,7 @@ TEST(SeparatingAxes, TheLeastOverlapOverFacesAndEdgeCrossesIsEpasDepth) {
         byEdges += leastFaces > epa + 1e-6;
         // And the verdict against a depth either side of it.
         EXPECT_EQ(detail::axisDepth(*ma, tf, axA, *fb, axB, epa * 1.01 + 1e-9), detail::AxisDepth::Shallow);
-        EXPECT_EQ(detail::axisDepth(*ma, tf, axA, *fb, axB, epa * 0.99 - 1e-3),
-                  epa * 0.99 - 1e-3 < 0 ? detail::AxisDepth::Shallow : detail::AxisDepth::Deep);
+        EXPECT_EQ(detail::axisDepth(*ma, tf, axA, *fb, axB, epa * 0.99 - 1e-3), detail::AxisDepth::Deep);
     }
     EXPECT_GE(whole, 100);   // of 200 (132 with this seed)
     EXPECT_GE(byEdges, 30);  // contacts whose depth only an edge cross product gives
