@@ -1,11 +1,13 @@
 #include "core/CollisionChecker.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
+#include "core/detail/PairMemo.h"
 #include "core/detail/PieceAxes.h"
 #include "core/detail/PieceTree.h"
 
@@ -38,6 +40,12 @@ struct CollisionChecker::Impl {
     PieceTree movingTree;              // over the moving pieces, in the moving part's (assembled) frame
     Eigen::Vector3d center;
     btTransform identity = btTransform::getIdentity();
+    std::uint64_t id = nextId();  // the PairMemo's name for these structures (never reused)
+
+    static std::uint64_t nextId() {
+        static std::atomic<std::uint64_t> last{0};
+        return ++last;
+    }
 
     /// Visits every (moving piece, fixed piece) pair whose AABBs overlap after growing by `grow` and whose
     /// slabs do not prove them further apart than `grow` (such a pair is separated, so it could only report
@@ -534,7 +542,10 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
             btGjkEpaSolver2::sResults result;
             const double rm = pieceRadius(ms, m);
             double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
-            if (detail::pairDistance(ms, tf, f, impl.identity, result)) {
+            thread_local detail::PairMemo memo;  // test motions from one contact state all start there
+            if (memo.distance(impl.id, tf, m, fi, result, [&](btGjkEpaSolver2::sResults& r) {
+                    return detail::pairDistance(ms, tf, f, impl.identity, r);
+                })) {
                 sd = result.distance;
                 // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
                 // down at the rounding of the coordinates (then the pair closes at most at the top speed).

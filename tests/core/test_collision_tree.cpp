@@ -313,3 +313,31 @@ TEST(CollisionTree, SolidPiecesOnBothSidesMatchBruteForce) {
     auto scene = test::twoPartScene(plus, blocks);
     compareWithBruteForce(scene, 0.005, 1.5, 0.03, 10, 23);
 }
+
+TEST(CollisionTree, QueriesAtOnePoseOnTwoScenesKeepTheirOwnAnswers) {
+    // Two scenes with the same piece indices, queried in turn at the same pose (GJK's answers are remembered per
+    // placement): each checker's contactTravel equals that of a checker of its own scene asked only once.
+    const auto scene = [](double gap) {
+        Mesh rod = boxMesh(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 10));
+        Part moving;
+        moving.name = "rod";
+        moving.mesh = rod;
+        moving.pieces.push_back(ConvexPiece::fromMesh(rod));
+        Mesh wall = boxMesh(Eigen::Vector3d(1 + gap, -5, 0), Eigen::Vector3d(3, 5, 10));
+        Part fixed;
+        fixed.name = "wall";
+        fixed.mesh = wall;
+        fixed.pieces.push_back(ConvexPiece::fromMesh(wall));
+        return test::twoPartScene(moving, fixed);
+    };
+    const auto near = scene(0.002), far = scene(0.3);
+    const CollisionChecker a(near, 0.01), b(far, 0.01);
+    const Pose pose = test::at(0.001, 0, 0);
+    const Eigen::Vector3d v(1, 0.2, 0);
+    for (int round = 0; round < 3; ++round) {
+        const double ta = a.contactTravel(pose, v, 0.0, 1.0, 0.005), tb = b.contactTravel(pose, v, 0.0, 1.0, 0.005);
+        EXPECT_EQ(ta, CollisionChecker(near, 0.01).contactTravel(pose, v, 0.0, 1.0, 0.005)) << "round " << round;
+        EXPECT_EQ(tb, CollisionChecker(far, 0.01).contactTravel(pose, v, 0.0, 1.0, 0.005)) << "round " << round;
+        EXPECT_LT(ta, tb);  // the near wall limits the motion sooner
+    }
+}

@@ -2,7 +2,8 @@
 // - a piece's face-normal slabs prove a point deep inside it only when they are all its faces (a closed mesh
 //   whose every triangle is a hull face); a dented "convex" mesh, an open one or a triangle proves nothing;
 // - a turn about the part's own axis advances by the points' distance from that axis, soundly;
-// - the separating axis theorem on two complete pieces (face normals and edge cross products) finds EPA's depth.
+// - the separating axis theorem on two complete pieces (face normals and edge cross products) finds EPA's depth;
+// - GJK's answers remembered per placement (PairMemo) are given back only for the same structures, pair and bits.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "core/BulletShapes.h"
 #include "core/CollisionChecker.h"
+#include "core/detail/PairMemo.h"
 #include "core/detail/PieceAxes.h"
 #include "tests/core/TestGeometry.h"
 
@@ -166,6 +168,39 @@ TEST(SeparatingAxes, TheLeastOverlapOverFacesAndEdgeCrossesIsEpasDepth) {
     }
     EXPECT_GE(whole, 100);   // of 200 (132 with this seed)
     EXPECT_GE(byEdges, 30);  // contacts whose depth only an edge cross product gives
+}
+
+TEST(PairMemo, GivesBackAnAnswerOnlyForTheSameOwnerPairAndTransform) {
+    detail::PairMemo memo;
+    int computed = 0;
+    const auto ask = [&](std::uint64_t owner, const btTransform& tf, std::size_t m, std::size_t f, double d) {
+        btGjkEpaSolver2::sResults r;
+        const bool apart = memo.distance(owner, tf, m, f, r, [&](btGjkEpaSolver2::sResults& out) {
+            ++computed;
+            out.distance = d;
+            return d > 0;
+        });
+        EXPECT_EQ(apart, r.distance > 0);
+        return static_cast<double>(r.distance);
+    };
+    btTransform tf = btTransform::getIdentity();
+    tf.setOrigin(btVector3(1, 2, 3));
+    EXPECT_EQ(ask(1, tf, 0, 0, 0.5), 0.5);
+    EXPECT_EQ(ask(1, tf, 0, 0, 9.0), 0.5);  // remembered
+    EXPECT_EQ(computed, 1);
+    EXPECT_EQ(ask(2, tf, 0, 0, -0.25), -0.25);  // other structures
+    EXPECT_EQ(ask(1, tf, 1, 0, 0.75), 0.75);    // other pair
+    EXPECT_EQ(ask(1, tf, 0, 1, 0.125), 0.125);
+    btTransform nudged = tf;
+    nudged.setOrigin(btVector3(1, 2, std::nextafter(3.0, 4.0)));  // one bit off
+    EXPECT_EQ(ask(1, nudged, 0, 0, 2.0), 2.0);
+    btTransform turned = tf;
+    turned.setRotation(btQuaternion(btVector3(0, 0, 1), 1e-12));
+    EXPECT_EQ(ask(1, turned, 0, 0, 3.0), 3.0);
+    EXPECT_EQ(computed, 6);
+    EXPECT_EQ(ask(1, tf, 0, 0, 9.0), 0.5);  // still there
+    for (std::size_t k = 0; k < 32; ++k) ask(7, tf, k, k, 1.0);  // 32 newer answers push it out
+    EXPECT_EQ(ask(1, tf, 0, 0, 9.0), 9.0);
 }
 
 TEST(ContactTravel, ATurnAboutThePartsOwnAxisGoesByTheDistanceFromIt) {
