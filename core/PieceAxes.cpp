@@ -53,13 +53,17 @@ PieceAxes pieceAxes(const ConvexPiece& piece) {
         return out;
     const Aabb box = piece.bounds();
     const double size = (box.max - box.min).norm();
+    // Every triangle's edges, sorted: (from, to, triangle).
+    std::vector<std::array<int, 3>> directed;
+    for (std::size_t t = 0; t < tris.size(); ++t)
+        for (int e = 0; e < 3; ++e) directed.push_back({tris[t][e], tris[t][(e + 1) % 3], static_cast<int>(t)});
+    std::sort(directed.begin(), directed.end());
     // Closed: every edge is shared by two triangles (as many times each way).
-    std::vector<std::pair<int, int>> edges;
-    for (const auto& t : tris)
-        for (int e = 0; e < 3; ++e) edges.emplace_back(t[e], t[(e + 1) % 3]);
-    std::vector<std::pair<int, int>> reversed;
-    for (const auto& [a, b] : edges) reversed.emplace_back(b, a);
-    std::sort(edges.begin(), edges.end());
+    std::vector<std::pair<int, int>> edges, reversed;
+    for (const auto& [a, b, t] : directed) {
+        edges.emplace_back(a, b);  // sorted, as `directed` is
+        reversed.emplace_back(b, a);
+    }
     std::sort(reversed.begin(), reversed.end());
     if (edges != reversed) return out;
     // Each triangle is a hull face: its plane has every point on its inner side.
@@ -74,10 +78,6 @@ PieceAxes pieceAxes(const ConvexPiece& piece) {
     out.complete = true;
     out.slack = 2e-6 * size;
     // The hull's edges: those whose two triangles lie in different planes (a face's diagonals are not edges).
-    std::vector<std::array<int, 3>> directed;  // (from, to, triangle)
-    for (std::size_t t = 0; t < tris.size(); ++t)
-        for (int e = 0; e < 3; ++e) directed.push_back({tris[t][e], tris[t][(e + 1) % 3], static_cast<int>(t)});
-    std::sort(directed.begin(), directed.end());
     const auto normalOf = [&](int t) {
         const auto& tri = tris[static_cast<std::size_t>(t)];
         return (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
