@@ -13,6 +13,7 @@ struct DisassembledGoal::Hulls {
     Aabb fixedHullBox;  ///< the fixed hull's box (the prefilter: it holds every fixed point, pieces included)
     Eigen::Vector3d center;
     double radius = 0.0;  ///< Scene::movingRadius(), kept (it is O(vertices))
+    double scale = 0.0;   ///< Scene::scale(), kept (O(vertices) too: it was recomputed twice per goal test)
 };
 
 namespace {
@@ -42,6 +43,7 @@ DisassembledGoal::DisassembledGoal(const ompl::base::SpaceInformationPtr& si, st
     hulls_->fixedHullBox.add(detail::toEigen(hi));
     hulls_->center = scene_->rotationCenter();
     hulls_->radius = scene_->movingRadius();
+    hulls_->scale = scene_->scale();
 }
 
 DisassembledGoal::~DisassembledGoal() = default;
@@ -96,14 +98,14 @@ static HullTest evaluateHulls(const DisassembledGoal::Hulls& hulls, const Pose& 
 double DisassembledGoal::distanceGoal(const ompl::base::State* st) const {
     // 0 inside the goal; outside it, the hull penetration depth plus a small positive floor (1e-6 L),
     // so OMPL's `distance <= threshold (0)` test agrees with isDisassembled().
-    const HullTest t = evaluateHulls(*hulls_, poseOf_(st), scene_->scale(), true);
-    if (disassembled(t, scene_->scale())) return 0.0;
-    return std::max(0.0, -t.gap) + 1e-6 * scene_->scale();
+    const HullTest t = evaluateHulls(*hulls_, poseOf_(st), hulls_->scale, true);
+    if (disassembled(t, hulls_->scale)) return 0.0;
+    return std::max(0.0, -t.gap) + 1e-6 * hulls_->scale;
 }
 
 double DisassembledGoal::displacementToGoal(const ompl::base::State* st, bool* satisfied) const {
-    const HullTest t = evaluateHulls(*hulls_, poseOf_(st), scene_->scale(), true);
-    if (satisfied) *satisfied = disassembled(t, scene_->scale());
+    const HullTest t = evaluateHulls(*hulls_, poseOf_(st), hulls_->scale, true);
+    if (satisfied) *satisfied = disassembled(t, hulls_->scale);
     return std::max(0.0, -t.gap);
 }
 
@@ -119,7 +121,7 @@ bool DisassembledGoal::isSatisfied(const ompl::base::State* st, double* distance
 }
 
 bool DisassembledGoal::isDisassembled(const Pose& pose) const {
-    return disassembled(evaluateHulls(*hulls_, pose, scene_->scale(), false), scene_->scale());
+    return disassembled(evaluateHulls(*hulls_, pose, hulls_->scale, false), hulls_->scale);
 }
 
 bool DisassembledGoal::isSatisfied(const ompl::base::State* st) const { return isDisassembled(poseOf_(st)); }
