@@ -31,14 +31,16 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
     const Eigen::Vector3d angular = rotation_ ? angularVelocity(a, b) : Eigen::Vector3d::Zero();
     const double tol = checker_->penetrationTolerance();
     const double limit = (1.0 - kContactDepthMargin) * tol, blocked = kMinContactAdvance * tol;
-    ob::State* test = si_->allocState();
+    ob::State* test = nullptr;  // allocated at the second step (most motions take one)
     double t = 0.0, lastValid = 0.0;
     Pose pose = a;
     // Search only as far as the next advance can reach (fewer candidate pairs): start at a few
     // tolerances, double while nothing limits the advance, up to maxStep.
     double radius = std::min(maxStep_, 4.0 * tol);
     for (;;) {
-        if (stop_ && stop_()) {  // the planner's time is up: this motion is not proven valid
+        // The planner's time is up: this motion is not proven valid. (Not polled before the first step: the
+        // planner has just decided to check this motion, and a step is short.)
+        if (t > 0.0 && stop_ && stop_()) {
             ++stopped_;
             break;
         }
@@ -56,10 +58,11 @@ double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) cons
         if (reach < blocked) break;  // a pair would get deeper than the limit within a sliver: blocked here
         radius = reach >= radius ? std::min(maxStep_, 2.0 * radius) : std::min(maxStep_, std::max(4.0 * tol, 2.0 * reach));
         t += reach / total;
+        if (test == nullptr) test = si_->allocState();
         si_->getStateSpace()->interpolate(s1, s2, t, test);
         pose = poseFromState(test, rotation_);
     }
-    si_->freeState(test);
+    if (test != nullptr) si_->freeState(test);
     return lastValid;
 }
 

@@ -21,8 +21,8 @@ namespace unbolt {
 /// kContactDepthMargin x tolerance / closing rate before the first invalid pose; elsewhere within
 /// kMinContactAdvance x tolerance of where the bound reaches the limit. (The floor keeps a turn in contact, whose
 /// bound is looser, from creeping at ever smaller steps.)
-/// A stop condition (setStop: the planner's termination condition) is polled at every step: a motion cut
-/// short by it is reported invalid.
+/// A stop condition (setStop: the planner's termination condition) is polled before every step after the
+/// first: a motion cut short by it is reported invalid.
 class SceneMotionValidator : public ompl::base::MotionValidator {
 public:
     /// Between checks the depth stays below (1 - this) x tolerance: room for the GJK/EPA rounding.
@@ -40,7 +40,8 @@ public:
 
     double maxStep() const { return maxStep_; }
     const CollisionChecker& checker() const { return *checker_; }
-    /// Polled at every step of every motion; when it returns true the motion is cut short (invalid).
+    /// Polled before every step of every motion but its first; when it returns true the motion is cut short
+    /// (invalid).
     /// Empty: never. Set it to the planner's termination condition while planning, so a long motion on
     /// a big mesh cannot overrun the time limit.
     void setStop(std::function<bool()> stop) { stop_ = std::move(stop); }

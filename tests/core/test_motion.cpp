@@ -105,6 +105,32 @@ TEST(MotionValidator, RejectsAMotionThatClipsAFinBetweenTwoValidPoses) {
     EXPECT_FALSE(checkPath(p, {a, b}, 0.05 * kTol).valid);
 }
 
+TEST(MotionValidator, AStopCutsAMotionOfSeveralStepsShortButNotItsFirstStep) {
+    // A cube 0.4 from a wall, moving along it: a long motion takes several steps (each at most the motion step), one of
+    // two tolerances a single step (the first step's search reaches 4 tolerances). With the stop already true the long
+    // one is cut short at its second step (invalid, counted), the short one is still judged (the planner has just
+    // decided to check it).
+    auto scene = twoPartScene(boxPart("cube", {0, 0, 0}, {1, 1, 1}), boxPart("wall", {50, -5, -5}, {60, 5, 5}));
+    const ExtractionProblem p = makeProblem(scene, withTolerance(false));
+    const double step = p.validator->maxStep();
+    ASSERT_GT(step, 0.0);
+    // (Displacements stay within the translation bounds: the cube's box within half its size of the wall's.)
+    const Pose a = at(48.6, 0, -3), far = at(48.6, 0, -3 + 5 * step), near = at(48.6, 0, -3 + 2 * kTol);
+    ASSERT_TRUE(check(p, a, far).first);
+    int polls = 0;
+    p.setStop([&polls] { return ++polls > 0; });
+    const auto before = p.validator->stoppedMotions();
+    const auto [ok, last] = check(p, a, far);
+    EXPECT_FALSE(ok);
+    EXPECT_EQ(p.validator->stoppedMotions(), before + 1);
+    EXPECT_EQ(polls, 1);
+    EXPECT_NEAR(last.translation.z(), -3.0, 1e-12);  // the stopped walk keeps the last pose it checked: the start
+    EXPECT_TRUE(check(p, a, near).first);
+    EXPECT_EQ(p.validator->stoppedMotions(), before + 1);
+    p.setStop({});
+    EXPECT_TRUE(check(p, a, far).first);
+}
+
 TEST(MotionValidator, SlidesAlongAFaceInLongSteps) {
     // A box resting 0.5 tol deep on a plate slides 100 tolerances along it: a handful of queries.
     auto scene = twoPartScene(boxPart("box", {0, 0, 0}, {1, 1, 1}), boxPart("plate", {-5, -5, -1}, {5, 5, 0}));
