@@ -58,9 +58,10 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     ++stats_.growthChecks;
     ++stats_.connectChecks;
     const bool clear = si_->checkMotion(from->state, target, last);
-    stats_.motionSeconds += since(t0);
+    const double seconds = since(t0);
+    stats_.motionSeconds += seconds;
     OMPL_DEBUG("%s:   probe motion: %g of %g, %s in %.6f s", getName().c_str(), clear ? reach : last.second * reach,
-               reach, clear ? "clear" : "blocked", since(t0));
+               reach, clear ? "clear" : "blocked", seconds);
     if (clear) {
         si_->copyState(reached, target);
         if (contact != nullptr) si_->copyState(contact, target);
@@ -78,8 +79,9 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
         ++stats_.growthChecks;
         const auto t1 = Clock::now();
         const bool ok = si_->checkMotion(reached, target);
-        stats_.motionSeconds += since(t1);
-        stats_.refineSeconds += since(t1);
+        const double seconds = since(t1);
+        stats_.motionSeconds += seconds;
+        stats_.refineSeconds += seconds;
         ++stats_.refineChecks;
         if (ok) {
             si_->copyState(reached, target);
@@ -130,8 +132,9 @@ bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, 
     ++stats_.slideChecks;
     const auto t0 = Clock::now();
     const bool ok = si_->checkMotion(from, slideTest_);
-    stats_.motionSeconds += since(t0);
-    stats_.slideSeconds += since(t0);
+    const double seconds = since(t0);
+    stats_.motionSeconds += seconds;
+    stats_.slideSeconds += seconds;
     return ok;
 }
 
