@@ -24,7 +24,7 @@ double SceneMotionValidator::displacementBound(const ob::State* s1, const ob::St
 double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) const {
     if (!si_->satisfiesBounds(s2)) return 0.0;
     const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
-    const double total = displacementBound(s1, s2);
+    const double total = pointTravel(a, b, rotation_ ? radius_ : 0.0);  // displacementBound, on the poses at hand
     if (!(total > 0)) return checker_->isValid(a) ? 1.0 : 0.0;
     // Per unit of the motion parameter: the translation and the turn (slerp: a constant rate).
     const Eigen::Vector3d velocity = b.translation - a.translation;
