@@ -104,10 +104,7 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
                          &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
     declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
     declareScrewParams();  // screw_walk* (MabRrtScrew.cpp)
-    declareParam<double>("axis_probe_backoff_contacts", this, &MabRrt::setAxisProbeBackoffContacts,
-                         &MabRrt::getAxisProbeBackoffContacts, "0.:0.5:100.");
-    declareParam<bool>("axis_probe_slides_last", this, &MabRrt::setAxisProbeSlidesLast,
-                       &MabRrt::getAxisProbeSlidesLast, "0,1");
+    declareProbeParams();  // axis_probe_backoff_contacts, _slides_last, _nearer_first (MabRrtProbes.cpp)
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });

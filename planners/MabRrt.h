@@ -274,6 +274,8 @@ public:
     double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
     void setAxisProbeSlidesLast(bool v) { p_.slidesLast = v; }
     bool getAxisProbeSlidesLast() const { return p_.slidesLast; }
+    void setAxisProbeNearerFirst(bool v) { p_.nearerFirst = v; }
+    bool getAxisProbeNearerFirst() const { return p_.nearerFirst; }
     void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
     bool getTrace() const { return traceEnabled_; }
 
@@ -335,6 +337,8 @@ private:
                     double spacing = 0.0);
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
+    /// The probe-order parameters' declareParam calls (MabRrtProbes.cpp).
+    void declareProbeParams();
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
     /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().

@@ -138,6 +138,8 @@ struct MabRrtParams {
     bool slidesLast{true};  ///< "axis_probe_slides_last": from each node, the straight probes along every axis
                             ///< first; the slides of those blocked at once (travel < axis_probe_min_travel) only
                             ///< after, if none reached the goal (off: each probe slides at once)
+    bool nearerFirst{true};  ///< "axis_probe_nearer_first": of an axis's two senses, the one with less room to the
+                             ///< state bounds is probed first (the nearer side of the assembly; off: + first)
 
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
@@ -167,6 +169,7 @@ struct MabRrtParams {
         p.turnScan = false;
         p.backoffContacts = 0.0;
         p.slidesLast = false;
+        p.nearerFirst = false;
         return p;
     }
 

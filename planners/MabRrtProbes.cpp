@@ -28,6 +28,15 @@ constexpr double kPivotPlays = 4.0;
 enum class StartPass { All, TiltTurns, Rest };
 }  // namespace
 
+void MabRrt::declareProbeParams() {
+    declareParam<double>("axis_probe_backoff_contacts", this, &MabRrt::setAxisProbeBackoffContacts,
+                         &MabRrt::getAxisProbeBackoffContacts, "0.:0.5:100.");
+    declareParam<bool>("axis_probe_slides_last", this, &MabRrt::setAxisProbeSlidesLast, &MabRrt::getAxisProbeSlidesLast,
+                       "0,1");
+    declareParam<bool>("axis_probe_nearer_first", this, &MabRrt::setAxisProbeNearerFirst,
+                       &MabRrt::getAxisProbeNearerFirst, "0,1");
+}
+
 double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
                      double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
     if (clearOut != nullptr) *clearOut = false;
@@ -372,6 +381,21 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         if (node.depth + 1 < depthLimit)
             queue.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
     };
+    // axis_probe_nearer_first: direction index k (even +axis, odd -axis) swapped with its pair when the other
+    // sense has less room to the state bounds from the node (the nearer side of the assembly is probed first).
+    const auto nearerFirst = [&](const Node& node, Eigen::Index k) -> Eigen::Index {
+        if (!p_.nearerFirst) return k;
+        const Eigen::VectorXd dir = node.only.size() == n ? node.only : Eigen::VectorXd(frame_.col(k / 2));
+        const Eigen::VectorXd x = pv_->get(node.motion->state);
+        const Eigen::VectorXd lo = pv_->lowerBounds(), hi = pv_->upperBounds();
+        double up = std::numeric_limits<double>::infinity(), down = up;  // room along +dir and along -dir
+        for (Eigen::Index i = 0; i < dir.size(); ++i) {
+            if (dir[i] == 0.0) continue;
+            up = std::min(up, ((dir[i] > 0.0 ? hi[i] : lo[i]) - x[i]) / dir[i]);
+            down = std::min(down, (x[i] - (dir[i] > 0.0 ? lo[i] : hi[i])) / dir[i]);
+        }
+        return down < up ? (k ^ 1) : k;
+    };
     for (std::size_t q = 0; goalMotion_ == nullptr && !ptc();) {
         if (q >= queue.size() || spent()) {  // no straight probe left (or none allowed): a deferred one slides
             if (nextDeferred >= deferred.size()) break;  // (it was counted in the budget when it was deferred)
@@ -387,7 +411,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
             if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
             if (spent()) goto nextNode;
             ++stats_.axisProbes;
-            probeAlong(node, k, slidesLast);
+            probeAlong(node, nearerFirst(node, k), slidesLast);
         }
         // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull); from the
         // start, about the first start_turn_axes given directions (a key, a lug: nothing to travel along first).

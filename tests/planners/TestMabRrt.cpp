@@ -398,15 +398,19 @@ MabRrtParams worldAxes() {
 }
 
 TEST(MabRrt, AxisProbesSolveTheStraightBoreWithoutTheScaleSearch) {
-    for (std::uint_fast32_t seed = 1; seed <= 3; ++seed) {
-        test::seed(600 + seed);
-        auto p = test::makeBore();
-        auto planner = expectSolves(p, seed, 10.0, worldAxes());
-        // +-x and +-y are blocked at once, +z is the way out: 5 probes, no RRT iteration, no scale search.
-        EXPECT_EQ(planner->stats().axisProbes, 5u);
-        EXPECT_EQ(planner->iterations(), 0u);
-        EXPECT_TRUE(planner->scaleSearchResult().history.empty());
-    }
+    for (const bool nearerFirst : {false, true})
+        for (std::uint_fast32_t seed = 1; seed <= 3; ++seed) {
+            test::seed(600 + seed);
+            auto p = test::makeBore();
+            MabRrtParams params = worldAxes();
+            params.nearerFirst = nearerFirst;
+            auto planner = expectSolves(p, seed, 10.0, params);
+            // +-x and +-y are blocked at once, +z is the way out: 5 probes, no RRT iteration, no scale search.
+            // Nearer first, -z (the bounds are nearer below the bore's floor) is tried before +z: 6.
+            EXPECT_EQ(planner->stats().axisProbes, nearerFirst ? 6u : 5u);
+            EXPECT_EQ(planner->iterations(), 0u);
+            EXPECT_TRUE(planner->scaleSearchResult().history.empty());
+        }
 }
 
 TEST(MabRrt, AxisProbesFollowAnLPassage) {
