@@ -17,14 +17,17 @@ SceneMotionValidator::SceneMotionValidator(const ob::SpaceInformationPtr& si,
     : ob::MotionValidator(si), checker_(std::move(checker)), rotation_(rotation), maxStep_(maxStep), radius_(radius) {}
 
 double SceneMotionValidator::displacementBound(const ob::State* s1, const ob::State* s2) const {
-    const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
+    return displacementBound(poseFromState(s1, rotation_), poseFromState(s2, rotation_));
+}
+
+double SceneMotionValidator::displacementBound(const Pose& a, const Pose& b) const {
     return pointTravel(a, b, rotation_ ? radius_ : 0.0);
 }
 
 double SceneMotionValidator::walk(const ob::State* s1, const ob::State* s2) const {
     if (!si_->satisfiesBounds(s2)) return 0.0;
     const Pose a = poseFromState(s1, rotation_), b = poseFromState(s2, rotation_);
-    const double total = pointTravel(a, b, rotation_ ? radius_ : 0.0);  // displacementBound, on the poses at hand
+    const double total = displacementBound(a, b);
     if (!(total > 0)) return checker_->isValid(a) ? 1.0 : 0.0;
     // Per unit of the motion parameter: the translation and the turn (slerp: a constant rate).
     const Eigen::Vector3d velocity = b.translation - a.translation;

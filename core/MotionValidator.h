@@ -51,6 +51,8 @@ public:
     double displacementBound(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
 private:
+    /// displacementBound on poses already converted from the states.
+    double displacementBound(const Pose& a, const Pose& b) const;
     /// Walks from s1 to s2; returns the parameter of the last valid pose (1 when the motion is valid).
     double walk(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
