@@ -26,6 +26,16 @@ constexpr double kPivotPlays = 4.0;
 /// tilt_turns_first: the start's queue entries. All: as any node; TiltTurns: only the turns about the axes the
 /// scan left for later; Rest: the translations and the other turns.
 enum class StartPass { All, TiltTurns, Rest };
+/// How far from x along dir (not unit) the box [lo, hi] reaches: infinite along no bound.
+double roomToBounds(const Eigen::VectorXd& x, const Eigen::VectorXd& dir, const Eigen::VectorXd& lo,
+                    const Eigen::VectorXd& hi) {
+    double reach = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < dir.size(); ++k) {
+        if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
+        if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
+    }
+    return reach;
+}
 }  // namespace
 
 void MabRrt::declareProbeParams() {
@@ -41,12 +51,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
                      double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
     if (clearOut != nullptr) *clearOut = false;
     const Eigen::VectorXd x = pv_->get(from->state);
-    const Eigen::VectorXd lo = pv_->lowerBounds(), hi = pv_->upperBounds();
-    double reach = std::numeric_limits<double>::infinity();
-    for (Eigen::Index k = 0; k < dir.size(); ++k) {
-        if (dir[k] > 0.0) reach = std::min(reach, (hi[k] - x[k]) / dir[k]);
-        if (dir[k] < 0.0) reach = std::min(reach, (lo[k] - x[k]) / dir[k]);
-    }
+    double reach = roomToBounds(x, dir, pv_->lowerBounds(), pv_->upperBounds());
     if (pv_->mode() != DisplacementView::Mode::Translation) {  // at most 0.9 pi of turn: slerp goes the short way
         const double turnRate = pv_->mode() == DisplacementView::Mode::Rotation
                                     ? dir.norm()
@@ -388,13 +393,7 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         const Eigen::VectorXd dir = node.only.size() == n ? node.only : Eigen::VectorXd(frame_.col(k / 2));
         const Eigen::VectorXd x = pv_->get(node.motion->state);
         const Eigen::VectorXd lo = pv_->lowerBounds(), hi = pv_->upperBounds();
-        double up = std::numeric_limits<double>::infinity(), down = up;  // room along +dir and along -dir
-        for (Eigen::Index i = 0; i < dir.size(); ++i) {
-            if (dir[i] == 0.0) continue;
-            up = std::min(up, ((dir[i] > 0.0 ? hi[i] : lo[i]) - x[i]) / dir[i]);
-            down = std::min(down, (x[i] - (dir[i] > 0.0 ? lo[i] : hi[i])) / dir[i]);
-        }
-        return down < up ? (k ^ 1) : k;
+        return roomToBounds(x, -dir, lo, hi) < roomToBounds(x, dir, lo, hi) ? (k ^ 1) : k;
     };
     for (std::size_t q = 0; goalMotion_ == nullptr && !ptc();) {
         if (q >= queue.size() || spent()) {  // no straight probe left (or none allowed): a deferred one slides
