@@ -246,6 +246,8 @@ public:
     bool getTiltTurnsFirst() const { return p_.tiltTurnsFirst; }
     void setTiltScanFirst(unsigned int v) { p_.tiltScanFirst = v; }
     unsigned int getTiltScanFirst() const { return p_.tiltScanFirst; }
+    void setScanRoundAngle(double v) { p_.scanRoundAngle = v; }
+    double getScanRoundAngle() const { return p_.scanRoundAngle; }
     void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
     bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
     void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }

@@ -128,6 +128,9 @@ struct MabRrtParams {
                                      ///< freely both ways (a tilt: a bracket leaning out against one side; a lock's
                                      ///< key turning to its stop), at most this many spacings are scanned before the
                                      ///< axis probes (whose turn probes take both), the rest after them if they fail
+    double scanRoundAngle{0.2617993877991494};  ///< "turn_scan_round": the scan first tries the multiples of this
+                                                ///< angle (radians, pi/12 = 15 deg: designed parts turn by round
+                                                ///< angles, 45 or 90 deg), then every spacing; 0 = off
     bool tiltTurnsFirst{true};       ///< "tilt_turns_first": from the start, the turn probes about those axes (and
                                      ///< their pivot slides) run before the translation probes (a tilt is the lead)
 
@@ -167,6 +170,7 @@ struct MabRrtParams {
         p.connectEndProbes = 0;
         p.screwWalk = false;
         p.turnScan = false;
+        p.scanRoundAngle = 0.0;
         p.backoffContacts = 0.0;
         p.slidesLast = false;
         p.nearerFirst = false;

@@ -269,6 +269,49 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
         };
         const double limit = std::max(r[0], r[1]);
         int attempts = 0;
+        // The part posed at `angle`, just past `pull`'s contact, is valid: centre on that window, turn there, pull.
+        const auto tryPull = [&](double angle, const Pull& pull) {
+            if (solved || attempts >= kScanAttempts || !posed(angle, pull)) return;
+            double lo = angle, hi = angle;
+            for (int j = 0; j < kScanWindowSteps && posed(hi + 0.25 * play, pull); ++j) hi += 0.25 * play;
+            for (int j = 0; j < kScanWindowSteps && posed(lo - 0.25 * play, pull); ++j) lo -= 0.25 * play;
+            const double mid = 0.5 * (lo + hi);
+            si_->copyState(target, root_->state);
+            turnView.set(target, mid * a);
+            OMPL_DEBUG("%s: turn scan: axis %ld, pull window [%g, %g] rad", getName().c_str(), static_cast<long>(c), lo,
+                       hi);
+            double& turnEnd = r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
+            if (!(std::abs(mid) < turnEnd)) return;
+            std::pair<ob::State*, double> last{reached, 0.0};
+            ++motionChecks_;
+            ++stats_.growthChecks;
+            if (!si_->checkMotion(root_->state, target, last)) {  // the turn stops short: no angle past it
+                turnEnd = std::min(turnEnd, last.second * std::abs(mid));
+                return;
+            }
+            Motion* turned = addMotion(target, root_, kTagAxisProbe);
+            ++stats_.turnProbes;
+            if (checkGoal(turned)) {
+                solved = true;
+                return;
+            }
+            double travel = 0.0;
+            ++stats_.axisProbes;
+            Motion* end = slideProbe(turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
+            if (goalMotion_ == nullptr && travel >= p_.axisProbeMinFraction * sceneScaleOrExtent())
+                probeFrom(end, ptc, p_.connectEndProbes, 2);
+            solved = goalMotion_ != nullptr;
+            ++attempts;  // a thread has hits at every angle: a helix, not a keyway
+        };
+        // turn_scan_round: first the multiples of that angle (nearest first, both senses), on the axis's first scan.
+        const double round = p_.scanRoundAngle;
+        for (int i = 1; from == 1 && round > 0.0 && i * round < limit && !solved && attempts < kScanAttempts && !ptc();
+             ++i)
+            for (int k = 0; k < 2 && !solved; ++k) {
+                const double angle = (k == 0 ? 1.0 : -1.0) * i * round;
+                if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
+                for (const Pull& pull : pulls) tryPull(angle, pull);
+            }
         for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
             for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
@@ -280,39 +323,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
                     r[static_cast<std::size_t>(k)] = std::abs(angle);
                     continue;
                 }
-                for (const Pull& pull : pulls) {
-                    if (solved || attempts >= kScanAttempts || !posed(angle, pull)) continue;
-                    double lo = angle, hi = angle;
-                    for (int j = 0; j < kScanWindowSteps && posed(hi + 0.25 * play, pull); ++j) hi += 0.25 * play;
-                    for (int j = 0; j < kScanWindowSteps && posed(lo - 0.25 * play, pull); ++j) lo -= 0.25 * play;
-                    const double mid = 0.5 * (lo + hi);
-                    si_->copyState(target, root_->state);
-                    turnView.set(target, mid * a);
-                    OMPL_DEBUG("%s: turn scan: axis %ld, pull window [%g, %g] rad", getName().c_str(), static_cast<long>(c),
-                               lo, hi);
-                    double& turnEnd = r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
-                    if (!(std::abs(mid) < turnEnd)) continue;
-                    std::pair<ob::State*, double> last{reached, 0.0};
-                    ++motionChecks_;
-                    ++stats_.growthChecks;
-                    if (!si_->checkMotion(root_->state, target, last)) {  // the turn stops short: no angle past it
-                        turnEnd = std::min(turnEnd, last.second * std::abs(mid));
-                        continue;
-                    }
-                    Motion* turned = addMotion(target, root_, kTagAxisProbe);
-                    ++stats_.turnProbes;
-                    if (checkGoal(turned)) {
-                        solved = true;
-                        break;
-                    }
-                    double travel = 0.0;
-                    ++stats_.axisProbes;
-                    Motion* end = slideProbe(turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
-                    if (goalMotion_ == nullptr && travel >= p_.axisProbeMinFraction * sceneScaleOrExtent())
-                        probeFrom(end, ptc, p_.connectEndProbes, 2);
-                    solved = goalMotion_ != nullptr;
-                    ++attempts;  // a thread has hits at every angle: a helix, not a keyway
-                }
+                for (const Pull& pull : pulls) tryPull(angle, pull);
             }
     }
     si_->freeState(target);

@@ -36,6 +36,7 @@ void MabRrt::declareScrewParams() {
     declareParam<bool>("tilt_turns_first", this, &MabRrt::setTiltTurnsFirst, &MabRrt::getTiltTurnsFirst, "0,1");
     declareParam<unsigned int>("turn_scan_tilt_first", this, &MabRrt::setTiltScanFirst, &MabRrt::getTiltScanFirst,
                                "0:1:100000");
+    declareParam<double>("turn_scan_round", this, &MabRrt::setScanRoundAngle, &MabRrt::getScanRoundAngle);
 }
 
 void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes,

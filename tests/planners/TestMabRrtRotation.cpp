@@ -233,6 +233,36 @@ TEST(MabRrt, TurnScanFindsAKeywayAtAnyAngle) {
     }
 }
 
+TEST(MabRrt, TurnScanTriesRoundAnglesFirst) {
+    // turn_scan_round: a keyway at a multiple of pi/12 (here pi/2, 59 plays out) is found by the round pass in
+    // far fewer scanned states than by the spacing-by-spacing scan; one at 1.0 rad costs the pass's misses at
+    // most (each multiple below the reach, both senses, both pulls) and is found as before.
+    const double round = MabRrtParams{}.scanRoundAngle;
+    ASSERT_NEAR(round, M_PI / 12.0, 1e-12);
+    for (const double turn : {0.5 * M_PI, 1.0}) {
+        std::size_t pulls[2] = {0, 0};
+        for (const bool on : {true, false}) {
+            SCOPED_TRACE("turn " + std::to_string(turn) + (on ? " round first" : " spacing only"));
+            test::seed(1540);
+            auto p = test::makeKeyInLock(turn);
+            MabRrtParams params;
+            params.scanRoundAngle = on ? round : 0.0;
+            params.tiltScanFirst = 100000;  // this key turns one way only: scanned before the probes
+            const auto planner = solvedInIdentityFrame(p, params);
+            ASSERT_TRUE(p.pdef->hasExactSolution());
+            EXPECT_NEAR(turnOfValidSolution(p), turn, 0.02);
+            EXPECT_EQ(planner->iterations(), 0u);
+            pulls[on ? 0 : 1] = planner->stats().turnScanPulls;
+        }
+        std::printf("key at %.2f rad: %zu scanned pulls round first, %zu spacing only\n", turn, pulls[0], pulls[1]);
+        if (turn == 1.0) {
+            EXPECT_LE(pulls[0], pulls[1] + 4 * static_cast<std::size_t>(std::ceil(0.9 * M_PI / round)));
+        } else {
+            EXPECT_LT(4 * pulls[0], pulls[1]);
+        }
+    }
+}
+
 TEST(MabRrt, ATurnNotFreeBothWaysIsScannedAfterTheProbes) {
     // Keys that do not turn freely both ways. At their stop (1.0 rad) the turn probes take the key out, with no
     // scan of the pulls, also for one that turns 0.1 rad the other way (5 plays, less than turn_probe_stop).
