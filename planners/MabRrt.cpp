@@ -152,6 +152,7 @@ void MabRrt::clear() {
     probed_ = false;
     scanWalkAxes_.clear();
     scanReach_.clear();
+    scanPullCache_.clear();
     scanTilts_.clear();
     scanPlay_ = 0.0;
     screwProbed_ = false;

@@ -349,10 +349,12 @@ private:
     /// axis probes (scanStartTurns scanned their first spacings); true if it reached the goal.
     bool scanTilts(const ompl::base::PlannerTerminationCondition& ptc);
     /// The turn scan's pulls about the given start turn axes (indices into the given directions): the angle a
-    /// pull along the axis needs (spacings `from` to `to`, both ways), turned there and pulled; true if that
-    /// reached the goal (MabRrtRotation.cpp).
+    /// pull along the axis needs, turned there and pulled; true if that reached the goal (MabRrtRotation.cpp).
+    /// Round: the multiples of turn_scan_round, both ways; Spacing: spacings `from` to `to`, both ways, then the
+    /// screw walks due.
+    enum class ScanPass { Round, Spacing };
     bool scanPulls(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes,
-                   int from = 1, int to = std::numeric_limits<int>::max());
+                   ScanPass pass, int from = 1, int to = std::numeric_limits<int>::max());
     /// The start turned by the rotation vector `turn` (turnView's, relative to the start) is valid (in `scratch`).
     bool turnedValidAt(const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
     /// The screw walks scanStartTurns left due, if any (once).
@@ -424,6 +426,16 @@ private:
     std::vector<std::array<double, 2>> scanReach_;  // the turn scan's reach about each start turn axis, + and -
     double scanPlay_{0.0};                          // the turn scan's angular play (its spacing)
     std::vector<Eigen::Index> scanTilts_;           // turn_scan_tilt_first: start turn axes still to scan
+    struct ScanPulls {  // the pulls from the start along a start turn axis, both senses (the scan's passes share them)
+        struct Pull {
+            Eigen::VectorXd dir;
+            double depth;  // where the part is tested along dir: just past the contact
+        };
+        bool probed{false};
+        bool open{false};         // a pull along the axis is free: taken (no scan, no walk)
+        std::vector<Pull> pulls;  // the blocked ones
+    };
+    std::vector<ScanPulls> scanPullCache_;  // by start turn axis
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
     const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;

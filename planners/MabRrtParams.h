@@ -130,7 +130,8 @@ struct MabRrtParams {
                                      ///< axis probes (whose turn probes take both), the rest after them if they fail
     double scanRoundAngle{0.2617993877991494};  ///< "turn_scan_round": the scan first tries the multiples of this
                                                 ///< angle (radians, pi/12 = 15 deg: designed parts turn by round
-                                                ///< angles, 45 or 90 deg), then every spacing; 0 = off
+                                                ///< angles, 45 or 90 deg), then every spacing (an axis free both
+                                                ///< ways: before the play is bisected); 0 = off
     bool tiltTurnsFirst{true};       ///< "tilt_turns_first": from the start, the turn probes about those axes (and
                                      ///< their pivot slides) run before the translation probes (a tilt is the lead)
 

@@ -130,7 +130,8 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     //    turn_probe_stop each way about each axis. Valid: a free turn (up to 0.9 pi; the turn kept is checked
     //    as a motion). Invalid: bisected to where it stops; the smallest is the angular play, the scan's spacing
     //    (a keyway's window is about that wide).
-    std::vector<std::array<double, 2>> reach(static_cast<std::size_t>(axes));
+    scanReach_.assign(static_cast<std::size_t>(axes), {0.0, 0.0});
+    auto& reach = scanReach_;
     double play = std::numeric_limits<double>::infinity();
     const double first = p_.turnProbeStop > 0.0 ? p_.turnProbeStop : kFirstTurn;
     const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
@@ -164,8 +165,30 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             }
             reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = free ? 0.9 * M_PI : lo;
             upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] = free ? 0.9 * M_PI : hi;
-            if (!free) bisect(c, k, true);
         }
+    // turn_scan_round: the axes free both ways (scanned whatever the play) try their round angles before any
+    // bisection; the window steps use the smallest bracket's top as the play until the play is known.
+    std::vector<Eigen::Index> freeBoth;
+    double provisional = std::numeric_limits<double>::infinity();
+    for (Eigen::Index c = 0; c < axes; ++c) {
+        const auto& r = reach[static_cast<std::size_t>(c)];
+        if (std::min(r[0], r[1]) >= first) freeBoth.push_back(c);
+        for (int k = 0; k < 2; ++k)
+            if (r[static_cast<std::size_t>(k)] < first)
+                provisional = std::min(provisional, upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
+    }
+    scanPlay_ = std::isfinite(provisional) ? provisional : p_.turnProbeMin;
+    if (scanPulls(ptc, freeBoth, ScanPass::Round)) {
+        si_->freeState(target);
+        stats_.axisProbeSeconds += since(t0);
+        stats_.axisProbeChecks += motionChecks_ - checks0;
+        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, solved at a round angle in %.4f s",
+                    getName().c_str(), motionChecks_ - checks0, stats_.scanStates, since(t0));
+        return true;
+    }
+    for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
+        for (int k = 0; k < 2; ++k)
+            if (reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] < first) bisect(c, k, true);
     // The play is final: a sense stopped early whose bracket now straddles 4 x play, or whose axis another sense
     // qualifies for the scan, is bisected on (the scan's limit is its reach).
     for (Eigen::Index c = 0; c < axes && !ptc(); ++c) {
@@ -183,7 +206,6 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                        reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
     if (!std::isfinite(play)) play = p_.turnProbeMin;
     si_->freeState(target);
-    scanReach_ = reach;
     scanPlay_ = play;
     // 2. The axes that turn (4 spacings or more) are scanned. One that does not turn freely both ways (a tilt, or
     //    a key to its stop) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
@@ -195,7 +217,10 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
         (std::min(r[0], r[1]) < first ? scanTilts_ : scanned).push_back(c);
     }
     const int tiltFirst = tiltScanSpacings(p_);
-    const bool solved = scanPulls(ptc, scanned) || scanPulls(ptc, scanTilts_, 1, tiltFirst);
+    // (a tilt's round angles go just before its first spacings: here if turn_scan_tilt_first > 0, else later)
+    const bool solved = scanPulls(ptc, scanned, ScanPass::Spacing) ||
+                        (tiltFirst > 0 && scanPulls(ptc, scanTilts_, ScanPass::Round)) ||
+                        scanPulls(ptc, scanTilts_, ScanPass::Spacing, 1, tiltFirst);
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
     OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
@@ -210,7 +235,8 @@ bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
     const std::vector<Eigen::Index> axes = std::move(scanTilts_);
     scanTilts_.clear();
     const int tiltFirst = tiltScanSpacings(p_);
-    const bool solved = scanPulls(ptc, axes, tiltFirst + 1);
+    const bool solved = (tiltFirst == 0 && scanPulls(ptc, axes, ScanPass::Round)) ||
+                        scanPulls(ptc, axes, ScanPass::Spacing, tiltFirst + 1);
     stats_.axisProbeSeconds += since(t0);
     stats_.axisProbeChecks += motionChecks_ - checks0;
     OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", getName().c_str(), motionChecks_ - checks0,
@@ -218,9 +244,10 @@ bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
     return solved;
 }
 
-bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes, int from,
-                       int to) {
-    if (axes.empty() || from > to) return false;
+bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes, ScanPass pass,
+                       int from, int to) {
+    const bool round = pass == ScanPass::Round;
+    if (axes.empty() || (round ? !(p_.scanRoundAngle > 0.0) : from > to)) return false;
     const DisplacementView* saved = pv_;
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
@@ -241,20 +268,22 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
         const Eigen::Index c = axes[ai];
         auto& r = reach[static_cast<std::size_t>(c)];
         const Eigen::VectorXd a = givenDirections_.col(c);
-        struct Pull {
-            Eigen::VectorXd dir;
-            double depth;  // where the part is tested along dir: just past the contact
-        };
-        std::vector<Pull> pulls;
-        bool open = false;  // a pull along the axis is free: taken (no scan, no walk)
-        for (const double sgn : {1.0, -1.0}) {
-            bool clear = false;
-            const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
-            if (!clear) pulls.push_back({sgn * a, t + probeBackoff()});
-            if (clear && !open) solved = checkGoal(addMotion(reached, root_, kTagAxisProbe));
-            open = open || clear;
+        using Pull = ScanPulls::Pull;
+        if (scanPullCache_.size() <= static_cast<std::size_t>(c))
+            scanPullCache_.resize(static_cast<std::size_t>(c) + 1);
+        ScanPulls& cached = scanPullCache_[static_cast<std::size_t>(c)];  // probed once per solve (both passes)
+        if (!cached.probed) {
+            cached.probed = true;
+            for (const double sgn : {1.0, -1.0}) {
+                bool clear = false;
+                const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
+                if (!clear) cached.pulls.push_back({sgn * a, t + probeBackoff()});
+                if (clear && !cached.open) solved = checkGoal(addMotion(reached, root_, kTagAxisProbe));
+                cached.open = cached.open || clear;
+            }
         }
-        if (open) continue;
+        if (cached.open) continue;
+        const std::vector<Pull>& pulls = cached.pulls;
         for (const Pull& pull : pulls) axialPlay = std::min(axialPlay, pull.depth - probeBackoff());
         walkAxes.push_back(a);
         // Nearest angles first, both senses, both pulls: the first valid state is the window's edge; its middle
@@ -303,15 +332,15 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             solved = goalMotion_ != nullptr;
             ++attempts;  // a thread has hits at every angle: a helix, not a keyway
         };
-        // turn_scan_round: first the multiples of that angle (nearest first, both senses), on the axis's first scan.
-        const double round = p_.scanRoundAngle;
-        for (int i = 1; from == 1 && round > 0.0 && i * round < limit && !solved && attempts < kScanAttempts && !ptc();
-             ++i)
+        // turn_scan_round: the multiples of that angle (nearest first, both senses).
+        const double step = p_.scanRoundAngle;
+        for (int i = 1; round && i * step < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
             for (int k = 0; k < 2 && !solved; ++k) {
-                const double angle = (k == 0 ? 1.0 : -1.0) * i * round;
+                const double angle = (k == 0 ? 1.0 : -1.0) * i * step;
                 if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
                 for (const Pull& pull : pulls) tryPull(angle, pull);
             }
+        if (round) continue;  // (no walks: the spacing pass decides those)
         for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
             for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
@@ -331,7 +360,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     pv_ = saved;
     // A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     // offsets spaced by screw_walk_resolution x the axial play found by the pulls.
-    if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
+    if (!round && !solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
         if (p_.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
             const double spacing = p_.screwWalkResolution * axialPlay;
             scanWalkSpacing_ = scanWalkAxes_.empty() ? spacing : std::min(scanWalkSpacing_, spacing);
