@@ -433,6 +433,7 @@ private:
         };
         bool probed{false};
         bool open{false};         // a pull along the axis is free: taken (no scan, no walk)
+        int attempts{0};          // turns and pulls from scan hits so far
         std::vector<Pull> pulls;  // the blocked ones
     };
     std::vector<ScanPulls> scanPullCache_;  // by start turn axis

@@ -297,7 +297,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             return si_->isValid(target);
         };
         const double limit = std::max(r[0], r[1]);
-        int attempts = 0;
+        int& attempts = cached.attempts;  // (both passes: at most kScanAttempts about an axis)
         // The part posed at `angle`, just past `pull`'s contact, is valid: centre on that window, turn there, pull.
         const auto tryPull = [&](double angle, const Pull& pull) {
             if (solved || attempts >= kScanAttempts || !posed(angle, pull)) return;
