@@ -15,6 +15,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr int kScanWindowSteps = 4;  // the valid window around a scan hit: steps of a quarter spacing each way
+constexpr int kRoundEdgeBisections = 3;  // a round pass's window edge: within a step / 2^3
 constexpr int kPlayBisections = 8;  // a blocked turn's end: within turn_probe_stop / 2^8
 constexpr double kFirstTurn = 0.2617993877991494;  // the first turn tested without turn_probe_stop (pi/12)
 constexpr int kFreeTurnHalvings = 3;  // a turn valid at turn_probe_stop is free if valid at its halves down to / 2^3
@@ -302,8 +303,17 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
         const auto tryPull = [&](double angle, const Pull& pull) {
             if (solved || attempts >= kScanAttempts || !posed(angle, pull)) return;
             double lo = angle, hi = angle;
-            for (int j = 0; j < kScanWindowSteps && posed(hi + 0.25 * play, pull); ++j) hi += 0.25 * play;
-            for (int j = 0; j < kScanWindowSteps && posed(lo - 0.25 * play, pull); ++j) lo -= 0.25 * play;
+            const double w = 0.25 * play;
+            for (int j = 0; j < kScanWindowSteps && posed(hi + w, pull); ++j) hi += w;
+            for (int j = 0; j < kScanWindowSteps && posed(lo - w, pull); ++j) lo -= w;
+            // The round pass may step by a provisional play, coarser than the window: each edge is bisected
+            // within its last step, so the turn still goes to the window's middle.
+            for (int e = 0; round && e < 2; ++e) {
+                double& edge = e == 0 ? hi : lo;
+                const double sgn = e == 0 ? 1.0 : -1.0;
+                for (int j = 1; j <= kRoundEdgeBisections; ++j)
+                    if (posed(edge + sgn * std::ldexp(w, -j), pull)) edge += sgn * std::ldexp(w, -j);
+            }
             const double mid = 0.5 * (lo + hi);
             si_->copyState(target, root_->state);
             turnView.set(target, mid * a);

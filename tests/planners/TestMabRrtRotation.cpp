@@ -263,6 +263,21 @@ TEST(MabRrt, TurnScanTriesRoundAnglesFirst) {
     }
 }
 
+TEST(MabRrt, TheRoundPassTurnsToTheMiddleOfItsWindow) {
+    // A key free both ways (1 rad under, 1 rad over) whose keyway, +-0.02 rad wide, is centred 0.015 rad past
+    // pi/2: the round pass hits pi/2, 0.005 inside the window's edge, before the play is known (its window steps
+    // are a quarter of turn_probe_stop, wider than the window). Its edges, bisected within those steps, put the
+    // turn within 0.005 rad of the keyway's middle; the hit itself is 0.015 rad off.
+    const double turn = 0.5 * M_PI + 0.015;
+    test::seed(1545);
+    auto p = test::makeKeyInLock(turn, 0.05, 0.02, 10.0, 0.0, 0.0, 1.0, 1.0);
+    const auto planner = solvedInIdentityFrame(p, MabRrtParams{});
+    ASSERT_TRUE(p.pdef->hasExactSolution());
+    EXPECT_EQ(planner->iterations(), 0u);
+    EXPECT_LT(planner->stats().turnScanPulls, 40u);  // the round pass (the spacing pass: about 80 plays out)
+    EXPECT_NEAR(turnOfValidSolution(p), turn, 0.005);
+}
+
 TEST(MabRrt, ATurnNotFreeBothWaysIsScannedAfterTheProbes) {
     // Keys that do not turn freely both ways. At their stop (1.0 rad) the turn probes take the key out, with no
     // scan of the pulls, also for one that turns 0.1 rad the other way (5 plays, less than turn_probe_stop).
