@@ -178,14 +178,17 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
             if (r[static_cast<std::size_t>(k)] < first)
                 provisional = std::min(provisional, upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
     }
+    const auto report = [&](bool solved, const char* outcome) {
+        stats_.axisProbeSeconds += since(t0);
+        stats_.axisProbeChecks += motionChecks_ - checks0;
+        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
+                    motionChecks_ - checks0, stats_.scanStates, scanPlay_, outcome, since(t0));
+        return solved;
+    };
     scanPlay_ = std::isfinite(provisional) ? provisional : p_.turnProbeMin;
     if (scanPulls(ptc, freeBoth, ScanPass::Round)) {
         si_->freeState(target);
-        stats_.axisProbeSeconds += since(t0);
-        stats_.axisProbeChecks += motionChecks_ - checks0;
-        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, solved at a round angle in %.4f s",
-                    getName().c_str(), motionChecks_ - checks0, stats_.scanStates, since(t0));
-        return true;
+        return report(true, "solved at a round angle (the play not bisected)");
     }
     for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
         for (int k = 0; k < 2; ++k)
@@ -222,11 +225,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     const bool solved = scanPulls(ptc, scanned, ScanPass::Spacing) ||
                         (tiltFirst > 0 && scanPulls(ptc, scanTilts_, ScanPass::Round)) ||
                         scanPulls(ptc, scanTilts_, ScanPass::Spacing, 1, tiltFirst);
-    stats_.axisProbeSeconds += since(t0);
-    stats_.axisProbeChecks += motionChecks_ - checks0;
-    OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
-                motionChecks_ - checks0, stats_.scanStates, play, solved ? "solved" : "not solved", since(t0));
-    return solved;
+    return report(solved, solved ? "solved" : "not solved");
 }
 
 bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
@@ -285,8 +284,6 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
         }
         if (cached.open) continue;
         const std::vector<Pull>& pulls = cached.pulls;
-        for (const Pull& pull : pulls) axialPlay = std::min(axialPlay, pull.depth - probeBackoff());
-        walkAxes.push_back(a);
         // Nearest angles first, both senses, both pulls: the first valid state is the window's edge; its middle
         // (steps of a quarter spacing) is where the turn goes.
         const auto posed = [&](double angle, const Pull& pull) {
@@ -351,6 +348,8 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
                 for (const Pull& pull : pulls) tryPull(angle, pull);
             }
         if (round) continue;  // (no walks: the spacing pass decides those)
+        for (const Pull& pull : pulls) axialPlay = std::min(axialPlay, pull.depth - probeBackoff());
+        walkAxes.push_back(a);
         for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
             for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
@@ -370,7 +369,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     pv_ = saved;
     // A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     // offsets spaced by screw_walk_resolution x the axial play found by the pulls.
-    if (!round && !solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
+    if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
         if (p_.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
             const double spacing = p_.screwWalkResolution * axialPlay;
             scanWalkSpacing_ = scanWalkAxes_.empty() ? spacing : std::min(scanWalkSpacing_, spacing);
