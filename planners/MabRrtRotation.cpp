@@ -308,8 +308,10 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             for (int e = 0; round && e < 2; ++e) {
                 double& edge = e == 0 ? hi : lo;
                 const double sgn = e == 0 ? 1.0 : -1.0;
-                for (int j = 1; j <= kRoundEdgeBisections; ++j)
-                    if (posed(edge + sgn * std::ldexp(w, -j), pull)) edge += sgn * std::ldexp(w, -j);
+                for (int j = 1; j <= kRoundEdgeBisections; ++j) {
+                    const double step = sgn * std::ldexp(w, -j);
+                    if (posed(edge + step, pull)) edge += step;
+                }
             }
             const double mid = 0.5 * (lo + hi);
             si_->copyState(target, root_->state);
