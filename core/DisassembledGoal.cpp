@@ -13,7 +13,7 @@ struct DisassembledGoal::Hulls {
     Aabb fixedHullBox;  ///< the fixed hull's box (the prefilter: it holds every fixed point, pieces included)
     Eigen::Vector3d center;
     double radius = 0.0;  ///< Scene::movingRadius(), kept (it is O(vertices))
-    double scale = 0.0;   ///< Scene::scale(), kept (O(vertices) too: it was recomputed twice per goal test)
+    double scale = 0.0;   ///< Scene::scale(), kept (O(vertices) too: not worth a pass per goal test)
 };
 
 namespace {

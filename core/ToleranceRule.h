@@ -28,8 +28,9 @@ constexpr int kFibonacciDirections = 64;
 /// the play along d is the sum of both travels (the same whether the part rests on a wall or is centred).
 /// The clearance estimate is half the smallest play, the tolerance kToleranceMargin x kToleranceOfClearance
 /// of it, clamped to
-/// [1e-7 L, 1e-3 L]. A part that cannot move either way along some direction (touching on both sides, or a
-/// penetrating start) gets 1e-3 L and a rule text that says so. Uses only the triangle meshes, so it does
+/// [1e-7 L, 1e-3 L]. A direction along which the part cannot move either way (touching on both sides) is
+/// skipped and the rule text says so; a part that cannot move along any probed direction (touching all round,
+/// or a penetrating start) gets 1e-3 L and a rule text that says so. Uses only the triangle meshes, so it does
 /// not depend on any decomposition, and scales with the assembly (mm and m alike).
 DerivedTolerance deriveTolerance(const Scene& scene);
 
