@@ -1,4 +1,4 @@
-// Load-time scaling on CAD-sized meshes (issue 18): a small executable, not Google Benchmark, because each
+// Load-time scaling on CAD-sized meshes: a small executable, not Google Benchmark, because each
 // case runs in its own child process so that getrusage's peak memory is that case's alone.
 //
 // For each shape and size it writes an assembly folder (0.obj a probe, 1.obj the big part) and, in a fresh

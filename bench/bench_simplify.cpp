@@ -1,4 +1,4 @@
-// Path simplification on the 8 built-in scenarios (issue 17's targets): per scenario, the median final
+// Path simplification on the 8 built-in scenarios: per scenario, the median final
 // path length against the scenario's reference path, and the median simplification time against the
 // planning time. The runs follow one seeded random sequence, each under a collision-check budget, simplifies as
 // `unbolt plan` does (core/PathQuality, budget 0.1 x the time limit) and keeps the simplified path only

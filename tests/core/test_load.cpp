@@ -1,4 +1,4 @@
-// CAD-sized meshes (issue 18): the bounding-box tree queries, the HACD rule, the pipe's wall at every
+// CAD-sized meshes: the bounding-box tree queries, the HACD rule, the pipe's wall at every
 // tessellation, the cache (identical pieces, never a changed mesh), the load stages and the progress line.
 #include <gtest/gtest.h>
 

@@ -90,7 +90,7 @@ TEST(ContactTravel, BoundsEachPairByItsClosingRateInWorldCoordinates) {
 
 TEST(MotionValidator, RejectsAMotionThatClipsAFinBetweenTwoValidPoses) {
     // A box 2.8 tol wide in x slides over a fin that stands 2 tol into it: both ends 0.9 tol deep, 1.4 tol
-    // deep halfway (one tolerance of travel apart, the step the validator used to take while in contact).
+    // deep halfway (one tolerance of travel apart: a walk stepping one tolerance in contact would miss the fin).
     const double x0 = 0.5;
     auto scene = twoPartScene(boxPart("box", {0, -1, 0}, {2.8 * kTol, 1, 1}), finPart(x0, 2 * kTol));
     const ExtractionProblem p = makeProblem(scene, withTolerance(false));
