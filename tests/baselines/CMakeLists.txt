@@ -7,3 +7,6 @@ unbolt_add_test(test_geometric_baselines
 unbolt_add_test(test_rotation_clearances
     SOURCES test_rotation_clearances.cpp
     LIBS unbolt::baselines unbolt::assets unbolt::core)
+unbolt_add_test(test_mabrrt_records
+    SOURCES test_mabrrt_records.cpp
+    LIBS unbolt::baselines unbolt::assets unbolt::core)
