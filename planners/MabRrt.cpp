@@ -108,13 +108,13 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
-    addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(motionChecks_); });
+    addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(counters_.motionChecks); });
     addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(rStar_); });
-    addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(stats_.goalTests); });
-    addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(stats_.reanchors); });
-    addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(stats_.scaleSearchSeconds); });
-    addPlannerProgressProperty("motion check time REAL", [this] { return ompl::toString(stats_.motionSeconds); });
-    addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(stats_.goalSeconds); });
+    addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(counters_.stats.goalTests); });
+    addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(counters_.stats.reanchors); });
+    addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(counters_.stats.scaleSearchSeconds); });
+    addPlannerProgressProperty("motion check time REAL", [this] { return ompl::toString(counters_.stats.motionSeconds); });
+    addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(counters_.stats.goalSeconds); });
 }
 
 MabRrt::~MabRrt() { freeMemory(); }
@@ -159,10 +159,9 @@ void MabRrt::clear() {
     frame_.resize(0, 0);
     cylinderMisses_ = 0;
     iterations_ = 0;
-    motionChecks_ = 0;
+    counters_ = mabrrt::Counters{};
     armPulls_.fill(0);
     armValid_.fill(0);
-    stats_ = Stats{};
     search_.reset();
     anchorTranslation_.resize(0);
 }
@@ -177,7 +176,6 @@ void MabRrt::setup() {
     const bool turn = p_.rotation && DisplacementView::hasRotation(space) && TranslationView::isSupported(space);
     view_ = DisplacementView(space, turn ? DisplacementView::Mode::Full : DisplacementView::Mode::Translation);
     probeView_ = DisplacementView(space, DisplacementView::Mode::Translation);
-    pv_ = &view_;
     rotationPossible_ = turn;
     if (!view_.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
@@ -223,26 +221,17 @@ MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int ta
     return m;
 }
 
-bool MabRrt::timedCheckMotion(const ob::State* a, const ob::State* b) {
-    const auto t0 = Clock::now();
-    ++motionChecks_;
-    ++stats_.growthChecks;
-    const bool ok = si_->checkMotion(a, b);
-    stats_.motionSeconds += since(t0);
-    return ok;
-}
-
 bool MabRrt::checkGoal(Motion* motion) {
     const auto t0 = Clock::now();
-    ++stats_.goalTests;
+    ++counters_.stats.goalTests;
     const bool ok = pdef_->getGoal()->isSatisfied(motion->state);
-    stats_.goalSeconds += since(t0);
+    counters_.stats.goalSeconds += since(t0);
     if (!ok) return false;
     if (goalMotion_ == nullptr) goalMotion_ = motion;
     return true;
 }
 
-bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
+bool MabRrt::initialise(const Context& ctx) {
     const auto t0 = Clock::now();
     const double scale = sceneScaleOrExtent();
     sceneScaleUsed_ = scale;
@@ -254,11 +243,11 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     sp.rmin = rmin_;
     sp.rmax = rmax_;
     search_ = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = search_->run(root_->state, &ptc);
-    motionChecks_ += result.motionChecks;
-    stats_.scaleSearchChecks += result.motionChecks;
+    ScaleSearchResult result = search_->run(root_->state, &ctx.ptc());
+    counters_.motionChecks += result.motionChecks;
+    counters_.stats.scaleSearchChecks += result.motionChecks;
     if (result.interrupted) {  // discarded; the next solve() searches again
-        stats_.scaleSearchSeconds += since(t0);
+        counters_.stats.scaleSearchSeconds += since(t0);
         return false;
     }
 
@@ -267,8 +256,8 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     std::vector<Eigen::VectorXd> burnIn = scaleResult_.validPoints;
     if (rotationInUse()) {
         view_.setReference(root_->state);
-        if (!searchRotation(ptc)) {
-            stats_.scaleSearchSeconds += since(t0);
+        if (!searchRotation(ctx)) {
+            counters_.stats.scaleSearchSeconds += since(t0);
             return false;
         }
         rStar_ = jointRadius_;  // the cylinders' heights count in the joint displacement
@@ -308,14 +297,14 @@ bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
     }
     bandit_.configure(armCount_, p_.window, p_.beta);
     initialised_ = true;
-    stats_.scaleSearchSeconds += since(t0);
+    counters_.stats.scaleSearchSeconds += since(t0);
     OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), rStar_, scale,
                scaleResult_.converged ? "converged" : "not converged", scaleResult_.validPoints.size(),
                scaleResult_.history.size());
     return true;
 }
 
-bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
+bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd& incoming) {
     const auto t0 = Clock::now();
     const Eigen::VectorXd centre = view_.get(node->state);
     const std::size_t wanted = 4 * view_.dimension();  // enough for a principal axis of a forward cap
@@ -330,9 +319,9 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
             if (n > 0.0 && o.dot(incoming) >= p_.backwardCos * n * incoming.norm()) ahead.push_back(q);
         }
     }
-    motionChecks_ += checks;
-    stats_.growthChecks += checks;
-    stats_.reanchorChecks += checks;
+    ctx.counters().motionChecks += checks;
+    counters_.stats.growthChecks += checks;
+    counters_.stats.reanchorChecks += checks;
     bool moved = false;
     if (!ahead.empty()) {
         auto pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
@@ -355,10 +344,10 @@ bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
         head_.fill(node);
         headDead_.fill(false);
         rStar_ = baseRadius();  // heights count from the new anchor
-        ++stats_.reanchors;
+        ++counters_.stats.reanchors;
         moved = true;
     }
-    stats_.reanchorSeconds += since(t0);
+    counters_.stats.reanchorSeconds += since(t0);
     return moved;
 }
 
@@ -378,7 +367,7 @@ bool MabRrt::connectAvailable(std::size_t h) {
     return true;
 }
 
-double MabRrt::connect(int direction, ob::State* target, ob::State* reached, bool* valid) {
+double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob::State* reached, bool* valid) {
     *valid = false;
     const std::size_t h = direction > 0 ? 0 : 1;
     if (!connectAvailable(h)) return 0.0;
@@ -388,19 +377,17 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
     Motion* end = nullptr;
     double travel = 0.0;
     if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
-        end = slideProbe(from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
+        end = slideProbe(ctx, from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
                          probeBackoff(), 0.0, &travel);
     else if (rotationInUse()) {
         DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
         local.setReference(from->state);
-        pv_ = &local;
-        travel = probe(from, a, target, reached);
-        pv_ = &view_;
+        travel = probe(ctx.withView(local), from, a, target, reached);
     } else
-        travel = probe(from, a, target, reached);
+        travel = probe(ctx, from, a, target, reached);
     if (travel < minProgress) {
         // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
-        if (p_.reanchor && from != anchor_ && reanchorAt(from, a)) return 0.0;
+        if (p_.reanchor && from != anchor_ && reanchorAt(ctx, from, a)) return 0.0;
         headDead_[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
         deadAtSamples_[h] = pca_->sampleCount();
         return 0.0;
@@ -411,9 +398,9 @@ double MabRrt::connect(int direction, ob::State* target, ob::State* reached, boo
         checkGoal(end);
     }
     head_[h] = end;
-    if (rotationInUse() && p_.connectEndProbes > 0 && ptc_ != nullptr && goalMotion_ == nullptr) {
-        ++stats_.endProbes;  // turned (or moved) along the screw: the pull may start here
-        probeFrom(end, *ptc_, p_.connectEndProbes, 2);
+    if (rotationInUse() && p_.connectEndProbes > 0 && goalMotion_ == nullptr) {
+        ++counters_.stats.endProbes;  // turned (or moved) along the screw: the pull may start here
+        probeFrom(ctx, end, p_.connectEndProbes, 2);
     }
     return p_.rewardConnect * travel / sceneScaleUsed_;
 }
@@ -434,27 +421,27 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     if (!sampler_) sampler_ = si_->allocStateSampler();
 
+    const Context ctx(*si_, counters_, view_, ptc);
     const bool useArms = view_.supported();
     const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
     if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
-        if (!scanStartTurns(ptc) && !probeAxes(ptc) && !scanTilts(ptc)) runScanWalks(ptc);  // MabRrtRotation.cpp
+        if (!scanStartTurns(ctx) && !probeAxes(ctx) && !scanTilts(ctx)) runScanWalks(ctx);  // MabRrtRotation.cpp
     }
-    if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
+    if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ctx)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
     if (useArms && !probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
         probed_ = true;
-        probeAxes(ptc);
+        probeAxes(ctx);
     }
     if (useArms && initialised_ && rotationInUse() && p_.axisProbes && !screwProbed_ && goalMotion_ == nullptr) {
         screwProbed_ = true;
-        screwProbes(ptc);
+        screwProbes(ctx);
     }
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
 
-    ptc_ = &ptc;
     const auto tLoop = Clock::now();
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
@@ -485,9 +472,9 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
         double reward = 0.0;
 
         if (arm == kConnectPositive || arm == kConnectNegative) {
-            reward = connect(arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
+            reward = connect(ctx, arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
         } else if (arm == kRotate) {
-            reward = rotate(rstate, &valid);
+            reward = rotate(ctx, rstate, &valid);
         } else {
             // Sample(s, h_ext)
             if (arm == kUniform) {
@@ -514,7 +501,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
             }
 
             // CollisionFree
-            if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = timedCheckMotion(near->state, dstate);
+            if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = ctx.checkMotion(near->state, dstate);
             if (arm != kUniform) {
                 cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
                 if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
@@ -559,21 +546,20 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     si_->freeState(xstate);
     si_->freeState(rmotion->state);
     delete rmotion;
-    stats_.growthSeconds += since(tLoop);
-    ptc_ = nullptr;
+    counters_.stats.growthSeconds += since(tLoop);
 
     OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
-                getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds, stats_.axisProbeChecks, stats_.slides,
-                stats_.slideChecks);
+                getName().c_str(), counters_.stats.axisProbes, counters_.stats.axisProbeSeconds, counters_.stats.axisProbeChecks, counters_.stats.slides,
+                counters_.stats.slideChecks);
     OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s; %zu probes "
-                "blocked at once slid later", getName().c_str(), stats_.slideChecks, stats_.slideSeconds,
-                stats_.refineChecks, stats_.refineSeconds, stats_.deferredProbes);
+                "blocked at once slid later", getName().c_str(), counters_.stats.slideChecks, counters_.stats.slideSeconds,
+                counters_.stats.refineChecks, counters_.stats.refineSeconds, counters_.stats.deferredProbes);
     OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
                 "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
-                getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,
-                stats_.growthChecks, stats_.connectChecks, stats_.reanchorChecks, stats_.motionSeconds,
-                stats_.goalTests, stats_.goalSeconds, stats_.reanchors, stats_.reanchorSeconds);
+                getName().c_str(), counters_.stats.scaleSearchSeconds, counters_.stats.scaleSearchChecks, counters_.stats.growthSeconds,
+                counters_.stats.growthChecks, counters_.stats.connectChecks, counters_.stats.reanchorChecks, counters_.stats.motionSeconds,
+                counters_.stats.goalTests, counters_.stats.goalSeconds, counters_.stats.reanchors, counters_.stats.reanchorSeconds);
     if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
 
     std::vector<const Motion*> chain;

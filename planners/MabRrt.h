@@ -23,6 +23,8 @@
 #include "planners/SlidingWindowUcb.h"
 #include "planners/SphereSampler.h"
 #include "planners/TranslationView.h"
+#include "planners/mabrrt/Context.h"
+#include "planners/mabrrt/Stats.h"
 
 namespace unbolt::planners {
 
@@ -71,6 +73,8 @@ namespace unbolt::planners {
 ///   solve() starts it again.
 /// - Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 class MabRrt : public ompl::base::Planner {
+    using Context = mabrrt::Context;
+
 public:
     enum Arm : int {
         kUniform = 0,
@@ -89,36 +93,7 @@ public:
     static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
     static constexpr int kTagRotate = 9;     ///< added by the rotation arm
 
-    /// Where the time of the last solve() calls went (accumulated since clear()).
-    struct Stats {
-        double scaleSearchSeconds{0.0};  ///< Alg. 1 with its extra burn-in batches
-        double growthSeconds{0.0};       ///< the RRT loop, goal tests and re-anchoring included
-        double motionSeconds{0.0};       ///< inside checkMotion during the loop (re-anchoring included)
-        double goalSeconds{0.0};         ///< inside Goal::isSatisfied
-        double reanchorSeconds{0.0};
-        double axisProbeSeconds{0.0};    ///< the axis probes before Alg. 1
-        std::size_t axisProbes{0};
-        std::size_t axisProbeChecks{0};  ///< motion checks of the axis probes (slides and their tests included)
-        std::size_t slides{0};           ///< tangents found (a probe slid on)
-        std::size_t turnProbes{0};       ///< rotation-only probes about a translation leg's axis (SE(3))
-        std::size_t endProbes{0};        ///< probe rounds from connect-arm ends (SE(3))
-        std::size_t slideChecks{0};      ///< short test motions that found them
-        std::size_t scaleSearchChecks{0};
-        std::size_t growthChecks{0};     ///< motion checks of the loop (probes and re-anchoring included)
-        std::size_t connectChecks{0};
-        std::size_t reanchorChecks{0};
-        std::size_t reanchors{0};
-        std::size_t goalTests{0};
-        std::size_t screwSteps{0};       ///< steps of the screw walks (SE(3)); their checks are in growthChecks
-        std::size_t screwChecks{0};      ///< motion checks of the screw walks
-        double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
-        std::size_t scanStates{0};       ///< single-state validity tests of the turn scans and the screw walks
-        std::size_t turnScanPulls{0};    ///< of them: the turn scan's turned and pulled states (the keyway search)
-        double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
-        std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
-        double refineSeconds{0.0};       ///< inside checkMotion of those steps
-        std::size_t deferredProbes{0};   ///< probes blocked at once whose slides waited (axis_probe_slides_last)
-    };
+    using Stats = mabrrt::Stats;
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
                     const std::string& name = "MabRrt");
@@ -300,9 +275,9 @@ public:
     const SlidingWindowUcb& bandit() const { return bandit_; }
     std::size_t iterations() const { return iterations_; }
     /// checkMotion calls made by this planner (scale search included) since clear().
-    std::size_t motionChecks() const { return motionChecks_; }
+    std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return motions_.size(); }
-    const Stats& stats() const { return stats_; }
+    const Stats& stats() const { return counters_.stats; }
     /// Arms in use: 5 with connect_arms, else 3.
     std::size_t armCount() const { return armCount_; }
     const std::array<std::size_t, kArms>& armPulls() const { return armPulls_; }
@@ -315,27 +290,29 @@ private:
         int tag{0};
     };
 
+    class ProbeRun;  // one probeFrom() call's queue (MabRrtProbes.cpp)
+
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
-    bool initialise(const ompl::base::PlannerTerminationCondition& ptc);
+    bool initialise(const Context& ctx);
     /// False for a connect arm that is dead (blocked, axis not re-estimated since); revives it if it was.
     bool connectAvailable(std::size_t h);
     /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
-    double connect(int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
+    double connect(const Context& ctx, int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
     /// One pull of the rotation arm: turns a random tree node by up to w*; returns the reward.
-    double rotate(ompl::base::State* sample, bool* valid);
+    double rotate(const Context& ctx, ompl::base::State* sample, bool* valid);
     /// Rotation in use: the angular search and the joint batches after Alg. 1 (false if interrupted).
-    bool searchRotation(const ompl::base::PlannerTerminationCondition& ptc);
+    bool searchRotation(const Context& ctx);
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
     /// ahead is valid (the anchor is kept).
-    bool reanchorAt(Motion* node, const Eigen::VectorXd& incoming);
+    bool reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd& incoming);
     /// The axis probes (breadth first); true if one reached the goal.
-    bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
+    bool probeAxes(const Context& ctx);
     /// SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on from each end.
-    void screwProbes(const ompl::base::PlannerTerminationCondition& ptc);
+    void screwProbes(const Context& ctx);
     /// SE(3): helices from the start about the candidate axes (screw_walk), interleaved; probes on from the end
     /// of the longest one if none reached the goal. `axes` empty: the probe frame's and the screw axis's turn,
     /// offsets spaced by screw_walk_resolution x r*; else those axes, offsets spaced by `spacing`.
-    void screwWalks(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes = {},
+    void screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes = {},
                     double spacing = 0.0);
     /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
     void declareScrewParams();
@@ -344,24 +321,24 @@ private:
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
     /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
-    bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
+    bool scanStartTurns(const Context& ctx);
     /// turn_scan_tilt_first: the rest of the scan about the axes that turn but not freely both ways, after the
     /// axis probes (scanStartTurns scanned their first spacings); true if it reached the goal.
-    bool scanTilts(const ompl::base::PlannerTerminationCondition& ptc);
+    bool scanTilts(const Context& ctx);
     /// The turn scan's pulls about the given start turn axes (indices into the given directions): the angle a
     /// pull along the axis needs, turned there and pulled; true if that reached the goal (MabRrtRotation.cpp).
     /// Round: the multiples of turn_scan_round, both ways; Spacing: spacings `from` to `to`, both ways, then the
     /// screw walks due.
     enum class ScanPass { Round, Spacing };
-    bool scanPulls(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes,
+    bool scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes,
                    ScanPass pass, int from = 1, int to = std::numeric_limits<int>::max());
     /// The start turned by the rotation vector `turn` (turnView's, relative to the start) is valid (in `scratch`).
-    bool turnedValidAt(const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
+    bool turnedValidAt(const Context& ctx, const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
     /// The screw walks scanStartTurns left due, if any (once).
-    void runScanWalks(const ompl::base::PlannerTerminationCondition& ptc);
+    void runScanWalks(const Context& ctx);
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
-    void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,
+    void probeFrom(const Context& ctx, Motion* start, std::size_t budget,
                    unsigned int depthLimit);
     /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
@@ -369,7 +346,7 @@ private:
     /// `refineFrom`: a blocked probe creeps on to the contact (probe_refine) only if it travelled this far.
     /// `contact` (optional): receives the refined end before the backoff (where the part touches); `clear`
     /// (optional): whether the motion reached the bounds unblocked.
-    double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
+    double probe(const Context& ctx, const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
                  double backoff = 0.0, double refineFrom = 0.0, ompl::base::State* contact = nullptr,
                  bool* clear = nullptr);
     /// A probe along `dir` from `from` that slides on along the contact's tangent up to `slides` times; every
@@ -380,18 +357,18 @@ private:
     /// `gains` (optional): asked after each slide leg whether it gained enough (from where the last one ended,
     /// to the leg's end); the slides stop at the first that did not.
     using SlideGain = std::function<bool(const Motion* from, const Motion* to)>;
-    Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
+    Motion* slideProbe(const Context& ctx, Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
                        double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr, double deferBelow = 0.0,
                        bool* deferred = nullptr, const SlideGain& gains = {});
     /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
     /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
     /// `wallSide` (optional): receives u, the unit direction into the wall.
-    bool slideDirection(const ompl::base::State* contact, const Eigen::VectorXd& dir, Eigen::VectorXd* out,
+    bool slideDirection(const Context& ctx, const ompl::base::State* contact, const Eigen::VectorXd& dir, Eigen::VectorXd* out,
                         Eigen::VectorXd* wallSide = nullptr);
     /// A test motion of `length` from `from` along unit `dir` (translation only) is free.
-    bool shortMotionFree(const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
+    bool shortMotionFree(const Context& ctx, const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
     /// The axis probes' frame (columns): world axes, a random frame or the scale search's principal axes.
-    Eigen::MatrixXd probeFrameMatrix();
+    Eigen::MatrixXd probeFrameMatrix(unsigned int dimension);
     /// Length per radian of a turn: turn_radius, else rho once the scale search has found it, else L / 4.
     double turnRadius() const {
         if (p_.turnRadius > 0.0) return p_.turnRadius;
@@ -407,7 +384,6 @@ private:
         const double contacts = std::max(p_.backoffContacts, rotationPossible_ ? p_.se3ProbeClearance : 0.0);
         return std::max(p_.axisProbeBackoff * sceneScaleOrExtent(), contacts * contactLengthInUse());
     }
-    bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);
     void freeMemory();
@@ -418,7 +394,6 @@ private:
     // search state
     DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation
     DisplacementView probeView_;  // the axis probes': translation only
-    const DisplacementView* pv_{&view_};  // the view probe() and the slides use
     Eigen::MatrixXd frame_;               // the probes' frame (drawn once): one direction per column
     Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
     std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
@@ -438,7 +413,6 @@ private:
     };
     std::vector<ScanPulls> scanPullCache_;  // by start turn axis
     bool rotationPossible_{false};        // rotation on and the space has SO(3)
-    const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
     ompl::base::StateSamplerPtr sampler_;
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     std::vector<Motion*> motions_;  // insertion order
@@ -461,7 +435,7 @@ private:
     std::array<std::size_t, 2> deadAtSamples_{};  // PCA sample count when the arm died
     std::unique_ptr<ScaleSearch> search_;
     ompl::base::State* slideTest_{nullptr};  // scratch state of slideDirection / shortMotionFree
-    Stats stats_;
+    mabrrt::Counters counters_;
     std::size_t armCount_{3};
     double sceneScaleUsed_{0.0};
     double rStar_{0.0};
@@ -472,7 +446,6 @@ private:
     bool screwProbed_{false};
     std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
     std::size_t iterations_{0};
-    std::size_t motionChecks_{0};
     std::array<std::size_t, kArms> armPulls_{};
     std::array<std::size_t, kArms> armValid_{};
     ompl::RNG rng_;

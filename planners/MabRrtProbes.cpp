@@ -47,15 +47,16 @@ void MabRrt::declareProbeParams() {
                        &MabRrt::getAxisProbeNearerFirst, "0,1");
 }
 
-double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* target, ob::State* reached,
-                     double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
+double MabRrt::probe(const Context& ctx, const Motion* from, const Eigen::VectorXd& dir, ob::State* target,
+                     ob::State* reached, double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
+    const DisplacementView* pv = &ctx.view();
     if (clearOut != nullptr) *clearOut = false;
-    const Eigen::VectorXd x = pv_->get(from->state);
-    double reach = roomToBounds(x, dir, pv_->lowerBounds(), pv_->upperBounds());
-    if (pv_->mode() != DisplacementView::Mode::Translation) {  // at most 0.9 pi of turn: slerp goes the short way
-        const double turnRate = pv_->mode() == DisplacementView::Mode::Rotation
+    const Eigen::VectorXd x = pv->get(from->state);
+    double reach = roomToBounds(x, dir, pv->lowerBounds(), pv->upperBounds());
+    if (pv->mode() != DisplacementView::Mode::Translation) {  // at most 0.9 pi of turn: slerp goes the short way
+        const double turnRate = pv->mode() == DisplacementView::Mode::Rotation
                                     ? dir.norm()
-                                    : dir.tail(3).norm() / pv_->rotationScale();
+                                    : dir.tail(3).norm() / pv->rotationScale();
         if (turnRate > 0.0) reach = std::min(reach, 0.9 * M_PI / turnRate);
     }
     reach *= 1.0 - 1e-9;  // just inside the bounds
@@ -65,17 +66,11 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
         return 0.0;
     }
     si_->copyState(target, from->state);
-    pv_->set(target, x + reach * dir);
-    const auto t0 = Clock::now();
+    pv->set(target, x + reach * dir);
     std::pair<ob::State*, double> last{reached, 0.0};
-    ++motionChecks_;
-    ++stats_.growthChecks;
-    ++stats_.connectChecks;
-    const bool clear = si_->checkMotion(from->state, target, last);
-    const double seconds = since(t0);
-    stats_.motionSeconds += seconds;
-    OMPL_DEBUG("%s:   probe motion: %g of %g, %s in %.6f s", getName().c_str(), clear ? reach : last.second * reach,
-               reach, clear ? "clear" : "blocked", seconds);
+    const bool clear = ctx.checkMotion(from->state, target, last, &counters_.stats.connectChecks);
+    OMPL_DEBUG("%s:   probe motion: %g of %g, %s", getName().c_str(), clear ? reach : last.second * reach, reach,
+               clear ? "clear" : "blocked");
     if (clear) {
         si_->copyState(reached, target);
         if (contact != nullptr) si_->copyState(contact, target);
@@ -85,18 +80,11 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     double travel = last.second * reach;
     // Refine resolution: probe_refine x L, or probe_refine radians for a rotation-only probe.
     const double res = p_.probeRefine * sceneScaleOrExtent() /
-                       (pv_->mode() == DisplacementView::Mode::Rotation ? turnRadius() : 1.0);
+                       (pv->mode() == DisplacementView::Mode::Rotation ? turnRadius() : 1.0);
     const auto tryStep = [&](double step) {  // reached -> reached + step dir; moves reached if free
         si_->copyState(target, reached);
-        pv_->set(target, x + (travel + step) * dir);
-        ++motionChecks_;
-        ++stats_.growthChecks;
-        const auto t1 = Clock::now();
-        const bool ok = si_->checkMotion(reached, target);
-        const double seconds = since(t1);
-        stats_.motionSeconds += seconds;
-        stats_.refineSeconds += seconds;
-        ++stats_.refineChecks;
+        pv->set(target, x + (travel + step) * dir);
+        const bool ok = ctx.checkMotion(reached, target, &counters_.stats.refineChecks, &counters_.stats.refineSeconds);
         if (ok) {
             si_->copyState(reached, target);
             travel += step;
@@ -126,7 +114,7 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
             tryStep(b);
         }
         si_->copyState(target, from->state);
-        pv_->set(target, x + reach * dir);
+        pv->set(target, x + reach * dir);
     } else {
         si_->getStateSpace()->interpolate(from->state, target, last.second, reached);
     }
@@ -136,28 +124,20 @@ double MabRrt::probe(const Motion* from, const Eigen::VectorXd& dir, ob::State* 
     return travel - back;
 }
 
-bool MabRrt::shortMotionFree(const ob::State* from, const Eigen::VectorXd& dir, double length) {
+bool MabRrt::shortMotionFree(const Context& ctx, const ob::State* from, const Eigen::VectorXd& dir, double length) {
     if (slideTest_ == nullptr) slideTest_ = si_->allocState();
     si_->copyState(slideTest_, from);
-    pv_->set(slideTest_, pv_->get(from) + length * dir);
+    ctx.view().set(slideTest_, ctx.view().get(from) + length * dir);
     if (!si_->satisfiesBounds(slideTest_)) return false;
-    ++motionChecks_;
-    ++stats_.growthChecks;
-    ++stats_.slideChecks;
-    const auto t0 = Clock::now();
-    const bool ok = si_->checkMotion(from, slideTest_);
-    const double seconds = since(t0);
-    stats_.motionSeconds += seconds;
-    stats_.slideSeconds += seconds;
-    return ok;
+    return ctx.checkMotion(from, slideTest_, &counters_.stats.slideChecks, &counters_.stats.slideSeconds);
 }
 
-bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, Eigen::VectorXd* out,
-                            Eigen::VectorXd* wallSide) {
-    const unsigned int n = pv_->dimension();
+bool MabRrt::slideDirection(const Context& ctx, const ob::State* contact, const Eigen::VectorXd& d,
+                            Eigen::VectorXd* out, Eigen::VectorXd* wallSide) {
+    const unsigned int n = ctx.view().dimension();
     if (n < 2) return false;
     double eps = contactLengthInUse();
-    if (pv_->mode() == DisplacementView::Mode::Rotation) eps /= turnRadius();  // radians
+    if (ctx.view().mode() == DisplacementView::Mode::Rotation) eps /= turnRadius();  // radians
     // Sideways test motions (perpendicular to d): the blocked ones point into the wall; u, its side.
     const Eigen::MatrixXd basis = PcaCylinderSampler::orthonormalComplement(d);
     Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
@@ -169,7 +149,7 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
         std::array<bool, kRing> blockedAt{};
         int blocked = 0;
         for (int k = 0; k < kRing; ++k) {
-            blockedAt[static_cast<std::size_t>(k)] = !shortMotionFree(contact, side(k * step), eps);
+            blockedAt[static_cast<std::size_t>(k)] = !shortMotionFree(ctx, contact, side(k * step), eps);
             blocked += blockedAt[static_cast<std::size_t>(k)] ? 1 : 0;
         }
         if (blocked == 0 || blocked == kRing) return false;  // head-on, or wedged
@@ -190,9 +170,9 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
             double bb = down * step, fb = (down + 1) * step;  // blocked, free
             for (unsigned int i = 0; i < p_.slideBisections / 2 + 1; ++i) {
                 const double m1 = 0.5 * (fa + ba);
-                (shortMotionFree(contact, side(m1), eps) ? fa : ba) = m1;
+                (shortMotionFree(ctx, contact, side(m1), eps) ? fa : ba) = m1;
                 const double m2 = 0.5 * (bb + fb);
-                (shortMotionFree(contact, side(m2), eps) ? fb : bb) = m2;
+                (shortMotionFree(ctx, contact, side(m2), eps) ? fb : bb) = m2;
             }
             double lo = 0.5 * (fa + ba), hi = 0.5 * (bb + fb);
             if (hi < lo) hi += 2.0 * M_PI;
@@ -201,20 +181,20 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
     } else {
         for (Eigen::Index c = 0; c < basis.cols(); ++c)
             for (const double sgn : {1.0, -1.0})
-                if (!shortMotionFree(contact, sgn * basis.col(c), eps)) u += sgn * basis.col(c);
+                if (!shortMotionFree(ctx, contact, sgn * basis.col(c), eps)) u += sgn * basis.col(c);
     }
     if (!(u.norm() > 1e-9)) return false;  // head-on, or symmetric
     u.normalize();
     // v(phi) turns d away from the wall: blocked at phi = 0 (the probe stopped), free past the tangent.
     const auto v = [&](double phi) { return Eigen::VectorXd(std::cos(phi) * d - std::sin(phi) * u); };
     double hi = kMaxSlideTurn, lo = 0.0;
-    while (!shortMotionFree(contact, v(hi), eps)) {
+    while (!shortMotionFree(ctx, contact, v(hi), eps)) {
         hi *= 0.5;
         if (hi < 1e-3) return false;
     }
     for (unsigned int k = 0; k < p_.slideBisections; ++k) {
         const double mid = 0.5 * (lo + hi);
-        if (shortMotionFree(contact, v(mid), eps))
+        if (shortMotionFree(ctx, contact, v(mid), eps))
             hi = mid;
         else
             lo = mid;
@@ -224,41 +204,43 @@ bool MabRrt::slideDirection(const ob::State* contact, const Eigen::VectorXd& d, 
     return true;
 }
 
-MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, int tag, unsigned int slides,
-                                   double backoff, double refineFrom, double* travel, Eigen::VectorXd* finalDir,
-                                   double deferBelow, bool* deferred, const SlideGain& gains) {
+MabRrt::Motion* MabRrt::slideProbe(const Context& ctx, Motion* from, const Eigen::VectorXd& dir0, int tag,
+                                   unsigned int slides, double backoff, double refineFrom, double* travel,
+                                   Eigen::VectorXd* finalDir, double deferBelow, bool* deferred,
+                                   const SlideGain& gains) {
+    const DisplacementView* pv = &ctx.view();
     if (deferred != nullptr) *deferred = false;
     ob::State* target = si_->allocState();
     ob::State* reached = si_->allocState();
     ob::State* contact = si_->allocState();
-    const Eigen::VectorXd x0 = pv_->get(from->state);
+    const Eigen::VectorXd x0 = pv->get(from->state);
     Eigen::VectorXd dir = dir0;
     Motion* node = from;
     Motion* gainFrom = from;  // `gains` is asked over each slide leg (the first one: with the probe before it)
     for (unsigned int s = 0;; ++s) {
         bool clear = false;
         const bool mayDefer = s == 0 && deferBelow > 0.0 && slides > 0;
-        const double t = probe(node, dir, target, reached, 0.0, mayDefer ? deferBelow : slides > 0 ? -1.0 : refineFrom,
+        const double t = probe(ctx, node, dir, target, reached, 0.0, mayDefer ? deferBelow : slides > 0 ? -1.0 : refineFrom,
                                contact, &clear);
         if (mayDefer && !clear && t < deferBelow) {  // blocked at once: no creep, no slide now
             if (deferred != nullptr) *deferred = true;
             break;
         }
-        const Eigen::VectorXd start = pv_->get(node->state), hit = pv_->get(contact);
+        const Eigen::VectorXd start = pv->get(node->state), hit = pv->get(contact);
         Eigen::VectorXd next, wall;
-        const bool slide = !clear && s < slides && slideDirection(contact, dir, &next, &wall) &&
+        const bool slide = !clear && s < slides && slideDirection(ctx, contact, dir, &next, &wall) &&
                            next.dot(dir0) >= std::cos(kMaxSlideTurn);  // turning back is not a slide
         // The leg's node: off the wall met (backoff along -u, so the next leg does not run along it at the
         // tolerance; that motion is checked), else `backoff` back along the leg (on it, so valid).
         bool placed = false;
         if (slide && backoff > 0.0 && t > 0.0) {
             si_->copyState(reached, contact);
-            pv_->set(reached, hit - backoff * wall);
-            placed = timedCheckMotion(node->state, reached);
+            pv->set(reached, hit - backoff * wall);
+            placed = ctx.checkMotion(node->state, reached);
         }
         if (!placed && t > 0.0) {
             si_->copyState(reached, contact);
-            pv_->set(reached, hit - std::min(backoff, 0.5 * t) * dir);
+            pv->set(reached, hit - std::min(backoff, 0.5 * t) * dir);
             placed = clear || backoff == 0.0 || (hit - start).norm() > std::min(backoff, 0.5 * t);
         }
         if (placed) {
@@ -270,7 +252,7 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
             gainFrom = node;
         }
         if (!slide) break;
-        ++stats_.slides;
+        ++counters_.stats.slides;
         const auto at = [](const Eigen::VectorXd& v, Eigen::Index i) { return i < v.size() ? v[i] : 0.0; };  // 2-D too
         OMPL_DEBUG("%s:   slide %u: leg %g, at (%g %g %g), dir (%g %g %g) -> (%g %g %g)", getName().c_str(), s, t,
                    at(hit, 0), at(hit, 1), at(hit, 2), at(dir, 0), at(dir, 1), at(dir, 2), at(next, 0), at(next, 1),
@@ -280,7 +262,7 @@ MabRrt::Motion* MabRrt::slideProbe(Motion* from, const Eigen::VectorXd& dir0, in
     si_->freeState(target);
     si_->freeState(reached);
     si_->freeState(contact);
-    *travel = (pv_->get(node->state) - x0).norm();
+    *travel = (pv->get(node->state) - x0).norm();
     if (finalDir != nullptr) *finalDir = dir;
     return node;
 }
@@ -295,8 +277,8 @@ void MabRrt::setProbeDirections(const std::vector<Eigen::VectorXd>& directions) 
     frame_.resize(0, 0);
 }
 
-Eigen::MatrixXd MabRrt::probeFrameMatrix() {
-    const auto n = static_cast<Eigen::Index>(pv_->dimension());
+Eigen::MatrixXd MabRrt::probeFrameMatrix(unsigned int dimension) {
+    const auto n = static_cast<Eigen::Index>(dimension);
     if (p_.probeFrame == MabRrtParams::kFrameGiven && givenDirections_.cols() > 0 && givenDirections_.rows() == n)
         return givenDirections_;
     if (p_.probeFrame == MabRrtParams::kFramePca && pca_ && pca_->dimension() == n) return pca_->eigenvectors();
@@ -308,26 +290,15 @@ Eigen::MatrixXd MabRrt::probeFrameMatrix() {
     return qr.householderQ();
 }
 
-bool MabRrt::probeAxes(const ob::PlannerTerminationCondition& ptc) {
-    probeFrom(root_, ptc, p_.axisProbeBudget, p_.axisProbeDepth);
+bool MabRrt::probeAxes(const Context& ctx) {
+    probeFrom(ctx, root_, p_.axisProbeBudget, p_.axisProbeDepth);
     return goalMotion_ != nullptr;
 }
 
-void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc, std::size_t budget,
-                       unsigned int depthLimit) {
-    const auto t0 = Clock::now();
-    const DisplacementView* saved = pv_;
-    pv_ = &probeView_;  // translation only, also in SE(3)
-    const std::size_t checks0 = motionChecks_;
-    const std::size_t probes0 = stats_.axisProbes;
-    const unsigned int n = pv_->dimension();
-    const double scaleOf = sceneScaleOrExtent();
-    const double minTravel = p_.axisProbeMinFraction * scaleOf;
-    // A turn is a new node only past turn_probe_min and past the angle that moves the part by axis_probe_min_travel
-    // (turn play inside a wide clearance, like translation play, does not branch the search).
-    const double minTurn = std::max(p_.turnProbeMin, minTravel / turnRadius());
-    if (frame_.size() == 0) frame_ = probeFrameMatrix();
-    const bool turns = p_.turnProbes && rotationPossible_ && n == 3;
+/// One call of probeFrom: the breadth-first queue of nodes to probe from, and the probes blocked at once whose
+/// slides wait (axis_probe_slides_last).
+class MabRrt::ProbeRun {
+public:
     struct Node {
         Motion* motion;
         int axis;  // frame axis of the probe that ended here, -1 at the start or after a turn
@@ -336,174 +307,236 @@ void MabRrt::probeFrom(Motion* start, const ob::PlannerTerminationCondition& ptc
         Eigen::VectorXd only;      // a turn stop: probe only along +-this (the turn's axis), else every axis
         StartPass pass{StartPass::All};  // tilt_turns_first: the start in two entries
     };
-    std::vector<Node> queue{{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()}};
-    // tilt_turns_first: from the start, the turns the scan left for later (scanTilts_) go before the translations.
-    const auto isTilt = [&](Eigen::Index c) {
-        return std::find(scanTilts_.begin(), scanTilts_.end(), c) != scanTilts_.end();
-    };
-    if (p_.tiltTurnsFirst && turns && start == root_ && !scanTilts_.empty() && depthLimit > 1) {
-        queue.front().pass = StartPass::Rest;
-        queue.insert(queue.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), StartPass::TiltTurns});
+
+    ProbeRun(MabRrt& planner, const Context& ctx, Motion* start, std::size_t budget, unsigned int depthLimit)
+        : m_(planner), ctx_(ctx), budget_(budget), depthLimit_(depthLimit), probes0_(ctx.stats().axisProbes) {
+        const auto& p = m_.p_;
+        n_ = ctx_.view().dimension();
+        minTravel_ = p.axisProbeMinFraction * m_.sceneScaleOrExtent();
+        // A turn is a new node only past turn_probe_min and past the angle that moves the part by
+        // axis_probe_min_travel (turn play inside a wide clearance, like translation play, does not branch).
+        minTurn_ = std::max(p.turnProbeMin, minTravel_ / m_.turnRadius());
+        if (m_.frame_.size() == 0) m_.frame_ = m_.probeFrameMatrix(n_);
+        turns_ = p.turnProbes && m_.rotationPossible_ && n_ == 3;
+        slidesLast_ = p.slidesLast && p.probeSlides > 0;
+        queue_.push_back({start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()});
+        // tilt_turns_first: from the start, the turns the scan left for later (scanTilts_) go before the
+        // translations.
+        if (p.tiltTurnsFirst && turns_ && start == m_.root_ && !m_.scanTilts_.empty() && depthLimit > 1) {
+            queue_.front().pass = StartPass::Rest;
+            queue_.insert(queue_.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), StartPass::TiltTurns});
+        }
+        target_ = m_.si_->allocState();
+        reached_ = m_.si_->allocState();
     }
-    ob::State* target = si_->allocState();
-    ob::State* reached = si_->allocState();
-    const auto spent = [&] { return stats_.axisProbes - probes0 >= budget || ptc(); };
-    // axis_probe_slides_last: a probe blocked at once waits in `deferred` (node, direction index); its slides
-    // run only when no straight probe is left in the queue (the straight ones are a single check each).
-    const bool slidesLast = p_.slidesLast && p_.probeSlides > 0;
-    std::vector<std::pair<Node, Eigen::Index>> deferred;
-    std::size_t nextDeferred = 0;
-    // One translation probe from `node` along direction index k (even: +axis, odd: -axis); its end joins the
-    // queue when it got somewhere.
-    const auto probeAlong = [&](const Node& node, Eigen::Index k, bool mayDefer) {
-        const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
+    ~ProbeRun() {
+        m_.si_->freeState(target_);
+        m_.si_->freeState(reached_);
+    }
+    ProbeRun(const ProbeRun&) = delete;
+    ProbeRun& operator=(const ProbeRun&) = delete;
+
+    void run() {
+        for (std::size_t q = 0; m_.goalMotion_ == nullptr && !ctx_.stop(); ++q) {
+            while (q >= queue_.size() || spent()) {  // no straight probe left (or none allowed): a deferred one slides
+                if (nextDeferred_ >= deferred_.size()) return;  // (it was counted in the budget when deferred)
+                const auto item = deferred_[nextDeferred_++];
+                probeAlong(item.first, item.second, false);
+                if (m_.goalMotion_ != nullptr || ctx_.stop()) return;
+            }
+            probeNode(q);
+        }
+    }
+
+private:
+    bool spent() const { return ctx_.stats().axisProbes - probes0_ >= budget_ || ctx_.stop(); }
+    bool isTilt(Eigen::Index c) const {
+        return std::find(m_.scanTilts_.begin(), m_.scanTilts_.end(), c) != m_.scanTilts_.end();
+    }
+    Eigen::Index axesOf(const Node& node) const { return node.only.size() == n_ ? 1 : m_.frame_.cols(); }
+
+    /// The translation probes from queue entry q, then its turn probes.
+    void probeNode(std::size_t q) {
+        const Node node = queue_[q];
+        const Eigen::Index axes = axesOf(node);
+        for (Eigen::Index k = 0; k < 2 * axes && m_.goalMotion_ == nullptr && node.pass != StartPass::TiltTurns; ++k) {
+            if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
+            if (spent()) return;
+            ++ctx_.stats().axisProbes;
+            probeAlong(node, nearerFirst(node, k), slidesLast_);
+        }
+        turnProbes(node, q);
+    }
+
+    /// One translation probe from `node` along direction index k (even: +axis, odd: -axis); its end joins the
+    /// queue when it got somewhere.
+    void probeAlong(const Node& node, Eigen::Index k, bool mayDefer) {
+        const auto& p = m_.p_;
+        const Eigen::Index axes = axesOf(node);
         const int axis = static_cast<int>(k / 2);
         const Eigen::VectorXd dir =
-            (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(frame_.col(axis)));
+            (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(m_.frame_.col(axis)));
         Motion* m = nullptr;
         double travel = 0.0;
         Eigen::VectorXd last = dir;
         bool wait = false;
-        if (p_.probeSlides == 0) {
+        if (p.probeSlides == 0) {
             // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-            travel = probe(node.motion, dir, target, reached, probeBackoff(), 0.25 * minTravel);
-            if (travel >= minTravel) {
-                m = addMotion(reached, node.motion, kTagAxisProbe);
-                checkGoal(m);
+            travel = m_.probe(ctx_, node.motion, dir, target_, reached_, m_.probeBackoff(), 0.25 * minTravel_);
+            if (travel >= minTravel_) {
+                m = m_.addMotion(reached_, node.motion, kTagAxisProbe);
+                m_.checkGoal(m);
             }
         } else {
-            m = slideProbe(node.motion, dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.25 * minTravel, &travel,
-                           &last, mayDefer ? minTravel : 0.0, &wait);
+            m = m_.slideProbe(ctx_, node.motion, dir, kTagAxisProbe, p.probeSlides, m_.probeBackoff(),
+                              0.25 * minTravel_, &travel, &last, mayDefer ? minTravel_ : 0.0, &wait);
         }
         if (wait) {
-            deferred.emplace_back(node, k);
-            ++stats_.deferredProbes;
+            deferred_.emplace_back(node, k);
+            ++ctx_.stats().deferredProbes;
         }
-        OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g%s", getName().c_str(), stats_.axisProbes,
-                   node.depth, axis, k % 2 == 0 ? '+' : '-', travel,
+        OMPL_DEBUG("%s: axis probe %zu: depth %u, axis %d%c, travel %g%s", m_.getName().c_str(),
+                   ctx_.stats().axisProbes, node.depth, axis, k % 2 == 0 ? '+' : '-', travel,
                    wait ? " (blocked at once: slides later)" : mayDefer ? "" : " (slid)");
-        if (travel < minTravel || m == nullptr) return;
-        if (node.depth + 1 < depthLimit)
-            queue.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
-    };
-    // axis_probe_nearer_first: direction index k (even +axis, odd -axis) swapped with its pair when the other
-    // sense has less room to the state bounds from the node (the nearer side of the assembly is probed first).
-    const auto nearerFirst = [&](const Node& node, Eigen::Index k) -> Eigen::Index {
-        if (!p_.nearerFirst) return k;
-        const Eigen::VectorXd dir = node.only.size() == n ? node.only : Eigen::VectorXd(frame_.col(k / 2));
-        const Eigen::VectorXd x = pv_->get(node.motion->state);
-        const Eigen::VectorXd lo = pv_->lowerBounds(), hi = pv_->upperBounds();
+        if (travel < minTravel_ || m == nullptr) return;
+        if (node.depth + 1 < depthLimit_)
+            queue_.push_back({m, axes == 1 ? -1 : axis, node.depth + 1, last, Eigen::VectorXd()});
+    }
+
+    /// axis_probe_nearer_first: direction index k (even +axis, odd -axis) swapped with its pair when the other
+    /// sense has less room to the state bounds from the node (the nearer side of the assembly is probed first).
+    Eigen::Index nearerFirst(const Node& node, Eigen::Index k) const {
+        if (!m_.p_.nearerFirst) return k;
+        const DisplacementView& v = ctx_.view();
+        const Eigen::VectorXd dir = node.only.size() == n_ ? node.only : Eigen::VectorXd(m_.frame_.col(k / 2));
+        const Eigen::VectorXd x = v.get(node.motion->state);
+        const Eigen::VectorXd lo = v.lowerBounds(), hi = v.upperBounds();
         return roomToBounds(x, -dir, lo, hi) < roomToBounds(x, dir, lo, hi) ? (k ^ 1) : k;
-    };
-    for (std::size_t q = 0; goalMotion_ == nullptr && !ptc();) {
-        if (q >= queue.size() || spent()) {  // no straight probe left (or none allowed): a deferred one slides
-            if (nextDeferred >= deferred.size()) break;  // (it was counted in the budget when it was deferred)
-            const auto item = deferred[nextDeferred++];
-            probeAlong(item.first, item.second, false);
-            continue;
-        }
-        const Node node = queue[q];
-        const Eigen::Index axes = node.only.size() == n ? 1 : frame_.cols();
+    }
+
+    /// Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull); from the start,
+    /// about the first start_turn_axes given directions (a key, a lug: nothing to travel along first).
+    void turnProbes(const Node& node, std::size_t q) {
+        const auto& p = m_.p_;
         std::vector<Eigen::VectorXd> turnAxes;
         std::vector<Eigen::Index> startIndex;  // the last turnAxes: the start's, their given directions' indices
-        for (Eigen::Index k = 0; k < 2 * axes && goalMotion_ == nullptr && node.pass != StartPass::TiltTurns; ++k) {
-            if (static_cast<int>(k / 2) == node.axis) continue;  // along the probe that stopped here: blocked, or back
-            if (spent()) goto nextNode;
-            ++stats_.axisProbes;
-            probeAlong(node, nearerFirst(node, k), slidesLast);
-        }
-        // Turn probes (SE(3)): about the axis just travelled along, both ways (push, turn, pull); from the
-        // start, about the first start_turn_axes given directions (a key, a lug: nothing to travel along first).
-        if (turns && node.incoming.size() == 3 && node.depth + 1 < depthLimit) turnAxes.push_back(node.incoming);
-        if (turns && node.depth == 0 && frame_.rows() == 3 && p_.probeFrame == MabRrtParams::kFrameGiven &&
-            givenDirections_.cols() > 0 && depthLimit > 1)
-            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
+        if (turns_ && node.incoming.size() == 3 && node.depth + 1 < depthLimit_) turnAxes.push_back(node.incoming);
+        if (turns_ && node.depth == 0 && m_.frame_.rows() == 3 && p.probeFrame == MabRrtParams::kFrameGiven &&
+            m_.givenDirections_.cols() > 0 && depthLimit_ > 1)
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(m_.frame_.cols(), p.startTurnAxes); ++c)
                 if (node.pass == StartPass::All || (node.pass == StartPass::TiltTurns) == isTilt(c)) {
-                    turnAxes.push_back(frame_.col(c));
+                    turnAxes.push_back(m_.frame_.col(c));
                     startIndex.push_back(c);
                 }
         for (std::size_t t = 0; t < turnAxes.size(); ++t) {
-            const Eigen::VectorXd& about = turnAxes[t];
-            DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
-            turnView.setReference(node.motion->state);
-            // turn_pivot_slides: (translation, turn_radius x rotation vector), lengths are point travel.
-            DisplacementView pivotView(si_->getStateSpace().get(), DisplacementView::Mode::Full);
-            pivotView.setReference(node.motion->state);
-            pivotView.setRotationScale(turnRadius());
-            const bool pivots = p_.turnPivotSlides > 0 && pivotView.supported();
             // From the start, the sense the turn scan saw turn further goes first (a bracket tilting one way).
             const std::size_t firstStart = turnAxes.size() - startIndex.size();
-            const bool fromStart = node.motion == root_ && t >= firstStart;
-            const std::size_t c = fromStart ? static_cast<std::size_t>(startIndex[t - firstStart]) : scanReach_.size();
-            const bool minusFirst = fromStart && c < scanReach_.size() && scanReach_[c][1] > scanReach_[c][0];
-            for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0}) {
-                if (goalMotion_ != nullptr) goto done;
-                if (spent()) goto nextNode;  // the deferred slides may still run
-                ++stats_.axisProbes;
-                ++stats_.turnProbes;
-                double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
-                pv_ = &turnView;
-                Motion* m = slideProbe(node.motion, sgn * about.normalized(), kTagAxisProbe, p_.probeSlides,
-                                       probeBackoff() / turnRadius(), 0.0, &angle);
-                Motion* pivoted = nullptr;
-                if (pivots && goalMotion_ == nullptr) {
-                    // Stopped about the rotation centre: on from its end (from the node if it jammed), one slide
-                    // at a time in the joint view (it may translate: a pivot elsewhere), while each slide gains
-                    // turn_probe_min. Its end is probed after the plain turn's.
-                    pv_ = &pivotView;
-                    Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
-                    d.tail(3) = sgn * about.normalized();
-                    Motion* const from = angle < p_.turnProbeMin ? node.motion : m;
-                    const auto gains = [&](const Motion* a, const Motion* b) {
-                        return turnView.get(b->state).norm() - turnView.get(a->state).norm() >= p_.turnProbeMin;
-                    };
-                    double travel = 0.0;
-                    Motion* end = slideProbe(from, d, kTagAxisProbe, p_.turnPivotSlides, probeBackoff(), 0.0, &travel,
-                                             nullptr, 0.0, nullptr, gains);
-                    const double pivotAngle = turnView.get(end->state).norm();
-                    if (pivotAngle >= (from == m ? angle : 0.0) + p_.turnProbeMin && pivotAngle >= minTurn &&
-                        pivotAngle >= kPivotPlays * scanPlay_)
-                        pivoted = end;
-                    OMPL_DEBUG("%s: turn probe: pivot slides on to %g", getName().c_str(), sgn * pivotAngle);
-                }
-                pv_ = &probeView_;
-                OMPL_DEBUG("%s: turn probe: depth %u, angle %g", getName().c_str(), node.depth, sgn * angle);
-                if (goalMotion_ != nullptr) goto done;
-                if (angle >= minTurn) queue.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
-                if (pivoted != nullptr)
-                    queue.push_back({pivoted, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
-                if (angle < minTurn) continue;
-                // A turn that went on freely may have passed the orientation that lets the part out (a key at
-                // 90 deg): stops every turn_probe_stop radians on the way, each probed along the turn's axis.
-                if (!(p_.turnProbeStop > 0.0) || node.depth + 1 >= depthLimit) continue;
-                const Eigen::VectorXd from = turnView.get(node.motion->state);
-                std::size_t next = q + 1;  // stops cost two probes each: probed next, before the wider search
-                for (double a = p_.turnProbeStop; a < angle - 1e-9; a += p_.turnProbeStop) {
-                    if (spent()) goto nextNode;
-                    pv_ = &turnView;
-                    si_->copyState(target, node.motion->state);
-                    turnView.set(target, from + a * sgn * about.normalized());
-                    pv_ = &probeView_;
-                    ++motionChecks_;
-                    ++stats_.growthChecks;
-                    if (!si_->checkMotion(node.motion->state, target)) break;
-                    Motion* stop = addMotion(target, node.motion, kTagAxisProbe);
-                    checkGoal(stop);
-                    if (goalMotion_ != nullptr) goto done;
-                    queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(next++),
-                                 Node{stop, -1, node.depth + 1, Eigen::VectorXd(), about.normalized()});
-                }
-            }
+            const bool fromStart = node.motion == m_.root_ && t >= firstStart;
+            const std::size_t c =
+                fromStart ? static_cast<std::size_t>(startIndex[t - firstStart]) : m_.scanReach_.size();
+            const bool minusFirst = fromStart && c < m_.scanReach_.size() && m_.scanReach_[c][1] > m_.scanReach_[c][0];
+            for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0})
+                if (!turnProbe(node, q, turnAxes[t].normalized(), sgn)) return;
         }
-    nextNode:
-        ++q;
     }
-done:
-    si_->freeState(target);
-    si_->freeState(reached);
-    stats_.axisProbeSeconds += since(t0);
-    stats_.axisProbeChecks += motionChecks_ - checks0;
-    pv_ = saved;
+
+    /// The turn probe from `node` about unit `axis` in the sense `sgn` (and its pivot slides and stops); false:
+    /// stop probing this node (solved, or the budget is spent).
+    bool turnProbe(const Node& node, std::size_t q, const Eigen::VectorXd& axis, double sgn) {
+        const Eigen::VectorXd about = sgn * axis;
+        const auto& p = m_.p_;
+        if (m_.goalMotion_ != nullptr || spent()) return false;
+        DisplacementView turnView(m_.si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+        turnView.setReference(node.motion->state);
+        ++ctx_.stats().axisProbes;
+        ++ctx_.stats().turnProbes;
+        double angle = 0.0;  // slides too: the leg's direction is only as exact as its slides
+        Motion* m = m_.slideProbe(ctx_.withView(turnView), node.motion, about, kTagAxisProbe, p.probeSlides,
+                                  m_.probeBackoff() / m_.turnRadius(), 0.0, &angle);
+        Motion* pivoted = pivotSlides(node, m, angle, about, turnView);
+        OMPL_DEBUG("%s: turn probe: depth %u, angle %g", m_.getName().c_str(), node.depth, sgn * angle);
+        if (m_.goalMotion_ != nullptr) return false;
+        if (angle >= minTurn_) queue_.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
+        if (pivoted != nullptr) queue_.push_back({pivoted, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
+        if (angle < minTurn_) return true;
+        return turnStops(node, q, axis, sgn, angle, turnView);
+    }
+
+    /// turn_pivot_slides: a turn stopped about the rotation centre goes on from its end (from the node if it
+    /// jammed), one slide at a time in the joint view (it may translate: a pivot elsewhere), while each slide
+    /// gains turn_probe_min. Its end (returned when it turned far enough, else null) is probed after the plain
+    /// turn's.
+    Motion* pivotSlides(const Node& node, Motion* m, double angle, const Eigen::VectorXd& about,
+                        const DisplacementView& turnView) {
+        const auto& p = m_.p_;
+        DisplacementView pivotView(m_.si_->getStateSpace().get(), DisplacementView::Mode::Full);
+        pivotView.setReference(node.motion->state);
+        pivotView.setRotationScale(m_.turnRadius());  // (translation, turn_radius x rotation): point travel
+        if (!(p.turnPivotSlides > 0 && pivotView.supported()) || m_.goalMotion_ != nullptr) return nullptr;
+        Eigen::VectorXd d = Eigen::VectorXd::Zero(pivotView.dimension());
+        d.tail(3) = about;
+        Motion* const from = angle < p.turnProbeMin ? node.motion : m;
+        const auto gains = [&](const Motion* a, const Motion* b) {
+            return turnView.get(b->state).norm() - turnView.get(a->state).norm() >= p.turnProbeMin;
+        };
+        double travel = 0.0;
+        Motion* end = m_.slideProbe(ctx_.withView(pivotView), from, d, kTagAxisProbe, p.turnPivotSlides,
+                                    m_.probeBackoff(), 0.0, &travel, nullptr, 0.0, nullptr, gains);
+        const double pivotAngle = turnView.get(end->state).norm();
+        OMPL_DEBUG("%s: turn probe: pivot slides on to %g", m_.getName().c_str(), pivotAngle);
+        if (pivotAngle >= (from == m ? angle : 0.0) + p.turnProbeMin && pivotAngle >= minTurn_ &&
+            pivotAngle >= kPivotPlays * m_.scanPlay_)
+            return end;
+        return nullptr;
+    }
+
+    /// A turn that went on freely may have passed the orientation that lets the part out (a key at 90 deg):
+    /// stops every turn_probe_stop radians on the way, each probed along the turn's axis, next in the queue
+    /// (before the wider search). False: stop probing this node.
+    bool turnStops(const Node& node, std::size_t q, const Eigen::VectorXd& axis, double sgn, double angle,
+                   const DisplacementView& turnView) {
+        const auto& p = m_.p_;
+        if (!(p.turnProbeStop > 0.0) || node.depth + 1 >= depthLimit_) return true;
+        const Eigen::VectorXd from = turnView.get(node.motion->state);
+        std::size_t next = q + 1;
+        for (double a = p.turnProbeStop; a < angle - 1e-9; a += p.turnProbeStop) {
+            if (spent()) return false;
+            m_.si_->copyState(target_, node.motion->state);
+            turnView.set(target_, from + a * sgn * axis);
+            if (!ctx_.checkMotion(node.motion->state, target_)) break;
+            Motion* stop = m_.addMotion(target_, node.motion, kTagAxisProbe);
+            m_.checkGoal(stop);
+            if (m_.goalMotion_ != nullptr) return false;
+            queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(next++),
+                          Node{stop, -1, node.depth + 1, Eigen::VectorXd(), axis});
+        }
+        return true;
+    }
+
+    MabRrt& m_;
+    const Context ctx_;
+    std::size_t budget_;
+    unsigned int depthLimit_;
+    std::size_t probes0_;
+    unsigned int n_{0};
+    double minTravel_{0.0}, minTurn_{0.0};
+    bool turns_{false}, slidesLast_{false};
+    std::vector<Node> queue_;
+    std::vector<std::pair<Node, Eigen::Index>> deferred_;
+    std::size_t nextDeferred_{0};
+    ob::State* target_{nullptr};
+    ob::State* reached_{nullptr};
+};
+
+void MabRrt::probeFrom(const Context& ctx, Motion* start, std::size_t budget, unsigned int depthLimit) {
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = counters_.motionChecks;
+    {
+        ProbeRun run(*this, ctx.withView(probeView_), start, budget, depthLimit);  // translation only, also in SE(3)
+        run.run();
+    }
+    counters_.stats.axisProbeSeconds += since(t0);
+    counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
 }
 
 }  // namespace unbolt::planners

@@ -27,7 +27,7 @@ int tiltScanSpacings(const MabRrtParams& p) {
 }
 }  // namespace
 
-bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
+bool MabRrt::searchRotation(const Context& ctx) {
     // The angular radius: Alg. 1 on rotation-only motions (rotation vectors about the start), same band.
     DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turns.setReference(root_->state);
@@ -37,9 +37,9 @@ bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
     ap.rmax = p_.angularRmax;
     ap.minValidSamples = 0;
     ScaleSearch angular(si_, ap, turns);
-    ScaleSearchResult a = angular.run(root_->state, &ptc);
-    motionChecks_ += a.motionChecks;
-    stats_.scaleSearchChecks += a.motionChecks;
+    ScaleSearchResult a = angular.run(root_->state, &ctx.ptc());
+    counters_.motionChecks += a.motionChecks;
+    counters_.stats.scaleSearchChecks += a.motionChecks;
     if (a.interrupted) return false;
     angularResult_ = std::move(a);
     // rho: r* of translation over w* of rotation, so a displacement of norm r* is on the band either way.
@@ -52,9 +52,9 @@ bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
     jp.rmax = rmax_;
     jp.minValidSamples = std::max<unsigned int>(p_.search.minValidSamples, 2 * view_.dimension());
     search_ = std::make_unique<ScaleSearch>(si_, jp, view_);
-    ScaleSearchResult joint = search_->run(root_->state, &ptc);
-    motionChecks_ += joint.motionChecks;
-    stats_.scaleSearchChecks += joint.motionChecks;
+    ScaleSearchResult joint = search_->run(root_->state, &ctx.ptc());
+    counters_.motionChecks += joint.motionChecks;
+    counters_.stats.scaleSearchChecks += joint.motionChecks;
     if (joint.interrupted) return false;
     jointRadius_ = joint.radius;
     jointPoints_ = std::move(joint.validPoints);
@@ -64,7 +64,7 @@ bool MabRrt::searchRotation(const ob::PlannerTerminationCondition& ptc) {
     return true;
 }
 
-double MabRrt::rotate(ob::State* sample, bool* valid) {
+double MabRrt::rotate(const Context& ctx, ob::State* sample, bool* valid) {
     *valid = false;
     Motion* from = motions_[rng_.uniformInt(0, static_cast<int>(motions_.size()) - 1)];
     DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
@@ -74,7 +74,7 @@ double MabRrt::rotate(ob::State* sample, bool* valid) {
     v *= angularResult_.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
     si_->copyState(sample, from->state);
     turns.set(sample, v);
-    if (!si_->satisfiesBounds(sample) || !timedCheckMotion(from->state, sample)) return 0.0;
+    if (!si_->satisfiesBounds(sample) || !ctx.checkMotion(from->state, sample)) return 0.0;
     *valid = true;
     Motion* m = addMotion(sample, from, kTagRotate);
     const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
@@ -84,45 +84,42 @@ double MabRrt::rotate(ob::State* sample, bool* valid) {
     return p_.rewardPca / (std::max(offset.norm(), rmin_) / sceneScaleUsed_);
 }
 
-void MabRrt::screwProbes(const ob::PlannerTerminationCondition& ptc) {
+void MabRrt::screwProbes(const Context& ctx) {
     // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
     // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
     const Eigen::VectorXd& axis = pca_->axis();
     const Eigen::Vector3d w = axis.tail(3);
     if (!(w.norm() >= p_.screwProbeMinShare)) {
-        screwWalks(ptc);
+        screwWalks(ctx);
         return;
     }
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
     for (const double sgn : {1.0, -1.0}) {
-        if (ptc() || goalMotion_ != nullptr) return;  // (solved: no walks either)
-        const DisplacementView* saved = pv_;
-        pv_ = &turnView;
+        if (ctx.stop() || goalMotion_ != nullptr) return;  // (solved: no walks either)
         double angle = 0.0;
-        ++stats_.turnProbes;
-        Motion* end = slideProbe(root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe, p_.probeSlides,
-                                 probeBackoff() / turnRadius(), 0.0, &angle);
-        pv_ = saved;
+        ++counters_.stats.turnProbes;
+        Motion* end = slideProbe(ctx.withView(turnView), root_, sgn * Eigen::VectorXd(w.normalized()), kTagAxisProbe,
+                                 p_.probeSlides, probeBackoff() / turnRadius(), 0.0, &angle);
         OMPL_DEBUG("%s: screw probe %c: turned %g rad", getName().c_str(), sgn > 0 ? '+' : '-', angle);
-        if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(end, ptc, p_.connectEndProbes, 2);
+        if (angle >= p_.turnProbeMin && goalMotion_ == nullptr) probeFrom(ctx, end, p_.connectEndProbes, 2);
     }
-    screwWalks(ptc);  // a helix: turn and rise together (a nut)
+    screwWalks(ctx);  // a helix: turn and rise together (a nut)
 }
 
-bool MabRrt::turnedValidAt(const DisplacementView& turnView, ob::State* scratch, const Eigen::VectorXd& turn) {
+bool MabRrt::turnedValidAt(const Context& ctx, const DisplacementView& turnView, ob::State* scratch,
+                           const Eigen::VectorXd& turn) {
     si_->copyState(scratch, root_->state);
     turnView.set(scratch, turn);
-    ++stats_.scanStates;
-    return si_->isValid(scratch);
+    return ctx.isValid(scratch);
 }
 
-bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
+bool MabRrt::scanStartTurns(const Context& ctx) {
     if (!p_.turnScan || !p_.turnProbes || !rotationPossible_ || p_.probeFrame != MabRrtParams::kFrameGiven ||
         givenDirections_.rows() != 3 || givenDirections_.cols() == 0 || goalMotion_ != nullptr)
         return false;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = motionChecks_;
+    const std::size_t checks0 = counters_.motionChecks;
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
     ob::State* target = si_->allocState();
@@ -136,7 +133,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     double play = std::numeric_limits<double>::infinity();
     const double first = p_.turnProbeStop > 0.0 ? p_.turnProbeStop : kFirstTurn;
     const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
-        return turnedValidAt(turnView, target, angle * a);
+        return turnedValidAt(ctx, turnView, target, angle * a);
     };
     // A blocked sense's bracket [lo, hi] of where the turn stops, bisected to first / 2^kPlayBisections; one
     // that cannot matter stops early: at least the play found so far (not a new smallest) and below 4 x it (its
@@ -153,7 +150,7 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
         }
         if (lo > 0.0) play = std::min(play, lo);
     };
-    for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
+    for (Eigen::Index c = 0; c < axes && !ctx.stop(); ++c)
         for (int k = 0; k < 2; ++k) {
             const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * givenDirections_.col(c);
             double lo = 0.0, hi = first;
@@ -179,23 +176,23 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
                 provisional = std::min(provisional, upper[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]);
     }
     const auto report = [&](bool solved, const char* outcome) {
-        stats_.axisProbeSeconds += since(t0);
-        stats_.axisProbeChecks += motionChecks_ - checks0;
+        counters_.stats.axisProbeSeconds += since(t0);
+        counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
         OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
-                    motionChecks_ - checks0, stats_.scanStates, scanPlay_, outcome, since(t0));
+                    counters_.motionChecks - checks0, counters_.stats.scanStates, scanPlay_, outcome, since(t0));
         return solved;
     };
     scanPlay_ = std::isfinite(provisional) ? provisional : p_.turnProbeMin;
-    if (scanPulls(ptc, freeBoth, ScanPass::Round)) {
+    if (scanPulls(ctx, freeBoth, ScanPass::Round)) {
         si_->freeState(target);
         return report(true, "solved at a round angle (the play not bisected)");
     }
-    for (Eigen::Index c = 0; c < axes && !ptc(); ++c)
+    for (Eigen::Index c = 0; c < axes && !ctx.stop(); ++c)
         for (int k = 0; k < 2; ++k)
             if (reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] < first) bisect(c, k, true);
     // The play is final: a sense stopped early whose bracket now straddles 4 x play, or whose axis another sense
     // qualifies for the scan, is bisected on (the scan's limit is its reach).
-    for (Eigen::Index c = 0; c < axes && !ptc(); ++c) {
+    for (Eigen::Index c = 0; c < axes && !ctx.stop(); ++c) {
         const auto& r = reach[static_cast<std::size_t>(c)];
         const bool scanned = std::max(r[0], r[1]) >= 4.0 * play;
         for (int k = 0; k < 2; ++k) {
@@ -222,33 +219,32 @@ bool MabRrt::scanStartTurns(const ob::PlannerTerminationCondition& ptc) {
     }
     const int tiltFirst = tiltScanSpacings(p_);
     // (a tilt's round angles go just before its first spacings: here if turn_scan_tilt_first > 0, else later)
-    const bool solved = scanPulls(ptc, scanned, ScanPass::Spacing) ||
-                        (tiltFirst > 0 && scanPulls(ptc, scanTilts_, ScanPass::Round)) ||
-                        scanPulls(ptc, scanTilts_, ScanPass::Spacing, 1, tiltFirst);
+    const bool solved = scanPulls(ctx, scanned, ScanPass::Spacing) ||
+                        (tiltFirst > 0 && scanPulls(ctx, scanTilts_, ScanPass::Round)) ||
+                        scanPulls(ctx, scanTilts_, ScanPass::Spacing, 1, tiltFirst);
     return report(solved, solved ? "solved" : "not solved");
 }
 
-bool MabRrt::scanTilts(const ob::PlannerTerminationCondition& ptc) {
-    if (scanTilts_.empty() || goalMotion_ != nullptr || ptc()) return goalMotion_ != nullptr;
+bool MabRrt::scanTilts(const Context& ctx) {
+    if (scanTilts_.empty() || goalMotion_ != nullptr || ctx.stop()) return goalMotion_ != nullptr;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = motionChecks_;
+    const std::size_t checks0 = counters_.motionChecks;
     const std::vector<Eigen::Index> axes = std::move(scanTilts_);
     scanTilts_.clear();
     const int tiltFirst = tiltScanSpacings(p_);
-    const bool solved = (tiltFirst == 0 && scanPulls(ptc, axes, ScanPass::Round)) ||
-                        scanPulls(ptc, axes, ScanPass::Spacing, tiltFirst + 1);
-    stats_.axisProbeSeconds += since(t0);
-    stats_.axisProbeChecks += motionChecks_ - checks0;
-    OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", getName().c_str(), motionChecks_ - checks0,
+    const bool solved = (tiltFirst == 0 && scanPulls(ctx, axes, ScanPass::Round)) ||
+                        scanPulls(ctx, axes, ScanPass::Spacing, tiltFirst + 1);
+    counters_.stats.axisProbeSeconds += since(t0);
+    counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
+    OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", getName().c_str(), counters_.motionChecks - checks0,
                 solved ? "solved" : "not solved", since(t0));
     return solved;
 }
 
-bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes, ScanPass pass,
+bool MabRrt::scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes, ScanPass pass,
                        int from, int to) {
     const bool round = pass == ScanPass::Round;
     if (axes.empty() || (round ? !(p_.scanRoundAngle > 0.0) : from > to)) return false;
-    const DisplacementView* saved = pv_;
     DisplacementView turnView(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turnView.setReference(root_->state);
     ob::State* target = si_->allocState();
@@ -256,15 +252,15 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     const double play = scanPlay_;
     auto& reach = scanReach_;
     const auto turnedValid = [&](double angle, const Eigen::VectorXd& a) {
-        return turnedValidAt(turnView, target, angle * a);
+        return turnedValidAt(ctx, turnView, target, angle * a);
     };
-    pv_ = &probeView_;
+    const Context probes = ctx.withView(probeView_);
     bool solved = false;
     std::vector<Eigen::Vector3d> walkAxes;  // the free turns' axes, for screw walks if the scans fail
     double axialPlay = std::numeric_limits<double>::infinity();
     // About each axis (one that turns 4 plays or more), the pulls along it from the start: where one is blocked,
     // the part just past that contact is valid only at the angle that lets it through.
-    for (std::size_t ai = 0; ai < axes.size() && !solved && !ptc(); ++ai) {
+    for (std::size_t ai = 0; ai < axes.size() && !solved && !ctx.stop(); ++ai) {
         const Eigen::Index c = axes[ai];
         auto& r = reach[static_cast<std::size_t>(c)];
         const Eigen::VectorXd a = givenDirections_.col(c);
@@ -276,7 +272,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             cached.probed = true;
             for (const double sgn : {1.0, -1.0}) {
                 bool clear = false;
-                const double t = probe(root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
+                const double t = probe(probes, root_, sgn * a, target, reached, 0.0, 0.0, nullptr, &clear);
                 if (!clear) cached.pulls.push_back({sgn * a, t + probeBackoff()});
                 if (clear && !cached.open) solved = checkGoal(addMotion(reached, root_, kTagAxisProbe));
                 cached.open = cached.open || clear;
@@ -290,9 +286,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             si_->copyState(target, root_->state);
             turnView.set(target, angle * a);
             probeView_.set(target, probeView_.get(root_->state) + pull.depth * pull.dir);
-            ++stats_.scanStates;
-            ++stats_.turnScanPulls;
-            return si_->isValid(target);
+            return ctx.isValid(target, &counters_.stats.turnScanPulls);
         };
         const double limit = std::max(r[0], r[1]);
         int& attempts = cached.attempts;  // (both passes: at most kScanAttempts about an axis)
@@ -321,29 +315,28 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
             double& turnEnd = r[static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
             if (!(std::abs(mid) < turnEnd)) return;
             std::pair<ob::State*, double> last{reached, 0.0};
-            ++motionChecks_;
-            ++stats_.growthChecks;
-            if (!si_->checkMotion(root_->state, target, last)) {  // the turn stops short: no angle past it
+            if (!ctx.checkMotion(root_->state, target, last)) {  // the turn stops short: no angle past it
                 turnEnd = std::min(turnEnd, last.second * std::abs(mid));
                 return;
             }
             Motion* turned = addMotion(target, root_, kTagAxisProbe);
-            ++stats_.turnProbes;
+            ++counters_.stats.turnProbes;
             if (checkGoal(turned)) {
                 solved = true;
                 return;
             }
             double travel = 0.0;
-            ++stats_.axisProbes;
-            Motion* end = slideProbe(turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
+            ++counters_.stats.axisProbes;
+            Motion* end =
+                slideProbe(probes, turned, pull.dir, kTagAxisProbe, p_.probeSlides, probeBackoff(), 0.0, &travel);
             if (goalMotion_ == nullptr && travel >= p_.axisProbeMinFraction * sceneScaleOrExtent())
-                probeFrom(end, ptc, p_.connectEndProbes, 2);
+                probeFrom(ctx, end, p_.connectEndProbes, 2);
             solved = goalMotion_ != nullptr;
             ++attempts;  // a thread has hits at every angle: a helix, not a keyway
         };
         // turn_scan_round: the multiples of that angle (nearest first, both senses).
         const double step = p_.scanRoundAngle;
-        for (int i = 1; round && i * step < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
+        for (int i = 1; round && i * step < limit && !solved && attempts < kScanAttempts && !ctx.stop(); ++i)
             for (int k = 0; k < 2 && !solved; ++k) {
                 const double angle = (k == 0 ? 1.0 : -1.0) * i * step;
                 if (std::abs(angle) >= r[static_cast<std::size_t>(k)]) continue;
@@ -352,7 +345,7 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
         if (round) continue;  // (no walks: the spacing pass decides those)
         for (const Pull& pull : pulls) axialPlay = std::min(axialPlay, pull.depth - probeBackoff());
         walkAxes.push_back(a);
-        for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ptc(); ++i)
+        for (int i = from; i <= to && i * play < limit && !solved && attempts < kScanAttempts && !ctx.stop(); ++i)
             for (int k = 0; k < 2 && !solved && attempts < kScanAttempts; ++k) {
                 const double sgn = k == 0 ? 1.0 : -1.0;
                 const double angle = sgn * i * play;
@@ -368,31 +361,30 @@ bool MabRrt::scanPulls(const ob::PlannerTerminationCondition& ptc, const std::ve
     }
     si_->freeState(target);
     si_->freeState(reached);
-    pv_ = saved;
     // A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     // offsets spaced by screw_walk_resolution x the axial play found by the pulls.
-    if (!solved && !walkAxes.empty() && !ptc() && std::isfinite(axialPlay) && axialPlay > 0.0) {
+    if (!solved && !walkAxes.empty() && !ctx.stop() && std::isfinite(axialPlay) && axialPlay > 0.0) {
         if (p_.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
             const double spacing = p_.screwWalkResolution * axialPlay;
             scanWalkSpacing_ = scanWalkAxes_.empty() ? spacing : std::min(scanWalkSpacing_, spacing);
             scanWalkAxes_.insert(scanWalkAxes_.end(), walkAxes.begin(), walkAxes.end());
         } else {  // at once (its time and checks count in this scan's)
-            screwWalks(ptc, walkAxes, p_.screwWalkResolution * axialPlay);
+            screwWalks(ctx, walkAxes, p_.screwWalkResolution * axialPlay);
             solved = goalMotion_ != nullptr;
         }
     }
     return solved;
 }
 
-void MabRrt::runScanWalks(const ob::PlannerTerminationCondition& ptc) {
-    if (scanWalkAxes_.empty() || goalMotion_ != nullptr || ptc()) return;
+void MabRrt::runScanWalks(const Context& ctx) {
+    if (scanWalkAxes_.empty() || goalMotion_ != nullptr || ctx.stop()) return;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = motionChecks_;
+    const std::size_t checks0 = counters_.motionChecks;
     const std::vector<Eigen::Vector3d> axes = std::move(scanWalkAxes_);
     scanWalkAxes_.clear();
-    screwWalks(ptc, axes, scanWalkSpacing_);
-    stats_.axisProbeSeconds += since(t0);
-    stats_.axisProbeChecks += motionChecks_ - checks0;
+    screwWalks(ctx, axes, scanWalkSpacing_);
+    counters_.stats.axisProbeSeconds += since(t0);
+    counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
 }
 
 }  // namespace unbolt::planners

@@ -39,13 +39,13 @@ void MabRrt::declareScrewParams() {
     declareParam<double>("turn_scan_round", this, &MabRrt::setScanRoundAngle, &MabRrt::getScanRoundAngle);
 }
 
-void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes,
+void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes,
                         double spacing) {
     if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
         probeView_.dimension() != 3)
         return;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = motionChecks_;
+    const std::size_t checks0 = counters_.motionChecks;
     // Candidate axes: the probe frame's first start_turn_axes directions (the scene's face-normal axes: a bolt's
     // axis is one of them, exactly), then the turn of the screw axis (a few dozen samples' estimate: a walk
     // about it drifts off a tilted axis; its pitch is the first guess) unless it is one of those.
@@ -68,10 +68,7 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
     };
     for (const Eigen::Vector3d& a : axes) addAxis(a, 0.0);
     if (axes.empty() && frame_.size() == 0) {
-        const DisplacementView* saved = pv_;
-        pv_ = &probeView_;
-        frame_ = probeFrameMatrix();
-        pv_ = saved;
+        frame_ = probeFrameMatrix(probeView_.dimension());
     }
     if (axes.empty() && frame_.rows() == 3)
         for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
@@ -98,13 +95,14 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
     };
     const auto free = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
         place(from, u, dtheta, dz);
-        return si_->satisfiesBounds(target) && timedCheckMotion(from->state, target);
+        return si_->satisfiesBounds(target) && ctx.checkMotion(from->state, target);
     };
     // The state alone (the free interval's ends: the middle is then checked as a motion).
     const auto clear = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
         place(from, u, dtheta, dz);
-        ++stats_.scanStates;
-        return si_->satisfiesBounds(target) && si_->isValid(target);
+        if (si_->satisfiesBounds(target)) return ctx.isValid(target);
+        ++ctx.stats().scanStates;  // (counted as tested: out of bounds is not clear)
+        return false;
     };
     // One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
     const auto turnStep = [&](Walk& w, int halvings) {
@@ -138,7 +136,7 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
             w.turned += dth;
             w.rise += base + off;
             w.pitch = w.rise / w.turned;
-            ++stats_.screwSteps;
+            ++counters_.stats.screwSteps;
             checkGoal(w.node);
             return true;
         }
@@ -170,10 +168,10 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
     // Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the
     // walk that unscrews does not wait for one that screws in to the bottom first.
     bool alive = true;
-    while (alive && goalMotion_ == nullptr && !ptc()) {
+    while (alive && goalMotion_ == nullptr && !ctx.stop()) {
         alive = false;
         for (Walk& w : walks) {
-            if (w.dead || goalMotion_ != nullptr || ptc()) continue;
+            if (w.dead || goalMotion_ != nullptr || ctx.stop()) continue;
             step(w);
             // A screw advances: a full turn that did not rise (a free spin) is not one.
             if (w.turned >= p_.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s, 1e-12)))
@@ -186,17 +184,17 @@ void MabRrt::screwWalks(const ob::PlannerTerminationCondition& ptc, const std::v
     for (Walk& w : walks) byRise.push_back(&w);
     std::stable_sort(byRise.begin(), byRise.end(),
                      [](const Walk* a, const Walk* b) { return std::abs(a->rise) > std::abs(b->rise); });
-    stats_.screwPitch = byRise.front()->pitch;
-    stats_.screwChecks += motionChecks_ - checks0;
+    counters_.stats.screwPitch = byRise.front()->pitch;
+    counters_.stats.screwChecks += counters_.motionChecks - checks0;
     OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g rad, rose %g "
                 "(pitch %g per rad)",
-                getName().c_str(), walks.size(), stats_.screwSteps, motionChecks_ - checks0, since(t0),
+                getName().c_str(), walks.size(), counters_.stats.screwSteps, counters_.motionChecks - checks0, since(t0),
                 byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
     // Unscrewed but not out: the pull may start where the longest walks ended.
     const double minRise = p_.axisProbeMinFraction * sceneScaleOrExtent();
     for (std::size_t i = 0; i < std::min<std::size_t>(2, byRise.size()); ++i)
-        if (goalMotion_ == nullptr && !ptc() && std::abs(byRise[i]->rise) >= minRise)
-            probeFrom(byRise[i]->node, ptc, p_.connectEndProbes, 2);
+        if (goalMotion_ == nullptr && !ctx.stop() && std::abs(byRise[i]->rise) >= minRise)
+            probeFrom(ctx, byRise[i]->node, p_.connectEndProbes, 2);
 }
 
 }  // namespace unbolt::planners
