@@ -10,7 +10,8 @@ add_library(unbolt_planners
     MabRrtProbes.cpp
     MabRrtRotation.cpp
     MabRrtScrew.cpp
-    mabrrt/Context.cpp)
+    mabrrt/Context.cpp
+    mabrrt/Params.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(unbolt_planners PUBLIC unbolt::ompl)

@@ -28,84 +28,7 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     specs_.approximateSolutions = false;
     specs_.directed = true;
 
-    declareParam<double>("fibo_jitter", this, &MabRrt::setFiboJitter, &MabRrt::getFiboJitter, "0.:0.01:3.15");
-    declareParam<double>("r0_fraction", this, &MabRrt::setR0Fraction, &MabRrt::getR0Fraction, "0.:0.01:10.");
-    declareParam<double>("rmin_fraction", this, &MabRrt::setRminFraction, &MabRrt::getRminFraction);
-    declareParam<double>("rmax_fraction", this, &MabRrt::setRmaxFraction, &MabRrt::getRmaxFraction, "0.:0.1:100.");
-    declareParam<unsigned int>("batch_size", this, &MabRrt::setBatchSize, &MabRrt::getBatchSize, "1:1:4096");
-    declareParam<double>("growth", this, &MabRrt::setGrowth, &MabRrt::getGrowth, "1.:0.01:10.");
-    declareParam<double>("shrink", this, &MabRrt::setShrink, &MabRrt::getShrink, "1.:0.01:10.");
-    declareParam<unsigned int>("max_steps", this, &MabRrt::setMaxSteps, &MabRrt::getMaxSteps, "1:1:1000");
-    declareParam<double>("alpha_min", this, &MabRrt::setAlphaMin, &MabRrt::getAlphaMin, "0.:0.01:1.");
-    declareParam<double>("alpha_max", this, &MabRrt::setAlphaMax, &MabRrt::getAlphaMax, "0.:0.01:1.");
-    declareParam<unsigned int>("window", this, &MabRrt::setWindow, &MabRrt::getWindow, "1:1:100000");
-    declareParam<double>("beta", this, &MabRrt::setBeta, &MabRrt::getBeta, "0.:0.1:10.");
-    declareParam<double>("reward_uniform", this, &MabRrt::setRewardUniform, &MabRrt::getRewardUniform);
-    declareParam<double>("reward_pca", this, &MabRrt::setRewardPca, &MabRrt::getRewardPca);
-    declareParam<double>("delta", this, &MabRrt::setDelta, &MabRrt::getDelta, "0.:0.1:10.");
-    declareParam<double>("range", this, &MabRrt::setRange, &MabRrt::getRange, "0.:1.:10000.");
-    declareParam<double>("goal_bias", this, &MabRrt::setGoalBias, &MabRrt::getGoalBias, "0.:.05:1.");
-    declareParam<double>("scene_scale", this, &MabRrt::setSceneScale, &MabRrt::getSceneScale);
-    declareParam<double>("cylinder_radius_quantile", this, &MabRrt::setCylinderRadiusQuantile,
-                         &MabRrt::getCylinderRadiusQuantile, "0.:0.05:1.");
-    declareParam<double>("cylinder_radius_floor", this, &MabRrt::setCylinderRadiusFloor,
-                         &MabRrt::getCylinderRadiusFloor, "0.:0.01:1.");
-    declareParam<unsigned int>("burn_in_min_samples", this, &MabRrt::setBurnInMinSamples,
-                               &MabRrt::getBurnInMinSamples, "0:1:4096");
-    declareParam<double>("pca_isotropy_ratio", this, &MabRrt::setPcaIsotropyRatio, &MabRrt::getPcaIsotropyRatio,
-                         "1.:0.1:10.");
-    declareParam<bool>("connect_arms", this, &MabRrt::setConnectArms, &MabRrt::getConnectArms, "0,1");
-    declareParam<bool>("reanchor", this, &MabRrt::setReanchor, &MabRrt::getReanchor, "0,1");
-    declareParam<double>("reanchor_backward_cos", this, &MabRrt::setReanchorBackwardCos,
-                         &MabRrt::getReanchorBackwardCos, "-1.:0.1:1.");
-    declareParam<unsigned int>("reanchor_batches", this, &MabRrt::setReanchorBatches, &MabRrt::getReanchorBatches,
-                               "1:1:64");
-    declareParam<double>("reward_connect", this, &MabRrt::setRewardConnect, &MabRrt::getRewardConnect);
-    declareParam<double>("connect_min_progress", this, &MabRrt::setConnectMinProgress,
-                         &MabRrt::getConnectMinProgress, "0.:0.1:10.");
-    declareParam<bool>("axis_probes", this, &MabRrt::setAxisProbes, &MabRrt::getAxisProbes, "0,1");
-    declareParam<unsigned int>("axis_probe_depth", this, &MabRrt::setAxisProbeDepth, &MabRrt::getAxisProbeDepth,
-                               "1:1:10");
-    declareParam<unsigned int>("axis_probe_budget", this, &MabRrt::setAxisProbeBudget, &MabRrt::getAxisProbeBudget,
-                               "0:1:1000");
-    declareParam<double>("axis_probe_min_travel", this, &MabRrt::setAxisProbeMinTravel,
-                         &MabRrt::getAxisProbeMinTravel);
-    declareParam<bool>("rstar_from_tree", this, &MabRrt::setRStarFromTree, &MabRrt::getRStarFromTree, "0,1");
-    declareParam<unsigned int>("rstar_shrink_after", this, &MabRrt::setRStarShrinkAfter, &MabRrt::getRStarShrinkAfter,
-                               "0:1:100000");
-    declareParam<double>("probe_refine", this, &MabRrt::setProbeRefine, &MabRrt::getProbeRefine);
-    declareParam<double>("axis_probe_backoff", this, &MabRrt::setAxisProbeBackoff, &MabRrt::getAxisProbeBackoff);
-    declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
-    declareParam<unsigned int>("axis_probe_frame", this, &MabRrt::setAxisProbeFrame, &MabRrt::getAxisProbeFrame,
-                               "0:1:3");
-    declareParam<double>("turn_probe_stop", this, &MabRrt::setTurnProbeStop, &MabRrt::getTurnProbeStop);
-    declareParam<unsigned int>("start_turn_axes", this, &MabRrt::setStartTurnAxes, &MabRrt::getStartTurnAxes,
-                               "0:1:64");
-    declareParam<unsigned int>("probe_slides", this, &MabRrt::setProbeSlides, &MabRrt::getProbeSlides, "0:1:100");
-    declareParam<unsigned int>("slide_bisections", this, &MabRrt::setSlideBisections, &MabRrt::getSlideBisections,
-                               "1:1:30");
-    declareParam<double>("contact_length", this, &MabRrt::setContactLength, &MabRrt::getContactLength);
-    declareParam<unsigned int>("probe_refine_bisections", this, &MabRrt::setProbeRefineBisections,
-                               &MabRrt::getProbeRefineBisections, "0:1:30");
-    declareParam<bool>("connect_slides", this, &MabRrt::setConnectSlides, &MabRrt::getConnectSlides, "0,1");
-    declareParam<bool>("rotation", this, &MabRrt::setRotation, &MabRrt::getRotation, "0,1");
-    declareParam<double>("angular_r0", this, &MabRrt::setAngularR0, &MabRrt::getAngularR0, "0.:0.01:3.15");
-    declareParam<double>("angular_rmin", this, &MabRrt::setAngularRmin, &MabRrt::getAngularRmin);
-    declareParam<double>("angular_rmax", this, &MabRrt::setAngularRmax, &MabRrt::getAngularRmax, "0.:0.01:3.15");
-    declareParam<bool>("rotation_arm", this, &MabRrt::setRotationArm, &MabRrt::getRotationArm, "0,1");
-    declareParam<bool>("turn_probes", this, &MabRrt::setTurnProbes, &MabRrt::getTurnProbes, "0,1");
-    declareParam<double>("turn_probe_min", this, &MabRrt::setTurnProbeMin, &MabRrt::getTurnProbeMin);
-    declareParam<unsigned int>("turn_pivot_slides", this, &MabRrt::setTurnPivotSlides, &MabRrt::getTurnPivotSlides,
-                               "0:1:64");
-    declareParam<bool>("turn_scan_walks_last", this, &MabRrt::setWalksAfterProbes, &MabRrt::getWalksAfterProbes, "0,1");
-    declareParam<unsigned int>("connect_end_probes", this, &MabRrt::setConnectEndProbes,
-                               &MabRrt::getConnectEndProbes, "0:1:1000");
-    declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
-                         &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
-    declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
-    declareScrewParams();  // screw_walk* (MabRrtScrew.cpp)
-    declareProbeParams();  // axis_probe_backoff_contacts, _slides_last, _nearer_first (MabRrtProbes.cpp)
-    declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
+    declareMabRrtParams(params_, p_);  // every row of planners/mabrrt/ParamTable.h
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
     addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(counters_.motionChecks); });
@@ -180,31 +103,11 @@ void MabRrt::setup() {
     if (!view_.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
-    const auto fail = [this](const std::string& what) { throw ompl::Exception(getName() + ": " + what); };
-    if (!(p_.goalBias >= 0.0 && p_.goalBias <= 1.0)) fail("goal_bias must be in [0, 1]");
-    if (!(p_.delta >= 0.0)) fail("delta must be >= 0");
-    // The scale search's parameters, checked here rather than thrown from inside solve(): its lengths
-    // are fractions of L > 0, so checking them with L = 1 checks every scene.
-    ScaleSearchParams sp = p_.search;
-    sp.r0 = p_.r0Fraction;
-    sp.rmin = p_.rminFraction;
-    sp.rmax = p_.rmaxFraction;
     try {
-        ScaleSearch::validate(sp);
+        validateMabRrtParams(p_);  // each value in its range, as the table says
     } catch (const std::invalid_argument& e) {
-        fail(std::string(e.what()) + " (the parameters rmin_fraction, rmax_fraction, batch_size, growth, shrink, "
-                                     "alpha_min, alpha_max)");
+        throw ompl::Exception(getName() + ": " + e.what());
     }
-    if (!(p_.r0Fraction > 0.0)) fail("r0_fraction must be > 0");
-    if (p_.window == 0) fail("window must be positive");
-    if (!(p_.sceneScale >= 0.0)) fail("scene_scale must be >= 0 (0 = automatic)");
-    if (!(p_.radiusQuantile >= 0.0 && p_.radiusQuantile <= 1.0)) fail("cylinder_radius_quantile must be in [0, 1]");
-    if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
-    if (p_.probeFrame > MabRrtParams::kFrameGiven)
-        fail("axis_probe_frame must be 0 (world), 1 (random), 2 (pca) or 3 (given directions)");
-    if (!(p_.contactLength >= 0.0)) fail("contact_length must be >= 0 (0 = automatic)");
-    if (!(p_.angularRmin > 0.0 && p_.angularRmax >= p_.angularRmin && p_.angularR0 > 0.0))
-        fail("need 0 < angular_rmin <= angular_rmax and angular_r0 > 0");
     armCount_ = p_.connectArms ? (turn && p_.rotationArm ? kArms : 5) : 3;
 }
 
@@ -238,7 +141,7 @@ bool MabRrt::initialise(const Context& ctx) {
     rmin_ = p_.rminFraction * scale;
     rmax_ = p_.rmaxFraction * scale;
 
-    ScaleSearchParams sp = p_.search;
+    ScaleSearchParams sp = p_.search();
     sp.r0 = p_.r0Fraction * scale;
     sp.rmin = rmin_;
     sp.rmax = rmax_;
@@ -453,7 +356,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     while (goalMotion_ == nullptr && !ptc()) {
         ++iterations_;
         MabRrtTraceRow row;
-        if (traceEnabled_ && useArms) row.scores = bandit_.scores();
+        if (p_.trace && useArms) row.scores = bandit_.scores();
         int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
         const auto isConnect = [](int a) { return a == kConnectPositive || a == kConnectNegative; };
         if (isConnect(arm) && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
@@ -505,7 +408,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
             if (arm != kUniform) {
                 cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
                 if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
-                    rStar_ = std::max(baseRadius(), rStar_ / p_.search.shrink);
+                    rStar_ = std::max(baseRadius(), rStar_ / p_.shrink);
                     cylinderMisses_ = 0;
                 }
             }
@@ -532,7 +435,7 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
             ++armPulls_[static_cast<std::size_t>(arm)];
             if (valid) ++armValid_[static_cast<std::size_t>(arm)];
         }
-        if (traceEnabled_) {
+        if (p_.trace) {
             row.iteration = iterations_;
             row.arm = arm;
             row.valid = valid;

@@ -105,156 +105,17 @@ public:
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    // --- parameters: declared with declareParam under the names of MabRrtParams (one copy of the defaults) ---
+    // --- parameters: one row each in planners/mabrrt/ParamTable.h (declareParam, accessors, range checks) ---
     const MabRrtParams& settings() const { return p_; }
-    void setFiboJitter(double v) { p_.search.fiboJitter = v; }
-    double getFiboJitter() const { return p_.search.fiboJitter; }
-    void setR0Fraction(double v) { p_.r0Fraction = v; }
-    double getR0Fraction() const { return p_.r0Fraction; }
-    void setRminFraction(double v) { p_.rminFraction = v; }
-    double getRminFraction() const { return p_.rminFraction; }
-    void setRmaxFraction(double v) { p_.rmaxFraction = v; }
-    double getRmaxFraction() const { return p_.rmaxFraction; }
-    void setBatchSize(unsigned int v) { p_.search.batchSize = v; }
-    unsigned int getBatchSize() const { return p_.search.batchSize; }
-    void setGrowth(double v) { p_.search.growth = v; }
-    double getGrowth() const { return p_.search.growth; }
-    void setShrink(double v) { p_.search.shrink = v; }
-    double getShrink() const { return p_.search.shrink; }
-    void setMaxSteps(unsigned int v) { p_.search.maxSteps = v; }
-    unsigned int getMaxSteps() const { return p_.search.maxSteps; }
-    void setAlphaMin(double v) { p_.search.alphaMin = v; }
-    double getAlphaMin() const { return p_.search.alphaMin; }
-    void setAlphaMax(double v) { p_.search.alphaMax = v; }
-    double getAlphaMax() const { return p_.search.alphaMax; }
-    void setWindow(unsigned int v) { p_.window = v; }
-    unsigned int getWindow() const { return p_.window; }
-    void setBeta(double v) { p_.beta = v; }
-    double getBeta() const { return p_.beta; }
-    void setRewardUniform(double v) { p_.rewardUniform = v; }
-    double getRewardUniform() const { return p_.rewardUniform; }
-    void setRewardPca(double v) { p_.rewardPca = v; }
-    double getRewardPca() const { return p_.rewardPca; }
-    void setDelta(double v) { p_.delta = v; }
-    double getDelta() const { return p_.delta; }
-    void setRange(double v) { p_.range = v; }
-    double getRange() const { return p_.range; }
-    void setGoalBias(double v) { p_.goalBias = v; }
-    double getGoalBias() const { return p_.goalBias; }
-    void setSceneScale(double v) { p_.sceneScale = v; }
-    double getSceneScale() const { return p_.sceneScale; }
-    void setCylinderRadiusQuantile(double v) { p_.radiusQuantile = v; }
-    double getCylinderRadiusQuantile() const { return p_.radiusQuantile; }
-    void setCylinderRadiusFloor(double v) { p_.radiusFloor = v; }
-    double getCylinderRadiusFloor() const { return p_.radiusFloor; }
-    void setBurnInMinSamples(unsigned int v) { p_.search.minValidSamples = v; }
-    unsigned int getBurnInMinSamples() const { return p_.search.minValidSamples; }
-    void setPcaIsotropyRatio(double v) { p_.isotropyRatio = v; }
-    double getPcaIsotropyRatio() const { return p_.isotropyRatio; }
-    void setConnectArms(bool v) { p_.connectArms = v; }
-    bool getConnectArms() const { return p_.connectArms; }
-    void setReanchor(bool v) { p_.reanchor = v; }
-    bool getReanchor() const { return p_.reanchor; }
-    void setReanchorBackwardCos(double v) { p_.backwardCos = v; }
-    double getReanchorBackwardCos() const { return p_.backwardCos; }
-    void setReanchorBatches(unsigned int v) { p_.reanchorBatches = v; }
-    unsigned int getReanchorBatches() const { return p_.reanchorBatches; }
-    void setRewardConnect(double v) { p_.rewardConnect = v; }
-    double getRewardConnect() const { return p_.rewardConnect; }
-    void setConnectMinProgress(double v) { p_.minProgressFraction = v; }
-    double getConnectMinProgress() const { return p_.minProgressFraction; }
-    void setAxisProbes(bool v) { p_.axisProbes = v; }
-    bool getAxisProbes() const { return p_.axisProbes; }
-    void setAxisProbeDepth(unsigned int v) { p_.axisProbeDepth = v; }
-    unsigned int getAxisProbeDepth() const { return p_.axisProbeDepth; }
-    void setAxisProbeBudget(unsigned int v) { p_.axisProbeBudget = v; }
-    unsigned int getAxisProbeBudget() const { return p_.axisProbeBudget; }
-    void setAxisProbeMinTravel(double v) { p_.axisProbeMinFraction = v; }
-    double getAxisProbeMinTravel() const { return p_.axisProbeMinFraction; }
-    void setRStarFromTree(bool v) { p_.rStarFromTree = v; }
-    bool getRStarFromTree() const { return p_.rStarFromTree; }
-    void setRStarShrinkAfter(unsigned int v) { p_.rStarShrinkAfter = v; }
-    unsigned int getRStarShrinkAfter() const { return p_.rStarShrinkAfter; }
-    void setProbeRefine(double v) { p_.probeRefine = v; }
-    double getProbeRefine() const { return p_.probeRefine; }
-    void setAxisProbeBackoff(double v) { p_.axisProbeBackoff = v; }
-    double getAxisProbeBackoff() const { return p_.axisProbeBackoff; }
-    void setConnectFirst(bool v) { p_.connectFirst = v; }
-    bool getConnectFirst() const { return p_.connectFirst; }
-    void setAxisProbeFrame(unsigned int v) { p_.probeFrame = v; }
-    unsigned int getAxisProbeFrame() const { return p_.probeFrame; }
-    void setTurnProbeStop(double v) { p_.turnProbeStop = v; }
-    double getTurnProbeStop() const { return p_.turnProbeStop; }
-    void setStartTurnAxes(unsigned int v) { p_.startTurnAxes = v; }
-    unsigned int getStartTurnAxes() const { return p_.startTurnAxes; }
+#define UNBOLT_MABRRT_ACCESSORS(type, name, accessor, field, value, paperValue, range, group, doc) \
+    void set##accessor(type v) { p_.field = v; }                                                  \
+    type get##accessor() const { return p_.field; }
+    UNBOLT_MABRRT_PARAMS(UNBOLT_MABRRT_ACCESSORS)
+#undef UNBOLT_MABRRT_ACCESSORS
     /// Directions for axis_probe_frame 3, in the translation subspace (2 or 3 coordinates; each is probed both
     /// ways, so d and -d are one axis), most promising first; others' dimension is ignored. Frame-free: they
     /// come from the problem (e.g. the parts' face normals), so they turn with the scene.
     void setProbeDirections(const std::vector<Eigen::VectorXd>& directions);
-    void setProbeSlides(unsigned int v) { p_.probeSlides = v; }
-    unsigned int getProbeSlides() const { return p_.probeSlides; }
-    void setSlideBisections(unsigned int v) { p_.slideBisections = v; }
-    unsigned int getSlideBisections() const { return p_.slideBisections; }
-    void setContactLength(double v) { p_.contactLength = v; }
-    double getContactLength() const { return p_.contactLength; }
-    void setProbeRefineBisections(unsigned int v) { p_.refineBisections = v; }
-    unsigned int getProbeRefineBisections() const { return p_.refineBisections; }
-    void setConnectSlides(bool v) { p_.connectSlides = v; }
-    bool getConnectSlides() const { return p_.connectSlides; }
-    void setRotation(bool v) { p_.rotation = v; }
-    bool getRotation() const { return p_.rotation; }
-    void setAngularR0(double v) { p_.angularR0 = v; }
-    double getAngularR0() const { return p_.angularR0; }
-    void setAngularRmin(double v) { p_.angularRmin = v; }
-    double getAngularRmin() const { return p_.angularRmin; }
-    void setAngularRmax(double v) { p_.angularRmax = v; }
-    double getAngularRmax() const { return p_.angularRmax; }
-    void setRotationArm(bool v) { p_.rotationArm = v; }
-    bool getRotationArm() const { return p_.rotationArm; }
-    void setTurnProbes(bool v) { p_.turnProbes = v; }
-    bool getTurnProbes() const { return p_.turnProbes; }
-    void setTurnProbeMin(double v) { p_.turnProbeMin = v; }
-    double getTurnProbeMin() const { return p_.turnProbeMin; }
-    void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
-    unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
-    void setTiltTurnsFirst(bool v) { p_.tiltTurnsFirst = v; }
-    bool getTiltTurnsFirst() const { return p_.tiltTurnsFirst; }
-    void setTiltScanFirst(unsigned int v) { p_.tiltScanFirst = v; }
-    unsigned int getTiltScanFirst() const { return p_.tiltScanFirst; }
-    void setScanRoundAngle(double v) { p_.scanRoundAngle = v; }
-    double getScanRoundAngle() const { return p_.scanRoundAngle; }
-    void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
-    bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
-    void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
-    unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
-    void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }
-    double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
-    void setTurnRadius(double v) { p_.turnRadius = v; }
-    double getTurnRadius() const { return p_.turnRadius; }
-    void setScrewWalk(bool v) { p_.screwWalk = v; }
-    bool getScrewWalk() const { return p_.screwWalk; }
-    void setScrewWalkStep(double v) { p_.screwWalkStep = v; }
-    double getScrewWalkStep() const { return p_.screwWalkStep; }
-    void setScrewWalkMaxTurn(double v) { p_.screwWalkMaxTurn = v; }
-    double getScrewWalkMaxTurn() const { return p_.screwWalkMaxTurn; }
-    void setScrewWalkSearch(unsigned int v) { p_.screwWalkSearch = v; }
-    unsigned int getScrewWalkSearch() const { return p_.screwWalkSearch; }
-    void setScrewWalkResolution(double v) { p_.screwWalkResolution = v; }
-    double getScrewWalkResolution() const { return p_.screwWalkResolution; }
-    void setScrewWalkCentre(bool v) { p_.screwWalkCentre = v; }
-    bool getScrewWalkCentre() const { return p_.screwWalkCentre; }
-    void setSe3ProbeClearance(double v) { p_.se3ProbeClearance = v; }
-    double getSe3ProbeClearance() const { return p_.se3ProbeClearance; }
-    void setTurnScan(bool v) { p_.turnScan = v; }
-    bool getTurnScan() const { return p_.turnScan; }
-    void setAxisProbeBackoffContacts(double v) { p_.backoffContacts = v; }
-    double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
-    void setAxisProbeSlidesLast(bool v) { p_.slidesLast = v; }
-    bool getAxisProbeSlidesLast() const { return p_.slidesLast; }
-    void setAxisProbeNearerFirst(bool v) { p_.nearerFirst = v; }
-    bool getAxisProbeNearerFirst() const { return p_.nearerFirst; }
-    void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
-    bool getTrace() const { return traceEnabled_; }
 
     // --- state of the search, for diagnostics, plots and tests ---
     /// L actually used (after the automatic default).
@@ -314,10 +175,6 @@ private:
     /// offsets spaced by screw_walk_resolution x r*; else those axes, offsets spaced by `spacing`.
     void screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes = {},
                     double spacing = 0.0);
-    /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
-    void declareScrewParams();
-    /// The probe-order parameters' declareParam calls (MabRrtProbes.cpp).
-    void declareProbeParams();
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
     /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
@@ -389,7 +246,6 @@ private:
     void freeMemory();
 
     MabRrtParams p_;
-    bool traceEnabled_{false};
 
     // search state
     DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation

@@ -38,15 +38,6 @@ double roomToBounds(const Eigen::VectorXd& x, const Eigen::VectorXd& dir, const 
 }
 }  // namespace
 
-void MabRrt::declareProbeParams() {
-    declareParam<double>("axis_probe_backoff_contacts", this, &MabRrt::setAxisProbeBackoffContacts,
-                         &MabRrt::getAxisProbeBackoffContacts, "0.:0.5:100.");
-    declareParam<bool>("axis_probe_slides_last", this, &MabRrt::setAxisProbeSlidesLast, &MabRrt::getAxisProbeSlidesLast,
-                       "0,1");
-    declareParam<bool>("axis_probe_nearer_first", this, &MabRrt::setAxisProbeNearerFirst,
-                       &MabRrt::getAxisProbeNearerFirst, "0,1");
-}
-
 double MabRrt::probe(const Context& ctx, const Motion* from, const Eigen::VectorXd& dir, ob::State* target,
                      ob::State* reached, double backoff, double refineFrom, ob::State* contact, bool* clearOut) {
     const DisplacementView* pv = &ctx.view();

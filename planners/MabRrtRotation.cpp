@@ -31,7 +31,7 @@ bool MabRrt::searchRotation(const Context& ctx) {
     // The angular radius: Alg. 1 on rotation-only motions (rotation vectors about the start), same band.
     DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
     turns.setReference(root_->state);
-    ScaleSearchParams ap = p_.search;
+    ScaleSearchParams ap = p_.search();
     ap.r0 = p_.angularR0;
     ap.rmin = p_.angularRmin;
     ap.rmax = p_.angularRmax;
@@ -46,11 +46,11 @@ bool MabRrt::searchRotation(const Context& ctx) {
     view_.setRotationScale(scaleResult_.radius / angularResult_.radius);
     // Alg. 1 once more on joint displacements (translation, rho x rotation vector), from r*: the radius where
     // about half of them are valid again; its valid samples are what the screw axis is fitted to.
-    ScaleSearchParams jp = p_.search;
+    ScaleSearchParams jp = p_.search();
     jp.r0 = scaleResult_.radius;
     jp.rmin = rmin_;
     jp.rmax = rmax_;
-    jp.minValidSamples = std::max<unsigned int>(p_.search.minValidSamples, 2 * view_.dimension());
+    jp.minValidSamples = std::max<unsigned int>(p_.burnInMinSamples, 2 * view_.dimension());
     search_ = std::make_unique<ScaleSearch>(si_, jp, view_);
     ScaleSearchResult joint = search_->run(root_->state, &ctx.ptc());
     counters_.motionChecks += joint.motionChecks;

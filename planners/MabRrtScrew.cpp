@@ -21,24 +21,6 @@ constexpr int kStepHalvings = 2;        // a blocked step is retried with half t
 constexpr double kSameAxisCos = 1.0 - 1e-9;  // candidate axes closer than this (|cos|) are one axis
 }  // namespace
 
-void MabRrt::declareScrewParams() {
-    declareParam<bool>("screw_walk", this, &MabRrt::setScrewWalk, &MabRrt::getScrewWalk, "0,1");
-    declareParam<double>("screw_walk_step", this, &MabRrt::setScrewWalkStep, &MabRrt::getScrewWalkStep,
-                         "0.:0.01:1.");
-    declareParam<double>("screw_walk_max_turn", this, &MabRrt::setScrewWalkMaxTurn, &MabRrt::getScrewWalkMaxTurn);
-    declareParam<unsigned int>("screw_walk_search", this, &MabRrt::setScrewWalkSearch, &MabRrt::getScrewWalkSearch,
-                               "0:1:1000");
-    declareParam<double>("screw_walk_resolution", this, &MabRrt::setScrewWalkResolution,
-                         &MabRrt::getScrewWalkResolution);
-    declareParam<bool>("screw_walk_centre", this, &MabRrt::setScrewWalkCentre, &MabRrt::getScrewWalkCentre, "0,1");
-    declareParam<double>("se3_probe_clearance", this, &MabRrt::setSe3ProbeClearance, &MabRrt::getSe3ProbeClearance);
-    declareParam<bool>("turn_scan", this, &MabRrt::setTurnScan, &MabRrt::getTurnScan, "0,1");
-    declareParam<bool>("tilt_turns_first", this, &MabRrt::setTiltTurnsFirst, &MabRrt::getTiltTurnsFirst, "0,1");
-    declareParam<unsigned int>("turn_scan_tilt_first", this, &MabRrt::setTiltScanFirst, &MabRrt::getTiltScanFirst,
-                               "0:1:100000");
-    declareParam<double>("turn_scan_round", this, &MabRrt::setScanRoundAngle, &MabRrt::getScanRoundAngle);
-}
-
 void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes,
                         double spacing) {
     if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||

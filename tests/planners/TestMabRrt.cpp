@@ -336,13 +336,13 @@ TEST(MabRrt, SpaceWithoutTranslationFallsBackToUniformRrt) {
 
 TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
     const MabRrtParams paper = MabRrtParams::paper(), best;
-    EXPECT_EQ(paper.search.minValidSamples, 0u);  // Alg. 1 exactly
+    EXPECT_EQ(paper.burnInMinSamples, 0u);  // Alg. 1 exactly
     EXPECT_EQ(paper.isotropyRatio, 1.0);
     EXPECT_FALSE(paper.axisProbes);
     EXPECT_FALSE(paper.connectArms);
     EXPECT_FALSE(paper.connectFirst);
     EXPECT_FALSE(paper.reanchor);
-    EXPECT_EQ(best.search.minValidSamples, 64u);
+    EXPECT_EQ(best.burnInMinSamples, 64u);
     EXPECT_TRUE(best.axisProbes && best.connectArms && best.rStarFromTree && best.rStarShrinkAfter > 0);
     EXPECT_FALSE(paper.rStarFromTree);
     EXPECT_EQ(paper.rStarShrinkAfter, 0u);
@@ -356,8 +356,8 @@ TEST(MabRrt, PaperParametersTurnEveryExtensionOff) {
     EXPECT_FALSE(paper.slidesLast);
     EXPECT_TRUE(best.backoffContacts > 0.0 && best.slidesLast);
     // Everything else is the same value in both (one copy of the defaults).
-    EXPECT_EQ(paper.search.batchSize, best.search.batchSize);
-    EXPECT_EQ(paper.search.growth, best.search.growth);
+    EXPECT_EQ(paper.batchSize, best.batchSize);
+    EXPECT_EQ(paper.growth, best.growth);
     EXPECT_EQ(paper.rewardPca, best.rewardPca);
     EXPECT_EQ(paper.window, best.window);
 
