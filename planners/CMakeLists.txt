@@ -10,6 +10,9 @@ add_library(unbolt_planners
     MabRrtProbes.cpp
     MabRrtRotation.cpp
     MabRrtScrew.cpp
+    MabRrtConnect.cpp
+    MabRrtTurnScan.cpp
+    MabRrtExtensions.cpp
     mabrrt/Context.cpp
     mabrrt/Params.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)

@@ -72,13 +72,13 @@ void MabRrt::clear() {
     startTranslation_.resize(0);
     rStar_ = 0.0;
     initialised_ = false;
-    probed_ = false;
+    ranBefore_ = false;
     scanWalkAxes_.clear();
     scanReach_.clear();
     scanPullCache_.clear();
     scanTilts_.clear();
     scanPlay_ = 0.0;
-    screwProbed_ = false;
+    ranAfter_ = false;
     frame_.resize(0, 0);
     cylinderMisses_ = 0;
     iterations_ = 0;
@@ -108,7 +108,7 @@ void MabRrt::setup() {
     } catch (const std::invalid_argument& e) {
         throw ompl::Exception(getName() + ": " + e.what());
     }
-    armCount_ = p_.connectArms ? (turn && p_.rotationArm ? kArms : 5) : 3;
+    buildExtensions();  // the ordered list of phases and arms (MabRrtExtensions.cpp)
 }
 
 Eigen::VectorXd MabRrt::axis() const { return pca_ ? pca_->axis() : Eigen::VectorXd(); }
@@ -207,111 +207,14 @@ bool MabRrt::initialise(const Context& ctx) {
     return true;
 }
 
-bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd& incoming) {
-    const auto t0 = Clock::now();
-    const Eigen::VectorXd centre = view_.get(node->state);
-    const std::size_t wanted = 4 * view_.dimension();  // enough for a principal axis of a forward cap
-    std::vector<Eigen::VectorXd> valid, ahead;
-    std::size_t checks = 0;
-    for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
-        valid.clear();
-        search_->validityRate(node->state, baseRadius(), &valid, &checks);
-        for (const auto& q : valid) {
-            const Eigen::VectorXd o = q - centre;
-            const double n = o.norm();
-            if (n > 0.0 && o.dot(incoming) >= p_.backwardCos * n * incoming.norm()) ahead.push_back(q);
-        }
-    }
-    ctx.counters().motionChecks += checks;
-    counters_.stats.growthChecks += checks;
-    counters_.stats.reanchorChecks += checks;
-    bool moved = false;
-    if (!ahead.empty()) {
-        auto pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
-        pca->setRadiusQuantile(p_.radiusQuantile);
-        pca->setIsotropyRatio(p_.isotropyRatio);
-        pca->setRadiusFloor(p_.radiusFloor * baseRadius());
-        ob::State* tmp = si_->allocState();
-        for (const auto& q : ahead) {
-            si_->copyState(tmp, node->state);
-            view_.set(tmp, q);
-            Motion* m = addMotion(tmp, node, kTagReanchor);  // valid motions: tree edges, as the burn-in's
-            pca->addSample(q - centre);
-            checkGoal(m);
-        }
-        si_->freeState(tmp);
-        pca->recompute();
-        pca_ = std::move(pca);
-        anchor_ = node;
-        anchorTranslation_ = centre;
-        head_.fill(node);
-        headDead_.fill(false);
-        rStar_ = baseRadius();  // heights count from the new anchor
-        ++counters_.stats.reanchors;
-        moved = true;
-    }
-    counters_.stats.reanchorSeconds += since(t0);
-    return moved;
-}
-
 double MabRrt::sceneScaleOrExtent() const {
     if (p_.sceneScale > 0.0) return p_.sceneScale;
     const double e = view_.largestExtent();
     return e > 0.0 && std::isfinite(e) ? e : si_->getMaximumExtent();
 }
 
-bool MabRrt::connectAvailable(std::size_t h) {
-    if (!headDead_[h]) return true;
-    // A dead probe would repeat the same blocked motion; it comes back once the axis rests on twice the data.
-    const std::size_t n = pca_->sampleCount();
-    if (n < 2 * deadAtSamples_[h] || n < deadAtSamples_[h] + 8) return false;
-    headDead_[h] = false;
-    head_[h] = anchor_;
-    return true;
-}
-
-double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob::State* reached, bool* valid) {
-    *valid = false;
-    const std::size_t h = direction > 0 ? 0 : 1;
-    if (!connectAvailable(h)) return 0.0;
-    Motion* from = head_[h];
-    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
-    const double minProgress = p_.minProgressFraction * rStar_;
-    Motion* end = nullptr;
-    double travel = 0.0;
-    if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
-        end = slideProbe(ctx, from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
-                         probeBackoff(), 0.0, &travel);
-    else if (rotationInUse()) {
-        DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
-        local.setReference(from->state);
-        travel = probe(ctx.withView(local), from, a, target, reached);
-    } else
-        travel = probe(ctx, from, a, target, reached);
-    if (travel < minProgress) {
-        // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
-        if (p_.reanchor && from != anchor_ && reanchorAt(ctx, from, a)) return 0.0;
-        headDead_[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
-        deadAtSamples_[h] = pca_->sampleCount();
-        return 0.0;
-    }
-    *valid = true;
-    if (end == nullptr) {
-        end = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
-        checkGoal(end);
-    }
-    head_[h] = end;
-    if (rotationInUse() && p_.connectEndProbes > 0 && goalMotion_ == nullptr) {
-        ++counters_.stats.endProbes;  // turned (or moved) along the screw: the pull may start here
-        probeFrom(ctx, end, p_.connectEndProbes, 2);
-    }
-    return p_.rewardConnect * travel / sceneScaleUsed_;
-}
-
 ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
-    ob::Goal* goal = pdef_->getGoal().get();
-    auto* goalSampler = dynamic_cast<ob::GoalSampleableRegion*>(goal);
 
     while (const ob::State* st = pis_.nextStart()) {
         Motion* m = addMotion(st, nullptr, kTagStart);
@@ -326,110 +229,116 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
     const Context ctx(*si_, counters_, view_, ptc);
     const bool useArms = view_.supported();
-    const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
-    if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
-        probed_ = true;
-        if (!scanStartTurns(ctx) && !probeAxes(ctx) && !scanTilts(ctx)) runScanWalks(ctx);  // MabRrtRotation.cpp
-    }
+    if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
     if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ctx)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
-    if (useArms && !probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
-        probed_ = true;
-        probeAxes(ctx);
-    }
-    if (useArms && initialised_ && rotationInUse() && p_.axisProbes && !screwProbed_ && goalMotion_ == nullptr) {
-        screwProbed_ = true;
-        screwProbes(ctx);
-    }
+    if (useArms && initialised_) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
+    grow(ctx, useArms);
+    logStats();
+    if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
 
+    std::vector<const Motion*> chain;
+    for (const Motion* m = goalMotion_; m != nullptr; m = m->parent) chain.push_back(m);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
+    pdef_->addSolutionPath(path, false, 0.0, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+int MabRrt::selectArm() {
+    int arm = static_cast<int>(bandit_.select());
+    const auto available = [this](int a) { return a < kFirstExtensionArm || arms_[extensionIndex(a)]->available(); };
+    if (!available(arm)) {
+        // An arm that is not available (a dead connect arm) is not pulled: the best of the others (lowest index
+        // on ties).
+        const std::vector<double> scores = bandit_.scores();
+        arm = kUniform;
+        for (int b = 1; b < static_cast<int>(armCount_); ++b)
+            if (available(b) && scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)]) arm = b;
+    }
+    // First pulls: while the arms that want one have fewer pulls than there are of them, the first of them not
+    // pulled yet, in the list's order.
+    std::size_t first = 0, pulled = 0;
+    for (std::size_t e = 0; e < arms_.size(); ++e)
+        if (arms_[e]->pullFirst()) {
+            ++first;
+            pulled += armPulls_[e + kFirstExtensionArm];
+        }
+    for (std::size_t e = 0; e < arms_.size() && pulled < first; ++e)
+        if (arms_[e]->pullFirst() && armPulls_[e + kFirstExtensionArm] == 0)
+            return static_cast<int>(e) + kFirstExtensionArm;
+    return arm;
+}
+
+double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::State* xstate, bool useArms,
+                           bool* valid) {
+    ob::State* rstate = rmotion->state;
+    double rSample = 0.0;
+    // Sample(s, h_ext)
+    if (arm == kUniform) {
+        if (goalSampler_ != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias && goalSampler_->canSample())
+            goalSampler_->sampleGoal(rstate);
+        else
+            sampler_->sampleUniform(rstate);
+    } else {
+        const double hExt = p_.delta * rStar_;
+        const Eigen::VectorXd offset = pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
+        si_->copyState(rstate, anchor_->state);  // translation only; rotation etc. of the anchor
+        view_.set(rstate, anchorTranslation_ + offset);
+    }
+    // Nearest, Steer
+    Motion* near = nn_->nearest(rmotion);
+    ob::State* dstate = rstate;
+    const double d = si_->distance(near->state, rstate);
+    if (d > p_.range) {
+        si_->getStateSpace()->interpolate(near->state, rstate, p_.range / d, xstate);
+        dstate = xstate;
+    }
+    // CollisionFree
+    *valid = d > 0.0 && si_->satisfiesBounds(dstate) && ctx.checkMotion(near->state, dstate);
+    if (arm != kUniform) {
+        cylinderMisses_ = *valid ? 0 : cylinderMisses_ + 1;
+        if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
+            rStar_ = std::max(baseRadius(), rStar_ / p_.shrink);
+            cylinderMisses_ = 0;
+        }
+    }
+    if (!*valid) return 0.0;
+    Motion* m = addMotion(dstate, near, arm);
+    double reward = 0.0;
+    const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
+    if (useArms && arm == kUniform) {
+        reward = p_.rewardUniform * (view_.get(m->state) - startTranslation_).norm() / scale;
+    } else if (useArms) {
+        const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
+        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
+        pca_->addSample(offset);
+        pca_->recompute();  // sign kept consistent inside
+        const double reached = p_.rStarFromTree ? std::abs(offset.dot(pca_->axis())) : rSample;
+        rStar_ = std::min(std::max(rStar_, reached), rmax_);
+    }
+    checkGoal(m);
+    return reward;
+}
+
+void MabRrt::grow(const Context& ctx, bool useArms) {
     const auto tLoop = Clock::now();
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
-    ob::State* rstate = rmotion->state;
     ob::State* xstate = si_->allocState();
-    const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
-    const double range = p_.range;
-
-    while (goalMotion_ == nullptr && !ptc()) {
+    goalSampler_ = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    while (goalMotion_ == nullptr && !ctx.stop()) {
         ++iterations_;
         MabRrtTraceRow row;
         if (p_.trace && useArms) row.scores = bandit_.scores();
-        int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
-        const auto isConnect = [](int a) { return a == kConnectPositive || a == kConnectNegative; };
-        if (isConnect(arm) && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
-            // A dead connect arm is not pulled: the best of the others (lowest index on ties).
-            const std::vector<double> scores = bandit_.scores();
-            arm = kUniform;
-            for (int b = 1; b < static_cast<int>(armCount_); ++b)
-                if ((!isConnect(b) || connectAvailable(static_cast<std::size_t>(b - kConnectPositive))) &&
-                    scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)])
-                    arm = b;
-        }
-        if (useArms && armCount_ > 3 && p_.connectFirst && armPulls_[kConnectPositive] + armPulls_[kConnectNegative] < 2)
-            arm = armPulls_[kConnectPositive] == 0 ? kConnectPositive : kConnectNegative;
-        double rSample = 0.0;
+        const int arm = useArms ? selectArm() : kUniform;
         bool valid = false;
-        double reward = 0.0;
-
-        if (arm == kConnectPositive || arm == kConnectNegative) {
-            reward = connect(ctx, arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
-        } else if (arm == kRotate) {
-            reward = rotate(ctx, rstate, &valid);
-        } else {
-            // Sample(s, h_ext)
-            if (arm == kUniform) {
-                if (goalSampler != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias &&
-                    goalSampler->canSample())
-                    goalSampler->sampleGoal(rstate);
-                else
-                    sampler_->sampleUniform(rstate);
-            } else {
-                const double hExt = p_.delta * rStar_;
-                const Eigen::VectorXd offset =
-                    pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
-                si_->copyState(rstate, anchor_->state);  // translation only; rotation etc. of the anchor
-                view_.set(rstate, anchorTranslation_ + offset);
-            }
-
-            // Nearest, Steer
-            Motion* near = nn_->nearest(rmotion);
-            ob::State* dstate = rstate;
-            const double d = si_->distance(near->state, rstate);
-            if (d > range) {
-                si_->getStateSpace()->interpolate(near->state, rstate, range / d, xstate);
-                dstate = xstate;
-            }
-
-            // CollisionFree
-            if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = ctx.checkMotion(near->state, dstate);
-            if (arm != kUniform) {
-                cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
-                if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
-                    rStar_ = std::max(baseRadius(), rStar_ / p_.shrink);
-                    cylinderMisses_ = 0;
-                }
-            }
-
-            if (valid) {
-                Motion* m = addMotion(dstate, near, arm);
-                if (useArms) {
-                    if (arm == kUniform) {
-                        reward = p_.rewardUniform * (view_.get(m->state) - startTranslation_).norm() / scale;
-                    } else {
-                        const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
-                        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
-                        pca_->addSample(offset);
-                        pca_->recompute();  // sign kept consistent inside
-                        const double reached = p_.rStarFromTree ? std::abs(offset.dot(pca_->axis())) : rSample;
-                        rStar_ = std::min(std::max(rStar_, reached), rmax_);
-                    }
-                }
-                checkGoal(m);
-            }
-        }
+        const double reward = arm >= kFirstExtensionArm
+                                  ? arms_[extensionIndex(arm)]->pull(ctx, rmotion->state, xstate, &valid)
+                                  : pullCoreArm(ctx, arm, rmotion, xstate, useArms, &valid);
         if (useArms) {
             bandit_.update(static_cast<std::size_t>(arm), reward);
             ++armPulls_[static_cast<std::size_t>(arm)];
@@ -445,12 +354,13 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
             trace_.add(std::move(row));
         }
     }
-
     si_->freeState(xstate);
     si_->freeState(rmotion->state);
     delete rmotion;
     counters_.stats.growthSeconds += since(tLoop);
+}
 
+void MabRrt::logStats() const {
     OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
                 getName().c_str(), counters_.stats.axisProbes, counters_.stats.axisProbeSeconds, counters_.stats.axisProbeChecks, counters_.stats.slides,
@@ -463,14 +373,6 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
                 getName().c_str(), counters_.stats.scaleSearchSeconds, counters_.stats.scaleSearchChecks, counters_.stats.growthSeconds,
                 counters_.stats.growthChecks, counters_.stats.connectChecks, counters_.stats.reanchorChecks, counters_.stats.motionSeconds,
                 counters_.stats.goalTests, counters_.stats.goalSeconds, counters_.stats.reanchors, counters_.stats.reanchorSeconds);
-    if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
-
-    std::vector<const Motion*> chain;
-    for (const Motion* m = goalMotion_; m != nullptr; m = m->parent) chain.push_back(m);
-    auto path = std::make_shared<og::PathGeometric>(si_);
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
-    pdef_->addSolutionPath(path, false, 0.0, getName());
-    return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void MabRrt::getPlannerData(ob::PlannerData& data) const {

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -24,54 +25,35 @@
 #include "planners/SphereSampler.h"
 #include "planners/TranslationView.h"
 #include "planners/mabrrt/Context.h"
+#include "planners/mabrrt/Extension.h"
 #include "planners/mabrrt/Stats.h"
 
 namespace unbolt::planners {
 
-/// Scale-invariant MAB-RRT (Alg. 3 of the paper) as an OMPL geometric planner.
+/// Scale-invariant MAB-RRT (Alg. 3 of the paper) as an OMPL geometric planner: the paper's core plus an ordered
+/// list of extensions (planners/mabrrt/Extension.h), each switched by its parameters.
 ///
-/// First solve(): grow-shrink scale search around the first start (Alg. 1); its valid
-/// samples join the tree as children of the start; PCA of them gives the escape axis.
-/// Then an RRT whose sample comes, each iteration, from the arm a sliding-window UCB
-/// bandit picks: 0 uniform (the space's StateSampler, whole space), 1 pc-positive and
-/// 2 pc-negative (Alg. 2 cylinders along +axis / -axis, translation only, other
-/// components = start). Every length default is a fraction of the scene scale L.
+/// The core (all that mabrrt-paper builds, MabRrtParams::paper()): on the first solve(), the grow-shrink scale
+/// search around the first start (Alg. 1); its valid samples join the tree as children of the start; PCA of
+/// them gives the escape axis. Then an RRT whose sample comes, each iteration, from the arm a sliding-window
+/// UCB bandit picks: 0 uniform (the space's StateSampler, whole space), 1 pc-positive and 2 pc-negative
+/// (Alg. 2 cylinders along +axis / -axis in the arms' view, other components = the anchor's). Every length
+/// default is a fraction of the scene scale L. Where the paper is open, a parameter decides (docs/parameters.md):
+/// scene_scale, range, delta, the cylinder radius, burn_in_min_samples, pca_isotropy_ratio, rstar_from_tree,
+/// rstar_shrink_after, goal_bias. No approximate solutions: a run that does not reach the goal returns TIMEOUT.
+/// A scale search cut short by the termination condition is discarded; the next solve() starts it again.
+/// Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 ///
-/// Choices where the paper is open (each a parameter):
-/// - scene_scale: L; 0 = the largest side of the translation-subspace bounds.
-/// - range: RRT steering distance; 0 = OMPL SelfConfig default (0.2 x maximum extent),
-///   as OMPL's RRT, which the paper builds on.
-/// - delta: cylinder extension h_ext = delta r*; the paper gives no value, default 1.
-/// - cylinder_radius_quantile / cylinder_radius_floor: R = that quantile of the valid
-///   offsets' distances from the axis, at least floor x (r* of the scale search).
-/// - burn_in_min_samples (64; 0 = Alg. 1 exactly): extra batches at r* until that many
-///   valid burn-in samples exist, so the first principal axis is not a 6-sample estimate.
-/// - pca_isotropy_ratio (1.5; 1 = off): near-isotropic valid clouds (a peg resting on a
-///   blind bore's bottom sees a valid half-sphere) use the mean offset's direction.
-/// - r* grows to the cylinder height of a valid PCA sample, clipped to rmax.
-/// - Rewards use translation distances from the start divided by L; a PCA reward's
-///   distance is floored at rmin (no division by 0).
-/// - goal_bias (default 0, the paper has none): the uniform arm draws a goal sample with
-///   this probability when the goal is a GoalSampleableRegion.
-/// - No approximate solutions: a run that does not reach the goal returns TIMEOUT.
-/// Beyond the paper (issue 14; MabRrtParams::paper() turns them off, see MabRrtParams.h):
-/// - connect_arms: arms 3 / 4 probe in one straight motion from their head (the last probe's end,
-///   first the anchor) along +axis / -axis up to the translation bounds; the motion validator's
-///   last valid state is kept when blocked (RRT-Connect's CONNECT on the escape axis).
-/// - axis_probes: before Alg. 1, straight probes along +-x, +-y, ... from the start and, breadth
-///   first, from where each one stopped (an L passage, a dog-leg, a push-in-then-slide); mating
-///   directions of CAD assemblies are mostly axis-aligned, as the BFS baseline also assumes.
-/// - rstar_from_tree / rstar_shrink_after: the heavy tail of the paper's version (t-bolt seed 3:
-///   r* doubled to 68 mm in 18 valid samples, past the 50 mm channel, and never came back; every
-///   cylinder sample then failed for millions of iterations) is cut by growing r* only as far as
-///   the tree reached and shrinking it after a run of misses.
-/// - connect_first: each connect arm is pulled once before the bandit decides (UCB's first pulls).
-/// - reanchor: a probe blocked at once after its head has moved re-anchors there: sphere batches at
-///   the scale-search r* around the head, samples pointing back along the probe dropped, PCA of
-///   the rest is the new axis; cylinders and probes then start from that anchor (follows bends).
-/// - A scale search cut short by the termination condition is discarded; the next
-///   solve() starts it again.
-/// - Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
+/// The extensions, in the order they run (MabRrtExtensions.cpp):
+/// - phases before Alg. 1 (axis_probes, probe frame not PCA), until one reaches the goal: the turn scan
+///   (MabRrtTurnScan.cpp), the axis probes along the probe frame (the registry's face-normal directions, else a
+///   random frame) with slides, turn probes and pivot slides (MabRrtProbes.cpp), the tilt scan, the screw walks
+///   the scan left due;
+/// - phases after Alg. 1: the axis probes (probe frame PCA), the screw probe and the screw walks (SE(3),
+///   MabRrtRotation.cpp, MabRrtScrew.cpp);
+/// - arms 3 / 4 (connect_arms): a straight probe along +axis / -axis from the arm's head, sliding along contacts,
+///   re-anchoring where it is blocked at once (reanchor; MabRrtConnect.cpp); arm 5 (rotation_arm, SE(3)): a turn
+///   of a random tree node by up to w* (MabRrtRotation.cpp).
 class MabRrt : public ompl::base::Planner {
     using Context = mabrrt::Context;
 
@@ -84,8 +66,10 @@ public:
         kConnectNegative = 4,
         kRotate = 5  ///< the rotation-only arm (its vertices are tagged kTagRotate)
     };
-    /// Arms at most (3 without connect_arms, 6 with the rotation arm).
+    /// Arms at most: the core's 3, the two connect arms and the rotation arm.
     static constexpr std::size_t kArms = 6;
+    /// The first arm index of an extension arm (the core's are 0, 1, 2).
+    static constexpr int kFirstExtensionArm = 3;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
     static constexpr int kTagBurnIn = 5;  ///< scale-search sample (a child of the start)
     static constexpr int kTagStart = 6;
@@ -139,8 +123,11 @@ public:
     std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return motions_.size(); }
     const Stats& stats() const { return counters_.stats; }
-    /// Arms in use: 5 with connect_arms, else 3.
+    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6.
     std::size_t armCount() const { return armCount_; }
+    /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
+    /// mabrrt-paper.
+    std::vector<std::string> extensionNames() const;
     const std::array<std::size_t, kArms>& armPulls() const { return armPulls_; }
     const std::array<std::size_t, kArms>& armValid() const { return armValid_; }
 
@@ -152,6 +139,26 @@ private:
     };
 
     class ProbeRun;  // one probeFrom() call's queue (MabRrtProbes.cpp)
+    class MemberPhase;  // the extensions' adapters (MabRrtExtensions.cpp)
+    class ConnectArm;
+    class RotationArm;
+    class ScrewWalker;  // one screwWalks() call's walks (MabRrtScrew.cpp)
+    /// Probes in a row from the end of a connect probe, a turn, a pull or a walk: turn (or move), then pull.
+    static constexpr unsigned int kEndProbeDepth = 2;
+
+    /// The ordered list of phases and arms from the parameters (MabRrtExtensions.cpp).
+    void buildExtensions();
+    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did.
+    bool runPhases(const Context& ctx, mabrrt::Phase::When when);
+    static std::size_t extensionIndex(int arm) { return static_cast<std::size_t>(arm - kFirstExtensionArm); }
+    /// The bandit's arm, or the best available other one; an arm pulled first goes first.
+    int selectArm();
+    /// One pull of a core arm (uniform, PC+, PC-): sample, nearest, steer, check (Alg. 3); returns the reward.
+    double pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ompl::base::State* xstate, bool useArms,
+                       bool* valid);
+    /// The RRT loop (Alg. 3), until the goal or the termination condition.
+    void grow(const Context& ctx, bool useArms);
+    void logStats() const;
 
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
     bool initialise(const Context& ctx);
@@ -298,8 +305,11 @@ private:
     double rmin_{0.0};
     double rmax_{0.0};
     bool initialised_{false};
-    bool probed_{false};
-    bool screwProbed_{false};
+    std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
+    std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
+    bool ranBefore_{false};                                // the phases before Alg. 1 ran (once after clear())
+    bool ranAfter_{false};
+    ompl::base::GoalSampleableRegion* goalSampler_{nullptr};  // the goal, if it samples (goal_bias)
     std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
     std::size_t iterations_{0};
     std::array<std::size_t, kArms> armPulls_{};

@@ -19,18 +19,12 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr int kStepHalvings = 2;        // a blocked step is retried with half the turn this many times
 constexpr double kSameAxisCos = 1.0 - 1e-9;  // candidate axes closer than this (|cos|) are one axis
+constexpr std::size_t kWalksProbedOn = 2;    // the longest walks (both senses of the best axis) are probed on from
 }  // namespace
 
-void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes,
-                        double spacing) {
-    if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
-        probeView_.dimension() != 3)
-        return;
-    const auto t0 = Clock::now();
-    const std::size_t checks0 = counters_.motionChecks;
-    // Candidate axes: the probe frame's first start_turn_axes directions (the scene's face-normal axes: a bolt's
-    // axis is one of them, exactly), then the turn of the screw axis (a few dozen samples' estimate: a walk
-    // about it drifts off a tilted axis; its pitch is the first guess) unless it is one of those.
+/// One screwWalks() call: the walks (both senses about each candidate axis), stepped in turn.
+class MabRrt::ScrewWalker {
+public:
     struct Walk {
         Motion* node;
         Eigen::Vector3d axis;  // the turn's axis and sense
@@ -39,144 +33,188 @@ void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& 
         double rise{0.0};
         bool dead{false};
     };
-    std::vector<Walk> walks;
-    const auto addAxis = [&](const Eigen::Vector3d& a, double pitch) {
+
+    /// `spacing`: the axial offsets' spacing (the play's scale); 0 = no offset search.
+    ScrewWalker(MabRrt& planner, const Context& ctx, double spacing)
+        : m_(planner), ctx_(ctx), s_(spacing), K_(spacing > 0.0 ? planner.p_.screwWalkSearch : 0u),
+          turn_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
+          target_(planner.si_->allocState()) {}
+    ~ScrewWalker() { m_.si_->freeState(target_); }
+    ScrewWalker(const ScrewWalker&) = delete;
+    ScrewWalker& operator=(const ScrewWalker&) = delete;
+
+    /// Walks about `a` both ways from the start, unless a walk about (nearly) that axis exists.
+    void addAxis(const Eigen::Vector3d& a, double pitch) {
         if (!(a.norm() > 0.0) || !a.allFinite()) return;
         const Eigen::Vector3d u = a.normalized();
-        for (const Walk& w : walks)
+        for (const Walk& w : walks_)
             if (std::abs(w.axis.dot(u)) > kSameAxisCos) return;
-        walks.push_back({root_, u, pitch});
-        walks.push_back({root_, -u, -pitch});
-    };
-    for (const Eigen::Vector3d& a : axes) addAxis(a, 0.0);
-    if (axes.empty() && frame_.size() == 0) {
-        frame_ = probeFrameMatrix(probeView_.dimension());
+        walks_.push_back({m_.root_, u, pitch});
+        walks_.push_back({m_.root_, -u, -pitch});
     }
+    bool empty() const { return walks_.empty(); }
+    std::size_t size() const { return walks_.size(); }
+
+    /// Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the walk
+    /// that unscrews does not wait for one that screws in to the bottom first.
+    void walk() {
+        const auto& p = m_.p_;
+        bool alive = true;
+        while (alive && m_.goalMotion_ == nullptr && !ctx_.stop()) {
+            alive = false;
+            for (Walk& w : walks_) {
+                if (w.dead || m_.goalMotion_ != nullptr || ctx_.stop()) continue;
+                step(w);
+                // A screw advances: a full turn that did not rise (a free spin) is not one.
+                if (w.turned >= p.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s_, 1e-12)))
+                    w.dead = true;
+                alive = alive || !w.dead;
+            }
+        }
+    }
+
+    /// The walks, longest rise first.
+    std::vector<const Walk*> byRise() const {
+        std::vector<const Walk*> out;
+        for (const Walk& w : walks_) out.push_back(&w);
+        std::stable_sort(out.begin(), out.end(),
+                         [](const Walk* a, const Walk* b) { return std::abs(a->rise) > std::abs(b->rise); });
+        return out;
+    }
+
+private:
+    /// target = from turned by dtheta about u (about the part's rotation centre) and moved dz along u.
+    void place(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        m_.si_->copyState(target_, from->state);
+        turn_.setReference(from->state);
+        turn_.set(target_, Eigen::VectorXd(dtheta * u));
+        m_.probeView_.set(target_, m_.probeView_.get(from->state) + dz * Eigen::VectorXd(u));
+    }
+    bool free(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        place(from, u, dtheta, dz);
+        return m_.si_->satisfiesBounds(target_) && ctx_.checkMotion(from->state, target_);
+    }
+    /// The state alone (the free interval's ends: the middle is then checked as a motion).
+    bool clear(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
+        place(from, u, dtheta, dz);
+        if (m_.si_->satisfiesBounds(target_)) return ctx_.isValid(target_);
+        ++ctx_.stats().scanStates;  // (counted as tested: out of bounds is not clear)
+        return false;
+    }
+    /// The first free offset of a step (0, +s, -s, +2s, -2s, ...) into *off; false if none.
+    bool freeOffset(const Walk& w, double dth, double base, double* off) {
+        for (unsigned int k = 0; k <= 2 * K_; ++k) {
+            const double d = k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((k + 1) / 2) * s_;
+            if (free(w.node, w.axis, dth, base + d)) {
+                *off = d;
+                return true;
+            }
+        }
+        return false;
+    }
+    /// A step free where the pitch put it may still graze a flank (valid within the tolerance: the walk drifts
+    /// into it until a step is blocked): one neighbour offset blocked says it is within s of one. Then the
+    /// middle of the free offsets (clear both ways), if that is free.
+    double centred(const Walk& w, double dth, double base, double off) {
+        const bool centre =
+            m_.p_.screwWalkCentre &&
+            (off != 0.0 || (K_ > 0 && !(clear(w.node, w.axis, dth, base + s_) && clear(w.node, w.axis, dth, base - s_))));
+        if (!centre) return off;
+        double lo = off, hi = off;
+        for (unsigned int j = 0; j < K_ && clear(w.node, w.axis, dth, base + hi + s_); ++j) hi += s_;
+        for (unsigned int j = 0; j < K_ && clear(w.node, w.axis, dth, base + lo - s_); ++j) lo -= s_;
+        const double mid = 0.5 * (lo + hi);
+        return mid != off && free(w.node, w.axis, dth, base + mid) ? mid : off;
+    }
+    /// One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
+    bool turnStep(Walk& w, int halvings) {
+        for (int h = 0; h <= halvings; ++h) {
+            const double dth = m_.p_.screwWalkStep / static_cast<double>(1 << h);
+            const double base = w.pitch * dth;
+            double off = 0.0;
+            if (!freeOffset(w, dth, base, &off)) continue;
+            off = centred(w, dth, base, off);
+            place(w.node, w.axis, dth, base + off);
+            w.node = m_.addMotion(target_, w.node, kTagAxisProbe);
+            w.turned += dth;
+            w.rise += base + off;
+            w.pitch = w.rise / w.turned;
+            ++ctx_.stats().screwSteps;
+            m_.checkGoal(w.node);
+            return true;
+        }
+        return false;
+    }
+    /// At a corner of a faceted thread no turn is free until the part has moved along the axis first: to the
+    /// middle of the free offsets along it (a translation), when that is not where it is.
+    bool recentre(Walk& w) {
+        double lo = 0.0, hi = 0.0;
+        for (unsigned int j = 0; j < K_ && free(w.node, w.axis, 0.0, hi + s_); ++j) hi += s_;
+        for (unsigned int j = 0; j < K_ && free(w.node, w.axis, 0.0, lo - s_); ++j) lo -= s_;
+        const double mid = 0.5 * (lo + hi);
+        if (!(std::abs(mid) >= 0.5 * s_)) return false;
+        place(w.node, w.axis, 0.0, mid);  // inside the free interval just checked
+        w.node = m_.addMotion(target_, w.node, kTagAxisProbe);
+        w.rise += mid;
+        m_.checkGoal(w.node);
+        return true;
+    }
+    /// A wrong axis is blocked at the first step: it gets one try, without halvings or recentring.
+    void step(Walk& w) {
+        const bool started = w.turned > 0.0;
+        if (turnStep(w, started ? kStepHalvings : 0)) return;
+        if (started && recentre(w) && (m_.goalMotion_ != nullptr || turnStep(w, kStepHalvings))) return;
+        w.dead = true;
+        OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g rad, rise %g (offset spacing %g)",
+                   m_.getName().c_str(), w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s_);
+    }
+
+    MabRrt& m_;
+    const Context ctx_;
+    double s_;
+    unsigned int K_;
+    DisplacementView turn_;
+    ob::State* target_;
+    std::vector<Walk> walks_;
+};
+
+void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes, double spacing) {
+    if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
+        probeView_.dimension() != 3)
+        return;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = counters_.motionChecks;
+    // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
+    ScrewWalker walker(*this, ctx, axes.empty() ? p_.screwWalkResolution * scaleResult_.radius : spacing);
+    // Candidate axes: the caller's, else the probe frame's first start_turn_axes directions (the scene's
+    // face-normal axes: a bolt's axis is one of them, exactly), then the turn of the screw axis (a few dozen
+    // samples' estimate: a walk about it drifts off a tilted axis; its pitch is the first guess) unless it is
+    // one of those.
+    for (const Eigen::Vector3d& a : axes) walker.addAxis(a, 0.0);
+    if (axes.empty() && frame_.size() == 0) frame_ = probeFrameMatrix(probeView_.dimension());
     if (axes.empty() && frame_.rows() == 3)
         for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
-            addAxis(frame_.col(c), 0.0);
+            walker.addAxis(frame_.col(c), 0.0);
     if (axes.empty() && pca_ && pca_->axis().size() == 6 && view_.rotationScale() > 0.0) {
         const Eigen::VectorXd ax = pca_->axis();
         const Eigen::Vector3d w = ax.tail(3) / view_.rotationScale();  // radians per unit of the axis
         if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
-            addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());
+            walker.addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());
     }
-    if (walks.empty()) return;
-
-    // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
-    const double s = axes.empty() ? p_.screwWalkResolution * scaleResult_.radius : spacing;
-    const unsigned int K = s > 0.0 ? p_.screwWalkSearch : 0u;
-    DisplacementView turn(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
-    ob::State* target = si_->allocState();
-    // target = from turned by dtheta about u (about the part's rotation centre) and moved dz along u.
-    const auto place = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
-        si_->copyState(target, from->state);
-        turn.setReference(from->state);
-        turn.set(target, Eigen::VectorXd(dtheta * u));
-        probeView_.set(target, probeView_.get(from->state) + dz * Eigen::VectorXd(u));
-    };
-    const auto free = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
-        place(from, u, dtheta, dz);
-        return si_->satisfiesBounds(target) && ctx.checkMotion(from->state, target);
-    };
-    // The state alone (the free interval's ends: the middle is then checked as a motion).
-    const auto clear = [&](const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
-        place(from, u, dtheta, dz);
-        if (si_->satisfiesBounds(target)) return ctx.isValid(target);
-        ++ctx.stats().scanStates;  // (counted as tested: out of bounds is not clear)
-        return false;
-    };
-    // One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
-    const auto turnStep = [&](Walk& w, int halvings) {
-        for (int h = 0; h <= halvings; ++h) {
-            const double dth = p_.screwWalkStep / static_cast<double>(1 << h);
-            const double base = w.pitch * dth;
-            bool found = false;
-            double off = 0.0;
-            for (unsigned int k = 0; k <= 2 * K && !found; ++k) {  // 0, +s, -s, +2s, -2s, ...
-                const double d = k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((k + 1) / 2) * s;
-                if (free(w.node, w.axis, dth, base + d)) {
-                    found = true;
-                    off = d;
-                }
-            }
-            if (!found) continue;
-            // A step free where the pitch put it may still graze a flank (valid within the tolerance: the walk
-            // drifts into it until a step is blocked): one neighbour offset blocked says it is within s of one.
-            const bool centre = p_.screwWalkCentre &&
-                                (off != 0.0 ||
-                                 (K > 0 && !(clear(w.node, w.axis, dth, base + s) && clear(w.node, w.axis, dth, base - s))));
-            if (centre) {  // the middle of the free offsets: clear both ways
-                double lo = off, hi = off;
-                for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + hi + s); ++j) hi += s;
-                for (unsigned int j = 0; j < K && clear(w.node, w.axis, dth, base + lo - s); ++j) lo -= s;
-                const double mid = 0.5 * (lo + hi);
-                if (mid != off && free(w.node, w.axis, dth, base + mid)) off = mid;
-            }
-            place(w.node, w.axis, dth, base + off);
-            w.node = addMotion(target, w.node, kTagAxisProbe);
-            w.turned += dth;
-            w.rise += base + off;
-            w.pitch = w.rise / w.turned;
-            ++counters_.stats.screwSteps;
-            checkGoal(w.node);
-            return true;
-        }
-        return false;
-    };
-    // At a corner of a faceted thread no turn is free until the part has moved along the axis first: to the
-    // middle of the free offsets along it (a translation), when that is not where it is.
-    const auto recentre = [&](Walk& w) {
-        double lo = 0.0, hi = 0.0;
-        for (unsigned int j = 0; j < K && free(w.node, w.axis, 0.0, hi + s); ++j) hi += s;
-        for (unsigned int j = 0; j < K && free(w.node, w.axis, 0.0, lo - s); ++j) lo -= s;
-        const double mid = 0.5 * (lo + hi);
-        if (!(std::abs(mid) >= 0.5 * s)) return false;
-        place(w.node, w.axis, 0.0, mid);  // inside the free interval just checked
-        w.node = addMotion(target, w.node, kTagAxisProbe);
-        w.rise += mid;
-        checkGoal(w.node);
-        return true;
-    };
-    // A wrong axis is blocked at the first step: it gets one try, without halvings or recentring.
-    const auto step = [&](Walk& w) {
-        const bool started = w.turned > 0.0;
-        if (turnStep(w, started ? kStepHalvings : 0)) return;
-        if (started && recentre(w) && (goalMotion_ != nullptr || turnStep(w, kStepHalvings))) return;
-        w.dead = true;
-        OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g rad, rise %g (offset spacing %g)", getName().c_str(),
-                   w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s);
-    };
-    // Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the
-    // walk that unscrews does not wait for one that screws in to the bottom first.
-    bool alive = true;
-    while (alive && goalMotion_ == nullptr && !ctx.stop()) {
-        alive = false;
-        for (Walk& w : walks) {
-            if (w.dead || goalMotion_ != nullptr || ctx.stop()) continue;
-            step(w);
-            // A screw advances: a full turn that did not rise (a free spin) is not one.
-            if (w.turned >= p_.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s, 1e-12)))
-                w.dead = true;
-            alive = alive || !w.dead;
-        }
-    }
-    si_->freeState(target);
-    std::vector<Walk*> byRise;
-    for (Walk& w : walks) byRise.push_back(&w);
-    std::stable_sort(byRise.begin(), byRise.end(),
-                     [](const Walk* a, const Walk* b) { return std::abs(a->rise) > std::abs(b->rise); });
+    if (walker.empty()) return;
+    walker.walk();
+    const auto byRise = walker.byRise();
     counters_.stats.screwPitch = byRise.front()->pitch;
     counters_.stats.screwChecks += counters_.motionChecks - checks0;
     OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g rad, rose %g "
                 "(pitch %g per rad)",
-                getName().c_str(), walks.size(), counters_.stats.screwSteps, counters_.motionChecks - checks0, since(t0),
-                byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
+                getName().c_str(), walker.size(), counters_.stats.screwSteps, counters_.motionChecks - checks0,
+                since(t0), byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
     // Unscrewed but not out: the pull may start where the longest walks ended.
     const double minRise = p_.axisProbeMinFraction * sceneScaleOrExtent();
-    for (std::size_t i = 0; i < std::min<std::size_t>(2, byRise.size()); ++i)
+    for (std::size_t i = 0; i < std::min<std::size_t>(kWalksProbedOn, byRise.size()); ++i)
         if (goalMotion_ == nullptr && !ctx.stop() && std::abs(byRise[i]->rise) >= minRise)
-            probeFrom(ctx, byRise[i]->node, p_.connectEndProbes, 2);
+            probeFrom(ctx, byRise[i]->node, p_.connectEndProbes, kEndProbeDepth);
 }
 
 }  // namespace unbolt::planners

@@ -69,5 +69,28 @@ TEST(MabRrtParams, AValueOutsideItsRangeIsAnErrorNamingTheParameterAndTheRange) 
     EXPECT_EQ(message("angular_rmin", "1"), "accepted");
 }
 
+TEST(MabRrtExtensions, ThePaperVariantIsTheCoreAloneAndMabRrtAnOrderedList) {
+    auto p = test::makeBore();
+    MabRrt paper(p.si, MabRrtParams::paper());
+    paper.setProblemDefinition(p.pdef);
+    paper.setup();
+    EXPECT_TRUE(paper.extensionNames().empty());
+    EXPECT_EQ(paper.armCount(), 3u);
+    MabRrt best(p.si);
+    best.setProblemDefinition(p.pdef);
+    best.setup();
+    const std::vector<std::string> order{"turn scan",   "axis probes",         "tilt scan",     "scan walks",
+                                         "screw probe and walks", "arm: connect +axis", "arm: connect -axis"};
+    EXPECT_EQ(best.extensionNames(), order);  // R^3: no rotation arm
+    EXPECT_EQ(best.armCount(), 5u);
+    MabRrtParams pcaFrame;
+    pcaFrame.probeFrame = MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first: the probes go after it
+    pcaFrame.connectArms = false;
+    MabRrt after(p.si, pcaFrame);
+    after.setProblemDefinition(p.pdef);
+    after.setup();
+    EXPECT_EQ(after.extensionNames(), (std::vector<std::string>{"axis probes", "screw probe and walks"}));
+}
+
 }  // namespace
 }  // namespace unbolt::planners
