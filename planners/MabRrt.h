@@ -143,6 +143,8 @@ private:
     class ConnectArm;
     class RotationArm;
     class ScrewWalker;  // one screwWalks() call's walks (MabRrtScrew.cpp)
+    class TurnReach;    // the turn scan's reach and angular play (MabRrtTurnScan.cpp)
+    class ScanPullRun;  // one scanPulls() call (MabRrtTurnScan.cpp)
     /// Probes in a row from the end of a connect probe, a turn, a pull or a walk: turn (or move), then pull.
     static constexpr unsigned int kEndProbeDepth = 2;
 
