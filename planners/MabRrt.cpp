@@ -30,9 +30,9 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
 
     declareMabRrtParams(params_, p_);  // every row of planners/mabrrt/ParamTable.h
 
-    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(core_.iterations); });
     addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(counters_.motionChecks); });
-    addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(rStar_); });
+    addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(core_.rStar); });
     addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(counters_.stats.goalTests); });
     addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(counters_.stats.reanchors); });
     addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(counters_.stats.scaleSearchSeconds); });
@@ -52,9 +52,6 @@ void MabRrt::freeMemory() {
     slideTest_ = nullptr;
     root_ = nullptr;
     goalMotion_ = nullptr;
-    anchor_ = nullptr;
-    head_.fill(nullptr);
-    headDead_.fill(false);
 }
 
 void MabRrt::clear() {
@@ -62,31 +59,10 @@ void MabRrt::clear() {
     sampler_.reset();
     freeMemory();
     if (nn_) nn_->clear();
-    pca_.reset();
     bandit_.reset();
-    scaleResult_ = ScaleSearchResult{};
-    angularResult_ = ScaleSearchResult{};
-    jointPoints_.clear();
-    jointRadius_ = 0.0;
-    trace_.clear();
-    startTranslation_.resize(0);
-    rStar_ = 0.0;
-    initialised_ = false;
-    ranBefore_ = false;
-    scanWalkAxes_.clear();
-    scanReach_.clear();
-    scanPullCache_.clear();
-    scanTilts_.clear();
-    scanPlay_ = 0.0;
-    ranAfter_ = false;
-    frame_.resize(0, 0);
-    cylinderMisses_ = 0;
-    iterations_ = 0;
+    core_ = CoreState{};
+    ext_ = ExtensionState{};
     counters_ = mabrrt::Counters{};
-    armPulls_.fill(0);
-    armValid_.fill(0);
-    search_.reset();
-    anchorTranslation_.resize(0);
 }
 
 void MabRrt::setup() {
@@ -111,7 +87,7 @@ void MabRrt::setup() {
     buildExtensions();  // the ordered list of phases and arms (MabRrtExtensions.cpp)
 }
 
-Eigen::VectorXd MabRrt::axis() const { return pca_ ? pca_->axis() : Eigen::VectorXd(); }
+Eigen::VectorXd MabRrt::axis() const { return core_.pca ? core_.pca->axis() : Eigen::VectorXd(); }
 
 MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int tag) {
     auto* m = new Motion;
@@ -145,8 +121,8 @@ bool MabRrt::initialise(const Context& ctx) {
     sp.r0 = p_.r0Fraction * scale;
     sp.rmin = rmin_;
     sp.rmax = rmax_;
-    search_ = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = search_->run(root_->state, &ctx.ptc());
+    core_.search = std::make_unique<ScaleSearch>(si_, sp);
+    ScaleSearchResult result = core_.search->run(root_->state, &ctx.ptc());
     counters_.motionChecks += result.motionChecks;
     counters_.stats.scaleSearchChecks += result.motionChecks;
     if (result.interrupted) {  // discarded; the next solve() searches again
@@ -154,56 +130,56 @@ bool MabRrt::initialise(const Context& ctx) {
         return false;
     }
 
-    scaleResult_ = std::move(result);
-    rStar_ = scaleResult_.radius;
-    std::vector<Eigen::VectorXd> burnIn = scaleResult_.validPoints;
+    core_.scaleResult = std::move(result);
+    core_.rStar = core_.scaleResult.radius;
+    std::vector<Eigen::VectorXd> burnIn = core_.scaleResult.validPoints;
     if (rotationInUse()) {
         view_.setReference(root_->state);
         if (!searchRotation(ctx)) {
             counters_.stats.scaleSearchSeconds += since(t0);
             return false;
         }
-        rStar_ = jointRadius_;  // the cylinders' heights count in the joint displacement
+        core_.rStar = core_.jointRadius;  // the cylinders' heights count in the joint displacement
         const auto n = static_cast<Eigen::Index>(view_.translationView().dimension());
         for (auto& point : burnIn) {  // translation samples: no turn
             Eigen::VectorXd full = Eigen::VectorXd::Zero(n + 3);
             full.head(n) = point;
             point = full;
         }
-        burnIn.insert(burnIn.end(), jointPoints_.begin(), jointPoints_.end());
+        burnIn.insert(burnIn.end(), core_.jointPoints.begin(), core_.jointPoints.end());
     }
-    startTranslation_ = view_.get(root_->state);
-    anchor_ = root_;
-    anchorTranslation_ = startTranslation_;
-    head_.fill(root_);
-    headDead_.fill(false);
-    pca_ = std::make_unique<PcaCylinderSampler>(view_.dimension());
-    pca_->setRadiusQuantile(p_.radiusQuantile);
-    pca_->setIsotropyRatio(p_.isotropyRatio);
-    pca_->setRadiusFloor(p_.radiusFloor * rStar_);  // floor relative to the scale-search r*
+    core_.startTranslation = view_.get(root_->state);
+    core_.anchor = root_;
+    core_.anchorTranslation = core_.startTranslation;
+    ext_.head.fill(root_);
+    ext_.headDead.fill(false);
+    core_.pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
+    core_.pca->setRadiusQuantile(p_.radiusQuantile);
+    core_.pca->setIsotropyRatio(p_.isotropyRatio);
+    core_.pca->setRadiusFloor(p_.radiusFloor * core_.rStar);  // floor relative to the scale-search r*
     ob::State* tmp = si_->allocState();
-    const std::size_t translationOnly = rotationInUse() ? scaleResult_.validPoints.size() : 0;
+    const std::size_t translationOnly = rotationInUse() ? core_.scaleResult.validPoints.size() : 0;
     for (std::size_t i = 0; i < burnIn.size(); ++i) {
         si_->copyState(tmp, root_->state);
         view_.set(tmp, burnIn[i]);
         Motion* m = addMotion(tmp, root_, kTagBurnIn);  // Alg. 3 line 2: children of the start
-        if (i >= translationOnly) pca_->addSample(burnIn[i] - startTranslation_);  // SE(3): the joint samples
+        if (i >= translationOnly) core_.pca->addSample(burnIn[i] - core_.startTranslation);  // SE(3): the joint samples
         checkGoal(m);
     }
     si_->freeState(tmp);
-    pca_->recompute();
+    core_.pca->recompute();
     {
-        const Eigen::VectorXd& ax = pca_->axis();
+        const Eigen::VectorXd& ax = core_.pca->axis();
         std::string text;
         for (Eigen::Index i = 0; i < ax.size(); ++i) text += " " + std::to_string(ax[i]);
-        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), pca_->sampleCount());
+        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), core_.pca->sampleCount());
     }
     bandit_.configure(armCount_, p_.window, p_.beta);
-    initialised_ = true;
+    core_.initialised = true;
     counters_.stats.scaleSearchSeconds += since(t0);
-    OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), rStar_, scale,
-               scaleResult_.converged ? "converged" : "not converged", scaleResult_.validPoints.size(),
-               scaleResult_.history.size());
+    OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), core_.rStar, scale,
+               core_.scaleResult.converged ? "converged" : "not converged", core_.scaleResult.validPoints.size(),
+               core_.scaleResult.history.size());
     return true;
 }
 
@@ -230,11 +206,11 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     const Context ctx(*si_, counters_, view_, ptc);
     const bool useArms = view_.supported();
     if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
-    if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ctx)) {
+    if (useArms && !core_.initialised && goalMotion_ == nullptr && !initialise(ctx)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
-    if (useArms && initialised_) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
+    if (useArms && core_.initialised) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
     grow(ctx, useArms);
     logStats();
@@ -265,10 +241,10 @@ int MabRrt::selectArm() {
     for (std::size_t e = 0; e < arms_.size(); ++e)
         if (arms_[e]->pullFirst()) {
             ++first;
-            pulled += armPulls_[e + kFirstExtensionArm];
+            pulled += core_.armPulls[e + kFirstExtensionArm];
         }
     for (std::size_t e = 0; e < arms_.size() && pulled < first; ++e)
-        if (arms_[e]->pullFirst() && armPulls_[e + kFirstExtensionArm] == 0)
+        if (arms_[e]->pullFirst() && core_.armPulls[e + kFirstExtensionArm] == 0)
             return static_cast<int>(e) + kFirstExtensionArm;
     return arm;
 }
@@ -284,10 +260,10 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
         else
             sampler_->sampleUniform(rstate);
     } else {
-        const double hExt = p_.delta * rStar_;
-        const Eigen::VectorXd offset = pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
-        si_->copyState(rstate, anchor_->state);  // translation only; rotation etc. of the anchor
-        view_.set(rstate, anchorTranslation_ + offset);
+        const double hExt = p_.delta * core_.rStar;
+        const Eigen::VectorXd offset = core_.pca->sample(arm == kPcPositive ? 1 : -1, core_.rStar, core_.rStar + hExt, &rSample);
+        si_->copyState(rstate, core_.anchor->state);  // translation only; rotation etc. of the anchor
+        view_.set(rstate, core_.anchorTranslation + offset);
     }
     // Nearest, Steer
     Motion* near = nn_->nearest(rmotion);
@@ -300,10 +276,10 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
     // CollisionFree
     *valid = d > 0.0 && si_->satisfiesBounds(dstate) && ctx.checkMotion(near->state, dstate);
     if (arm != kUniform) {
-        cylinderMisses_ = *valid ? 0 : cylinderMisses_ + 1;
-        if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
-            rStar_ = std::max(baseRadius(), rStar_ / p_.shrink);
-            cylinderMisses_ = 0;
+        core_.cylinderMisses = *valid ? 0 : core_.cylinderMisses + 1;
+        if (p_.rStarShrinkAfter > 0 && core_.cylinderMisses >= p_.rStarShrinkAfter) {
+            core_.rStar = std::max(baseRadius(), core_.rStar / p_.shrink);
+            core_.cylinderMisses = 0;
         }
     }
     if (!*valid) return 0.0;
@@ -311,14 +287,14 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
     double reward = 0.0;
     const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
     if (useArms && arm == kUniform) {
-        reward = p_.rewardUniform * (view_.get(m->state) - startTranslation_).norm() / scale;
+        reward = p_.rewardUniform * (view_.get(m->state) - core_.startTranslation).norm() / scale;
     } else if (useArms) {
-        const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
+        const Eigen::VectorXd offset = view_.get(m->state) - core_.anchorTranslation;
         reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
-        pca_->addSample(offset);
-        pca_->recompute();  // sign kept consistent inside
-        const double reached = p_.rStarFromTree ? std::abs(offset.dot(pca_->axis())) : rSample;
-        rStar_ = std::min(std::max(rStar_, reached), rmax_);
+        core_.pca->addSample(offset);
+        core_.pca->recompute();  // sign kept consistent inside
+        const double reached = p_.rStarFromTree ? std::abs(offset.dot(core_.pca->axis())) : rSample;
+        core_.rStar = std::min(std::max(core_.rStar, reached), rmax_);
     }
     checkGoal(m);
     return reward;
@@ -331,7 +307,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
     ob::State* xstate = si_->allocState();
     goalSampler_ = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
     while (goalMotion_ == nullptr && !ctx.stop()) {
-        ++iterations_;
+        ++core_.iterations;
         MabRrtTraceRow row;
         if (p_.trace && useArms) row.scores = bandit_.scores();
         const int arm = useArms ? selectArm() : kUniform;
@@ -341,17 +317,17 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
                                   : pullCoreArm(ctx, arm, rmotion, xstate, useArms, &valid);
         if (useArms) {
             bandit_.update(static_cast<std::size_t>(arm), reward);
-            ++armPulls_[static_cast<std::size_t>(arm)];
-            if (valid) ++armValid_[static_cast<std::size_t>(arm)];
+            ++core_.armPulls[static_cast<std::size_t>(arm)];
+            if (valid) ++core_.armValid[static_cast<std::size_t>(arm)];
         }
         if (p_.trace) {
-            row.iteration = iterations_;
+            row.iteration = core_.iterations;
             row.arm = arm;
             row.valid = valid;
             row.reward = reward;
-            row.rStar = rStar_;
-            if (pca_) row.axis.assign(pca_->axis().data(), pca_->axis().data() + pca_->axis().size());
-            trace_.add(std::move(row));
+            row.rStar = core_.rStar;
+            if (core_.pca) row.axis.assign(core_.pca->axis().data(), core_.pca->axis().data() + core_.pca->axis().size());
+            core_.trace.add(std::move(row));
         }
     }
     si_->freeState(xstate);
@@ -361,7 +337,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
 }
 
 void MabRrt::logStats() const {
-    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
+    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), core_.iterations);
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
                 getName().c_str(), counters_.stats.axisProbes, counters_.stats.axisProbeSeconds, counters_.stats.axisProbeChecks, counters_.stats.slides,
                 counters_.stats.slideChecks);

@@ -73,7 +73,7 @@ public:
     /// PlannerData vertex tags: the arm that added the vertex, or these.
     static constexpr int kTagBurnIn = 5;  ///< scale-search sample (a child of the start)
     static constexpr int kTagStart = 6;
-    static constexpr int kTagAxisProbe = 7;  ///< end of an axis probe (before the scale search)
+    static constexpr int kTagAxisProbe = 7;  ///< a probe's leg, a turn, a scan's pull or a screw step (phases, end probes)
     static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
     static constexpr int kTagRotate = 9;     ///< added by the rotation arm
 
@@ -104,21 +104,21 @@ public:
     // --- state of the search, for diagnostics, plots and tests ---
     /// L actually used (after the automatic default).
     double sceneScaleInUse() const { return sceneScaleUsed_; }
-    bool initialised() const { return initialised_; }
-    double rStar() const { return rStar_; }
+    bool initialised() const { return core_.initialised; }
+    double rStar() const { return core_.rStar; }
     /// True when the arms move in translation and rotation (rotation on, space with SO(3)).
     bool rotationInUse() const { return view_.mode() == DisplacementView::Mode::Full; }
     /// The angular radius w* of the scale search (0 without rotation).
-    double angularRadius() const { return angularResult_.radius; }
-    const ScaleSearchResult& angularSearchResult() const { return angularResult_; }
+    double angularRadius() const { return core_.angularResult.radius; }
+    const ScaleSearchResult& angularSearchResult() const { return core_.angularResult; }
     /// rho = r* / w*: length per radian of the displacement the PCA runs over (1 without rotation).
     double rotationScale() const { return view_.rotationScale(); }
-    double cylinderRadius() const { return pca_ ? pca_->radius() : 0.0; }
+    double cylinderRadius() const { return core_.pca ? core_.pca->radius() : 0.0; }
     Eigen::VectorXd axis() const;
-    const ScaleSearchResult& scaleSearchResult() const { return scaleResult_; }
-    const MabRrtTrace& trace() const { return trace_; }
+    const ScaleSearchResult& scaleSearchResult() const { return core_.scaleResult; }
+    const MabRrtTrace& trace() const { return core_.trace; }
     const SlidingWindowUcb& bandit() const { return bandit_; }
-    std::size_t iterations() const { return iterations_; }
+    std::size_t iterations() const { return core_.iterations; }
     /// checkMotion calls made by this planner (scale search included) since clear().
     std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return motions_.size(); }
@@ -128,8 +128,8 @@ public:
     /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
     /// mabrrt-paper.
     std::vector<std::string> extensionNames() const;
-    const std::array<std::size_t, kArms>& armPulls() const { return armPulls_; }
-    const std::array<std::size_t, kArms>& armValid() const { return armValid_; }
+    const std::array<std::size_t, kArms>& armPulls() const { return core_.armPulls; }
+    const std::array<std::size_t, kArms>& armValid() const { return core_.armValid; }
 
 private:
     struct Motion {
@@ -186,7 +186,7 @@ private:
                     double spacing = 0.0);
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
-    /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
+    /// run at once, or with turn_scan_walks_last are left in ext_.scanWalkAxes for runScanWalks().
     bool scanStartTurns(const Context& ctx);
     /// turn_scan_tilt_first: the rest of the scan about the axes that turn but not freely both ways, after the
     /// axis probes (scanStartTurns scanned their first spacings); true if it reached the goal.
@@ -238,7 +238,7 @@ private:
     /// Length per radian of a turn: turn_radius, else rho once the scale search has found it, else L / 4.
     double turnRadius() const {
         if (p_.turnRadius > 0.0) return p_.turnRadius;
-        return angularResult_.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
+        return core_.angularResult.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
     }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
@@ -255,18 +255,51 @@ private:
     void freeMemory();
 
     MabRrtParams p_;
-
-    // search state
     DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation
     DisplacementView probeView_;  // the axis probes': translation only
-    Eigen::MatrixXd frame_;               // the probes' frame (drawn once): one direction per column
-    Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
-    std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
-    double scanWalkSpacing_{0.0};
-    std::vector<std::array<double, 2>> scanReach_;  // the turn scan's reach about each start turn axis, + and -
-    double scanPlay_{0.0};                          // the turn scan's angular play (its spacing)
-    std::vector<Eigen::Index> scanTilts_;           // turn_scan_tilt_first: start turn axes still to scan
-    struct ScanPulls {  // the pulls from the start along a start turn axis, both senses (the scan's passes share them)
+    Eigen::MatrixXd givenDirections_;  // setProbeDirections(), one unit direction per column
+    bool rotationPossible_{false};     // rotation on and the space has SO(3)
+    std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
+    std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
+    std::size_t armCount_{3};
+    SlidingWindowUcb bandit_;
+    ompl::RNG rng_;
+
+    // --- the tree (freeMemory() empties it) ---
+    ompl::base::StateSamplerPtr sampler_;
+    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+    std::vector<Motion*> motions_;  // insertion order
+    Motion* root_{nullptr};
+    Motion* goalMotion_{nullptr};
+    ompl::base::GoalSampleableRegion* goalSampler_{nullptr};  // the goal, if it samples (goal_bias)
+    ompl::base::State* slideTest_{nullptr};                   // scratch state of slideDirection / shortMotionFree
+    double sceneScaleUsed_{0.0};  // L, rmin and rmax of the last scale search
+    double rmin_{0.0};
+    double rmax_{0.0};
+
+    /// The core's search state (Alg. 1-3), reset as a whole by clear().
+    struct CoreState {
+        std::unique_ptr<ScaleSearch> search;
+        ScaleSearchResult scaleResult;
+        ScaleSearchResult angularResult;
+        double jointRadius{0.0};                   // r* of the joint search (SE(3))
+        std::vector<Eigen::VectorXd> jointPoints;  // valid joint (translation + rotation) burn-in samples
+        std::unique_ptr<PcaCylinderSampler> pca;
+        Eigen::VectorXd startTranslation;
+        Motion* anchor{nullptr};  // cylinders and probes start here (the start until re-anchored)
+        Eigen::VectorXd anchorTranslation;
+        double rStar{0.0};
+        bool initialised{false};
+        bool ranBefore{false};  // the phases before Alg. 1 ran (once after clear())
+        bool ranAfter{false};
+        std::size_t cylinderMisses{0};  // invalid cylinder samples in a row
+        std::size_t iterations{0};
+        std::array<std::size_t, kArms> armPulls{};
+        std::array<std::size_t, kArms> armValid{};
+        MabRrtTrace trace;
+    };
+    /// The pulls from the start along a start turn axis, both senses (the scan's passes share them).
+    struct ScanPulls {
         struct Pull {
             Eigen::VectorXd dir;
             double depth;  // where the part is tested along dir: just past the contact
@@ -276,47 +309,24 @@ private:
         int attempts{0};          // turns and pulls from scan hits so far
         std::vector<Pull> pulls;  // the blocked ones
     };
-    std::vector<ScanPulls> scanPullCache_;  // by start turn axis
-    bool rotationPossible_{false};        // rotation on and the space has SO(3)
-    ompl::base::StateSamplerPtr sampler_;
-    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
-    std::vector<Motion*> motions_;  // insertion order
-    Motion* root_{nullptr};
-    Motion* goalMotion_{nullptr};
-    std::unique_ptr<PcaCylinderSampler> pca_;
-    SlidingWindowUcb bandit_;
-    ScaleSearchResult scaleResult_;
-    ScaleSearchResult angularResult_;
-    double jointRadius_{0.0};                   // r* of the joint search (SE(3))
-    /// r* of the scale search the arms use: the joint one in SE(3), else Alg. 1's.
-    double baseRadius() const { return rotationInUse() ? jointRadius_ : scaleResult_.radius; }
-    std::vector<Eigen::VectorXd> jointPoints_;  // valid joint (translation + rotation) burn-in samples
-    MabRrtTrace trace_;
-    Eigen::VectorXd startTranslation_;
-    Motion* anchor_{nullptr};          // cylinders and probes start here (the start until re-anchored)
-    Eigen::VectorXd anchorTranslation_;
-    std::array<Motion*, 2> head_{};    // where the next +/- probe starts
-    std::array<bool, 2> headDead_{};   // blocked: no probe until re-anchored or the axis is re-estimated
-    std::array<std::size_t, 2> deadAtSamples_{};  // PCA sample count when the arm died
-    std::unique_ptr<ScaleSearch> search_;
-    ompl::base::State* slideTest_{nullptr};  // scratch state of slideDirection / shortMotionFree
+    /// The extensions' search state, reset as a whole by clear().
+    struct ExtensionState {
+        Eigen::MatrixXd frame;                      // the probes' frame (drawn once): one direction per column
+        std::vector<Eigen::Vector3d> scanWalkAxes;  // turn_scan_walks_last: the scan's screw walks, still due
+        double scanWalkSpacing{0.0};
+        std::vector<std::array<double, 2>> scanReach;  // the turn scan's reach about each start turn axis, + and -
+        double scanPlay{0.0};                          // the turn scan's angular play (its spacing)
+        std::vector<Eigen::Index> scanTilts;           // turn_scan_tilt_first: start turn axes still to scan
+        std::vector<ScanPulls> scanPulls;              // by start turn axis
+        std::array<Motion*, 2> head{};                 // where the next +/- connect probe starts
+        std::array<bool, 2> headDead{};  // blocked: no probe until re-anchored or the axis is re-estimated
+        std::array<std::size_t, 2> deadAtSamples{};  // PCA sample count when the arm died
+    };
+    CoreState core_;
+    ExtensionState ext_;
     mabrrt::Counters counters_;
-    std::size_t armCount_{3};
-    double sceneScaleUsed_{0.0};
-    double rStar_{0.0};
-    double rmin_{0.0};
-    double rmax_{0.0};
-    bool initialised_{false};
-    std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
-    std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
-    bool ranBefore_{false};                                // the phases before Alg. 1 ran (once after clear())
-    bool ranAfter_{false};
-    ompl::base::GoalSampleableRegion* goalSampler_{nullptr};  // the goal, if it samples (goal_bias)
-    std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
-    std::size_t iterations_{0};
-    std::array<std::size_t, kArms> armPulls_{};
-    std::array<std::size_t, kArms> armValid_{};
-    ompl::RNG rng_;
+    /// r* of the scale search the arms use: the joint one in SE(3), else Alg. 1's.
+    double baseRadius() const { return rotationInUse() ? core_.jointRadius : core_.scaleResult.radius; }
 };
 
 }  // namespace unbolt::planners

@@ -30,7 +30,7 @@ bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd&
     std::size_t checks = 0;
     for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
         valid.clear();
-        search_->validityRate(node->state, baseRadius(), &valid, &checks);
+        core_.search->validityRate(node->state, baseRadius(), &valid, &checks);
         for (const auto& q : valid) {
             const Eigen::VectorXd o = q - centre;
             const double n = o.norm();
@@ -56,12 +56,12 @@ bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd&
         }
         si_->freeState(tmp);
         pca->recompute();
-        pca_ = std::move(pca);
-        anchor_ = node;
-        anchorTranslation_ = centre;
-        head_.fill(node);
-        headDead_.fill(false);
-        rStar_ = baseRadius();  // heights count from the new anchor
+        core_.pca = std::move(pca);
+        core_.anchor = node;
+        core_.anchorTranslation = centre;
+        ext_.head.fill(node);
+        ext_.headDead.fill(false);
+        core_.rStar = baseRadius();  // heights count from the new anchor
         ++counters_.stats.reanchors;
         moved = true;
     }
@@ -70,12 +70,12 @@ bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd&
 }
 
 bool MabRrt::connectAvailable(std::size_t h) {
-    if (!headDead_[h]) return true;
+    if (!ext_.headDead[h]) return true;
     // A dead probe would repeat the same blocked motion; it comes back once the axis rests on twice the data.
-    const std::size_t n = pca_->sampleCount();
-    if (n < 2 * deadAtSamples_[h] || n < deadAtSamples_[h] + kReviveSamples) return false;
-    headDead_[h] = false;
-    head_[h] = anchor_;
+    const std::size_t n = core_.pca->sampleCount();
+    if (n < 2 * ext_.deadAtSamples[h] || n < ext_.deadAtSamples[h] + kReviveSamples) return false;
+    ext_.headDead[h] = false;
+    ext_.head[h] = core_.anchor;
     return true;
 }
 
@@ -83,9 +83,9 @@ double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob:
     *valid = false;
     const std::size_t h = direction > 0 ? 0 : 1;
     if (!connectAvailable(h)) return 0.0;
-    Motion* from = head_[h];
-    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
-    const double minProgress = p_.minProgressFraction * rStar_;
+    Motion* from = ext_.head[h];
+    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * core_.pca->axis();
+    const double minProgress = p_.minProgressFraction * core_.rStar;
     Motion* end = nullptr;
     double travel = 0.0;
     if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
@@ -99,9 +99,9 @@ double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob:
         travel = probe(ctx, from, a, target, reached);
     if (travel < minProgress) {
         // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
-        if (p_.reanchor && from != anchor_ && reanchorAt(ctx, from, a)) return 0.0;
-        headDead_[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
-        deadAtSamples_[h] = pca_->sampleCount();
+        if (p_.reanchor && from != core_.anchor && reanchorAt(ctx, from, a)) return 0.0;
+        ext_.headDead[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
+        ext_.deadAtSamples[h] = core_.pca->sampleCount();
         return 0.0;
     }
     *valid = true;
@@ -109,7 +109,7 @@ double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob:
         end = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
         checkGoal(end);
     }
-    head_[h] = end;
+    ext_.head[h] = end;
     if (rotationInUse() && p_.connectEndProbes > 0 && goalMotion_ == nullptr) {
         ++counters_.stats.endProbes;  // turned (or moved) along the screw: the pull may start here
         probeFrom(ctx, end, p_.connectEndProbes, kEndProbeDepth);

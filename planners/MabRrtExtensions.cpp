@@ -96,7 +96,7 @@ std::vector<std::string> MabRrt::extensionNames() const {
 }
 
 bool MabRrt::runPhases(const Context& ctx, Phase::When when) {
-    bool& ran = when == Phase::When::BeforeScaleSearch ? ranBefore_ : ranAfter_;
+    bool& ran = when == Phase::When::BeforeScaleSearch ? core_.ranBefore : core_.ranAfter;
     bool any = false;
     for (const auto& phase : phases_) any = any || phase->when() == when;
     if (!any || ran || goalMotion_ != nullptr) return false;

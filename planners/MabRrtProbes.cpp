@@ -1,5 +1,7 @@
 // MabRrt's straight probes: one probe (with its creep to the contact), sliding along a contact's tangent,
-// and the breadth-first axis probes before Alg. 1 (frame: world axes, a random frame, or principal axes).
+// and the breadth-first axis probes with their turn probes and pivot slides (frame, axis_probe_frame: the given
+// directions, which the registry sets to the scene's face-normal axes; world axes; a random frame; or the scale
+// search's principal axes).
 #include "planners/MabRrt.h"
 
 #include <algorithm>
@@ -265,14 +267,14 @@ void MabRrt::setProbeDirections(const std::vector<Eigen::VectorXd>& directions) 
             kept.push_back(d.normalized());
     givenDirections_.resize(kept.empty() ? 0 : kept.front().size(), static_cast<Eigen::Index>(kept.size()));
     for (std::size_t i = 0; i < kept.size(); ++i) givenDirections_.col(static_cast<Eigen::Index>(i)) = kept[i];
-    frame_.resize(0, 0);
+    ext_.frame.resize(0, 0);
 }
 
 Eigen::MatrixXd MabRrt::probeFrameMatrix(unsigned int dimension) {
     const auto n = static_cast<Eigen::Index>(dimension);
     if (p_.probeFrame == MabRrtParams::kFrameGiven && givenDirections_.cols() > 0 && givenDirections_.rows() == n)
         return givenDirections_;
-    if (p_.probeFrame == MabRrtParams::kFramePca && pca_ && pca_->dimension() == n) return pca_->eigenvectors();
+    if (p_.probeFrame == MabRrtParams::kFramePca && core_.pca && core_.pca->dimension() == n) return core_.pca->eigenvectors();
     if (p_.probeFrame == MabRrtParams::kFrameWorld) return Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd g(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -307,13 +309,13 @@ public:
         // A turn is a new node only past turn_probe_min and past the angle that moves the part by
         // axis_probe_min_travel (turn play inside a wide clearance, like translation play, does not branch).
         minTurn_ = std::max(p.turnProbeMin, minTravel_ / m_.turnRadius());
-        if (m_.frame_.size() == 0) m_.frame_ = m_.probeFrameMatrix(n_);
+        if (m_.ext_.frame.size() == 0) m_.ext_.frame = m_.probeFrameMatrix(n_);
         turns_ = p.turnProbes && m_.rotationPossible_ && n_ == 3;
         slidesLast_ = p.slidesLast && p.probeSlides > 0;
         queue_.push_back({start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd()});
-        // tilt_turns_first: from the start, the turns the scan left for later (scanTilts_) go before the
+        // tilt_turns_first: from the start, the turns the scan left for later (ext_.scanTilts) go before the
         // translations.
-        if (p.tiltTurnsFirst && turns_ && start == m_.root_ && !m_.scanTilts_.empty() && depthLimit > 1) {
+        if (p.tiltTurnsFirst && turns_ && start == m_.root_ && !m_.ext_.scanTilts.empty() && depthLimit > 1) {
             queue_.front().pass = StartPass::Rest;
             queue_.insert(queue_.begin(), Node{start, -1, 0, Eigen::VectorXd(), Eigen::VectorXd(), StartPass::TiltTurns});
         }
@@ -342,9 +344,9 @@ public:
 private:
     bool spent() const { return ctx_.stats().axisProbes - probes0_ >= budget_ || ctx_.stop(); }
     bool isTilt(Eigen::Index c) const {
-        return std::find(m_.scanTilts_.begin(), m_.scanTilts_.end(), c) != m_.scanTilts_.end();
+        return std::find(m_.ext_.scanTilts.begin(), m_.ext_.scanTilts.end(), c) != m_.ext_.scanTilts.end();
     }
-    Eigen::Index axesOf(const Node& node) const { return node.only.size() == n_ ? 1 : m_.frame_.cols(); }
+    Eigen::Index axesOf(const Node& node) const { return node.only.size() == n_ ? 1 : m_.ext_.frame.cols(); }
 
     /// The translation probes from queue entry q, then its turn probes.
     void probeNode(std::size_t q) {
@@ -366,7 +368,7 @@ private:
         const Eigen::Index axes = axesOf(node);
         const int axis = static_cast<int>(k / 2);
         const Eigen::VectorXd dir =
-            (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(m_.frame_.col(axis)));
+            (k % 2 == 0 ? 1.0 : -1.0) * (axes == 1 ? node.only : Eigen::VectorXd(m_.ext_.frame.col(axis)));
         Motion* m = nullptr;
         double travel = 0.0;
         Eigen::VectorXd last = dir;
@@ -399,7 +401,7 @@ private:
     Eigen::Index nearerFirst(const Node& node, Eigen::Index k) const {
         if (!m_.p_.nearerFirst) return k;
         const DisplacementView& v = ctx_.view();
-        const Eigen::VectorXd dir = node.only.size() == n_ ? node.only : Eigen::VectorXd(m_.frame_.col(k / 2));
+        const Eigen::VectorXd dir = node.only.size() == n_ ? node.only : Eigen::VectorXd(m_.ext_.frame.col(k / 2));
         const Eigen::VectorXd x = v.get(node.motion->state);
         const Eigen::VectorXd lo = v.lowerBounds(), hi = v.upperBounds();
         return roomToBounds(x, -dir, lo, hi) < roomToBounds(x, dir, lo, hi) ? (k ^ 1) : k;
@@ -412,11 +414,11 @@ private:
         std::vector<Eigen::VectorXd> turnAxes;
         std::vector<Eigen::Index> startIndex;  // the last turnAxes: the start's, their given directions' indices
         if (turns_ && node.incoming.size() == 3 && node.depth + 1 < depthLimit_) turnAxes.push_back(node.incoming);
-        if (turns_ && node.depth == 0 && m_.frame_.rows() == 3 && p.probeFrame == MabRrtParams::kFrameGiven &&
+        if (turns_ && node.depth == 0 && m_.ext_.frame.rows() == 3 && p.probeFrame == MabRrtParams::kFrameGiven &&
             m_.givenDirections_.cols() > 0 && depthLimit_ > 1)
-            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(m_.frame_.cols(), p.startTurnAxes); ++c)
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(m_.ext_.frame.cols(), p.startTurnAxes); ++c)
                 if (node.pass == StartPass::All || (node.pass == StartPass::TiltTurns) == isTilt(c)) {
-                    turnAxes.push_back(m_.frame_.col(c));
+                    turnAxes.push_back(m_.ext_.frame.col(c));
                     startIndex.push_back(c);
                 }
         for (std::size_t t = 0; t < turnAxes.size(); ++t) {
@@ -424,8 +426,8 @@ private:
             const std::size_t firstStart = turnAxes.size() - startIndex.size();
             const bool fromStart = node.motion == m_.root_ && t >= firstStart;
             const std::size_t c =
-                fromStart ? static_cast<std::size_t>(startIndex[t - firstStart]) : m_.scanReach_.size();
-            const bool minusFirst = fromStart && c < m_.scanReach_.size() && m_.scanReach_[c][1] > m_.scanReach_[c][0];
+                fromStart ? static_cast<std::size_t>(startIndex[t - firstStart]) : m_.ext_.scanReach.size();
+            const bool minusFirst = fromStart && c < m_.ext_.scanReach.size() && m_.ext_.scanReach[c][1] > m_.ext_.scanReach[c][0];
             for (const double sgn : minusFirst ? std::array<double, 2>{-1.0, 1.0} : std::array<double, 2>{1.0, -1.0})
                 if (!turnProbe(node, q, turnAxes[t].normalized(), sgn)) return;
         }
@@ -476,7 +478,7 @@ private:
         const double pivotAngle = turnView.get(end->state).norm();
         OMPL_DEBUG("%s: turn probe: pivot slides on to %g", m_.getName().c_str(), pivotAngle);
         if (pivotAngle >= (from == m ? angle : 0.0) + p.turnProbeMin && pivotAngle >= minTurn_ &&
-            pivotAngle >= kPivotPlays * m_.scanPlay_)
+            pivotAngle >= kPivotPlays * m_.ext_.scanPlay)
             return end;
         return nullptr;
     }

@@ -23,26 +23,26 @@ bool MabRrt::searchRotation(const Context& ctx) {
     counters_.motionChecks += a.motionChecks;
     counters_.stats.scaleSearchChecks += a.motionChecks;
     if (a.interrupted) return false;
-    angularResult_ = std::move(a);
+    core_.angularResult = std::move(a);
     // rho: r* of translation over w* of rotation, so a displacement of norm r* is on the band either way.
-    view_.setRotationScale(scaleResult_.radius / angularResult_.radius);
+    view_.setRotationScale(core_.scaleResult.radius / core_.angularResult.radius);
     // Alg. 1 once more on joint displacements (translation, rho x rotation vector), from r*: the radius where
     // about half of them are valid again; its valid samples are what the screw axis is fitted to.
     ScaleSearchParams jp = p_.search();
-    jp.r0 = scaleResult_.radius;
+    jp.r0 = core_.scaleResult.radius;
     jp.rmin = rmin_;
     jp.rmax = rmax_;
     jp.minValidSamples = std::max<unsigned int>(p_.burnInMinSamples, 2 * view_.dimension());
-    search_ = std::make_unique<ScaleSearch>(si_, jp, view_);
-    ScaleSearchResult joint = search_->run(root_->state, &ctx.ptc());
+    core_.search = std::make_unique<ScaleSearch>(si_, jp, view_);
+    ScaleSearchResult joint = core_.search->run(root_->state, &ctx.ptc());
     counters_.motionChecks += joint.motionChecks;
     counters_.stats.scaleSearchChecks += joint.motionChecks;
     if (joint.interrupted) return false;
-    jointRadius_ = joint.radius;
-    jointPoints_ = std::move(joint.validPoints);
+    core_.jointRadius = joint.radius;
+    core_.jointPoints = std::move(joint.validPoints);
     OMPL_DEBUG("%s: angular search w* = %g rad (%s), rho = %g, joint r* %g, %zu joint samples valid",
-               getName().c_str(), angularResult_.radius, angularResult_.converged ? "converged" : "not converged",
-               view_.rotationScale(), jointRadius_, jointPoints_.size());
+               getName().c_str(), core_.angularResult.radius, core_.angularResult.converged ? "converged" : "not converged",
+               view_.rotationScale(), core_.jointRadius, core_.jointPoints.size());
     return true;
 }
 
@@ -53,15 +53,15 @@ double MabRrt::rotate(const Context& ctx, ob::State* sample, bool* valid) {
     turns.setReference(from->state);
     Eigen::VectorXd v(3);
     for (int i = 0; i < 3; ++i) v[i] = rng_.gaussian01();
-    v *= angularResult_.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
+    v *= core_.angularResult.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
     si_->copyState(sample, from->state);
     turns.set(sample, v);
     if (!si_->satisfiesBounds(sample) || !ctx.checkMotion(from->state, sample)) return 0.0;
     *valid = true;
     Motion* m = addMotion(sample, from, kTagRotate);
-    const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
-    pca_->addSample(offset);  // the screw axis learns from turns that worked
-    pca_->recompute();
+    const Eigen::VectorXd offset = view_.get(m->state) - core_.anchorTranslation;
+    core_.pca->addSample(offset);  // the screw axis learns from turns that worked
+    core_.pca->recompute();
     checkGoal(m);
     return p_.rewardPca / (std::max(offset.norm(), rmin_) / sceneScaleUsed_);
 }
@@ -69,7 +69,7 @@ double MabRrt::rotate(const Context& ctx, ob::State* sample, bool* valid) {
 void MabRrt::screwProbes(const Context& ctx) {
     // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
     // principal axis rests on a few dozen samples), then probes on from where it stopped: turn, then pull.
-    const Eigen::VectorXd& axis = pca_->axis();
+    const Eigen::VectorXd& axis = core_.pca->axis();
     const Eigen::Vector3d w = axis.tail(3);
     if (!(w.norm() >= p_.screwProbeMinShare)) {
         screwWalks(ctx);

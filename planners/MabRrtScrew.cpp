@@ -1,4 +1,4 @@
-// MabRrt in SE(3) (issue 15): screw walks. A nut comes off its bolt along a helix whose pitch nobody gives
+// MabRrt in SE(3): screw walks. A nut comes off its bolt along a helix whose pitch nobody gives
 // the planner: about a candidate axis (the screw axis's turn, the probe directions), each step turns by
 // screw_walk_step and moves along the axis by the pitch found so far; a blocked step searches the axial
 // offset that is free (screw_walk_search offsets each way, spaced by screw_walk_resolution x r*), and the
@@ -185,18 +185,18 @@ void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& 
     const auto t0 = Clock::now();
     const std::size_t checks0 = counters_.motionChecks;
     // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
-    ScrewWalker walker(*this, ctx, axes.empty() ? p_.screwWalkResolution * scaleResult_.radius : spacing);
+    ScrewWalker walker(*this, ctx, axes.empty() ? p_.screwWalkResolution * core_.scaleResult.radius : spacing);
     // Candidate axes: the caller's, else the probe frame's first start_turn_axes directions (the scene's
     // face-normal axes: a bolt's axis is one of them, exactly), then the turn of the screw axis (a few dozen
     // samples' estimate: a walk about it drifts off a tilted axis; its pitch is the first guess) unless it is
     // one of those.
     for (const Eigen::Vector3d& a : axes) walker.addAxis(a, 0.0);
-    if (axes.empty() && frame_.size() == 0) frame_ = probeFrameMatrix(probeView_.dimension());
-    if (axes.empty() && frame_.rows() == 3)
-        for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame_.cols(), p_.startTurnAxes); ++c)
-            walker.addAxis(frame_.col(c), 0.0);
-    if (axes.empty() && pca_ && pca_->axis().size() == 6 && view_.rotationScale() > 0.0) {
-        const Eigen::VectorXd ax = pca_->axis();
+    if (axes.empty() && ext_.frame.size() == 0) ext_.frame = probeFrameMatrix(probeView_.dimension());
+    if (axes.empty() && ext_.frame.rows() == 3)
+        for (Eigen::Index c = 0; c < std::min<Eigen::Index>(ext_.frame.cols(), p_.startTurnAxes); ++c)
+            walker.addAxis(ext_.frame.col(c), 0.0);
+    if (axes.empty() && core_.pca && core_.pca->axis().size() == 6 && view_.rotationScale() > 0.0) {
+        const Eigen::VectorXd ax = core_.pca->axis();
         const Eigen::Vector3d w = ax.tail(3) / view_.rotationScale();  // radians per unit of the axis
         if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
             walker.addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());

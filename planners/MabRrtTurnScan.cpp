@@ -41,7 +41,7 @@ bool MabRrt::turnedValidAt(const Context& ctx, const DisplacementView& turnView,
     return ctx.isValid(scratch);
 }
 
-/// How far the start turns each way about each start turn axis (scanReach_), by single states, no motions (a
+/// How far the start turns each way about each start turn axis (ext_.scanReach), by single states, no motions (a
 /// long free turn is the validator's dearest motion): turned by `first` each way about each axis. Valid: a free
 /// turn (up to 0.9 pi; the turn kept is checked as a motion). Invalid: bisected to where it stops; the smallest
 /// is the angular play, the scan's spacing (a keyway's window is about that wide).
@@ -52,7 +52,7 @@ public:
           turnView_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
           target_(planner.si_->allocState()), upper_(static_cast<std::size_t>(axes)) {
         turnView_.setReference(m_.root_->state);
-        m_.scanReach_.assign(static_cast<std::size_t>(axes), {0.0, 0.0});
+        m_.ext_.scanReach.assign(static_cast<std::size_t>(axes), {0.0, 0.0});
     }
     ~TurnReach() { m_.si_->freeState(target_); }
     TurnReach(const TurnReach&) = delete;
@@ -110,7 +110,7 @@ public:
     }
 
 private:
-    double& reach(Eigen::Index c, int k) { return m_.scanReach_[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
+    double& reach(Eigen::Index c, int k) { return m_.ext_.scanReach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
     double& upper(Eigen::Index c, int k) { return upper_[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
     bool valid(Eigen::Index c, int k, double angle) {
         const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * m_.givenDirections_.col(c);
@@ -151,7 +151,7 @@ bool MabRrt::scanStartTurns(const Context& ctx) {
         counters_.stats.axisProbeSeconds += since(t0);
         counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
         OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
-                    counters_.motionChecks - checks0, counters_.stats.scanStates, scanPlay_, outcome, since(t0));
+                    counters_.motionChecks - checks0, counters_.stats.scanStates, ext_.scanPlay, outcome, since(t0));
         return solved;
     };
     double play = 0.0;
@@ -160,34 +160,34 @@ bool MabRrt::scanStartTurns(const Context& ctx) {
         reach.test();
         // turn_scan_round: the axes free both ways try their round angles before any bisection.
         const std::vector<Eigen::Index> freeBoth = reach.freeBothWays();
-        scanPlay_ = reach.provisionalPlay();
+        ext_.scanPlay = reach.provisionalPlay();
         if (scanPulls(ctx, freeBoth, ScanPass::Round)) return report(true, "solved at a round angle (the play not bisected)");
         play = reach.play();
     }
-    scanPlay_ = play;
+    ext_.scanPlay = play;
     // The axes that turn (4 spacings or more) are scanned. One that does not turn freely both ways (a tilt, or a
     // key to its stop) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
     std::vector<Eigen::Index> scanned;
-    scanTilts_.clear();
+    ext_.scanTilts.clear();
     for (Eigen::Index c = 0; c < axes; ++c) {
-        const auto& r = scanReach_[static_cast<std::size_t>(c)];
+        const auto& r = ext_.scanReach[static_cast<std::size_t>(c)];
         if (std::max(r[0], r[1]) < kScannedPlays * play) continue;
-        (std::min(r[0], r[1]) < first ? scanTilts_ : scanned).push_back(c);
+        (std::min(r[0], r[1]) < first ? ext_.scanTilts : scanned).push_back(c);
     }
     const int tiltFirst = tiltScanSpacings(p_);
     // (a tilt's round angles go just before its first spacings: here if turn_scan_tilt_first > 0, else later)
     const bool solved = scanPulls(ctx, scanned, ScanPass::Spacing) ||
-                        (tiltFirst > 0 && scanPulls(ctx, scanTilts_, ScanPass::Round)) ||
-                        scanPulls(ctx, scanTilts_, ScanPass::Spacing, 1, tiltFirst);
+                        (tiltFirst > 0 && scanPulls(ctx, ext_.scanTilts, ScanPass::Round)) ||
+                        scanPulls(ctx, ext_.scanTilts, ScanPass::Spacing, 1, tiltFirst);
     return report(solved, solved ? "solved" : "not solved");
 }
 
 bool MabRrt::scanTilts(const Context& ctx) {
-    if (scanTilts_.empty() || goalMotion_ != nullptr || ctx.stop()) return goalMotion_ != nullptr;
+    if (ext_.scanTilts.empty() || goalMotion_ != nullptr || ctx.stop()) return goalMotion_ != nullptr;
     const auto t0 = Clock::now();
     const std::size_t checks0 = counters_.motionChecks;
-    const std::vector<Eigen::Index> axes = std::move(scanTilts_);
-    scanTilts_.clear();
+    const std::vector<Eigen::Index> axes = std::move(ext_.scanTilts);
+    ext_.scanTilts.clear();
     const int tiltFirst = tiltScanSpacings(p_);
     const bool solved = (tiltFirst == 0 && scanPulls(ctx, axes, ScanPass::Round)) ||
                         scanPulls(ctx, axes, ScanPass::Spacing, tiltFirst + 1);
@@ -206,7 +206,7 @@ public:
     using Pull = ScanPulls::Pull;
 
     ScanPullRun(MabRrt& planner, const Context& ctx, bool round)
-        : m_(planner), ctx_(ctx), probes_(ctx.withView(planner.probeView_)), round_(round), play_(planner.scanPlay_),
+        : m_(planner), ctx_(ctx), probes_(ctx.withView(planner.probeView_)), round_(round), play_(planner.ext_.scanPlay),
           turnView_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
           target_(planner.si_->allocState()), reached_(planner.si_->allocState()) {
         turnView_.setReference(m_.root_->state);
@@ -241,8 +241,8 @@ public:
             return solved_;
         const double spacing = p.screwWalkResolution * axialPlay_;
         if (p.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
-            m_.scanWalkSpacing_ = m_.scanWalkAxes_.empty() ? spacing : std::min(m_.scanWalkSpacing_, spacing);
-            m_.scanWalkAxes_.insert(m_.scanWalkAxes_.end(), walkAxes_.begin(), walkAxes_.end());
+            m_.ext_.scanWalkSpacing = m_.ext_.scanWalkAxes.empty() ? spacing : std::min(m_.ext_.scanWalkSpacing, spacing);
+            m_.ext_.scanWalkAxes.insert(m_.ext_.scanWalkAxes.end(), walkAxes_.begin(), walkAxes_.end());
             return false;
         }
         m_.screwWalks(ctx_, walkAxes_, spacing);  // at once (its time and checks count in this scan's)
@@ -252,7 +252,7 @@ public:
 private:
     /// The pulls from the start along +-a, probed once per solve; a clear one is taken (the axis is open).
     ScanPulls& pullsAbout(Eigen::Index c, const Eigen::VectorXd& a) {
-        auto& cache = m_.scanPullCache_;
+        auto& cache = m_.ext_.scanPulls;
         if (cache.size() <= static_cast<std::size_t>(c)) cache.resize(static_cast<std::size_t>(c) + 1);
         ScanPulls& cached = cache[static_cast<std::size_t>(c)];
         if (cached.probed) return cached;
@@ -269,7 +269,7 @@ private:
 
     /// turn_scan_round: the multiples of that angle (nearest first, both senses).
     void roundAngles(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached) {
-        auto& r = m_.scanReach_[static_cast<std::size_t>(c)];
+        auto& r = m_.ext_.scanReach[static_cast<std::size_t>(c)];
         const double limit = std::max(r[0], r[1]), step = m_.p_.scanRoundAngle;
         for (int i = 1; i * step < limit && !solved_ && cached.attempts < kScanAttempts && !ctx_.stop(); ++i)
             for (int k = 0; k < 2 && !solved_; ++k) {
@@ -281,7 +281,7 @@ private:
 
     /// Spacings from..to of the angular play, both senses.
     void spacings(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached, int from, int to) {
-        auto& r = m_.scanReach_[static_cast<std::size_t>(c)];
+        auto& r = m_.ext_.scanReach[static_cast<std::size_t>(c)];
         const double limit = std::max(r[0], r[1]);
         for (int i = from; i <= to && i * play_ < limit && !solved_ && cached.attempts < kScanAttempts && !ctx_.stop();
              ++i)
@@ -331,7 +331,7 @@ private:
         const double mid = windowMiddle(a, angle, pull);
         m_.si_->copyState(target_, m_.root_->state);
         turnView_.set(target_, mid * a);
-        double& turnEnd = m_.scanReach_[static_cast<std::size_t>(c)][static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
+        double& turnEnd = m_.ext_.scanReach[static_cast<std::size_t>(c)][static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
         if (!(std::abs(mid) < turnEnd)) return;
         std::pair<ob::State*, double> last{reached_, 0.0};
         if (!ctx_.checkMotion(m_.root_->state, target_, last)) {  // the turn stops short: no angle past it
@@ -377,12 +377,12 @@ bool MabRrt::scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes
 }
 
 void MabRrt::runScanWalks(const Context& ctx) {
-    if (scanWalkAxes_.empty() || goalMotion_ != nullptr || ctx.stop()) return;
+    if (ext_.scanWalkAxes.empty() || goalMotion_ != nullptr || ctx.stop()) return;
     const auto t0 = Clock::now();
     const std::size_t checks0 = counters_.motionChecks;
-    const std::vector<Eigen::Vector3d> axes = std::move(scanWalkAxes_);
-    scanWalkAxes_.clear();
-    screwWalks(ctx, axes, scanWalkSpacing_);
+    const std::vector<Eigen::Vector3d> axes = std::move(ext_.scanWalkAxes);
+    ext_.scanWalkAxes.clear();
+    screwWalks(ctx, axes, ext_.scanWalkSpacing);
     counters_.stats.axisProbeSeconds += since(t0);
     counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
 }

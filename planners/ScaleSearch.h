@@ -68,7 +68,7 @@ struct ScaleSearchResult {
 class ScaleSearch {
 public:
     ScaleSearch(ompl::base::SpaceInformationPtr si, const ScaleSearchParams& params);
-    /// The same search in another displacement (issue 15): `view` in Rotation mode searches an angular
+    /// The same search in another displacement: `view` in Rotation mode searches an angular
     /// radius (rotation-only motions), in Full mode draws joint translation + scaled rotation samples.
     ScaleSearch(ompl::base::SpaceInformationPtr si, const ScaleSearchParams& params, const DisplacementView& view);
 

@@ -46,7 +46,7 @@ private:
     unsigned int dim_{0};
 };
 
-/// The displacement of a state as one vector, what MAB-RRT's arms sample in (issue 15).
+/// The displacement of a state as one vector, what MAB-RRT's arms sample in.
 /// - Translation: the R^N translation (TranslationView); every supported space.
 /// - Rotation: the rotation vector (radians, world frame) of the SO(3) component relative to a reference
 ///   orientation, R^3: q = exp(v) q_ref. The translation is left as it is.
