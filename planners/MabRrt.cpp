@@ -62,6 +62,7 @@ void MabRrt::clear() {
     bandit_.reset();
     core_ = CoreState{};
     ext_ = ExtensionState{};
+    for (const auto& arm : arms_) arm->clear();
     counters_ = mabrrt::Counters{};
 }
 
@@ -151,8 +152,7 @@ bool MabRrt::initialise(const Context& ctx) {
     core_.startTranslation = view_.get(root_->state);
     core_.anchor = root_;
     core_.anchorTranslation = core_.startTranslation;
-    ext_.head.fill(root_);
-    ext_.headDead.fill(false);
+    restartConnectArms(root_);
     core_.pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
     core_.pca->setRadiusQuantile(p_.radiusQuantile);
     core_.pca->setIsotropyRatio(p_.isotropyRatio);

@@ -140,8 +140,12 @@ private:
 
     class ProbeRun;  // one probeFrom() call's queue (MabRrtProbes.cpp)
     class MemberPhase;  // the extensions' adapters (MabRrtExtensions.cpp)
-    class ConnectArm;
-    class RotationArm;
+    class ConnectArm;   // arms 3 and 4 (MabRrtConnect.cpp)
+    class RotationArm;  // arm 5 (MabRrtRotation.cpp)
+    std::unique_ptr<mabrrt::Arm> makeConnectArm(int direction);
+    std::unique_ptr<mabrrt::Arm> makeRotationArm();
+    /// The connect arms' probes start at `node` again (the anchor: after Alg. 1, after re-anchoring).
+    void restartConnectArms(Motion* node);
     class ScrewWalker;  // one screwWalks() call's walks (MabRrtScrew.cpp)
     class TurnReach;    // the turn scan's reach and angular play (MabRrtTurnScan.cpp)
     class ScanPullRun;  // one scanPulls() call (MabRrtTurnScan.cpp)
@@ -164,12 +168,6 @@ private:
 
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
     bool initialise(const Context& ctx);
-    /// False for a connect arm that is dead (blocked, axis not re-estimated since); revives it if it was.
-    bool connectAvailable(std::size_t h);
-    /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
-    double connect(const Context& ctx, int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
-    /// One pull of the rotation arm: turns a random tree node by up to w*; returns the reward.
-    double rotate(const Context& ctx, ompl::base::State* sample, bool* valid);
     /// Rotation in use: the angular search and the joint batches after Alg. 1 (false if interrupted).
     bool searchRotation(const Context& ctx);
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
@@ -261,6 +259,7 @@ private:
     bool rotationPossible_{false};     // rotation on and the space has SO(3)
     std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
     std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
+    std::array<ConnectArm*, 2> connect_{};                 // of them, the connect arms (+, -), if any
     std::size_t armCount_{3};
     SlidingWindowUcb bandit_;
     ompl::RNG rng_;
@@ -318,9 +317,6 @@ private:
         double scanPlay{0.0};                          // the turn scan's angular play (its spacing)
         std::vector<Eigen::Index> scanTilts;           // turn_scan_tilt_first: start turn axes still to scan
         std::vector<ScanPulls> scanPulls;              // by start turn axis
-        std::array<Motion*, 2> head{};                 // where the next +/- connect probe starts
-        std::array<bool, 2> headDead{};  // blocked: no probe until re-anchored or the axis is re-estimated
-        std::array<std::size_t, 2> deadAtSamples{};  // PCA sample count when the arm died
     };
     CoreState core_;
     ExtensionState ext_;

@@ -59,8 +59,7 @@ bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd&
         core_.pca = std::move(pca);
         core_.anchor = node;
         core_.anchorTranslation = centre;
-        ext_.head.fill(node);
-        ext_.headDead.fill(false);
+        restartConnectArms(node);
         core_.rStar = baseRadius();  // heights count from the new anchor
         ++counters_.stats.reanchors;
         moved = true;
@@ -69,52 +68,91 @@ bool MabRrt::reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd&
     return moved;
 }
 
-bool MabRrt::connectAvailable(std::size_t h) {
-    if (!ext_.headDead[h]) return true;
-    // A dead probe would repeat the same blocked motion; it comes back once the axis rests on twice the data.
-    const std::size_t n = core_.pca->sampleCount();
-    if (n < 2 * ext_.deadAtSamples[h] || n < ext_.deadAtSamples[h] + kReviveSamples) return false;
-    ext_.headDead[h] = false;
-    ext_.head[h] = core_.anchor;
-    return true;
+/// Connect arm (+1 / -1): one straight probe along the escape axis from its head (the end of its last probe,
+/// the anchor after Alg. 1 or a re-anchoring). Blocked at once it dies (it would retrace the same line) until the
+/// axis rests on more samples, or re-anchors where its head had moved.
+class MabRrt::ConnectArm : public mabrrt::Arm {
+public:
+    ConnectArm(MabRrt& planner, int direction) : m_(planner), direction_(direction) {}
+    const char* name() const override { return direction_ > 0 ? "connect +axis" : "connect -axis"; }
+    bool pullFirst() const override { return m_.p_.connectFirst; }
+    void clear() override {
+        head_ = nullptr;
+        dead_ = false;
+        deadAt_ = 0;
+    }
+    /// Probes start at `node` again.
+    void restartAt(Motion* node) {
+        head_ = node;
+        dead_ = false;
+    }
+
+    /// A dead probe would repeat the same blocked motion; it comes back (at the anchor) once the axis rests on
+    /// twice the data.
+    bool available() override {
+        if (!dead_) return true;
+        const std::size_t n = m_.core_.pca->sampleCount();
+        if (n < 2 * deadAt_ || n < deadAt_ + kReviveSamples) return false;
+        dead_ = false;
+        head_ = m_.core_.anchor;
+        return true;
+    }
+
+    double pull(const Context& ctx, ob::State* target, ob::State* reached, bool* valid) override {
+        *valid = false;
+        if (!available()) return 0.0;
+        const auto& p = m_.p_;
+        const int tag = direction_ > 0 ? kConnectPositive : kConnectNegative;
+        Motion* from = head_;
+        const Eigen::VectorXd a = (direction_ > 0 ? 1.0 : -1.0) * m_.core_.pca->axis();
+        const double minProgress = p.minProgressFraction * m_.core_.rStar;
+        Motion* end = nullptr;
+        double travel = 0.0;
+        if (p.connectSlides && p.probeSlides > 0 && !m_.rotationInUse())  // slides: translation only
+            end = m_.slideProbe(ctx, from, a, tag, p.probeSlides, m_.probeBackoff(), 0.0, &travel);
+        else if (m_.rotationInUse()) {
+            DisplacementView local = m_.view_;  // rotation vectors about the head's own orientation (> pi in all)
+            local.setReference(from->state);
+            travel = m_.probe(ctx.withView(local), from, a, target, reached);
+        } else
+            travel = m_.probe(ctx, from, a, target, reached);
+        if (travel < minProgress) {
+            // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
+            if (p.reanchor && from != m_.core_.anchor && m_.reanchorAt(ctx, from, a)) return 0.0;
+            dead_ = true;  // from the anchor it would retrace the same line: wait for a better axis
+            deadAt_ = m_.core_.pca->sampleCount();
+            return 0.0;
+        }
+        *valid = true;
+        if (end == nullptr) {
+            end = m_.addMotion(reached, from, tag);
+            m_.checkGoal(end);
+        }
+        head_ = end;
+        if (m_.rotationInUse() && p.connectEndProbes > 0 && m_.goalMotion_ == nullptr) {
+            ++ctx.stats().endProbes;  // turned (or moved) along the screw: the pull may start here
+            m_.probeFrom(ctx, end, p.connectEndProbes, kEndProbeDepth);
+        }
+        return p.rewardConnect * travel / m_.sceneScaleUsed_;
+    }
+
+private:
+    MabRrt& m_;
+    int direction_;
+    Motion* head_{nullptr};   // where the next probe starts
+    bool dead_{false};        // blocked: no probe until re-anchored or the axis is re-estimated
+    std::size_t deadAt_{0};   // PCA sample count when the arm died
+};
+
+std::unique_ptr<mabrrt::Arm> MabRrt::makeConnectArm(int direction) {
+    auto arm = std::make_unique<ConnectArm>(*this, direction);
+    connect_[direction > 0 ? 0 : 1] = arm.get();
+    return arm;
 }
 
-double MabRrt::connect(const Context& ctx, int direction, ob::State* target, ob::State* reached, bool* valid) {
-    *valid = false;
-    const std::size_t h = direction > 0 ? 0 : 1;
-    if (!connectAvailable(h)) return 0.0;
-    Motion* from = ext_.head[h];
-    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * core_.pca->axis();
-    const double minProgress = p_.minProgressFraction * core_.rStar;
-    Motion* end = nullptr;
-    double travel = 0.0;
-    if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
-        end = slideProbe(ctx, from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
-                         probeBackoff(), 0.0, &travel);
-    else if (rotationInUse()) {
-        DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
-        local.setReference(from->state);
-        travel = probe(ctx.withView(local), from, a, target, reached);
-    } else
-        travel = probe(ctx, from, a, target, reached);
-    if (travel < minProgress) {
-        // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
-        if (p_.reanchor && from != core_.anchor && reanchorAt(ctx, from, a)) return 0.0;
-        ext_.headDead[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
-        ext_.deadAtSamples[h] = core_.pca->sampleCount();
-        return 0.0;
-    }
-    *valid = true;
-    if (end == nullptr) {
-        end = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
-        checkGoal(end);
-    }
-    ext_.head[h] = end;
-    if (rotationInUse() && p_.connectEndProbes > 0 && goalMotion_ == nullptr) {
-        ++counters_.stats.endProbes;  // turned (or moved) along the screw: the pull may start here
-        probeFrom(ctx, end, p_.connectEndProbes, kEndProbeDepth);
-    }
-    return p_.rewardConnect * travel / sceneScaleUsed_;
+void MabRrt::restartConnectArms(Motion* node) {
+    for (ConnectArm* arm : connect_)
+        if (arm != nullptr) arm->restartAt(node);
 }
 
 }  // namespace unbolt::planners

@@ -25,38 +25,10 @@ private:
     std::function<bool(const Context&)> run_;
 };
 
-/// Connect arm (+1 / -1): one straight probe along the escape axis from its head (MabRrtConnect.cpp).
-class MabRrt::ConnectArm : public mabrrt::Arm {
-public:
-    ConnectArm(MabRrt& planner, int direction) : m_(planner), direction_(direction) {}
-    const char* name() const override { return direction_ > 0 ? "connect +axis" : "connect -axis"; }
-    bool available() override { return m_.connectAvailable(direction_ > 0 ? 0 : 1); }
-    bool pullFirst() const override { return m_.p_.connectFirst; }
-    double pull(const Context& ctx, ompl::base::State* a, ompl::base::State* b, bool* valid) override {
-        return m_.connect(ctx, direction_, a, b, valid);
-    }
-
-private:
-    MabRrt& m_;
-    int direction_;
-};
-
-/// Rotation arm: turns a random tree node by up to w* (MabRrtRotation.cpp).
-class MabRrt::RotationArm : public mabrrt::Arm {
-public:
-    explicit RotationArm(MabRrt& planner) : m_(planner) {}
-    const char* name() const override { return "rotation"; }
-    double pull(const Context& ctx, ompl::base::State* a, ompl::base::State*, bool* valid) override {
-        return m_.rotate(ctx, a, valid);
-    }
-
-private:
-    MabRrt& m_;
-};
-
 void MabRrt::buildExtensions() {
     phases_.clear();
     arms_.clear();
+    connect_.fill(nullptr);
     using When = Phase::When;
     const auto add = [this](const char* name, When when, std::function<bool(const Context&)> run) {
         phases_.push_back(std::make_unique<MemberPhase>(name, when, std::move(run)));
@@ -81,9 +53,9 @@ void MabRrt::buildExtensions() {
             return goalMotion_ != nullptr;
         });
     if (p_.connectArms) {
-        arms_.push_back(std::make_unique<ConnectArm>(*this, 1));
-        arms_.push_back(std::make_unique<ConnectArm>(*this, -1));
-        if (rotationPossible_ && p_.rotationArm) arms_.push_back(std::make_unique<RotationArm>(*this));
+        arms_.push_back(makeConnectArm(1));  // MabRrtConnect.cpp
+        arms_.push_back(makeConnectArm(-1));
+        if (rotationPossible_ && p_.rotationArm) arms_.push_back(makeRotationArm());  // MabRrtRotation.cpp
     }
     armCount_ = 3 + arms_.size();
 }

@@ -46,25 +46,38 @@ bool MabRrt::searchRotation(const Context& ctx) {
     return true;
 }
 
-double MabRrt::rotate(const Context& ctx, ob::State* sample, bool* valid) {
-    *valid = false;
-    Motion* from = motions_[rng_.uniformInt(0, static_cast<int>(motions_.size()) - 1)];
-    DisplacementView turns(si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
-    turns.setReference(from->state);
-    Eigen::VectorXd v(3);
-    for (int i = 0; i < 3; ++i) v[i] = rng_.gaussian01();
-    v *= core_.angularResult.radius * std::cbrt(rng_.uniform01()) / std::max(v.norm(), 1e-12);  // uniform in the ball
-    si_->copyState(sample, from->state);
-    turns.set(sample, v);
-    if (!si_->satisfiesBounds(sample) || !ctx.checkMotion(from->state, sample)) return 0.0;
-    *valid = true;
-    Motion* m = addMotion(sample, from, kTagRotate);
-    const Eigen::VectorXd offset = view_.get(m->state) - core_.anchorTranslation;
-    core_.pca->addSample(offset);  // the screw axis learns from turns that worked
-    core_.pca->recompute();
-    checkGoal(m);
-    return p_.rewardPca / (std::max(offset.norm(), rmin_) / sceneScaleUsed_);
-}
+/// Rotation arm (SE(3)): turns a random tree node by a rotation vector uniform in the ball of radius w*
+/// (translation kept); a valid turn also teaches the screw axis.
+class MabRrt::RotationArm : public mabrrt::Arm {
+public:
+    explicit RotationArm(MabRrt& planner) : m_(planner) {}
+    const char* name() const override { return "rotation"; }
+    double pull(const Context& ctx, ob::State* sample, ob::State*, bool* valid) override {
+        *valid = false;
+        ompl::RNG& rng = m_.rng_;
+        Motion* from = m_.motions_[rng.uniformInt(0, static_cast<int>(m_.motions_.size()) - 1)];
+        DisplacementView turns(m_.si_->getStateSpace().get(), DisplacementView::Mode::Rotation);
+        turns.setReference(from->state);
+        Eigen::VectorXd v(3);
+        for (int i = 0; i < 3; ++i) v[i] = rng.gaussian01();
+        v *= m_.core_.angularResult.radius * std::cbrt(rng.uniform01()) / std::max(v.norm(), 1e-12);
+        m_.si_->copyState(sample, from->state);
+        turns.set(sample, v);
+        if (!m_.si_->satisfiesBounds(sample) || !ctx.checkMotion(from->state, sample)) return 0.0;
+        *valid = true;
+        Motion* m = m_.addMotion(sample, from, kTagRotate);
+        const Eigen::VectorXd offset = m_.view_.get(m->state) - m_.core_.anchorTranslation;
+        m_.core_.pca->addSample(offset);  // the screw axis learns from turns that worked
+        m_.core_.pca->recompute();
+        m_.checkGoal(m);
+        return m_.p_.rewardPca / (std::max(offset.norm(), m_.rmin_) / m_.sceneScaleUsed_);
+    }
+
+private:
+    MabRrt& m_;
+};
+
+std::unique_ptr<mabrrt::Arm> MabRrt::makeRotationArm() { return std::make_unique<RotationArm>(*this); }
 
 void MabRrt::screwProbes(const Context& ctx) {
     // The rotation part of the screw axis, as a turn from the start that slides along its limits (the
