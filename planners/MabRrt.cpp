@@ -28,93 +28,16 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     specs_.approximateSolutions = false;
     specs_.directed = true;
 
-    declareParam<double>("fibo_jitter", this, &MabRrt::setFiboJitter, &MabRrt::getFiboJitter, "0.:0.01:3.15");
-    declareParam<double>("r0_fraction", this, &MabRrt::setR0Fraction, &MabRrt::getR0Fraction, "0.:0.01:10.");
-    declareParam<double>("rmin_fraction", this, &MabRrt::setRminFraction, &MabRrt::getRminFraction);
-    declareParam<double>("rmax_fraction", this, &MabRrt::setRmaxFraction, &MabRrt::getRmaxFraction, "0.:0.1:100.");
-    declareParam<unsigned int>("batch_size", this, &MabRrt::setBatchSize, &MabRrt::getBatchSize, "1:1:4096");
-    declareParam<double>("growth", this, &MabRrt::setGrowth, &MabRrt::getGrowth, "1.:0.01:10.");
-    declareParam<double>("shrink", this, &MabRrt::setShrink, &MabRrt::getShrink, "1.:0.01:10.");
-    declareParam<unsigned int>("max_steps", this, &MabRrt::setMaxSteps, &MabRrt::getMaxSteps, "1:1:1000");
-    declareParam<double>("alpha_min", this, &MabRrt::setAlphaMin, &MabRrt::getAlphaMin, "0.:0.01:1.");
-    declareParam<double>("alpha_max", this, &MabRrt::setAlphaMax, &MabRrt::getAlphaMax, "0.:0.01:1.");
-    declareParam<unsigned int>("window", this, &MabRrt::setWindow, &MabRrt::getWindow, "1:1:100000");
-    declareParam<double>("beta", this, &MabRrt::setBeta, &MabRrt::getBeta, "0.:0.1:10.");
-    declareParam<double>("reward_uniform", this, &MabRrt::setRewardUniform, &MabRrt::getRewardUniform);
-    declareParam<double>("reward_pca", this, &MabRrt::setRewardPca, &MabRrt::getRewardPca);
-    declareParam<double>("delta", this, &MabRrt::setDelta, &MabRrt::getDelta, "0.:0.1:10.");
-    declareParam<double>("range", this, &MabRrt::setRange, &MabRrt::getRange, "0.:1.:10000.");
-    declareParam<double>("goal_bias", this, &MabRrt::setGoalBias, &MabRrt::getGoalBias, "0.:.05:1.");
-    declareParam<double>("scene_scale", this, &MabRrt::setSceneScale, &MabRrt::getSceneScale);
-    declareParam<double>("cylinder_radius_quantile", this, &MabRrt::setCylinderRadiusQuantile,
-                         &MabRrt::getCylinderRadiusQuantile, "0.:0.05:1.");
-    declareParam<double>("cylinder_radius_floor", this, &MabRrt::setCylinderRadiusFloor,
-                         &MabRrt::getCylinderRadiusFloor, "0.:0.01:1.");
-    declareParam<unsigned int>("burn_in_min_samples", this, &MabRrt::setBurnInMinSamples,
-                               &MabRrt::getBurnInMinSamples, "0:1:4096");
-    declareParam<double>("pca_isotropy_ratio", this, &MabRrt::setPcaIsotropyRatio, &MabRrt::getPcaIsotropyRatio,
-                         "1.:0.1:10.");
-    declareParam<bool>("connect_arms", this, &MabRrt::setConnectArms, &MabRrt::getConnectArms, "0,1");
-    declareParam<bool>("reanchor", this, &MabRrt::setReanchor, &MabRrt::getReanchor, "0,1");
-    declareParam<double>("reanchor_backward_cos", this, &MabRrt::setReanchorBackwardCos,
-                         &MabRrt::getReanchorBackwardCos, "-1.:0.1:1.");
-    declareParam<unsigned int>("reanchor_batches", this, &MabRrt::setReanchorBatches, &MabRrt::getReanchorBatches,
-                               "1:1:64");
-    declareParam<double>("reward_connect", this, &MabRrt::setRewardConnect, &MabRrt::getRewardConnect);
-    declareParam<double>("connect_min_progress", this, &MabRrt::setConnectMinProgress,
-                         &MabRrt::getConnectMinProgress, "0.:0.1:10.");
-    declareParam<bool>("axis_probes", this, &MabRrt::setAxisProbes, &MabRrt::getAxisProbes, "0,1");
-    declareParam<unsigned int>("axis_probe_depth", this, &MabRrt::setAxisProbeDepth, &MabRrt::getAxisProbeDepth,
-                               "1:1:10");
-    declareParam<unsigned int>("axis_probe_budget", this, &MabRrt::setAxisProbeBudget, &MabRrt::getAxisProbeBudget,
-                               "0:1:1000");
-    declareParam<double>("axis_probe_min_travel", this, &MabRrt::setAxisProbeMinTravel,
-                         &MabRrt::getAxisProbeMinTravel);
-    declareParam<bool>("rstar_from_tree", this, &MabRrt::setRStarFromTree, &MabRrt::getRStarFromTree, "0,1");
-    declareParam<unsigned int>("rstar_shrink_after", this, &MabRrt::setRStarShrinkAfter, &MabRrt::getRStarShrinkAfter,
-                               "0:1:100000");
-    declareParam<double>("probe_refine", this, &MabRrt::setProbeRefine, &MabRrt::getProbeRefine);
-    declareParam<double>("axis_probe_backoff", this, &MabRrt::setAxisProbeBackoff, &MabRrt::getAxisProbeBackoff);
-    declareParam<bool>("connect_first", this, &MabRrt::setConnectFirst, &MabRrt::getConnectFirst, "0,1");
-    declareParam<unsigned int>("axis_probe_frame", this, &MabRrt::setAxisProbeFrame, &MabRrt::getAxisProbeFrame,
-                               "0:1:3");
-    declareParam<double>("turn_probe_stop", this, &MabRrt::setTurnProbeStop, &MabRrt::getTurnProbeStop);
-    declareParam<unsigned int>("start_turn_axes", this, &MabRrt::setStartTurnAxes, &MabRrt::getStartTurnAxes,
-                               "0:1:64");
-    declareParam<unsigned int>("probe_slides", this, &MabRrt::setProbeSlides, &MabRrt::getProbeSlides, "0:1:100");
-    declareParam<unsigned int>("slide_bisections", this, &MabRrt::setSlideBisections, &MabRrt::getSlideBisections,
-                               "1:1:30");
-    declareParam<double>("contact_length", this, &MabRrt::setContactLength, &MabRrt::getContactLength);
-    declareParam<unsigned int>("probe_refine_bisections", this, &MabRrt::setProbeRefineBisections,
-                               &MabRrt::getProbeRefineBisections, "0:1:30");
-    declareParam<bool>("connect_slides", this, &MabRrt::setConnectSlides, &MabRrt::getConnectSlides, "0,1");
-    declareParam<bool>("rotation", this, &MabRrt::setRotation, &MabRrt::getRotation, "0,1");
-    declareParam<double>("angular_r0", this, &MabRrt::setAngularR0, &MabRrt::getAngularR0, "0.:0.01:3.15");
-    declareParam<double>("angular_rmin", this, &MabRrt::setAngularRmin, &MabRrt::getAngularRmin);
-    declareParam<double>("angular_rmax", this, &MabRrt::setAngularRmax, &MabRrt::getAngularRmax, "0.:0.01:3.15");
-    declareParam<bool>("rotation_arm", this, &MabRrt::setRotationArm, &MabRrt::getRotationArm, "0,1");
-    declareParam<bool>("turn_probes", this, &MabRrt::setTurnProbes, &MabRrt::getTurnProbes, "0,1");
-    declareParam<double>("turn_probe_min", this, &MabRrt::setTurnProbeMin, &MabRrt::getTurnProbeMin);
-    declareParam<unsigned int>("turn_pivot_slides", this, &MabRrt::setTurnPivotSlides, &MabRrt::getTurnPivotSlides,
-                               "0:1:64");
-    declareParam<bool>("turn_scan_walks_last", this, &MabRrt::setWalksAfterProbes, &MabRrt::getWalksAfterProbes, "0,1");
-    declareParam<unsigned int>("connect_end_probes", this, &MabRrt::setConnectEndProbes,
-                               &MabRrt::getConnectEndProbes, "0:1:1000");
-    declareParam<double>("screw_probe_min_share", this, &MabRrt::setScrewProbeMinShare,
-                         &MabRrt::getScrewProbeMinShare, "0.:0.05:2.");
-    declareParam<double>("turn_radius", this, &MabRrt::setTurnRadius, &MabRrt::getTurnRadius);
-    declareScrewParams();  // screw_walk* (MabRrtScrew.cpp)
-    declareProbeParams();  // axis_probe_backoff_contacts, _slides_last, _nearer_first (MabRrtProbes.cpp)
-    declareParam<bool>("trace", this, &MabRrt::setTrace, &MabRrt::getTrace, "0,1");
+    declareMabRrtParams(params_, p_);  // every row of planners/mabrrt/ParamTable.h
 
-    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
-    addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(motionChecks_); });
-    addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(rStar_); });
-    addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(stats_.goalTests); });
-    addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(stats_.reanchors); });
-    addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(stats_.scaleSearchSeconds); });
-    addPlannerProgressProperty("motion check time REAL", [this] { return ompl::toString(stats_.motionSeconds); });
-    addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(stats_.goalSeconds); });
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(core_.iterations); });
+    addPlannerProgressProperty("motion checks INTEGER", [this] { return std::to_string(counters_.motionChecks); });
+    addPlannerProgressProperty("r star REAL", [this] { return ompl::toString(core_.rStar); });
+    addPlannerProgressProperty("goal tests INTEGER", [this] { return std::to_string(counters_.stats.goalTests); });
+    addPlannerProgressProperty("reanchors INTEGER", [this] { return std::to_string(counters_.stats.reanchors); });
+    addPlannerProgressProperty("scale search time REAL", [this] { return ompl::toString(counters_.stats.scaleSearchSeconds); });
+    addPlannerProgressProperty("motion check time REAL", [this] { return ompl::toString(counters_.stats.motionSeconds); });
+    addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(counters_.stats.goalSeconds); });
 }
 
 MabRrt::~MabRrt() { freeMemory(); }
@@ -129,9 +52,6 @@ void MabRrt::freeMemory() {
     slideTest_ = nullptr;
     root_ = nullptr;
     goalMotion_ = nullptr;
-    anchor_ = nullptr;
-    head_.fill(nullptr);
-    headDead_.fill(false);
 }
 
 void MabRrt::clear() {
@@ -139,32 +59,11 @@ void MabRrt::clear() {
     sampler_.reset();
     freeMemory();
     if (nn_) nn_->clear();
-    pca_.reset();
     bandit_.reset();
-    scaleResult_ = ScaleSearchResult{};
-    angularResult_ = ScaleSearchResult{};
-    jointPoints_.clear();
-    jointRadius_ = 0.0;
-    trace_.clear();
-    startTranslation_.resize(0);
-    rStar_ = 0.0;
-    initialised_ = false;
-    probed_ = false;
-    scanWalkAxes_.clear();
-    scanReach_.clear();
-    scanPullCache_.clear();
-    scanTilts_.clear();
-    scanPlay_ = 0.0;
-    screwProbed_ = false;
-    frame_.resize(0, 0);
-    cylinderMisses_ = 0;
-    iterations_ = 0;
-    motionChecks_ = 0;
-    armPulls_.fill(0);
-    armValid_.fill(0);
-    stats_ = Stats{};
-    search_.reset();
-    anchorTranslation_.resize(0);
+    core_ = CoreState{};
+    ext_ = ExtensionState{};
+    for (const auto& arm : arms_) arm->clear();
+    counters_ = mabrrt::Counters{};
 }
 
 void MabRrt::setup() {
@@ -177,40 +76,19 @@ void MabRrt::setup() {
     const bool turn = p_.rotation && DisplacementView::hasRotation(space) && TranslationView::isSupported(space);
     view_ = DisplacementView(space, turn ? DisplacementView::Mode::Full : DisplacementView::Mode::Translation);
     probeView_ = DisplacementView(space, DisplacementView::Mode::Translation);
-    pv_ = &view_;
     rotationPossible_ = turn;
     if (!view_.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
-    const auto fail = [this](const std::string& what) { throw ompl::Exception(getName() + ": " + what); };
-    if (!(p_.goalBias >= 0.0 && p_.goalBias <= 1.0)) fail("goal_bias must be in [0, 1]");
-    if (!(p_.delta >= 0.0)) fail("delta must be >= 0");
-    // The scale search's parameters, checked here rather than thrown from inside solve(): its lengths
-    // are fractions of L > 0, so checking them with L = 1 checks every scene.
-    ScaleSearchParams sp = p_.search;
-    sp.r0 = p_.r0Fraction;
-    sp.rmin = p_.rminFraction;
-    sp.rmax = p_.rmaxFraction;
     try {
-        ScaleSearch::validate(sp);
+        validateMabRrtParams(p_);  // each value in its range, as the table says
     } catch (const std::invalid_argument& e) {
-        fail(std::string(e.what()) + " (the parameters rmin_fraction, rmax_fraction, batch_size, growth, shrink, "
-                                     "alpha_min, alpha_max)");
+        throw ompl::Exception(getName() + ": " + e.what());
     }
-    if (!(p_.r0Fraction > 0.0)) fail("r0_fraction must be > 0");
-    if (p_.window == 0) fail("window must be positive");
-    if (!(p_.sceneScale >= 0.0)) fail("scene_scale must be >= 0 (0 = automatic)");
-    if (!(p_.radiusQuantile >= 0.0 && p_.radiusQuantile <= 1.0)) fail("cylinder_radius_quantile must be in [0, 1]");
-    if (p_.reanchorBatches == 0) fail("reanchor_batches must be positive");
-    if (p_.probeFrame > MabRrtParams::kFrameGiven)
-        fail("axis_probe_frame must be 0 (world), 1 (random), 2 (pca) or 3 (given directions)");
-    if (!(p_.contactLength >= 0.0)) fail("contact_length must be >= 0 (0 = automatic)");
-    if (!(p_.angularRmin > 0.0 && p_.angularRmax >= p_.angularRmin && p_.angularR0 > 0.0))
-        fail("need 0 < angular_rmin <= angular_rmax and angular_r0 > 0");
-    armCount_ = p_.connectArms ? (turn && p_.rotationArm ? kArms : 5) : 3;
+    buildExtensions();  // the ordered list of phases and arms (MabRrtExtensions.cpp)
 }
 
-Eigen::VectorXd MabRrt::axis() const { return pca_ ? pca_->axis() : Eigen::VectorXd(); }
+Eigen::VectorXd MabRrt::axis() const { return core_.pca ? core_.pca->axis() : Eigen::VectorXd(); }
 
 MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int tag) {
     auto* m = new Motion;
@@ -223,143 +101,86 @@ MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int ta
     return m;
 }
 
-bool MabRrt::timedCheckMotion(const ob::State* a, const ob::State* b) {
-    const auto t0 = Clock::now();
-    ++motionChecks_;
-    ++stats_.growthChecks;
-    const bool ok = si_->checkMotion(a, b);
-    stats_.motionSeconds += since(t0);
-    return ok;
-}
-
 bool MabRrt::checkGoal(Motion* motion) {
     const auto t0 = Clock::now();
-    ++stats_.goalTests;
+    ++counters_.stats.goalTests;
     const bool ok = pdef_->getGoal()->isSatisfied(motion->state);
-    stats_.goalSeconds += since(t0);
+    counters_.stats.goalSeconds += since(t0);
     if (!ok) return false;
     if (goalMotion_ == nullptr) goalMotion_ = motion;
     return true;
 }
 
-bool MabRrt::initialise(const ob::PlannerTerminationCondition& ptc) {
+bool MabRrt::initialise(const Context& ctx) {
     const auto t0 = Clock::now();
     const double scale = sceneScaleOrExtent();
     sceneScaleUsed_ = scale;
     rmin_ = p_.rminFraction * scale;
     rmax_ = p_.rmaxFraction * scale;
 
-    ScaleSearchParams sp = p_.search;
+    ScaleSearchParams sp = p_.search();
     sp.r0 = p_.r0Fraction * scale;
     sp.rmin = rmin_;
     sp.rmax = rmax_;
-    search_ = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = search_->run(root_->state, &ptc);
-    motionChecks_ += result.motionChecks;
-    stats_.scaleSearchChecks += result.motionChecks;
+    core_.search = std::make_unique<ScaleSearch>(si_, sp);
+    ScaleSearchResult result = core_.search->run(root_->state, &ctx.ptc());
+    counters_.motionChecks += result.motionChecks;
+    counters_.stats.scaleSearchChecks += result.motionChecks;
     if (result.interrupted) {  // discarded; the next solve() searches again
-        stats_.scaleSearchSeconds += since(t0);
+        counters_.stats.scaleSearchSeconds += since(t0);
         return false;
     }
 
-    scaleResult_ = std::move(result);
-    rStar_ = scaleResult_.radius;
-    std::vector<Eigen::VectorXd> burnIn = scaleResult_.validPoints;
+    core_.scaleResult = std::move(result);
+    core_.rStar = core_.scaleResult.radius;
+    std::vector<Eigen::VectorXd> burnIn = core_.scaleResult.validPoints;
     if (rotationInUse()) {
         view_.setReference(root_->state);
-        if (!searchRotation(ptc)) {
-            stats_.scaleSearchSeconds += since(t0);
+        if (!searchRotation(ctx)) {
+            counters_.stats.scaleSearchSeconds += since(t0);
             return false;
         }
-        rStar_ = jointRadius_;  // the cylinders' heights count in the joint displacement
+        core_.rStar = core_.jointRadius;  // the cylinders' heights count in the joint displacement
         const auto n = static_cast<Eigen::Index>(view_.translationView().dimension());
         for (auto& point : burnIn) {  // translation samples: no turn
             Eigen::VectorXd full = Eigen::VectorXd::Zero(n + 3);
             full.head(n) = point;
             point = full;
         }
-        burnIn.insert(burnIn.end(), jointPoints_.begin(), jointPoints_.end());
+        burnIn.insert(burnIn.end(), core_.jointPoints.begin(), core_.jointPoints.end());
     }
-    startTranslation_ = view_.get(root_->state);
-    anchor_ = root_;
-    anchorTranslation_ = startTranslation_;
-    head_.fill(root_);
-    headDead_.fill(false);
-    pca_ = std::make_unique<PcaCylinderSampler>(view_.dimension());
-    pca_->setRadiusQuantile(p_.radiusQuantile);
-    pca_->setIsotropyRatio(p_.isotropyRatio);
-    pca_->setRadiusFloor(p_.radiusFloor * rStar_);  // floor relative to the scale-search r*
+    core_.startTranslation = view_.get(root_->state);
+    core_.anchor = root_;
+    core_.anchorTranslation = core_.startTranslation;
+    restartConnectArms(root_);
+    core_.pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
+    core_.pca->setRadiusQuantile(p_.radiusQuantile);
+    core_.pca->setIsotropyRatio(p_.isotropyRatio);
+    core_.pca->setRadiusFloor(p_.radiusFloor * core_.rStar);  // floor relative to the scale-search r*
     ob::State* tmp = si_->allocState();
-    const std::size_t translationOnly = rotationInUse() ? scaleResult_.validPoints.size() : 0;
+    const std::size_t translationOnly = rotationInUse() ? core_.scaleResult.validPoints.size() : 0;
     for (std::size_t i = 0; i < burnIn.size(); ++i) {
         si_->copyState(tmp, root_->state);
         view_.set(tmp, burnIn[i]);
         Motion* m = addMotion(tmp, root_, kTagBurnIn);  // Alg. 3 line 2: children of the start
-        if (i >= translationOnly) pca_->addSample(burnIn[i] - startTranslation_);  // SE(3): the joint samples
+        if (i >= translationOnly) core_.pca->addSample(burnIn[i] - core_.startTranslation);  // SE(3): the joint samples
         checkGoal(m);
     }
     si_->freeState(tmp);
-    pca_->recompute();
+    core_.pca->recompute();
     {
-        const Eigen::VectorXd& ax = pca_->axis();
+        const Eigen::VectorXd& ax = core_.pca->axis();
         std::string text;
         for (Eigen::Index i = 0; i < ax.size(); ++i) text += " " + std::to_string(ax[i]);
-        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), pca_->sampleCount());
+        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), core_.pca->sampleCount());
     }
     bandit_.configure(armCount_, p_.window, p_.beta);
-    initialised_ = true;
-    stats_.scaleSearchSeconds += since(t0);
-    OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), rStar_, scale,
-               scaleResult_.converged ? "converged" : "not converged", scaleResult_.validPoints.size(),
-               scaleResult_.history.size());
+    core_.initialised = true;
+    counters_.stats.scaleSearchSeconds += since(t0);
+    OMPL_DEBUG("%s: scale search r* = %g (L = %g, %s, %zu valid samples, %zu steps)", getName().c_str(), core_.rStar, scale,
+               core_.scaleResult.converged ? "converged" : "not converged", core_.scaleResult.validPoints.size(),
+               core_.scaleResult.history.size());
     return true;
-}
-
-bool MabRrt::reanchorAt(Motion* node, const Eigen::VectorXd& incoming) {
-    const auto t0 = Clock::now();
-    const Eigen::VectorXd centre = view_.get(node->state);
-    const std::size_t wanted = 4 * view_.dimension();  // enough for a principal axis of a forward cap
-    std::vector<Eigen::VectorXd> valid, ahead;
-    std::size_t checks = 0;
-    for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
-        valid.clear();
-        search_->validityRate(node->state, baseRadius(), &valid, &checks);
-        for (const auto& q : valid) {
-            const Eigen::VectorXd o = q - centre;
-            const double n = o.norm();
-            if (n > 0.0 && o.dot(incoming) >= p_.backwardCos * n * incoming.norm()) ahead.push_back(q);
-        }
-    }
-    motionChecks_ += checks;
-    stats_.growthChecks += checks;
-    stats_.reanchorChecks += checks;
-    bool moved = false;
-    if (!ahead.empty()) {
-        auto pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
-        pca->setRadiusQuantile(p_.radiusQuantile);
-        pca->setIsotropyRatio(p_.isotropyRatio);
-        pca->setRadiusFloor(p_.radiusFloor * baseRadius());
-        ob::State* tmp = si_->allocState();
-        for (const auto& q : ahead) {
-            si_->copyState(tmp, node->state);
-            view_.set(tmp, q);
-            Motion* m = addMotion(tmp, node, kTagReanchor);  // valid motions: tree edges, as the burn-in's
-            pca->addSample(q - centre);
-            checkGoal(m);
-        }
-        si_->freeState(tmp);
-        pca->recompute();
-        pca_ = std::move(pca);
-        anchor_ = node;
-        anchorTranslation_ = centre;
-        head_.fill(node);
-        headDead_.fill(false);
-        rStar_ = baseRadius();  // heights count from the new anchor
-        ++stats_.reanchors;
-        moved = true;
-    }
-    stats_.reanchorSeconds += since(t0);
-    return moved;
 }
 
 double MabRrt::sceneScaleOrExtent() const {
@@ -368,60 +189,8 @@ double MabRrt::sceneScaleOrExtent() const {
     return e > 0.0 && std::isfinite(e) ? e : si_->getMaximumExtent();
 }
 
-bool MabRrt::connectAvailable(std::size_t h) {
-    if (!headDead_[h]) return true;
-    // A dead probe would repeat the same blocked motion; it comes back once the axis rests on twice the data.
-    const std::size_t n = pca_->sampleCount();
-    if (n < 2 * deadAtSamples_[h] || n < deadAtSamples_[h] + 8) return false;
-    headDead_[h] = false;
-    head_[h] = anchor_;
-    return true;
-}
-
-double MabRrt::connect(int direction, ob::State* target, ob::State* reached, bool* valid) {
-    *valid = false;
-    const std::size_t h = direction > 0 ? 0 : 1;
-    if (!connectAvailable(h)) return 0.0;
-    Motion* from = head_[h];
-    const Eigen::VectorXd a = (direction > 0 ? 1.0 : -1.0) * pca_->axis();
-    const double minProgress = p_.minProgressFraction * rStar_;
-    Motion* end = nullptr;
-    double travel = 0.0;
-    if (p_.connectSlides && p_.probeSlides > 0 && !rotationInUse())  // slides: translation only
-        end = slideProbe(from, a, direction > 0 ? kConnectPositive : kConnectNegative, p_.probeSlides,
-                         probeBackoff(), 0.0, &travel);
-    else if (rotationInUse()) {
-        DisplacementView local = view_;  // rotation vectors about the head's own orientation (more than pi in all)
-        local.setReference(from->state);
-        pv_ = &local;
-        travel = probe(from, a, target, reached);
-        pv_ = &view_;
-    } else
-        travel = probe(from, a, target, reached);
-    if (travel < minProgress) {
-        // Blocked at once. Where the head has moved away from the anchor, the passage may bend here.
-        if (p_.reanchor && from != anchor_ && reanchorAt(from, a)) return 0.0;
-        headDead_[h] = true;  // from the anchor it would retrace the same line: wait for a better axis
-        deadAtSamples_[h] = pca_->sampleCount();
-        return 0.0;
-    }
-    *valid = true;
-    if (end == nullptr) {
-        end = addMotion(reached, from, direction > 0 ? kConnectPositive : kConnectNegative);
-        checkGoal(end);
-    }
-    head_[h] = end;
-    if (rotationInUse() && p_.connectEndProbes > 0 && ptc_ != nullptr && goalMotion_ == nullptr) {
-        ++stats_.endProbes;  // turned (or moved) along the screw: the pull may start here
-        probeFrom(end, *ptc_, p_.connectEndProbes, 2);
-    }
-    return p_.rewardConnect * travel / sceneScaleUsed_;
-}
-
 ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
-    ob::Goal* goal = pdef_->getGoal().get();
-    auto* goalSampler = dynamic_cast<ob::GoalSampleableRegion*>(goal);
 
     while (const ob::State* st = pis_.nextStart()) {
         Motion* m = addMotion(st, nullptr, kTagStart);
@@ -434,146 +203,17 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     }
     if (!sampler_) sampler_ = si_->allocStateSampler();
 
+    const Context ctx(*si_, counters_, view_, ptc);
     const bool useArms = view_.supported();
-    const bool probesFirst = p_.probeFrame != MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first
-    if (useArms && probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
-        probed_ = true;
-        if (!scanStartTurns(ptc) && !probeAxes(ptc) && !scanTilts(ptc)) runScanWalks(ptc);  // MabRrtRotation.cpp
-    }
-    if (useArms && !initialised_ && goalMotion_ == nullptr && !initialise(ptc)) {
+    if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
+    if (useArms && !core_.initialised && goalMotion_ == nullptr && !initialise(ctx)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
-    if (useArms && !probesFirst && p_.axisProbes && !probed_ && goalMotion_ == nullptr) {
-        probed_ = true;
-        probeAxes(ptc);
-    }
-    if (useArms && initialised_ && rotationInUse() && p_.axisProbes && !screwProbed_ && goalMotion_ == nullptr) {
-        screwProbed_ = true;
-        screwProbes(ptc);
-    }
+    if (useArms && core_.initialised) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
-
-    ptc_ = &ptc;
-    const auto tLoop = Clock::now();
-    auto* rmotion = new Motion;
-    rmotion->state = si_->allocState();
-    ob::State* rstate = rmotion->state;
-    ob::State* xstate = si_->allocState();
-    const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
-    const double range = p_.range;
-
-    while (goalMotion_ == nullptr && !ptc()) {
-        ++iterations_;
-        MabRrtTraceRow row;
-        if (traceEnabled_ && useArms) row.scores = bandit_.scores();
-        int arm = useArms ? static_cast<int>(bandit_.select()) : kUniform;
-        const auto isConnect = [](int a) { return a == kConnectPositive || a == kConnectNegative; };
-        if (isConnect(arm) && !connectAvailable(static_cast<std::size_t>(arm - kConnectPositive))) {
-            // A dead connect arm is not pulled: the best of the others (lowest index on ties).
-            const std::vector<double> scores = bandit_.scores();
-            arm = kUniform;
-            for (int b = 1; b < static_cast<int>(armCount_); ++b)
-                if ((!isConnect(b) || connectAvailable(static_cast<std::size_t>(b - kConnectPositive))) &&
-                    scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)])
-                    arm = b;
-        }
-        if (useArms && armCount_ > 3 && p_.connectFirst && armPulls_[kConnectPositive] + armPulls_[kConnectNegative] < 2)
-            arm = armPulls_[kConnectPositive] == 0 ? kConnectPositive : kConnectNegative;
-        double rSample = 0.0;
-        bool valid = false;
-        double reward = 0.0;
-
-        if (arm == kConnectPositive || arm == kConnectNegative) {
-            reward = connect(arm == kConnectPositive ? 1 : -1, rstate, xstate, &valid);
-        } else if (arm == kRotate) {
-            reward = rotate(rstate, &valid);
-        } else {
-            // Sample(s, h_ext)
-            if (arm == kUniform) {
-                if (goalSampler != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias &&
-                    goalSampler->canSample())
-                    goalSampler->sampleGoal(rstate);
-                else
-                    sampler_->sampleUniform(rstate);
-            } else {
-                const double hExt = p_.delta * rStar_;
-                const Eigen::VectorXd offset =
-                    pca_->sample(arm == kPcPositive ? 1 : -1, rStar_, rStar_ + hExt, &rSample);
-                si_->copyState(rstate, anchor_->state);  // translation only; rotation etc. of the anchor
-                view_.set(rstate, anchorTranslation_ + offset);
-            }
-
-            // Nearest, Steer
-            Motion* near = nn_->nearest(rmotion);
-            ob::State* dstate = rstate;
-            const double d = si_->distance(near->state, rstate);
-            if (d > range) {
-                si_->getStateSpace()->interpolate(near->state, rstate, range / d, xstate);
-                dstate = xstate;
-            }
-
-            // CollisionFree
-            if (d > 0.0 && si_->satisfiesBounds(dstate)) valid = timedCheckMotion(near->state, dstate);
-            if (arm != kUniform) {
-                cylinderMisses_ = valid ? 0 : cylinderMisses_ + 1;
-                if (p_.rStarShrinkAfter > 0 && cylinderMisses_ >= p_.rStarShrinkAfter) {
-                    rStar_ = std::max(baseRadius(), rStar_ / p_.search.shrink);
-                    cylinderMisses_ = 0;
-                }
-            }
-
-            if (valid) {
-                Motion* m = addMotion(dstate, near, arm);
-                if (useArms) {
-                    if (arm == kUniform) {
-                        reward = p_.rewardUniform * (view_.get(m->state) - startTranslation_).norm() / scale;
-                    } else {
-                        const Eigen::VectorXd offset = view_.get(m->state) - anchorTranslation_;
-                        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
-                        pca_->addSample(offset);
-                        pca_->recompute();  // sign kept consistent inside
-                        const double reached = p_.rStarFromTree ? std::abs(offset.dot(pca_->axis())) : rSample;
-                        rStar_ = std::min(std::max(rStar_, reached), rmax_);
-                    }
-                }
-                checkGoal(m);
-            }
-        }
-        if (useArms) {
-            bandit_.update(static_cast<std::size_t>(arm), reward);
-            ++armPulls_[static_cast<std::size_t>(arm)];
-            if (valid) ++armValid_[static_cast<std::size_t>(arm)];
-        }
-        if (traceEnabled_) {
-            row.iteration = iterations_;
-            row.arm = arm;
-            row.valid = valid;
-            row.reward = reward;
-            row.rStar = rStar_;
-            if (pca_) row.axis.assign(pca_->axis().data(), pca_->axis().data() + pca_->axis().size());
-            trace_.add(std::move(row));
-        }
-    }
-
-    si_->freeState(xstate);
-    si_->freeState(rmotion->state);
-    delete rmotion;
-    stats_.growthSeconds += since(tLoop);
-    ptc_ = nullptr;
-
-    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), iterations_);
-    OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
-                getName().c_str(), stats_.axisProbes, stats_.axisProbeSeconds, stats_.axisProbeChecks, stats_.slides,
-                stats_.slideChecks);
-    OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s; %zu probes "
-                "blocked at once slid later", getName().c_str(), stats_.slideChecks, stats_.slideSeconds,
-                stats_.refineChecks, stats_.refineSeconds, stats_.deferredProbes);
-    OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
-                "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
-                getName().c_str(), stats_.scaleSearchSeconds, stats_.scaleSearchChecks, stats_.growthSeconds,
-                stats_.growthChecks, stats_.connectChecks, stats_.reanchorChecks, stats_.motionSeconds,
-                stats_.goalTests, stats_.goalSeconds, stats_.reanchors, stats_.reanchorSeconds);
+    grow(ctx, useArms);
+    logStats();
     if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
 
     std::vector<const Motion*> chain;
@@ -582,6 +222,133 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
     pdef_->addSolutionPath(path, false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+int MabRrt::selectArm() {
+    int arm = static_cast<int>(bandit_.select());
+    const auto available = [this](int a) { return a < kFirstExtensionArm || arms_[extensionIndex(a)]->available(); };
+    if (!available(arm)) {
+        // An arm that is not available (a dead connect arm) is not pulled: the best of the others (lowest index
+        // on ties).
+        const std::vector<double> scores = bandit_.scores();
+        arm = kUniform;
+        for (int b = 1; b < static_cast<int>(armCount_); ++b)
+            if (available(b) && scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)]) arm = b;
+    }
+    // First pulls: while the arms that want one have fewer pulls than there are of them, the first of them not
+    // pulled yet, in the list's order.
+    std::size_t first = 0, pulled = 0;
+    for (std::size_t e = 0; e < arms_.size(); ++e)
+        if (arms_[e]->pullFirst()) {
+            ++first;
+            pulled += core_.armPulls[e + kFirstExtensionArm];
+        }
+    for (std::size_t e = 0; e < arms_.size() && pulled < first; ++e)
+        if (arms_[e]->pullFirst() && core_.armPulls[e + kFirstExtensionArm] == 0)
+            return static_cast<int>(e) + kFirstExtensionArm;
+    return arm;
+}
+
+double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::State* xstate, bool useArms,
+                           bool* valid) {
+    ob::State* rstate = rmotion->state;
+    double rSample = 0.0;
+    // Sample(s, h_ext)
+    if (arm == kUniform) {
+        if (goalSampler_ != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias && goalSampler_->canSample())
+            goalSampler_->sampleGoal(rstate);
+        else
+            sampler_->sampleUniform(rstate);
+    } else {
+        const double hExt = p_.delta * core_.rStar;
+        const Eigen::VectorXd offset = core_.pca->sample(arm == kPcPositive ? 1 : -1, core_.rStar, core_.rStar + hExt, &rSample);
+        si_->copyState(rstate, core_.anchor->state);  // translation only; rotation etc. of the anchor
+        view_.set(rstate, core_.anchorTranslation + offset);
+    }
+    // Nearest, Steer
+    Motion* near = nn_->nearest(rmotion);
+    ob::State* dstate = rstate;
+    const double d = si_->distance(near->state, rstate);
+    if (d > p_.range) {
+        si_->getStateSpace()->interpolate(near->state, rstate, p_.range / d, xstate);
+        dstate = xstate;
+    }
+    // CollisionFree
+    *valid = d > 0.0 && si_->satisfiesBounds(dstate) && ctx.checkMotion(near->state, dstate);
+    if (arm != kUniform) {
+        core_.cylinderMisses = *valid ? 0 : core_.cylinderMisses + 1;
+        if (p_.rStarShrinkAfter > 0 && core_.cylinderMisses >= p_.rStarShrinkAfter) {
+            core_.rStar = std::max(baseRadius(), core_.rStar / p_.shrink);
+            core_.cylinderMisses = 0;
+        }
+    }
+    if (!*valid) return 0.0;
+    Motion* m = addMotion(dstate, near, arm);
+    double reward = 0.0;
+    const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
+    if (useArms && arm == kUniform) {
+        reward = p_.rewardUniform * (view_.get(m->state) - core_.startTranslation).norm() / scale;
+    } else if (useArms) {
+        const Eigen::VectorXd offset = view_.get(m->state) - core_.anchorTranslation;
+        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
+        core_.pca->addSample(offset);
+        core_.pca->recompute();  // sign kept consistent inside
+        const double reached = p_.rStarFromTree ? std::abs(offset.dot(core_.pca->axis())) : rSample;
+        core_.rStar = std::min(std::max(core_.rStar, reached), rmax_);
+    }
+    checkGoal(m);
+    return reward;
+}
+
+void MabRrt::grow(const Context& ctx, bool useArms) {
+    const auto tLoop = Clock::now();
+    auto* rmotion = new Motion;
+    rmotion->state = si_->allocState();
+    ob::State* xstate = si_->allocState();
+    goalSampler_ = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    while (goalMotion_ == nullptr && !ctx.stop()) {
+        ++core_.iterations;
+        MabRrtTraceRow row;
+        if (p_.trace && useArms) row.scores = bandit_.scores();
+        const int arm = useArms ? selectArm() : kUniform;
+        bool valid = false;
+        const double reward = arm >= kFirstExtensionArm
+                                  ? arms_[extensionIndex(arm)]->pull(ctx, rmotion->state, xstate, &valid)
+                                  : pullCoreArm(ctx, arm, rmotion, xstate, useArms, &valid);
+        if (useArms) {
+            bandit_.update(static_cast<std::size_t>(arm), reward);
+            ++core_.armPulls[static_cast<std::size_t>(arm)];
+            if (valid) ++core_.armValid[static_cast<std::size_t>(arm)];
+        }
+        if (p_.trace) {
+            row.iteration = core_.iterations;
+            row.arm = arm;
+            row.valid = valid;
+            row.reward = reward;
+            row.rStar = core_.rStar;
+            if (core_.pca) row.axis.assign(core_.pca->axis().data(), core_.pca->axis().data() + core_.pca->axis().size());
+            core_.trace.add(std::move(row));
+        }
+    }
+    si_->freeState(xstate);
+    si_->freeState(rmotion->state);
+    delete rmotion;
+    counters_.stats.growthSeconds += since(tLoop);
+}
+
+void MabRrt::logStats() const {
+    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), core_.iterations);
+    OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
+                getName().c_str(), counters_.stats.axisProbes, counters_.stats.axisProbeSeconds, counters_.stats.axisProbeChecks, counters_.stats.slides,
+                counters_.stats.slideChecks);
+    OMPL_INFORM("%s: probe motion checks: slide tests %zu in %.4f s, creep to contact %zu in %.4f s; %zu probes "
+                "blocked at once slid later", getName().c_str(), counters_.stats.slideChecks, counters_.stats.slideSeconds,
+                counters_.stats.refineChecks, counters_.stats.refineSeconds, counters_.stats.deferredProbes);
+    OMPL_INFORM("%s: phases: scale search %.4f s (%zu motion checks), growth %.4f s (%zu motion checks, %zu of them "
+                "probes, %zu re-anchoring; %.4f s in checkMotion), %zu goal tests %.4f s, %zu re-anchors %.4f s",
+                getName().c_str(), counters_.stats.scaleSearchSeconds, counters_.stats.scaleSearchChecks, counters_.stats.growthSeconds,
+                counters_.stats.growthChecks, counters_.stats.connectChecks, counters_.stats.reanchorChecks, counters_.stats.motionSeconds,
+                counters_.stats.goalTests, counters_.stats.goalSeconds, counters_.stats.reanchors, counters_.stats.reanchorSeconds);
 }
 
 void MabRrt::getPlannerData(ob::PlannerData& data) const {

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -23,54 +24,39 @@
 #include "planners/SlidingWindowUcb.h"
 #include "planners/SphereSampler.h"
 #include "planners/TranslationView.h"
+#include "planners/mabrrt/Context.h"
+#include "planners/mabrrt/Extension.h"
+#include "planners/mabrrt/Stats.h"
 
 namespace unbolt::planners {
 
-/// Scale-invariant MAB-RRT (Alg. 3 of the paper) as an OMPL geometric planner.
+/// Scale-invariant MAB-RRT (Alg. 3 of the paper) as an OMPL geometric planner: the paper's core plus an ordered
+/// list of extensions (planners/mabrrt/Extension.h), each switched by its parameters.
 ///
-/// First solve(): grow-shrink scale search around the first start (Alg. 1); its valid
-/// samples join the tree as children of the start; PCA of them gives the escape axis.
-/// Then an RRT whose sample comes, each iteration, from the arm a sliding-window UCB
-/// bandit picks: 0 uniform (the space's StateSampler, whole space), 1 pc-positive and
-/// 2 pc-negative (Alg. 2 cylinders along +axis / -axis, translation only, other
-/// components = start). Every length default is a fraction of the scene scale L.
+/// The core (all that mabrrt-paper builds, MabRrtParams::paper()): on the first solve(), the grow-shrink scale
+/// search around the first start (Alg. 1); its valid samples join the tree as children of the start; PCA of
+/// them gives the escape axis. Then an RRT whose sample comes, each iteration, from the arm a sliding-window
+/// UCB bandit picks: 0 uniform (the space's StateSampler, whole space), 1 pc-positive and 2 pc-negative
+/// (Alg. 2 cylinders along +axis / -axis in the arms' view, other components = the anchor's). Every length
+/// default is a fraction of the scene scale L. Where the paper is open, a parameter decides (docs/parameters.md):
+/// scene_scale, range, delta, the cylinder radius, burn_in_min_samples, pca_isotropy_ratio, rstar_from_tree,
+/// rstar_shrink_after, goal_bias. No approximate solutions: a run that does not reach the goal returns TIMEOUT.
+/// A scale search cut short by the termination condition is discarded; the next solve() starts it again.
+/// Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 ///
-/// Choices where the paper is open (each a parameter):
-/// - scene_scale: L; 0 = the largest side of the translation-subspace bounds.
-/// - range: RRT steering distance; 0 = OMPL SelfConfig default (0.2 x maximum extent),
-///   as OMPL's RRT, which the paper builds on.
-/// - delta: cylinder extension h_ext = delta r*; the paper gives no value, default 1.
-/// - cylinder_radius_quantile / cylinder_radius_floor: R = that quantile of the valid
-///   offsets' distances from the axis, at least floor x (r* of the scale search).
-/// - burn_in_min_samples (64; 0 = Alg. 1 exactly): extra batches at r* until that many
-///   valid burn-in samples exist, so the first principal axis is not a 6-sample estimate.
-/// - pca_isotropy_ratio (1.5; 1 = off): near-isotropic valid clouds (a peg resting on a
-///   blind bore's bottom sees a valid half-sphere) use the mean offset's direction.
-/// - r* grows to the cylinder height of a valid PCA sample, clipped to rmax.
-/// - Rewards use translation distances from the start divided by L; a PCA reward's
-///   distance is floored at rmin (no division by 0).
-/// - goal_bias (default 0, the paper has none): the uniform arm draws a goal sample with
-///   this probability when the goal is a GoalSampleableRegion.
-/// - No approximate solutions: a run that does not reach the goal returns TIMEOUT.
-/// Beyond the paper (issue 14; MabRrtParams::paper() turns them off, see MabRrtParams.h):
-/// - connect_arms: arms 3 / 4 probe in one straight motion from their head (the last probe's end,
-///   first the anchor) along +axis / -axis up to the translation bounds; the motion validator's
-///   last valid state is kept when blocked (RRT-Connect's CONNECT on the escape axis).
-/// - axis_probes: before Alg. 1, straight probes along +-x, +-y, ... from the start and, breadth
-///   first, from where each one stopped (an L passage, a dog-leg, a push-in-then-slide); mating
-///   directions of CAD assemblies are mostly axis-aligned, as the BFS baseline also assumes.
-/// - rstar_from_tree / rstar_shrink_after: the heavy tail of the paper's version (t-bolt seed 3:
-///   r* doubled to 68 mm in 18 valid samples, past the 50 mm channel, and never came back; every
-///   cylinder sample then failed for millions of iterations) is cut by growing r* only as far as
-///   the tree reached and shrinking it after a run of misses.
-/// - connect_first: each connect arm is pulled once before the bandit decides (UCB's first pulls).
-/// - reanchor: a probe blocked at once after its head has moved re-anchors there: sphere batches at
-///   the scale-search r* around the head, samples pointing back along the probe dropped, PCA of
-///   the rest is the new axis; cylinders and probes then start from that anchor (follows bends).
-/// - A scale search cut short by the termination condition is discarded; the next
-///   solve() starts it again.
-/// - Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
+/// The extensions, in the order they run (MabRrtExtensions.cpp):
+/// - phases before Alg. 1 (axis_probes, probe frame not PCA), until one reaches the goal: the turn scan
+///   (MabRrtTurnScan.cpp), the axis probes along the probe frame (the registry's face-normal directions, else a
+///   random frame) with slides, turn probes and pivot slides (MabRrtProbes.cpp), the tilt scan, the screw walks
+///   the scan left due;
+/// - phases after Alg. 1: the axis probes (probe frame PCA), the screw probe and the screw walks (SE(3),
+///   MabRrtRotation.cpp, MabRrtScrew.cpp);
+/// - arms 3 / 4 (connect_arms): a straight probe along +axis / -axis from the arm's head, sliding along contacts,
+///   re-anchoring where it is blocked at once (reanchor; MabRrtConnect.cpp); arm 5 (rotation_arm, SE(3)): a turn
+///   of a random tree node by up to w* (MabRrtRotation.cpp).
 class MabRrt : public ompl::base::Planner {
+    using Context = mabrrt::Context;
+
 public:
     enum Arm : int {
         kUniform = 0,
@@ -80,45 +66,18 @@ public:
         kConnectNegative = 4,
         kRotate = 5  ///< the rotation-only arm (its vertices are tagged kTagRotate)
     };
-    /// Arms at most (3 without connect_arms, 6 with the rotation arm).
+    /// Arms at most: the core's 3, the two connect arms and the rotation arm.
     static constexpr std::size_t kArms = 6;
+    /// The first arm index of an extension arm (the core's are 0, 1, 2).
+    static constexpr int kFirstExtensionArm = 3;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
     static constexpr int kTagBurnIn = 5;  ///< scale-search sample (a child of the start)
     static constexpr int kTagStart = 6;
-    static constexpr int kTagAxisProbe = 7;  ///< end of an axis probe (before the scale search)
+    static constexpr int kTagAxisProbe = 7;  ///< a probe's leg, a turn, a scan's pull or a screw step (phases, end probes)
     static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
     static constexpr int kTagRotate = 9;     ///< added by the rotation arm
 
-    /// Where the time of the last solve() calls went (accumulated since clear()).
-    struct Stats {
-        double scaleSearchSeconds{0.0};  ///< Alg. 1 with its extra burn-in batches
-        double growthSeconds{0.0};       ///< the RRT loop, goal tests and re-anchoring included
-        double motionSeconds{0.0};       ///< inside checkMotion during the loop (re-anchoring included)
-        double goalSeconds{0.0};         ///< inside Goal::isSatisfied
-        double reanchorSeconds{0.0};
-        double axisProbeSeconds{0.0};    ///< the axis probes before Alg. 1
-        std::size_t axisProbes{0};
-        std::size_t axisProbeChecks{0};  ///< motion checks of the axis probes (slides and their tests included)
-        std::size_t slides{0};           ///< tangents found (a probe slid on)
-        std::size_t turnProbes{0};       ///< rotation-only probes about a translation leg's axis (SE(3))
-        std::size_t endProbes{0};        ///< probe rounds from connect-arm ends (SE(3))
-        std::size_t slideChecks{0};      ///< short test motions that found them
-        std::size_t scaleSearchChecks{0};
-        std::size_t growthChecks{0};     ///< motion checks of the loop (probes and re-anchoring included)
-        std::size_t connectChecks{0};
-        std::size_t reanchorChecks{0};
-        std::size_t reanchors{0};
-        std::size_t goalTests{0};
-        std::size_t screwSteps{0};       ///< steps of the screw walks (SE(3)); their checks are in growthChecks
-        std::size_t screwChecks{0};      ///< motion checks of the screw walks
-        double screwPitch{0.0};          ///< pitch (length per radian) of the longest walk, signed along its axis
-        std::size_t scanStates{0};       ///< single-state validity tests of the turn scans and the screw walks
-        std::size_t turnScanPulls{0};    ///< of them: the turn scan's turned and pulled states (the keyway search)
-        double slideSeconds{0.0};        ///< inside checkMotion of the slides' short test motions
-        std::size_t refineChecks{0};     ///< creep and bisection steps of blocked probes to their contact
-        double refineSeconds{0.0};       ///< inside checkMotion of those steps
-        std::size_t deferredProbes{0};   ///< probes blocked at once whose slides waited (axis_probe_slides_last)
-    };
+    using Stats = mabrrt::Stats;
 
     explicit MabRrt(const ompl::base::SpaceInformationPtr& si, const MabRrtParams& params = MabRrtParams(),
                     const std::string& name = "MabRrt");
@@ -130,183 +89,47 @@ public:
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    // --- parameters: declared with declareParam under the names of MabRrtParams (one copy of the defaults) ---
+    // --- parameters: one row each in planners/mabrrt/ParamTable.h (declareParam, accessors, range checks) ---
     const MabRrtParams& settings() const { return p_; }
-    void setFiboJitter(double v) { p_.search.fiboJitter = v; }
-    double getFiboJitter() const { return p_.search.fiboJitter; }
-    void setR0Fraction(double v) { p_.r0Fraction = v; }
-    double getR0Fraction() const { return p_.r0Fraction; }
-    void setRminFraction(double v) { p_.rminFraction = v; }
-    double getRminFraction() const { return p_.rminFraction; }
-    void setRmaxFraction(double v) { p_.rmaxFraction = v; }
-    double getRmaxFraction() const { return p_.rmaxFraction; }
-    void setBatchSize(unsigned int v) { p_.search.batchSize = v; }
-    unsigned int getBatchSize() const { return p_.search.batchSize; }
-    void setGrowth(double v) { p_.search.growth = v; }
-    double getGrowth() const { return p_.search.growth; }
-    void setShrink(double v) { p_.search.shrink = v; }
-    double getShrink() const { return p_.search.shrink; }
-    void setMaxSteps(unsigned int v) { p_.search.maxSteps = v; }
-    unsigned int getMaxSteps() const { return p_.search.maxSteps; }
-    void setAlphaMin(double v) { p_.search.alphaMin = v; }
-    double getAlphaMin() const { return p_.search.alphaMin; }
-    void setAlphaMax(double v) { p_.search.alphaMax = v; }
-    double getAlphaMax() const { return p_.search.alphaMax; }
-    void setWindow(unsigned int v) { p_.window = v; }
-    unsigned int getWindow() const { return p_.window; }
-    void setBeta(double v) { p_.beta = v; }
-    double getBeta() const { return p_.beta; }
-    void setRewardUniform(double v) { p_.rewardUniform = v; }
-    double getRewardUniform() const { return p_.rewardUniform; }
-    void setRewardPca(double v) { p_.rewardPca = v; }
-    double getRewardPca() const { return p_.rewardPca; }
-    void setDelta(double v) { p_.delta = v; }
-    double getDelta() const { return p_.delta; }
-    void setRange(double v) { p_.range = v; }
-    double getRange() const { return p_.range; }
-    void setGoalBias(double v) { p_.goalBias = v; }
-    double getGoalBias() const { return p_.goalBias; }
-    void setSceneScale(double v) { p_.sceneScale = v; }
-    double getSceneScale() const { return p_.sceneScale; }
-    void setCylinderRadiusQuantile(double v) { p_.radiusQuantile = v; }
-    double getCylinderRadiusQuantile() const { return p_.radiusQuantile; }
-    void setCylinderRadiusFloor(double v) { p_.radiusFloor = v; }
-    double getCylinderRadiusFloor() const { return p_.radiusFloor; }
-    void setBurnInMinSamples(unsigned int v) { p_.search.minValidSamples = v; }
-    unsigned int getBurnInMinSamples() const { return p_.search.minValidSamples; }
-    void setPcaIsotropyRatio(double v) { p_.isotropyRatio = v; }
-    double getPcaIsotropyRatio() const { return p_.isotropyRatio; }
-    void setConnectArms(bool v) { p_.connectArms = v; }
-    bool getConnectArms() const { return p_.connectArms; }
-    void setReanchor(bool v) { p_.reanchor = v; }
-    bool getReanchor() const { return p_.reanchor; }
-    void setReanchorBackwardCos(double v) { p_.backwardCos = v; }
-    double getReanchorBackwardCos() const { return p_.backwardCos; }
-    void setReanchorBatches(unsigned int v) { p_.reanchorBatches = v; }
-    unsigned int getReanchorBatches() const { return p_.reanchorBatches; }
-    void setRewardConnect(double v) { p_.rewardConnect = v; }
-    double getRewardConnect() const { return p_.rewardConnect; }
-    void setConnectMinProgress(double v) { p_.minProgressFraction = v; }
-    double getConnectMinProgress() const { return p_.minProgressFraction; }
-    void setAxisProbes(bool v) { p_.axisProbes = v; }
-    bool getAxisProbes() const { return p_.axisProbes; }
-    void setAxisProbeDepth(unsigned int v) { p_.axisProbeDepth = v; }
-    unsigned int getAxisProbeDepth() const { return p_.axisProbeDepth; }
-    void setAxisProbeBudget(unsigned int v) { p_.axisProbeBudget = v; }
-    unsigned int getAxisProbeBudget() const { return p_.axisProbeBudget; }
-    void setAxisProbeMinTravel(double v) { p_.axisProbeMinFraction = v; }
-    double getAxisProbeMinTravel() const { return p_.axisProbeMinFraction; }
-    void setRStarFromTree(bool v) { p_.rStarFromTree = v; }
-    bool getRStarFromTree() const { return p_.rStarFromTree; }
-    void setRStarShrinkAfter(unsigned int v) { p_.rStarShrinkAfter = v; }
-    unsigned int getRStarShrinkAfter() const { return p_.rStarShrinkAfter; }
-    void setProbeRefine(double v) { p_.probeRefine = v; }
-    double getProbeRefine() const { return p_.probeRefine; }
-    void setAxisProbeBackoff(double v) { p_.axisProbeBackoff = v; }
-    double getAxisProbeBackoff() const { return p_.axisProbeBackoff; }
-    void setConnectFirst(bool v) { p_.connectFirst = v; }
-    bool getConnectFirst() const { return p_.connectFirst; }
-    void setAxisProbeFrame(unsigned int v) { p_.probeFrame = v; }
-    unsigned int getAxisProbeFrame() const { return p_.probeFrame; }
-    void setTurnProbeStop(double v) { p_.turnProbeStop = v; }
-    double getTurnProbeStop() const { return p_.turnProbeStop; }
-    void setStartTurnAxes(unsigned int v) { p_.startTurnAxes = v; }
-    unsigned int getStartTurnAxes() const { return p_.startTurnAxes; }
+#define UNBOLT_MABRRT_ACCESSORS(type, name, accessor, field, value, paperValue, range, group, doc) \
+    void set##accessor(type v) { p_.field = v; }                                                  \
+    type get##accessor() const { return p_.field; }
+    UNBOLT_MABRRT_PARAMS(UNBOLT_MABRRT_ACCESSORS)
+#undef UNBOLT_MABRRT_ACCESSORS
     /// Directions for axis_probe_frame 3, in the translation subspace (2 or 3 coordinates; each is probed both
     /// ways, so d and -d are one axis), most promising first; others' dimension is ignored. Frame-free: they
     /// come from the problem (e.g. the parts' face normals), so they turn with the scene.
     void setProbeDirections(const std::vector<Eigen::VectorXd>& directions);
-    void setProbeSlides(unsigned int v) { p_.probeSlides = v; }
-    unsigned int getProbeSlides() const { return p_.probeSlides; }
-    void setSlideBisections(unsigned int v) { p_.slideBisections = v; }
-    unsigned int getSlideBisections() const { return p_.slideBisections; }
-    void setContactLength(double v) { p_.contactLength = v; }
-    double getContactLength() const { return p_.contactLength; }
-    void setProbeRefineBisections(unsigned int v) { p_.refineBisections = v; }
-    unsigned int getProbeRefineBisections() const { return p_.refineBisections; }
-    void setConnectSlides(bool v) { p_.connectSlides = v; }
-    bool getConnectSlides() const { return p_.connectSlides; }
-    void setRotation(bool v) { p_.rotation = v; }
-    bool getRotation() const { return p_.rotation; }
-    void setAngularR0(double v) { p_.angularR0 = v; }
-    double getAngularR0() const { return p_.angularR0; }
-    void setAngularRmin(double v) { p_.angularRmin = v; }
-    double getAngularRmin() const { return p_.angularRmin; }
-    void setAngularRmax(double v) { p_.angularRmax = v; }
-    double getAngularRmax() const { return p_.angularRmax; }
-    void setRotationArm(bool v) { p_.rotationArm = v; }
-    bool getRotationArm() const { return p_.rotationArm; }
-    void setTurnProbes(bool v) { p_.turnProbes = v; }
-    bool getTurnProbes() const { return p_.turnProbes; }
-    void setTurnProbeMin(double v) { p_.turnProbeMin = v; }
-    double getTurnProbeMin() const { return p_.turnProbeMin; }
-    void setTurnPivotSlides(unsigned int v) { p_.turnPivotSlides = v; }
-    unsigned int getTurnPivotSlides() const { return p_.turnPivotSlides; }
-    void setTiltTurnsFirst(bool v) { p_.tiltTurnsFirst = v; }
-    bool getTiltTurnsFirst() const { return p_.tiltTurnsFirst; }
-    void setTiltScanFirst(unsigned int v) { p_.tiltScanFirst = v; }
-    unsigned int getTiltScanFirst() const { return p_.tiltScanFirst; }
-    void setScanRoundAngle(double v) { p_.scanRoundAngle = v; }
-    double getScanRoundAngle() const { return p_.scanRoundAngle; }
-    void setWalksAfterProbes(bool v) { p_.walksAfterProbes = v; }
-    bool getWalksAfterProbes() const { return p_.walksAfterProbes; }
-    void setConnectEndProbes(unsigned int v) { p_.connectEndProbes = v; }
-    unsigned int getConnectEndProbes() const { return p_.connectEndProbes; }
-    void setScrewProbeMinShare(double v) { p_.screwProbeMinShare = v; }
-    double getScrewProbeMinShare() const { return p_.screwProbeMinShare; }
-    void setTurnRadius(double v) { p_.turnRadius = v; }
-    double getTurnRadius() const { return p_.turnRadius; }
-    void setScrewWalk(bool v) { p_.screwWalk = v; }
-    bool getScrewWalk() const { return p_.screwWalk; }
-    void setScrewWalkStep(double v) { p_.screwWalkStep = v; }
-    double getScrewWalkStep() const { return p_.screwWalkStep; }
-    void setScrewWalkMaxTurn(double v) { p_.screwWalkMaxTurn = v; }
-    double getScrewWalkMaxTurn() const { return p_.screwWalkMaxTurn; }
-    void setScrewWalkSearch(unsigned int v) { p_.screwWalkSearch = v; }
-    unsigned int getScrewWalkSearch() const { return p_.screwWalkSearch; }
-    void setScrewWalkResolution(double v) { p_.screwWalkResolution = v; }
-    double getScrewWalkResolution() const { return p_.screwWalkResolution; }
-    void setScrewWalkCentre(bool v) { p_.screwWalkCentre = v; }
-    bool getScrewWalkCentre() const { return p_.screwWalkCentre; }
-    void setSe3ProbeClearance(double v) { p_.se3ProbeClearance = v; }
-    double getSe3ProbeClearance() const { return p_.se3ProbeClearance; }
-    void setTurnScan(bool v) { p_.turnScan = v; }
-    bool getTurnScan() const { return p_.turnScan; }
-    void setAxisProbeBackoffContacts(double v) { p_.backoffContacts = v; }
-    double getAxisProbeBackoffContacts() const { return p_.backoffContacts; }
-    void setAxisProbeSlidesLast(bool v) { p_.slidesLast = v; }
-    bool getAxisProbeSlidesLast() const { return p_.slidesLast; }
-    void setAxisProbeNearerFirst(bool v) { p_.nearerFirst = v; }
-    bool getAxisProbeNearerFirst() const { return p_.nearerFirst; }
-    void setTrace(bool v) { traceEnabled_ = v; }  ///< "trace", false
-    bool getTrace() const { return traceEnabled_; }
 
     // --- state of the search, for diagnostics, plots and tests ---
     /// L actually used (after the automatic default).
     double sceneScaleInUse() const { return sceneScaleUsed_; }
-    bool initialised() const { return initialised_; }
-    double rStar() const { return rStar_; }
+    bool initialised() const { return core_.initialised; }
+    double rStar() const { return core_.rStar; }
     /// True when the arms move in translation and rotation (rotation on, space with SO(3)).
     bool rotationInUse() const { return view_.mode() == DisplacementView::Mode::Full; }
     /// The angular radius w* of the scale search (0 without rotation).
-    double angularRadius() const { return angularResult_.radius; }
-    const ScaleSearchResult& angularSearchResult() const { return angularResult_; }
+    double angularRadius() const { return core_.angularResult.radius; }
+    const ScaleSearchResult& angularSearchResult() const { return core_.angularResult; }
     /// rho = r* / w*: length per radian of the displacement the PCA runs over (1 without rotation).
     double rotationScale() const { return view_.rotationScale(); }
-    double cylinderRadius() const { return pca_ ? pca_->radius() : 0.0; }
+    double cylinderRadius() const { return core_.pca ? core_.pca->radius() : 0.0; }
     Eigen::VectorXd axis() const;
-    const ScaleSearchResult& scaleSearchResult() const { return scaleResult_; }
-    const MabRrtTrace& trace() const { return trace_; }
+    const ScaleSearchResult& scaleSearchResult() const { return core_.scaleResult; }
+    const MabRrtTrace& trace() const { return core_.trace; }
     const SlidingWindowUcb& bandit() const { return bandit_; }
-    std::size_t iterations() const { return iterations_; }
+    std::size_t iterations() const { return core_.iterations; }
     /// checkMotion calls made by this planner (scale search included) since clear().
-    std::size_t motionChecks() const { return motionChecks_; }
+    std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return motions_.size(); }
-    const Stats& stats() const { return stats_; }
-    /// Arms in use: 5 with connect_arms, else 3.
+    const Stats& stats() const { return counters_.stats; }
+    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6.
     std::size_t armCount() const { return armCount_; }
-    const std::array<std::size_t, kArms>& armPulls() const { return armPulls_; }
-    const std::array<std::size_t, kArms>& armValid() const { return armValid_; }
+    /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
+    /// mabrrt-paper.
+    std::vector<std::string> extensionNames() const;
+    const std::array<std::size_t, kArms>& armPulls() const { return core_.armPulls; }
+    const std::array<std::size_t, kArms>& armValid() const { return core_.armValid; }
 
 private:
     struct Motion {
@@ -315,53 +138,71 @@ private:
         int tag{0};
     };
 
+    class ProbeRun;  // one probeFrom() call's queue (MabRrtProbes.cpp)
+    class MemberPhase;  // the extensions' adapters (MabRrtExtensions.cpp)
+    class ConnectArm;   // arms 3 and 4 (MabRrtConnect.cpp)
+    class RotationArm;  // arm 5 (MabRrtRotation.cpp)
+    std::unique_ptr<mabrrt::Arm> makeConnectArm(int direction);
+    std::unique_ptr<mabrrt::Arm> makeRotationArm();
+    /// The connect arms' probes start at `node` again (the anchor: after Alg. 1, after re-anchoring).
+    void restartConnectArms(Motion* node);
+    class ScrewWalker;  // one screwWalks() call's walks (MabRrtScrew.cpp)
+    class TurnReach;    // the turn scan's reach and angular play (MabRrtTurnScan.cpp)
+    class ScanPullRun;  // one scanPulls() call (MabRrtTurnScan.cpp)
+    /// Probes in a row from the end of a connect probe, a turn, a pull or a walk: turn (or move), then pull.
+    static constexpr unsigned int kEndProbeDepth = 2;
+
+    /// The ordered list of phases and arms from the parameters (MabRrtExtensions.cpp).
+    void buildExtensions();
+    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did.
+    bool runPhases(const Context& ctx, mabrrt::Phase::When when);
+    static std::size_t extensionIndex(int arm) { return static_cast<std::size_t>(arm - kFirstExtensionArm); }
+    /// The bandit's arm, or the best available other one; an arm pulled first goes first.
+    int selectArm();
+    /// One pull of a core arm (uniform, PC+, PC-): sample, nearest, steer, check (Alg. 3); returns the reward.
+    double pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ompl::base::State* xstate, bool useArms,
+                       bool* valid);
+    /// The RRT loop (Alg. 3), until the goal or the termination condition.
+    void grow(const Context& ctx, bool useArms);
+    void logStats() const;
+
     Motion* addMotion(const ompl::base::State* state, Motion* parent, int tag);
-    bool initialise(const ompl::base::PlannerTerminationCondition& ptc);
-    /// False for a connect arm that is dead (blocked, axis not re-estimated since); revives it if it was.
-    bool connectAvailable(std::size_t h);
-    /// One pull of a connect arm (+1 / -1); returns the reward, sets *valid, *added.
-    double connect(int direction, ompl::base::State* target, ompl::base::State* reached, bool* valid);
-    /// One pull of the rotation arm: turns a random tree node by up to w*; returns the reward.
-    double rotate(ompl::base::State* sample, bool* valid);
+    bool initialise(const Context& ctx);
     /// Rotation in use: the angular search and the joint batches after Alg. 1 (false if interrupted).
-    bool searchRotation(const ompl::base::PlannerTerminationCondition& ptc);
+    bool searchRotation(const Context& ctx);
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample
     /// ahead is valid (the anchor is kept).
-    bool reanchorAt(Motion* node, const Eigen::VectorXd& incoming);
+    bool reanchorAt(const Context& ctx, Motion* node, const Eigen::VectorXd& incoming);
     /// The axis probes (breadth first); true if one reached the goal.
-    bool probeAxes(const ompl::base::PlannerTerminationCondition& ptc);
+    bool probeAxes(const Context& ctx);
     /// SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on from each end.
-    void screwProbes(const ompl::base::PlannerTerminationCondition& ptc);
+    void screwProbes(const Context& ctx);
     /// SE(3): helices from the start about the candidate axes (screw_walk), interleaved; probes on from the end
     /// of the longest one if none reached the goal. `axes` empty: the probe frame's and the screw axis's turn,
     /// offsets spaced by screw_walk_resolution x r*; else those axes, offsets spaced by `spacing`.
-    void screwWalks(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Vector3d>& axes = {},
+    void screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes = {},
                     double spacing = 0.0);
-    /// The screw-walk and rotation parameters' declareParam calls (MabRrtScrew.cpp).
-    void declareScrewParams();
-    /// The probe-order parameters' declareParam calls (MabRrtProbes.cpp).
-    void declareProbeParams();
     /// SE(3), turn_scan: free turns from the start scanned for the angle a pull along their axis needs, then
     /// turned and pulled (MabRrtRotation.cpp); true if that reached the goal. The screw walks it finds due
-    /// run at once, or with turn_scan_walks_last are left in scanWalkAxes_ for runScanWalks().
-    bool scanStartTurns(const ompl::base::PlannerTerminationCondition& ptc);
+    /// run at once, or with turn_scan_walks_last are left in ext_.scanWalkAxes for runScanWalks().
+    bool scanStartTurns(const Context& ctx);
     /// turn_scan_tilt_first: the rest of the scan about the axes that turn but not freely both ways, after the
     /// axis probes (scanStartTurns scanned their first spacings); true if it reached the goal.
-    bool scanTilts(const ompl::base::PlannerTerminationCondition& ptc);
+    bool scanTilts(const Context& ctx);
     /// The turn scan's pulls about the given start turn axes (indices into the given directions): the angle a
     /// pull along the axis needs, turned there and pulled; true if that reached the goal (MabRrtRotation.cpp).
     /// Round: the multiples of turn_scan_round, both ways; Spacing: spacings `from` to `to`, both ways, then the
     /// screw walks due.
     enum class ScanPass { Round, Spacing };
-    bool scanPulls(const ompl::base::PlannerTerminationCondition& ptc, const std::vector<Eigen::Index>& axes,
+    bool scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes,
                    ScanPass pass, int from = 1, int to = std::numeric_limits<int>::max());
     /// The start turned by the rotation vector `turn` (turnView's, relative to the start) is valid (in `scratch`).
-    bool turnedValidAt(const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
+    bool turnedValidAt(const Context& ctx, const DisplacementView& turnView, ompl::base::State* scratch, const Eigen::VectorXd& turn);
     /// The screw walks scanStartTurns left due, if any (once).
-    void runScanWalks(const ompl::base::PlannerTerminationCondition& ptc);
+    void runScanWalks(const Context& ctx);
     /// Breadth-first probes from `start`: translations along the frame (sliding), in SE(3) also turns about
     /// each translation leg's direction; at most `budget` probes, `depthLimit` in a row.
-    void probeFrom(Motion* start, const ompl::base::PlannerTerminationCondition& ptc, std::size_t budget,
+    void probeFrom(const Context& ctx, Motion* start, std::size_t budget,
                    unsigned int depthLimit);
     /// Straight motion from `from` along unit `dir` to the translation bounds; the end reached (the last
     /// valid state when blocked) goes to `reached`; returns the distance travelled.
@@ -369,7 +210,7 @@ private:
     /// `refineFrom`: a blocked probe creeps on to the contact (probe_refine) only if it travelled this far.
     /// `contact` (optional): receives the refined end before the backoff (where the part touches); `clear`
     /// (optional): whether the motion reached the bounds unblocked.
-    double probe(const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
+    double probe(const Context& ctx, const Motion* from, const Eigen::VectorXd& dir, ompl::base::State* target, ompl::base::State* reached,
                  double backoff = 0.0, double refineFrom = 0.0, ompl::base::State* contact = nullptr,
                  bool* clear = nullptr);
     /// A probe along `dir` from `from` that slides on along the contact's tangent up to `slides` times; every
@@ -380,22 +221,22 @@ private:
     /// `gains` (optional): asked after each slide leg whether it gained enough (from where the last one ended,
     /// to the leg's end); the slides stop at the first that did not.
     using SlideGain = std::function<bool(const Motion* from, const Motion* to)>;
-    Motion* slideProbe(Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
+    Motion* slideProbe(const Context& ctx, Motion* from, const Eigen::VectorXd& dir, int tag, unsigned int slides, double backoff,
                        double refineFrom, double* travel, Eigen::VectorXd* finalDir = nullptr, double deferBelow = 0.0,
                        bool* deferred = nullptr, const SlideGain& gains = {});
     /// Tangent at a contact met moving along unit `dir`: short test motions sideways find the side of the
     /// wall (u), then the smallest angle away from it that is free (bisection). False: head-on or wedged.
     /// `wallSide` (optional): receives u, the unit direction into the wall.
-    bool slideDirection(const ompl::base::State* contact, const Eigen::VectorXd& dir, Eigen::VectorXd* out,
+    bool slideDirection(const Context& ctx, const ompl::base::State* contact, const Eigen::VectorXd& dir, Eigen::VectorXd* out,
                         Eigen::VectorXd* wallSide = nullptr);
     /// A test motion of `length` from `from` along unit `dir` (translation only) is free.
-    bool shortMotionFree(const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
+    bool shortMotionFree(const Context& ctx, const ompl::base::State* from, const Eigen::VectorXd& dir, double length);
     /// The axis probes' frame (columns): world axes, a random frame or the scale search's principal axes.
-    Eigen::MatrixXd probeFrameMatrix();
+    Eigen::MatrixXd probeFrameMatrix(unsigned int dimension);
     /// Length per radian of a turn: turn_radius, else rho once the scale search has found it, else L / 4.
     double turnRadius() const {
         if (p_.turnRadius > 0.0) return p_.turnRadius;
-        return angularResult_.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
+        return core_.angularResult.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
     }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
@@ -407,26 +248,57 @@ private:
         const double contacts = std::max(p_.backoffContacts, rotationPossible_ ? p_.se3ProbeClearance : 0.0);
         return std::max(p_.axisProbeBackoff * sceneScaleOrExtent(), contacts * contactLengthInUse());
     }
-    bool timedCheckMotion(const ompl::base::State* a, const ompl::base::State* b);
     /// True if the motion's state satisfies the goal (and records it as the solution).
     bool checkGoal(Motion* motion);
     void freeMemory();
 
     MabRrtParams p_;
-    bool traceEnabled_{false};
-
-    // search state
     DisplacementView view_;       // what the arms sample in: translation, or translation + rho x rotation
     DisplacementView probeView_;  // the axis probes': translation only
-    const DisplacementView* pv_{&view_};  // the view probe() and the slides use
-    Eigen::MatrixXd frame_;               // the probes' frame (drawn once): one direction per column
-    Eigen::MatrixXd givenDirections_;     // setProbeDirections(), one unit direction per column
-    std::vector<Eigen::Vector3d> scanWalkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
-    double scanWalkSpacing_{0.0};
-    std::vector<std::array<double, 2>> scanReach_;  // the turn scan's reach about each start turn axis, + and -
-    double scanPlay_{0.0};                          // the turn scan's angular play (its spacing)
-    std::vector<Eigen::Index> scanTilts_;           // turn_scan_tilt_first: start turn axes still to scan
-    struct ScanPulls {  // the pulls from the start along a start turn axis, both senses (the scan's passes share them)
+    Eigen::MatrixXd givenDirections_;  // setProbeDirections(), one unit direction per column
+    bool rotationPossible_{false};     // rotation on and the space has SO(3)
+    std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
+    std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
+    std::array<ConnectArm*, 2> connect_{};                 // of them, the connect arms (+, -), if any
+    std::size_t armCount_{3};
+    SlidingWindowUcb bandit_;
+    ompl::RNG rng_;
+
+    // --- the tree (freeMemory() empties it) ---
+    ompl::base::StateSamplerPtr sampler_;
+    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+    std::vector<Motion*> motions_;  // insertion order
+    Motion* root_{nullptr};
+    Motion* goalMotion_{nullptr};
+    ompl::base::GoalSampleableRegion* goalSampler_{nullptr};  // the goal, if it samples (goal_bias)
+    ompl::base::State* slideTest_{nullptr};                   // scratch state of slideDirection / shortMotionFree
+    double sceneScaleUsed_{0.0};  // L, rmin and rmax of the last scale search
+    double rmin_{0.0};
+    double rmax_{0.0};
+
+    /// The core's search state (Alg. 1-3), reset as a whole by clear().
+    struct CoreState {
+        std::unique_ptr<ScaleSearch> search;
+        ScaleSearchResult scaleResult;
+        ScaleSearchResult angularResult;
+        double jointRadius{0.0};                   // r* of the joint search (SE(3))
+        std::vector<Eigen::VectorXd> jointPoints;  // valid joint (translation + rotation) burn-in samples
+        std::unique_ptr<PcaCylinderSampler> pca;
+        Eigen::VectorXd startTranslation;
+        Motion* anchor{nullptr};  // cylinders and probes start here (the start until re-anchored)
+        Eigen::VectorXd anchorTranslation;
+        double rStar{0.0};
+        bool initialised{false};
+        bool ranBefore{false};  // the phases before Alg. 1 ran (once after clear())
+        bool ranAfter{false};
+        std::size_t cylinderMisses{0};  // invalid cylinder samples in a row
+        std::size_t iterations{0};
+        std::array<std::size_t, kArms> armPulls{};
+        std::array<std::size_t, kArms> armValid{};
+        MabRrtTrace trace;
+    };
+    /// The pulls from the start along a start turn axis, both senses (the scan's passes share them).
+    struct ScanPulls {
         struct Pull {
             Eigen::VectorXd dir;
             double depth;  // where the part is tested along dir: just past the contact
@@ -436,46 +308,21 @@ private:
         int attempts{0};          // turns and pulls from scan hits so far
         std::vector<Pull> pulls;  // the blocked ones
     };
-    std::vector<ScanPulls> scanPullCache_;  // by start turn axis
-    bool rotationPossible_{false};        // rotation on and the space has SO(3)
-    const ompl::base::PlannerTerminationCondition* ptc_{nullptr};  // solve()'s, while it runs
-    ompl::base::StateSamplerPtr sampler_;
-    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
-    std::vector<Motion*> motions_;  // insertion order
-    Motion* root_{nullptr};
-    Motion* goalMotion_{nullptr};
-    std::unique_ptr<PcaCylinderSampler> pca_;
-    SlidingWindowUcb bandit_;
-    ScaleSearchResult scaleResult_;
-    ScaleSearchResult angularResult_;
-    double jointRadius_{0.0};                   // r* of the joint search (SE(3))
+    /// The extensions' search state, reset as a whole by clear().
+    struct ExtensionState {
+        Eigen::MatrixXd frame;                      // the probes' frame (drawn once): one direction per column
+        std::vector<Eigen::Vector3d> scanWalkAxes;  // turn_scan_walks_last: the scan's screw walks, still due
+        double scanWalkSpacing{0.0};
+        std::vector<std::array<double, 2>> scanReach;  // the turn scan's reach about each start turn axis, + and -
+        double scanPlay{0.0};                          // the turn scan's angular play (its spacing)
+        std::vector<Eigen::Index> scanTilts;           // turn_scan_tilt_first: start turn axes still to scan
+        std::vector<ScanPulls> scanPulls;              // by start turn axis
+    };
+    CoreState core_;
+    ExtensionState ext_;
+    mabrrt::Counters counters_;
     /// r* of the scale search the arms use: the joint one in SE(3), else Alg. 1's.
-    double baseRadius() const { return rotationInUse() ? jointRadius_ : scaleResult_.radius; }
-    std::vector<Eigen::VectorXd> jointPoints_;  // valid joint (translation + rotation) burn-in samples
-    MabRrtTrace trace_;
-    Eigen::VectorXd startTranslation_;
-    Motion* anchor_{nullptr};          // cylinders and probes start here (the start until re-anchored)
-    Eigen::VectorXd anchorTranslation_;
-    std::array<Motion*, 2> head_{};    // where the next +/- probe starts
-    std::array<bool, 2> headDead_{};   // blocked: no probe until re-anchored or the axis is re-estimated
-    std::array<std::size_t, 2> deadAtSamples_{};  // PCA sample count when the arm died
-    std::unique_ptr<ScaleSearch> search_;
-    ompl::base::State* slideTest_{nullptr};  // scratch state of slideDirection / shortMotionFree
-    Stats stats_;
-    std::size_t armCount_{3};
-    double sceneScaleUsed_{0.0};
-    double rStar_{0.0};
-    double rmin_{0.0};
-    double rmax_{0.0};
-    bool initialised_{false};
-    bool probed_{false};
-    bool screwProbed_{false};
-    std::size_t cylinderMisses_{0};  // invalid cylinder samples in a row
-    std::size_t iterations_{0};
-    std::size_t motionChecks_{0};
-    std::array<std::size_t, kArms> armPulls_{};
-    std::array<std::size_t, kArms> armValid_{};
-    ompl::RNG rng_;
+    double baseRadius() const { return rotationInUse() ? core_.jointRadius : core_.scaleResult.radius; }
 };
 
 }  // namespace unbolt::planners
