@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/PathCheck.h"
 #include "core/PathQuality.h"
 

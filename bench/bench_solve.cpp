@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/Problem.h"
 
 using namespace unbolt;

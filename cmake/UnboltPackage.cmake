@@ -31,7 +31,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME unbolt-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_COMPONENT_DEV_DESCRIPTION "C++ libraries, headers and CMake package of unbolt
 find_package(unbolt) and link unbolt::planners (MAB-RRT for OMPL; OMPL + Eigen only) or unbolt::core,
-unbolt::assets, unbolt::sim, unbolt::baselines. Static libraries; headers as <unbolt/planners/MabRrt.h>.")
+unbolt::assets, unbolt::sim, unbolt::baselines, unbolt::registry. Static libraries; headers as <unbolt/planners/MabRrt.h>.")
 # unbolt::planners: OMPL (whose CMake config names the Boost libraries) and Eigen. The other components need the
 # development packages of Bullet, assimp, spdlog, nlohmann-json and libpng (find_package(unbolt) says which).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/Errors.h"
 #include "core/Problem.h"
 #include "sim/PathFile.h"

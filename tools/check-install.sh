@@ -37,6 +37,7 @@ echo "-- cmake --install $build --prefix $prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
 for f in bin/unbolt bin/unbolt-figure-data share/unbolt/plots/success_rate.py lib/cmake/unbolt/unbolt-config.cmake \
          lib/cmake/unbolt/unbolt-config-version.cmake lib/libunbolt_planners.a include/unbolt/planners/MabRrt.h \
+         lib/libunbolt_registry.a include/unbolt/registry/ConfigurePlanner.h \
          include/unbolt/core/Problem.h include/unbolt/Version.h; do
     [ -e "$prefix/$f" ] || fail "cmake --install did not install $f"
 done
@@ -66,7 +67,7 @@ if ldd "$tmp/example/slot_escape" | grep -i "bullet\|assimp\|HACD"; then
 fi
 "$tmp/example/slot_escape" || fail "examples/slot_escape did not solve"
 
-echo "-- tests/install: every component (planners core assets sim baselines)"
+echo "-- tests/install: every component (planners core assets sim baselines registry)"
 cmake -S tests/install -B "$tmp/all" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
     > "$tmp/all-configure.log" || { cat "$tmp/all-configure.log"; fail "tests/install does not configure"; }
 cmake --build "$tmp/all" -j2 > "$tmp/all-build.log" || { cat "$tmp/all-build.log"; fail "tests/install does not build"; }

@@ -6,7 +6,7 @@
 
 #include <ompl/geometric/PathGeometric.h>
 
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/Problem.h"
 
 namespace unbolt::test {

@@ -11,7 +11,7 @@
 #include "assets/Primitives.h"
 #include "assets/Scenarios.h"
 #include "baselines/MateVecTrrt.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "tests/baselines/PlannerTestUtil.h"
 #include "core/Problem.h"
 

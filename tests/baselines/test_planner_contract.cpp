@@ -8,7 +8,7 @@
 #include <chrono>
 
 #include "assets/PegInBore.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "tests/baselines/PlannerTestUtil.h"
 #include "core/Problem.h"
 

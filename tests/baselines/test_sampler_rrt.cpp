@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "assets/Environments2D.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "baselines/SamplerRrt.h"
 
 using namespace unbolt;

@@ -1,13 +1,17 @@
 // Links every installed unbolt library: loads a built-in scenario (assets), builds its problem with the Bullet
-// collision checker (core), creates each registered planner (baselines, sim). Both include forms are used.
+// collision checker (core), creates each registered planner (registry, baselines, sim) and configures a MabRrt of
+// its own for the problem (registry). Both include forms are used.
 #include <ompl/base/ScopedState.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
-#include <baselines/PlannerRegistry.h>  // the pre-namespace form, kept working
+#include <registry/PlannerRegistry.h>  // the pre-namespace form, kept working
 #include <unbolt/assets/Scenarios.h>
 #include <unbolt/core/Problem.h>
+#include <unbolt/planners/MabRrt.h>
+#include <unbolt/registry/ConfigurePlanner.h>
 #include <unbolt/sim/SimWorld.h>
 
 int main() {
@@ -20,7 +24,10 @@ int main() {
     std::size_t created = 0;
     for (const std::string& name : unbolt::plannerRegistry().names())
         if (unbolt::plannerRegistry().create(name, context)) ++created;
-    std::printf("socket: start %s, %zu of %zu planners created\n", startValid ? "valid" : "INVALID", created,
-                unbolt::plannerRegistry().names().size());
-    return startValid && created == unbolt::plannerRegistry().names().size() && created > 1 ? 0 : 1;
+    auto own = std::make_shared<unbolt::planners::MabRrt>(problem.si);
+    unbolt::configurePlanner(*own, problem);
+    const bool configured = own->getSceneScale() == problem.scale && own->getContactLength() == problem.tolerance;
+    std::printf("socket: start %s, %zu of %zu planners created, own MabRrt %s\n", startValid ? "valid" : "INVALID",
+                created, unbolt::plannerRegistry().names().size(), configured ? "configured" : "NOT configured");
+    return startValid && configured && created == unbolt::plannerRegistry().names().size() && created > 1 ? 0 : 1;
 }

@@ -4,7 +4,7 @@ unbolt_add_test(test_sim
 
 unbolt_add_test(test_physics_planners
     SOURCES test_physics_planners.cpp
-    LIBS unbolt::baselines unbolt::sim unbolt::assets unbolt::core)
+    LIBS unbolt::registry unbolt::baselines unbolt::sim unbolt::assets unbolt::core)
 
 unbolt_add_test(test_replay_cli
     SOURCES test_replay_cli.cpp

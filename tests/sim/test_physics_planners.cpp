@@ -8,7 +8,7 @@
 #include "assets/Scenarios.h"
 #include "baselines/BkRrt.h"
 #include "baselines/DisassemblyBfs.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "tests/baselines/PlannerTestUtil.h"
 #include "sim/Replay.h"
 

@@ -38,7 +38,7 @@ add_dependencies(test_slurm unbolt)
 # Issue 8: same seed, same tree and path, for every registered planner (plan runs and bench --jobs).
 unbolt_add_test(test_determinism
     SOURCES test_determinism.cpp
-    LIBS unbolt::baselines nlohmann_json::nlohmann_json)
+    LIBS unbolt::registry nlohmann_json::nlohmann_json)
 add_dependencies(test_determinism unbolt)
 
 unbolt_add_test(test_time_limit

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "tests/tools/CliTestUtil.h"
 
 namespace unbolt {

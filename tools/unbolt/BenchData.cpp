@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "core/AssemblyFolder.h"

@@ -24,7 +24,7 @@
 #include <thread>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "tools/unbolt/Args.h"

@@ -13,7 +13,7 @@
 #include <tuple>
 
 #include "baselines/PhysicsPlanner.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "core/Fnv1a.h"

@@ -2,7 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/Commands.h"
 

@@ -1,6 +1,7 @@
 #pragma once
-// One registry of planners by name (name -> factory), used by the CLI, the benchmark and the tests.
-// Adding a planner means adding one entry in PlannerRegistry.cpp.
+// One registry of planners by name (name -> factory), used by the CLI, the benchmark, Python and the tests.
+// Adding a planner means adding one entry in PlannerRegistry.cpp. Its `mabrrt` is make_shared<MabRrt>(si) plus
+// configurePlanner (registry/ConfigurePlanner.h).
 #include <ompl/base/Planner.h>
 
 #include <functional>

@@ -1,12 +1,9 @@
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-
-#include <algorithm>
-#include <cmath>
 
 #include "baselines/BkRrt.h"
 #include "baselines/DisassemblyBfs.h"
@@ -15,6 +12,7 @@
 #include "core/Errors.h"
 #include "core/Problem.h"
 #include "planners/MabRrt.h"
+#include "registry/ConfigurePlanner.h"
 
 namespace unbolt {
 
@@ -46,49 +44,15 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string& name, const Pl
 }
 
 namespace {
-/// The scene's face-normal axes, for mabrrt's probes (axis_probe_frame 3): the triangle normals of every part,
-/// d and -d one axis, merged largest triangle first within MateVec-TRRT's mating cosine (0.95), ordered by
-/// the total area behind each axis (a bore's end faces, a plate, a channel's walls come first).
-std::vector<Eigen::VectorXd> faceNormalAxes(const Scene& scene, double mergeCosine = 0.95) {
-    struct Normal {
-        Eigen::Vector3d n;
-        double area;
-    };
-    std::vector<Normal> normals;
-    for (const Part& part : scene.parts)
-        for (const auto& t : part.mesh.triangles) {
-            const auto& v = part.mesh.vertices;
-            const Eigen::Vector3d n = (v[static_cast<std::size_t>(t[1])] - v[static_cast<std::size_t>(t[0])])
-                                          .cross(v[static_cast<std::size_t>(t[2])] - v[static_cast<std::size_t>(t[0])]);
-            const double len = n.norm();
-            if (len > 0.0 && std::isfinite(len)) normals.push_back({n / len, 0.5 * len});
-        }
-    std::stable_sort(normals.begin(), normals.end(), [](const Normal& a, const Normal& b) { return a.area > b.area; });
-    std::vector<Normal> axes;
-    for (const Normal& n : normals) {
-        auto it = std::find_if(axes.begin(), axes.end(), [&](const Normal& a) { return std::abs(a.n.dot(n.n)) > mergeCosine; });
-        if (it == axes.end())
-            axes.push_back(n);
-        else
-            it->area += n.area;
-    }
-    std::stable_sort(axes.begin(), axes.end(), [](const Normal& a, const Normal& b) { return a.area > b.area; });
-    std::vector<Eigen::VectorXd> out;
-    for (const Normal& a : axes) out.emplace_back(a.n);
-    return out;
-}
-
 PlannerRegistry makeRegistry() {
     PlannerRegistry r;
     r.add({"mabrrt", "scale-invariant MAB-RRT with probes along the escape axis and re-anchoring (fastest)",
            [](const PlannerContext& c) {
                auto p = std::make_shared<planners::MabRrt>(c.si);
-               p->setSceneScale(c.sceneScale);
-               if (c.problem) {
-                   p->setContactLength(c.problem->tolerance);            // slide tests: one tolerance long
-                   p->setTurnRadius(c.problem->scene->movingRadius());  // a turn's length per radian
-                   p->setProbeDirections(faceNormalAxes(*c.problem->scene));  // the probes' frame (frame-free)
-               }
+               if (c.problem)
+                   configurePlanner(*p, *c.problem);
+               else
+                   p->setSceneScale(c.sceneScale);
                return ompl::base::PlannerPtr(p);
            }});
     r.add({"mabrrt-paper", "scale-invariant MAB-RRT exactly as published (Alg. 1-3, the paper's parameters)",
