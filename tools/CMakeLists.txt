@@ -8,6 +8,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdInfo.cpp
     unbolt/CmdExport.cpp
     unbolt/CmdPlan.cpp
+    unbolt/PlanPipeline.cpp
     unbolt/BenchData.cpp
     unbolt/CmdBench.cpp
     unbolt/CmdBenchMerge.cpp

@@ -50,3 +50,9 @@ unbolt_add_test(test_simplify
     SOURCES test_simplify.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_simplify unbolt)
+
+# plan and bench --param NAME=VALUE: set, checked, recorded (result.json, bench.json, the OMPL logs).
+unbolt_add_test(test_params
+    SOURCES test_params.cpp
+    LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_params unbolt)

@@ -8,7 +8,7 @@
 namespace unbolt::cli {
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& valued,
-           const std::set<std::string>& flags) {
+           const std::set<std::string>& flags, const std::set<std::string>& repeated) {
     for (std::size_t i = 0; i < argv.size(); ++i) {
         const std::string& a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -26,11 +26,15 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& va
         if (flags.count(name)) {
             if (inlineValue) throw InputError("--" + name, "takes no value");
             flagsSet_.insert(name);
-        } else if (valued.count(name)) {
+        } else if (valued.count(name) || repeated.count(name)) {
             if (!inlineValue) {
                 if (i + 1 >= argv.size() || argv[i + 1].rfind("--", 0) == 0)
                     throw InputError("--" + name, "needs a value", "see --help");
                 value = argv[++i];
+            }
+            if (repeated.count(name)) {
+                repeated_[name].push_back(value);
+                continue;
             }
             if (values_.count(name)) throw InputError("--" + name, "given twice");
             values_[name] = value;
@@ -48,6 +52,11 @@ std::optional<std::string> Args::get(const std::string& name) const {
 
 std::string Args::get(const std::string& name, const std::string& fallback) const {
     return get(name).value_or(fallback);
+}
+
+std::vector<std::string> Args::all(const std::string& name) const {
+    auto it = repeated_.find(name);
+    return it == repeated_.end() ? std::vector<std::string>{} : it->second;
 }
 
 double Args::number(const std::string& name, double fallback, double lo, double hi) const {

@@ -1,6 +1,6 @@
 #pragma once
-// A small, strict command-line parser: --flag, --key value; unknown or malformed arguments are errors
-// (InputError naming the argument), so the CLI exits 2 with a message that says what was wrong.
+// A small, strict command-line parser: --flag, --key value, --key=value; unknown or malformed arguments are
+// errors (InputError naming the argument), so the CLI exits 2 with a message that says what was wrong.
 #include <map>
 #include <optional>
 #include <set>
@@ -11,13 +11,19 @@ namespace unbolt::cli {
 
 class Args {
 public:
-    /// `valued`: options that take a value; `flags`: options that do not.
-    Args(const std::vector<std::string>& argv, const std::set<std::string>& valued, const std::set<std::string>& flags);
+    /// `valued`: options that take a value; `flags`: options that do not; `repeated`: valued options that may be
+    /// given more than once (all(name) lists their values in order).
+    Args(const std::vector<std::string>& argv, const std::set<std::string>& valued, const std::set<std::string>& flags,
+         const std::set<std::string>& repeated = {});
 
-    bool has(const std::string& name) const { return values_.count(name) || flagsSet_.count(name); }
+    bool has(const std::string& name) const {
+        return values_.count(name) || flagsSet_.count(name) || repeated_.count(name);
+    }
     bool flag(const std::string& name) const { return flagsSet_.count(name) > 0; }
     std::optional<std::string> get(const std::string& name) const;
     std::string get(const std::string& name, const std::string& fallback) const;
+    /// Every value of a repeated option, in the order given.
+    std::vector<std::string> all(const std::string& name) const;
     /// Parses a number; throws InputError("--name", ...) when it is not one or is outside [lo, hi].
     double number(const std::string& name, double fallback, double lo, double hi) const;
     long integer(const std::string& name, long fallback, long lo, long hi) const;
@@ -25,6 +31,7 @@ public:
 
 private:
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> repeated_;
     std::set<std::string> flagsSet_;
     bool help_ = false;
 };
