@@ -71,5 +71,38 @@ TEST(PlanParam, UnknownNamesAndRefusedValuesExitTwoSayingWhy) {
     fs::remove_all(out);
 }
 
+TEST(BenchParam, EveryRunPlansWithItAndTheLogsAndResumeAgree) {
+    const fs::path dir = test::tempDir("param-bench");
+    const std::string grid = "bench --scenarios t-bolt --planners mabrrt,rrt --runs 1 --time-limit 600 "
+                             "--max-checks 20000 ";
+    const auto run = runUnbolt(grid + "--param range=2 --out " + (dir / "b").string());
+    ASSERT_EQ(run.code, 0) << run.output;
+    for (const char* planner : {"mabrrt", "rrt"}) {
+        const json result = json::parse(readText(dir / "b" / "runs" / "t-bolt" / planner / "0" / "result.json"));
+        EXPECT_EQ(result.at("params"), json({{"range", "2"}})) << planner;
+    }
+    EXPECT_EQ(json::parse(readText(dir / "b" / "bench.json")).at("params"), json({{"range", "2"}}));
+    // The OMPL log's planner settings are the values the runs planned with (once per planner).
+    const std::string log = readText(dir / "b" / "t-bolt.log");
+    std::size_t at = 0, found = 0;
+    while ((at = log.find("\nrange = 2\n", at)) != std::string::npos) ++found, ++at;
+    EXPECT_EQ(found, 2u) << log;
+    // Resuming with other parameters would mix two settings in one grid: refused, naming the option.
+    const auto mixed = runUnbolt(grid + "--out " + (dir / "b").string());
+    EXPECT_EQ(mixed.code, 2) << mixed.output;
+    EXPECT_NE(mixed.output.find("--param"), std::string::npos) << mixed.output;
+    // A parameter one planner of the list does not declare stops the bench before any run.
+    const auto lacking = runUnbolt(grid + "--param delta=2 --out " + (dir / "c").string());
+    EXPECT_EQ(lacking.code, 2) << lacking.output;
+    EXPECT_NE(lacking.output.find("planner rrt has no parameter \"delta\""), std::string::npos) << lacking.output;
+    EXPECT_FALSE(fs::exists(dir / "c" / "runs.csv"));
+    // Slurm shards run the same grid: the array task's command carries the parameter.
+    const auto slurm = runUnbolt(grid + "--param range=2 --slurm --dry-run --out " + (dir / "s").string());
+    ASSERT_EQ(slurm.code, 0) << slurm.output;
+    EXPECT_NE(readText(dir / "s" / "slurm" / "shard.sbatch").find("--param 'range=2'"), std::string::npos)
+        << readText(dir / "s" / "slurm" / "shard.sbatch");
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace unbolt

@@ -300,7 +300,7 @@ std::map<std::string, std::string> loadFailures(const Settings& settings) {
 }
 
 void completeSettings(Settings& settings, const std::vector<BenchScenario>& scenarios,
-                      const std::vector<std::string>& planners) {
+                      const std::vector<std::string>& planners, const PlannerParams& overrides) {
     for (const auto& s : scenarios) {
         const std::string name = s.cell();
         bool missing = !settings.setup.count(name) || settings.setup[name].rfind(kLoadFailed, 0) == 0;
@@ -325,9 +325,16 @@ void completeSettings(Settings& settings, const std::vector<BenchScenario>& scen
         for (const auto& p : planners) {
             if (settings.params[name].count(p)) continue;
             std::map<std::string, std::string> params;
+            PlannerContext context{problem.si, problem.scale, &problem};
+            ompl::base::PlannerPtr planner;
             try {
-                PlannerContext context{problem.si, problem.scale, &problem};
-                auto planner = plannerRegistry().create(p, context);
+                planner = plannerRegistry().create(p, context);
+            } catch (const std::exception& e) {
+                settings.params[name][p] = {{"error", e.what()}};
+                continue;
+            }
+            setPlannerParams(*planner, p, overrides);  // the logs list the values the runs plan with
+            try {
                 planner->params().getParams(params);
                 problem.si->params().getParams(params);
             } catch (const std::exception& e) {

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "registry/PlannerParams.h"
+
 namespace unbolt::cli::bench {
 
 /// The name of a scenario at a swept clearance: "t-bolt@0.05", or the scenario's name when clearance is 0.
@@ -118,9 +120,10 @@ struct Settings {
 Settings readSettings(const std::filesystem::path& file);
 void writeSettings(const std::filesystem::path& file, const Settings& settings);
 /// Adds the settings of the scenarios and planners not present yet (builds each problem once), keyed by
-/// cell(). A scenario that fails to load gets the setup "failed to load: <why>" (retried next time).
+/// cell(), with `params` set on each planner (InputError when one does not take them, see setPlannerParams). A
+/// scenario that fails to load gets the setup "failed to load: <why>" (retried next time).
 void completeSettings(Settings& settings, const std::vector<BenchScenario>& scenarios,
-                      const std::vector<std::string>& planners);
+                      const std::vector<std::string>& planners, const PlannerParams& params = {});
 /// The scenarios whose settings say they failed to load: cell -> why.
 std::map<std::string, std::string> loadFailures(const Settings& settings);
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "registry/PlannerParams.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/BenchData.h"
 
@@ -20,6 +21,7 @@ struct BenchGrid {
     std::vector<double> clearances;       ///< --clearances (empty: none)
     std::string assemblies;               ///< --assemblies folder, absolute (empty: none)
     std::vector<bench::BenchScenario> cells;  ///< what scenarios, clearances and assemblies expand to
+    PlannerParams params;                 ///< plan --param of every run (every planner of the list declares them)
 };
 
 /// The --help text of the Slurm options.

@@ -24,6 +24,7 @@
 #include <thread>
 
 #include "assets/Scenarios.h"
+#include "registry/PlannerParams.h"
 #include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
@@ -42,7 +43,7 @@ namespace {
 const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
-    "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
+    "                    [--jobs J] [--shard I/N] [--max-checks N] [--param NAME=VALUE ...]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
     "                    [--partition P] [--sbatch-args=\"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: its 8 scenarios x 7 planners x 10 x 100 s), each run an\n"
@@ -65,7 +66,8 @@ const char* kBenchHelp =
     "  --runs N             runs per scenario and planner\n"
     "  --time-limit S       seconds per run (must match when resuming)\n"
     "  --max-checks N       each run also stops after N collision checks (`unbolt plan --help`): runs that\n"
-    "                       end on it are the same on any machine and load (must match when resuming)\n"
+    "                       end on it are the same on any machine and load (must match when resuming)\n"    "  --param NAME=VALUE   a parameter of every planner of the list (`unbolt plan --help`; repeatable; each\n"
+    "                       planner must declare it; must match when resuming); the OMPL logs list the values\n"
     "  --out DIR            output folder (created; an existing bench there is resumed)\n"
     "  --jobs J             runs at a time (default 1)\n"
     "  --shard I/N          only every N-th run of the list, starting at the I-th (1 <= I <= N), for\n"
@@ -161,7 +163,7 @@ struct Child {
     bool killedByWatchdog = false;
 };
 
-Child launch(const std::string& exe, const RunKey& key, const BenchScenario& source, double timeLimit, long maxChecks,
+Child launch(const std::string& exe, const RunKey& key, const BenchScenario& source, const BenchGrid& grid,
              const fs::path& outDir) {
     Child c;
     c.key = key;
@@ -170,7 +172,7 @@ Child launch(const std::string& exe, const RunKey& key, const BenchScenario& sou
     fs::create_directories(c.dir);
     fs::remove(c.dir / "result.json");
     char limit[64];
-    std::snprintf(limit, sizeof limit, "%.17g", timeLimit);
+    std::snprintf(limit, sizeof limit, "%.17g", grid.timeLimit);
     std::vector<std::string> argv = {exe, "plan"};
     if (!source.assembly.empty()) {
         argv.insert(argv.end(), {"--assembly", source.assembly.string()});
@@ -184,7 +186,8 @@ Child launch(const std::string& exe, const RunKey& key, const BenchScenario& sou
     }
     argv.insert(argv.end(), {"--planner", key.planner, "--time-limit", limit, "--seed", std::to_string(c.seed), "--out",
                              c.dir.string()});
-    if (maxChecks > 0) argv.insert(argv.end(), {"--max-checks", std::to_string(maxChecks)});
+    if (grid.maxChecks > 0) argv.insert(argv.end(), {"--max-checks", std::to_string(grid.maxChecks)});
+    for (const auto& [name, value] : grid.params) argv.insert(argv.end(), {"--param", name + "=" + value});
     const std::string log = (c.dir / "plan.log").string();
     std::vector<char*> cargv;
     for (auto& a : argv) cargv.push_back(a.data());
@@ -263,38 +266,249 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
     return r;
 }
 
-}  // namespace
-
-int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
-                                    "max-checks", "out", "jobs", "shard"};
-    valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
-    Args args(argv, valued, slurmFlagOptions());
-    if (args.help()) {
-        std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
-        return 0;
-    }
+/// The grid the arguments ask for (scenarios, clearances, assemblies, planners, runs, limits, parameters).
+BenchGrid benchGrid(const Args& args) {
+    BenchGrid g;
     std::vector<std::string> scenarioNames;
     for (const auto& s : assets::builtinScenarios()) scenarioNames.push_back(s.name);
     const auto assemblies = args.get("assemblies");
     if (!args.has("scenarios") && !assemblies)
         throw InputError("--scenarios", "missing",
                          "give a comma-separated list of scenarios, or all, or --assemblies DIR");
-    const auto scenarios =
-        args.has("scenarios") ? pickList(args, "scenarios", scenarioNames, "scenarios") : std::vector<std::string>{};
-    const auto clearances = parseClearances(args.get("clearances"));
+    if (args.has("scenarios")) g.scenarios = pickList(args, "scenarios", scenarioNames, "scenarios");
+    g.clearances = parseClearances(args.get("clearances"));
     std::vector<std::string> notes;
-    const auto cells = selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    g.cells = selectScenarios(g.scenarios, g.clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
-    if (cells.empty())
+    if (g.cells.empty())
         throw InputError("--clearances", "leaves no scenario to run (every clearance is above every scenario's maximum)",
                          "give smaller clearances (`unbolt scenarios` lists each maximum)");
-    const auto planners = pickList(args, "planners", plannerRegistry().names(), "planners");
+    if (assemblies) g.assemblies = fs::absolute(*assemblies).lexically_normal().string();
+    g.planners = pickList(args, "planners", plannerRegistry().names(), "planners");
     if (!args.has("runs")) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
-    const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
+    g.runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
     if (!args.has("time-limit")) throw InputError("--time-limit", "missing", "give the seconds per run");
-    const double timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
-    const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
+    g.timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
+    g.maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
+    g.params = parsePlannerParams(args.all("param"));
+    return g;
+}
+
+/// bench.json as it is to be written: the one in `out` (a resumed bench must keep its time limit, check budget and
+/// parameters: runs with others would mix) updated with this grid.
+nlohmann::json benchConfig(const fs::path& out, const BenchGrid& grid, const std::string& shard) {
+    const fs::path benchJson = out / "bench.json";
+    nlohmann::json config;
+    if (fs::exists(benchJson)) {
+        try {
+            std::ifstream in(benchJson);
+            config = nlohmann::json::parse(in);
+        } catch (const std::exception& e) {
+            throw InputError(benchJson.string(), std::string("is not valid JSON: ") + e.what());
+        }
+        const double previous = config.value("time_limit", grid.timeLimit);
+        const auto differs = [&](const std::string& option, const std::string& was) {
+            return InputError(option, "differs from the bench already in " + out.string() + " (" + was + ")",
+                              "resume with the same " + option + ", or use another --out");
+        };
+        if (std::abs(previous - grid.timeLimit) > 1e-9 * std::max(1.0, previous))
+            throw differs("--time-limit", std::to_string(previous) + " s");
+        if (config.value("max_checks", 0L) != grid.maxChecks)
+            throw differs("--max-checks", std::to_string(config.value("max_checks", 0L)) + ", 0: none");
+        if (config.value("params", nlohmann::json::object()) != nlohmann::json(grid.params))
+            throw differs("--param", config.value("params", nlohmann::json::object()).dump());
+    } else {
+        config["started"] = nowIso();
+        config["host"] = hostName();
+    }
+    config["time_limit"] = grid.timeLimit;
+    config["max_checks"] = grid.maxChecks;
+    config["params"] = grid.params;
+    config["runs"] = std::max(grid.runs, config.value("runs", 0));
+    std::vector<std::string> scenarioList;
+    nlohmann::json cellList = nlohmann::json::array();
+    for (const auto& c : grid.cells) {
+        if (std::find(scenarioList.begin(), scenarioList.end(), c.name) == scenarioList.end())
+            scenarioList.push_back(c.name);
+        nlohmann::json cell = {{"scenario", c.name}};
+        if (c.clearance > 0.0) cell["clearance"] = c.clearance;
+        if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
+        cellList.push_back(cell);
+    }
+    config["scenarios"] = scenarioList;
+    config["cells"] = cellList;
+    if (!grid.clearances.empty()) config["clearances"] = grid.clearances;
+    if (!grid.assemblies.empty()) config["assemblies"] = grid.assemblies;
+    config["planners"] = grid.planners;
+    config["shard"] = shard;
+    return config;
+}
+
+/// The runs of one bench invocation as child processes, `jobs` at a time, each appended to runs.csv when it ends.
+class RunPool {
+public:
+    RunPool(const BenchGrid& grid, fs::path out, std::vector<RunKey> todo, std::size_t already, std::size_t total,
+            int jobs)
+        : grid_(grid), out_(std::move(out)), todo_(std::move(todo)), already_(already), total_(total), jobs_(jobs) {
+        for (const auto& c : grid.cells) sources_[c.cell()] = c;
+    }
+    /// Counts earlier rows in the success rates of the progress line.
+    void count(const RunRow& r) {
+        success_[r.key.planner].second++;
+        success_[r.key.planner].first += r.solved;
+    }
+    /// Runs every run of the list, or until an interrupt; returns 130 when interrupted, else 0.
+    int run();
+    std::size_t finished() const { return finished_; }
+    double wallSum() const { return wallSum_; }
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+
+private:
+    std::string progressLine() const;
+    void finish(const Child& c, int status, const rusage& usage);
+    void watchdog();
+    void stopAll(bool interrupted);
+
+    const BenchGrid& grid_;
+    fs::path out_;
+    std::vector<RunKey> todo_;
+    std::size_t already_, total_;
+    int jobs_;
+    std::map<std::string, BenchScenario> sources_;        // cell -> where its scene comes from
+    std::map<std::string, std::pair<int, int>> success_;  // planner -> solved, runs (this list)
+    std::vector<Child> running_;
+    std::size_t next_ = 0, finished_ = 0;
+    double wallSum_ = 0.0;
+    const bool tty_ = ::isatty(2);
+    const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point lastDraw_ = t0_ - std::chrono::seconds(10);
+};
+
+std::string RunPool::progressLine() const {
+    const double seconds = elapsed();
+    const std::size_t left = todo_.size() - finished_;
+    double eta = finished_ ? seconds / static_cast<double>(finished_) * static_cast<double>(left)
+                           : static_cast<double>(left) * (grid_.timeLimit + 1.0) / jobs_;
+    std::string rates;
+    for (const auto& p : grid_.planners) {
+        const auto it = success_.find(p);
+        if (it == success_.end() || it->second.second == 0) continue;
+        char b[96];
+        std::snprintf(b, sizeof b, " %s %d/%d", p.c_str(), it->second.first, it->second.second);
+        rates += b;
+    }
+    char head[160];
+    std::snprintf(head, sizeof head, "[%zu/%zu] %3.0f%% elapsed %s ETA %s | solved:", already_ + finished_, total_,
+                  100.0 * static_cast<double>(already_ + finished_) / std::max<std::size_t>(1, total_),
+                  duration(seconds).c_str(), duration(eta).c_str());
+    std::string line = std::string(head) + rates;
+    // On a terminal the line is redrawn in place: it must not wrap.
+    winsize ws{};
+    if (tty_ && ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10 && line.size() >= ws.ws_col)
+        line = line.substr(0, ws.ws_col - 4) + "...";
+    return line;
+}
+
+void RunPool::finish(const Child& c, int status, const rusage& usage) {
+    const RunRow row = collect(c, status, usage);
+    appendLineDurable(out_ / "runs.csv", toCsvLine(row));
+    ++finished_;
+    wallSum_ += row.wallS;
+    count(row);
+    char line[512];
+    std::snprintf(line, sizeof line, "%-14s %-14s run %-3d %-10s %8.3f s  %s", row.key.cell().c_str(),
+                  row.key.planner.c_str(), row.key.run, row.solved ? "solved" : "not solved", row.timeS,
+                  row.status.c_str());
+    if (tty_)
+        std::fprintf(stderr, "\r\033[K%s\n%s", line, progressLine().c_str());
+    else
+        std::fprintf(stderr, "%s  %s\n", progressLine().c_str(), line);
+    lastDraw_ = std::chrono::steady_clock::now();
+}
+
+/// A run that overstays its limit by far is a crash, not a hang of the bench.
+void RunPool::watchdog() {
+    const auto now = std::chrono::steady_clock::now();
+    for (auto& c : running_)
+        if (!c.killedByWatchdog && std::chrono::duration<double>(now - c.started).count() > runWallBound(grid_.timeLimit)) {
+            c.killedByWatchdog = true;
+            ::kill(c.pid, SIGKILL);
+        }
+    if (tty_ && now - lastDraw_ > std::chrono::milliseconds(1000)) {
+        std::fprintf(stderr, "\r\033[K%s", progressLine().c_str());
+        lastDraw_ = now;
+    }
+}
+
+/// Stops the runs still going: at once after an error, given a second to end after an interrupt.
+void RunPool::stopAll(bool interrupted) {
+    for (const auto& c : running_) ::kill(c.pid, interrupted ? SIGTERM : SIGKILL);
+    for (const auto& c : running_) {
+        for (int i = 0; interrupted && i < 50 && ::waitpid(c.pid, nullptr, WNOHANG) == 0; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        ::kill(c.pid, SIGKILL);
+        ::waitpid(c.pid, nullptr, 0);
+    }
+    running_.clear();
+}
+
+int RunPool::run() {
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    struct sigaction oldInt {}, oldTerm {}, oldHup {};
+    sigaction(SIGINT, &sa, &oldInt);
+    sigaction(SIGTERM, &sa, &oldTerm);
+    sigaction(SIGHUP, &sa, &oldHup);
+    gInterrupted = 0;
+    const std::string exe = selfExe();
+    try {
+        while ((next_ < todo_.size() || !running_.empty()) && !gInterrupted) {
+            while (next_ < todo_.size() && static_cast<int>(running_.size()) < jobs_ && !gInterrupted) {
+                const RunKey& key = todo_[next_++];
+                running_.push_back(launch(exe, key, sources_.at(key.cell()), grid_, out_));
+            }
+            int status = 0;
+            rusage usage{};
+            const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);
+            const auto it = std::find_if(running_.begin(), running_.end(), [&](const Child& c) { return c.pid == pid; });
+            if (pid > 0 && it != running_.end()) {
+                const Child c = *it;
+                running_.erase(it);
+                // A run stopped by the interruption is not a result: it runs again on resume.
+                if (gInterrupted && !WIFEXITED(status)) break;
+                finish(c, status, usage);
+                continue;
+            }
+            if (pid > 0) continue;
+            watchdog();
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    } catch (...) {
+        stopAll(false);
+        throw;
+    }
+    const int code = gInterrupted ? 130 : 0;
+    if (gInterrupted) stopAll(true);
+    sigaction(SIGINT, &oldInt, nullptr);
+    sigaction(SIGTERM, &oldTerm, nullptr);
+    sigaction(SIGHUP, &oldHup, nullptr);
+    if (tty_) std::fprintf(stderr, "\r\033[K%s\n", progressLine().c_str());
+    return code;
+}
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
+                                    "max-checks", "out", "jobs", "shard"};
+    valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
+    const Args args(argv, valued, slurmFlagOptions(), {"param"});
+    if (args.help()) {
+        std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
+        return 0;
+    }
+    const BenchGrid grid = benchGrid(args);
     const auto outOpt = args.get("out");
     if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
     if (args.flag("slurm")) {
@@ -302,10 +516,7 @@ int runBench(const std::vector<std::string>& argv) {
             throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
         if (args.has("shard"))
             throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
-        return runBenchSlurm(args,
-                             BenchGrid{scenarios, planners, runs, timeLimit, maxChecks, clearances,
-                                       assemblies ? fs::absolute(*assemblies).lexically_normal().string() : "", cells},
-                             *outOpt);
+        return runBenchSlurm(args, grid, *outOpt);
     }
     for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
         for (const auto& o : *options)
@@ -322,53 +533,10 @@ int runBench(const std::vector<std::string>& argv) {
     if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
         throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
                          "wait for it, or stop it (a stopped bench resumes with the same command)");
-
-    // Configuration: a resumed bench must keep its time limit (runs with another limit would mix).
-    const fs::path benchJson = out / "bench.json";
-    nlohmann::json config;
-    if (fs::exists(benchJson)) {
-        try {
-            std::ifstream in(benchJson);
-            config = nlohmann::json::parse(in);
-        } catch (const std::exception& e) {
-            throw InputError(benchJson.string(), std::string("is not valid JSON: ") + e.what());
-        }
-        const double previous = config.value("time_limit", timeLimit);
-        if (std::abs(previous - timeLimit) > 1e-9 * std::max(1.0, previous))
-            throw InputError("--time-limit", "differs from the bench already in " + out.string() + " (" +
-                                                 std::to_string(previous) + " s)",
-                             "resume with the same --time-limit, or use another --out");
-        if (config.value("max_checks", 0L) != maxChecks)
-            throw InputError("--max-checks", "differs from the bench already in " + out.string() + " (" +
-                                                 std::to_string(config.value("max_checks", 0L)) + ", 0: none)",
-                             "resume with the same --max-checks, or use another --out");
-    } else {
-        config["started"] = nowIso();
-        config["host"] = hostName();
-    }
-    config["time_limit"] = timeLimit;
-    config["max_checks"] = maxChecks;
-    config["runs"] = std::max(runs, config.value("runs", 0));
-    std::vector<std::string> scenarioList;
-    nlohmann::json cellList = nlohmann::json::array();
-    for (const auto& c : cells) {
-        if (std::find(scenarioList.begin(), scenarioList.end(), c.name) == scenarioList.end())
-            scenarioList.push_back(c.name);
-        nlohmann::json cell = {{"scenario", c.name}};
-        if (c.clearance > 0.0) cell["clearance"] = c.clearance;
-        if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
-        cellList.push_back(cell);
-    }
-    config["scenarios"] = scenarioList;
-    config["cells"] = cellList;
-    if (!clearances.empty()) config["clearances"] = clearances;
-    if (assemblies) config["assemblies"] = fs::absolute(*assemblies).lexically_normal().string();
-    config["planners"] = planners;
-    config["shard"] = std::to_string(shardIndex) + "/" + std::to_string(shardCount);
-    writeFileAtomic(benchJson, config.dump(2) + "\n");
-
+    const auto config = benchConfig(out, grid, std::to_string(shardIndex) + "/" + std::to_string(shardCount));
     Settings settings = readSettings(out / "settings.json");
-    completeSettings(settings, cells, planners);
+    completeSettings(settings, grid.cells, grid.planners, grid.params);  // InputError for a bad --param
+    writeFileAtomic(out / "bench.json", config.dump(2) + "\n");
     writeSettings(out / "settings.json", settings);
 
     // Resume: keep every complete row, drop lines cut short by a kill, rewrite the file cleanly.
@@ -378,160 +546,45 @@ int runBench(const std::vector<std::string>& argv) {
     writeRunsCsv(runsCsv, rows);
     std::set<RunKey> done;
     for (const auto& r : rows) done.insert(r.key);
-    const auto list = runList(cells, planners, runs, shardIndex, shardCount);
-    std::map<std::string, BenchScenario> sources;  // cell -> where its scene comes from
-    for (const auto& c : cells) sources[c.cell()] = c;
+    const auto list = runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount);
     std::vector<RunKey> todo;
     for (const auto& k : list)
         if (!done.count(k)) todo.push_back(k);
     const std::size_t already = list.size() - todo.size();
     std::fprintf(stderr, "bench: %zu runs (%zu scenarios x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
                  "%d at a time, %.3g s each\n",
-                 list.size(), cells.size(), planners.size(), runs,
+                 list.size(), grid.cells.size(), grid.planners.size(), grid.runs,
                  shardCount > 1 ? (", shard " + config["shard"].get<std::string>()).c_str() : "", already,
                  runsCsv.c_str(), dropped ? (" (" + std::to_string(dropped) + " incomplete lines dropped)").c_str() : "",
-                 todo.size(), jobs, timeLimit);
+                 todo.size(), jobs, grid.timeLimit);
 
-    LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), timeLimit,
+    LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), grid.timeLimit,
                  config["runs"].get<int>()};
     auto regenerate = [&]() { writeOmplLogs(out, readRunsCsv(runsCsv), settings, meta); };
     if (!rows.empty()) regenerate();  // the logs match runs.csv even if this session is killed too
 
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    struct sigaction oldInt {}, oldTerm {}, oldHup {};
-    sigaction(SIGINT, &sa, &oldInt);
-    sigaction(SIGTERM, &sa, &oldTerm);
-    sigaction(SIGHUP, &sa, &oldHup);
-    gInterrupted = 0;
-
-    const bool tty = ::isatty(2);
-    const std::string exe = selfExe();
-    std::map<std::string, std::pair<int, int>> success;  // planner -> solved, runs (this list)
-    std::set<RunKey> inList(list.begin(), list.end());
+    RunPool pool(grid, out, todo, already, list.size(), jobs);
+    const std::set<RunKey> inList(list.begin(), list.end());
     for (const auto& r : rows)
-        if (inList.count(r.key)) {
-            success[r.key.planner].second++;
-            success[r.key.planner].first += r.solved;
-        }
-    std::vector<Child> running;
-    std::size_t next = 0, finished = 0;
-    double wallSum = 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto lastDraw = t0 - std::chrono::seconds(10);
-
-    auto progressLine = [&]() {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const std::size_t left = todo.size() - finished;
-        double eta = finished ? elapsed / static_cast<double>(finished) * static_cast<double>(left)
-                              : static_cast<double>(left) * (timeLimit + 1.0) / jobs;
-        std::string rates;
-        for (const auto& p : planners) {
-            const auto it = success.find(p);
-            if (it == success.end() || it->second.second == 0) continue;
-            char b[96];
-            std::snprintf(b, sizeof b, " %s %d/%d", p.c_str(), it->second.first, it->second.second);
-            rates += b;
-        }
-        char head[160];
-        std::snprintf(head, sizeof head, "[%zu/%zu] %3.0f%% elapsed %s ETA %s | solved:", already + finished,
-                      list.size(), 100.0 * static_cast<double>(already + finished) / std::max<std::size_t>(1, list.size()),
-                      duration(elapsed).c_str(), duration(eta).c_str());
-        std::string line = std::string(head) + rates;
-        // On a terminal the line is redrawn in place: it must not wrap.
-        winsize ws{};
-        if (tty && ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10 && line.size() >= ws.ws_col)
-            line = line.substr(0, ws.ws_col - 4) + "...";
-        return line;
-    };
-
-    int exitCode = 0;
-    try {
-        while ((next < todo.size() || !running.empty()) && !gInterrupted) {
-            while (next < todo.size() && static_cast<int>(running.size()) < jobs && !gInterrupted)
-            {
-                const RunKey& key = todo[next++];
-                running.push_back(launch(exe, key, sources.at(key.cell()), timeLimit, maxChecks, out));
-            }
-            int status = 0;
-            rusage usage{};
-            const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);
-            if (pid > 0) {
-                auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
-                if (it == running.end()) continue;
-                const Child c = *it;
-                running.erase(it);
-                // A run stopped by the interruption is not a result: it runs again on resume.
-                if (gInterrupted && !WIFEXITED(status)) break;
-                const RunRow row = collect(c, status, usage);
-                appendLineDurable(runsCsv, toCsvLine(row));
-                ++finished;
-                wallSum += row.wallS;
-                success[row.key.planner].second++;
-                success[row.key.planner].first += row.solved;
-                char line[512];
-                std::snprintf(line, sizeof line, "%-14s %-14s run %-3d %-10s %8.3f s  %s", row.key.cell().c_str(),
-                              row.key.planner.c_str(), row.key.run, row.solved ? "solved" : "not solved", row.timeS,
-                              row.status.c_str());
-                if (tty)
-                    std::fprintf(stderr, "\r\033[K%s\n%s", line, progressLine().c_str());
-                else
-                    std::fprintf(stderr, "%s  %s\n", progressLine().c_str(), line);
-                lastDraw = std::chrono::steady_clock::now();
-                continue;
-            }
-            // Watchdog: a run that overstays its limit by far is a crash, not a hang of the bench.
-            const auto now = std::chrono::steady_clock::now();
-            for (auto& c : running)
-                if (!c.killedByWatchdog &&
-                    std::chrono::duration<double>(now - c.started).count() > runWallBound(timeLimit)) {
-                    c.killedByWatchdog = true;
-                    ::kill(c.pid, SIGKILL);
-                }
-            if (tty && now - lastDraw > std::chrono::milliseconds(1000)) {
-                std::fprintf(stderr, "\r\033[K%s", progressLine().c_str());
-                lastDraw = now;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-    } catch (...) {
-        for (const auto& c : running) ::kill(c.pid, SIGKILL);
-        for (const auto& c : running) ::waitpid(c.pid, nullptr, 0);
-        throw;
-    }
-    if (gInterrupted) {
-        for (const auto& c : running) ::kill(c.pid, SIGTERM);
-        for (const auto& c : running) {
-            for (int i = 0; i < 50 && ::waitpid(c.pid, nullptr, WNOHANG) == 0; ++i)
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            ::kill(c.pid, SIGKILL);
-            ::waitpid(c.pid, nullptr, 0);
-        }
-        exitCode = 130;
-    }
-    sigaction(SIGINT, &oldInt, nullptr);
-    sigaction(SIGTERM, &oldTerm, nullptr);
-    sigaction(SIGHUP, &oldHup, nullptr);
-    if (tty) std::fprintf(stderr, "\r\033[K%s\n", progressLine().c_str());
-
+        if (inList.count(r.key)) pool.count(r);
+    const int exitCode = pool.run();
     regenerate();
-    const auto all = readRunsCsv(runsCsv);
     std::vector<RunRow> mine;
-    for (const auto& r : all)
+    for (const auto& r : readRunsCsv(runsCsv))
         if (inList.count(r.key)) mine.push_back(r);
     if (exitCode == 130) {
         std::fprintf(stderr, "bench: interrupted with %zu of %zu runs done; run the same command to resume\n",
                      mine.size(), list.size());
         return exitCode;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s", summaryTable(mine).c_str());
     std::printf("bench        %zu runs done (%zu this time) in %.1f s wall, %.1f s of run time, %d at a time\n",
-                mine.size(), finished, elapsed, wallSum, jobs);
+                mine.size(), pool.finished(), pool.elapsed(), pool.wallSum(), jobs);
+    for (const auto& [name, value] : grid.params) std::printf("parameter    %s = %s\n", name.c_str(), value.c_str());
     for (const auto& [cell, why] : loadFailures(settings))
-        if (sources.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
-    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), cells.size());
+        if (std::any_of(grid.cells.begin(), grid.cells.end(), [&](const BenchScenario& c) { return c.cell() == cell; }))
+            std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
+    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), grid.cells.size());
     return 0;
 }
 

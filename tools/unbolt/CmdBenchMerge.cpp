@@ -27,8 +27,8 @@ const char* kMergeHelp =
     "usage: unbolt bench-merge --from DIR1,DIR2[,...] --out DIR\n\n"
     "Combines benches (typically the shards of one `unbolt bench --shard I/N` grid, run on different\n"
     "machines) into DIR: runs.csv (each scenario,clearance,planner,run once), bench.json, settings.json\n"
-    "and the OMPL benchmark logs DIR/<scenario>.log. The inputs must share their time limit. Reports runs\n"
-    "that no input holds.\n\n"
+    "and the OMPL benchmark logs DIR/<scenario>.log. The inputs must share their time limit and --param. Reports\n"
+    "runs that no input holds.\n\n"
     "  --from LIST          comma-separated bench output folders\n"
     "  --out DIR            output folder (created; may be one of the inputs)\n";
 
@@ -41,6 +41,96 @@ nlohmann::json readJsonFile(const fs::path& f) {
         throw InputError(f.string(), std::string("is not valid JSON: ") + e.what());
     }
 }
+/// The benches being merged: their runs (each key once, the first input's), settings, grids and configuration.
+struct Merge {
+    std::vector<RunRow> rows;
+    std::set<RunKey> seen;
+    std::size_t duplicates = 0, conflicting = 0;
+    Settings settings;
+    nlohmann::json merged;
+    std::vector<std::string> scenarios, planners;
+    std::vector<BenchScenario> cells;  // the grid's scenarios and clearances, for the missing-run count
+    std::optional<double> timeLimit;
+    int runs = 0;
+
+    /// Adds bench folder `d`; InputError when its time limit or parameters differ from the first one's.
+    void add(const fs::path& d);
+    void addGrid(const nlohmann::json& config);
+    void addRuns(const fs::path& d);
+};
+
+void Merge::add(const fs::path& d) {
+    const auto config = readJsonFile(d / "bench.json");
+    const double t = config.value("time_limit", 0.0);
+    if (timeLimit && std::abs(*timeLimit - t) > 1e-9 * std::max(1.0, t))
+        throw InputError("--from " + d.string(), "was run with --time-limit " + std::to_string(t) + ", not " +
+                                                     std::to_string(*timeLimit),
+                         "merge only benches with the same time limit");
+    const auto params = config.value("params", nlohmann::json::object());
+    if (timeLimit && merged["params"] != params)
+        throw InputError("--from " + d.string(), "was run with --param " + params.dump() + ", not " +
+                                                     merged["params"].dump(),
+                         "merge only benches with the same planner parameters");
+    if (!timeLimit) {
+        timeLimit = t;
+        merged["started"] = config.value("started", "");
+        merged["host"] = config.value("host", "");
+        merged["params"] = params;
+    } else if (merged["host"] != config.value("host", "")) {
+        merged["host"] = "several (merged)";
+    }
+    runs = std::max(runs, config.value("runs", 0));
+    addGrid(config);
+    const Settings s = readSettings(d / "settings.json");
+    for (const auto& [sc, byPlanner] : s.params)
+        for (const auto& [p, params] : byPlanner) settings.params[sc].emplace(p, params);
+    for (const auto& [sc, text] : s.setup) settings.setup.emplace(sc, text);
+    addRuns(d);
+}
+
+void Merge::addGrid(const nlohmann::json& config) {
+    for (const auto& s : config.value("scenarios", std::vector<std::string>{}))
+        if (std::find(scenarios.begin(), scenarios.end(), s) == scenarios.end()) scenarios.push_back(s);
+    std::vector<BenchScenario> mine;
+    if (config.contains("cells") && config["cells"].is_array()) {
+        for (const auto& c : config["cells"])
+            mine.push_back({c.value("scenario", ""), c.value("clearance", 0.0), c.value("assembly", "")});
+    } else {
+        for (const auto& s : config.value("scenarios", std::vector<std::string>{})) mine.push_back({s, 0.0, {}});
+    }
+    for (const auto& c : mine)
+        if (std::none_of(cells.begin(), cells.end(), [&](const BenchScenario& x) { return x.cell() == c.cell(); }))
+            cells.push_back(c);
+    for (const auto& p : config.value("planners", std::vector<std::string>{}))
+        if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
+}
+
+void Merge::addRuns(const fs::path& d) {
+    std::map<RunKey, RunRow> byKey;
+    for (const auto& r : rows) byKey[r.key] = r;
+    for (const auto& r : readRunsCsv(d / "runs.csv")) {
+        if (!seen.insert(r.key).second) {
+            ++duplicates;
+            const auto& first = byKey[r.key];
+            if (first.solved != r.solved || first.seed != r.seed) ++conflicting;
+            continue;
+        }
+        rows.push_back(r);
+    }
+}
+
+std::vector<fs::path> inputFolders(const std::string& from) {
+    std::vector<fs::path> inputs;
+    std::string item;
+    std::istringstream in(from);
+    while (std::getline(in, item, ','))
+        if (!item.empty()) inputs.emplace_back(item);
+    if (inputs.empty()) throw InputError("--from", "empty list", "give at least one bench folder");
+    for (const auto& d : inputs)
+        if (!fs::is_directory(d)) throw InputError("--from " + d.string(), "is not a folder");
+    return inputs;
+}
+
 }  // namespace
 
 int runBenchMerge(const std::vector<std::string>& argv) {
@@ -53,71 +143,10 @@ int runBenchMerge(const std::vector<std::string>& argv) {
     if (!from) throw InputError("--from", "missing", "give the bench folders to merge, comma-separated");
     const auto outOpt = args.get("out");
     if (!outOpt) throw InputError("--out", "missing", "name the folder for the merged bench");
-    std::vector<fs::path> inputs;
-    {
-        std::string item;
-        std::istringstream in(*from);
-        while (std::getline(in, item, ','))
-            if (!item.empty()) inputs.emplace_back(item);
-    }
-    if (inputs.empty()) throw InputError("--from", "empty list", "give at least one bench folder");
-    for (const auto& d : inputs)
-        if (!fs::is_directory(d)) throw InputError("--from " + d.string(), "is not a folder");
-
-    std::vector<RunRow> rows;
-    std::set<RunKey> seen;
-    std::size_t duplicates = 0, conflicting = 0;
-    Settings settings;
-    nlohmann::json merged;
-    std::vector<std::string> scenarios, planners;
-    std::vector<BenchScenario> cells;  // the grid's scenarios and clearances, for the missing-run count
-    std::optional<double> timeLimit;
-    int runs = 0;
-    for (const auto& d : inputs) {
-        const auto config = readJsonFile(d / "bench.json");
-        const double t = config.value("time_limit", 0.0);
-        if (timeLimit && std::abs(*timeLimit - t) > 1e-9 * std::max(1.0, t))
-            throw InputError("--from " + d.string(), "was run with --time-limit " + std::to_string(t) + ", not " +
-                                                         std::to_string(*timeLimit),
-                             "merge only benches with the same time limit");
-        if (!timeLimit) {
-            timeLimit = t;
-            merged["started"] = config.value("started", "");
-            merged["host"] = config.value("host", "");
-        } else if (merged["host"] != config.value("host", "")) {
-            merged["host"] = "several (merged)";
-        }
-        runs = std::max(runs, config.value("runs", 0));
-        for (const auto& s : config.value("scenarios", std::vector<std::string>{}))
-            if (std::find(scenarios.begin(), scenarios.end(), s) == scenarios.end()) scenarios.push_back(s);
-        std::vector<BenchScenario> mine;
-        if (config.contains("cells") && config["cells"].is_array()) {
-            for (const auto& c : config["cells"])
-                mine.push_back({c.value("scenario", ""), c.value("clearance", 0.0), c.value("assembly", "")});
-        } else {
-            for (const auto& s : config.value("scenarios", std::vector<std::string>{})) mine.push_back({s, 0.0, {}});
-        }
-        for (const auto& c : mine)
-            if (std::none_of(cells.begin(), cells.end(), [&](const BenchScenario& x) { return x.cell() == c.cell(); }))
-                cells.push_back(c);
-        for (const auto& p : config.value("planners", std::vector<std::string>{}))
-            if (std::find(planners.begin(), planners.end(), p) == planners.end()) planners.push_back(p);
-        const Settings s = readSettings(d / "settings.json");
-        for (const auto& [sc, byPlanner] : s.params)
-            for (const auto& [p, params] : byPlanner) settings.params[sc].emplace(p, params);
-        for (const auto& [sc, text] : s.setup) settings.setup.emplace(sc, text);
-        std::map<RunKey, RunRow> byKey;
-        for (const auto& r : rows) byKey[r.key] = r;
-        for (const auto& r : readRunsCsv(d / "runs.csv")) {
-            if (!seen.insert(r.key).second) {
-                ++duplicates;
-                const auto& first = byKey[r.key];
-                if (first.solved != r.solved || first.seed != r.seed) ++conflicting;
-                continue;
-            }
-            rows.push_back(r);
-        }
-    }
+    const std::vector<fs::path> inputs = inputFolders(*from);
+    Merge m;
+    for (const auto& d : inputs) m.add(d);
+    auto& [rows, seen, duplicates, conflicting, settings, merged, scenarios, planners, cells, timeLimit, runs] = m;
     merged["time_limit"] = *timeLimit;
     merged["runs"] = runs;
     merged["scenarios"] = scenarios;

@@ -312,12 +312,20 @@ void checkSweep(const fs::path& file, const nlohmann::json& now, const fs::path&
     const std::pair<const char*, const char*> fields[] = {{"scenarios", "--scenarios"}, {"planners", "--planners"},
                                                           {"runs", "--runs"},           {"time_limit", "--time-limit"},
                                                           {"max_checks", "--max-checks"}, {"shards", "--shards"},
-                                                          {"clearances", "--clearances"}, {"assemblies", "--assemblies"}};
+                                                          {"clearances", "--clearances"}, {"assemblies", "--assemblies"},
+                                                          {"params", "--param"}};
     for (const auto& [key, option] : fields)
         if (before.value(key, nlohmann::json()) != now.value(key, nlohmann::json()))
             throw InputError(option, "differs from the sweep already in " + out.string() + " (" +
                                          before.value(key, nlohmann::json()).dump() + ")",
                              "give the same grid to resume it, or use another --out");
+}
+
+/// " --param NAME=VALUE" for each parameter, shell-quoted.
+std::string paramArgs(const PlannerParams& params) {
+    std::string out;
+    for (const auto& [name, value] : params) out += " --param " + shQuote(name + "=" + value);
+    return out;
 }
 
 std::string gridArgs(const BenchGrid& g) {
@@ -327,7 +335,8 @@ std::string gridArgs(const BenchGrid& g) {
            (clearances.empty() ? std::string() : "--clearances " + join(clearances, ",") + " ") +
            (g.assemblies.empty() ? std::string() : "--assemblies " + shQuote(g.assemblies) + " ") +
            "--planners " + shQuote(join(g.planners, ",")) + " --runs " + std::to_string(g.runs) + " --time-limit " +
-           exact(g.timeLimit) + (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string());
+           exact(g.timeLimit) + (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string()) +
+           paramArgs(g.params);
 }
 
 std::string sbatchHeader(const std::string& name, const fs::path& log, int cpus, const std::string& time,
@@ -445,10 +454,62 @@ int mergeShards(const std::vector<ShardState>& states, const fs::path& out) {
     return runBenchMerge({"--from", join(from, ","), "--out", out.string()});
 }
 
+/// What --dry-run prints instead of submitting.
+void printDryRun(const std::string& sbatch, const SlurmOptions& o, const fs::path& slurmDir,
+                 const std::vector<int>& missing) {
+    const fs::path shardSbatch = slurmDir / "shard.sbatch", mergeSbatch = slurmDir / "merge.sbatch";
+    std::printf("dry run      wrote %s and %s; would submit:\n", shardSbatch.c_str(), mergeSbatch.c_str());
+    if (!missing.empty())
+        std::printf("             %s --parsable --array=%s %s%s\n", sbatch.c_str(), arraySpec(missing).c_str(),
+                    join(o.sbatchArgs, " ").append(o.sbatchArgs.empty() ? "" : " ").c_str(), shardSbatch.c_str());
+    std::printf("             %s --parsable%s %s%s\n", sbatch.c_str(),
+                missing.empty() ? "" : " --dependency=afterany:<array job>",
+                join(o.sbatchArgs, " ").append(o.sbatchArgs.empty() ? "" : " ").c_str(), mergeSbatch.c_str());
+}
+
+/// Submits the array job of the `missing` shards (if any) and the merge job after it; records both in jobs.csv.
+void submitSweep(const std::string& sbatch, const SlurmOptions& o, const fs::path& out,
+                 const std::vector<int>& missing) {
+    const fs::path slurmDir = out / "slurm";
+    const fs::path shardSbatch = slurmDir / "shard.sbatch", mergeSbatch = slurmDir / "merge.sbatch";
+    const std::string array = arraySpec(missing);
+    std::string arrayJob = "-";
+    std::vector<std::string> mergeDeps;
+    if (!missing.empty()) {
+        arrayJob = submit(sbatch, {"--array=" + array}, shardSbatch, o);
+        mergeDeps.push_back("--dependency=afterany:" + arrayJob);
+        std::printf("submitted    array job %s: shards %s (%zu task%s, %d CPU%s and --time %s each)\n",
+                    arrayJob.c_str(), array.c_str(), missing.size(), missing.size() == 1 ? "" : "s", o.cpus,
+                    o.cpus == 1 ? "" : "s", o.time.c_str());
+    }
+    // jobs.csv: what was submitted (the queue check of the next submission reads it).
+    const fs::path jobsCsv = slurmDir / "jobs.csv";
+    if (!fs::exists(jobsCsv)) appendLineDurable(jobsCsv, "submitted,array_job,shards,merge_job");
+    const std::string record = nowIso() + "," + arrayJob + "," + (array.empty() ? "-" : array) + ",";
+    std::string mergeJob;
+    try {
+        mergeJob = submit(sbatch, mergeDeps, mergeSbatch, o);
+    } catch (const InputError& e) {
+        if (arrayJob == "-") throw;
+        appendLineDurable(jobsCsv, record + "-");
+        throw InputError("sbatch merge.sbatch", std::string(e.what()) + " (array job " + arrayJob + " was submitted)",
+                         "run the same command again once it is over: it submits the merge");
+    }
+    appendLineDurable(jobsCsv, record + mergeJob);
+    std::printf("submitted    merge job %s%s: merges into %s, then draws success.png\n", mergeJob.c_str(),
+                arrayJob == "-" ? "" : (" after job " + arrayJob).c_str(), out.c_str());
+    std::printf("logs         %s (watch: squeue -j %s%s)\n", (slurmDir / "logs").c_str(),
+                arrayJob == "-" ? "" : (arrayJob + ",").c_str(), mergeJob.c_str());
+}
+
 }  // namespace
 
 int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outArg) {
     const SlurmOptions o = parseOptions(args, grid);
+    if (!grid.params.empty()) {  // every shard would refuse them: say so before submitting
+        bench::Settings probe;
+        completeSettings(probe, {grid.cells.front()}, grid.planners, grid.params);
+    }
     std::error_code ec;
     const fs::path out = fs::absolute(outArg, ec).lexically_normal();
     // The path goes into #SBATCH lines and a comma-separated --from list, which hold no such characters.
@@ -469,6 +530,7 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
                             {"time_limit", grid.timeLimit}, {"max_checks", grid.maxChecks}, {"shards", o.shards}};
     if (!grid.clearances.empty()) sweep["clearances"] = grid.clearances;
     if (!grid.assemblies.empty()) sweep["assemblies"] = grid.assemblies;
+    if (!grid.params.empty()) sweep["params"] = grid.params;
     const fs::path sweepJson = slurmDir / "sweep.json";
     checkSweep(sweepJson, sweep, out);
     const auto states = shardStates(grid, o.shards, out);
@@ -517,47 +579,12 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
     const fs::path shardSbatch = slurmDir / "shard.sbatch", mergeSbatch = slurmDir / "merge.sbatch";
     writeFileAtomic(shardSbatch, shardScript(grid, o, out, exe));
     writeFileAtomic(mergeSbatch, mergeScript(grid, o, out, exe));
-    const std::string array = arraySpec(missing);
     if (o.dryRun) {
-        if (sbatch.empty()) sbatch = "sbatch";
-        std::printf("dry run      wrote %s and %s; would submit:\n", shardSbatch.c_str(), mergeSbatch.c_str());
-        if (!missing.empty())
-            std::printf("             %s --parsable --array=%s %s%s\n", sbatch.c_str(), array.c_str(),
-                        join(o.sbatchArgs, " ").append(o.sbatchArgs.empty() ? "" : " ").c_str(), shardSbatch.c_str());
-        std::printf("             %s --parsable%s %s%s\n", sbatch.c_str(),
-                    missing.empty() ? "" : " --dependency=afterany:<array job>",
-                    join(o.sbatchArgs, " ").append(o.sbatchArgs.empty() ? "" : " ").c_str(), mergeSbatch.c_str());
+        printDryRun(sbatch.empty() ? "sbatch" : sbatch, o, slurmDir, missing);
         return 0;
     }
     writeFileAtomic(sweepJson, sweep.dump(2) + "\n");
-
-    std::string arrayJob = "-";
-    std::vector<std::string> mergeDeps;
-    if (!missing.empty()) {
-        arrayJob = submit(sbatch, {"--array=" + array}, shardSbatch, o);
-        mergeDeps.push_back("--dependency=afterany:" + arrayJob);
-        std::printf("submitted    array job %s: shards %s (%zu task%s, %d CPU%s and --time %s each)\n",
-                    arrayJob.c_str(), array.c_str(), missing.size(), missing.size() == 1 ? "" : "s", o.cpus,
-                    o.cpus == 1 ? "" : "s", o.time.c_str());
-    }
-    // jobs.csv: what was submitted (the queue check of the next submission reads it).
-    const fs::path jobsCsv = slurmDir / "jobs.csv";
-    if (!fs::exists(jobsCsv)) appendLineDurable(jobsCsv, "submitted,array_job,shards,merge_job");
-    const std::string record = nowIso() + "," + arrayJob + "," + (array.empty() ? "-" : array) + ",";
-    std::string mergeJob;
-    try {
-        mergeJob = submit(sbatch, mergeDeps, mergeSbatch, o);
-    } catch (const InputError& e) {
-        if (arrayJob == "-") throw;
-        appendLineDurable(jobsCsv, record + "-");
-        throw InputError("sbatch merge.sbatch", std::string(e.what()) + " (array job " + arrayJob + " was submitted)",
-                         "run the same command again once it is over: it submits the merge");
-    }
-    appendLineDurable(jobsCsv, record + mergeJob);
-    std::printf("submitted    merge job %s%s: merges into %s, then draws success.png\n", mergeJob.c_str(),
-                arrayJob == "-" ? "" : (" after job " + arrayJob).c_str(), out.c_str());
-    std::printf("logs         %s (watch: squeue -j %s%s)\n", (slurmDir / "logs").c_str(),
-                arrayJob == "-" ? "" : (arrayJob + ",").c_str(), mergeJob.c_str());
+    submitSweep(sbatch, o, out, missing);
     return 0;
 }
 
