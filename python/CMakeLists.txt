@@ -23,8 +23,13 @@ set(UNBOLT_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR}/unbolt)
 pybind11_add_module(unbolt_python MODULE module.cpp)
 set_target_properties(unbolt_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${UNBOLT_PYTHON_DIR})
 target_link_libraries(unbolt_python PRIVATE unbolt_cli spdlog::spdlog)
-# The pure-Python part beside it (copied again whenever it changes).
+# The pure-Python part beside it (copied again whenever it changes), and where bench() finds the unbolt
+# executable: the built one here, the installed one in an installed package.
 configure_file(unbolt/__init__.py ${UNBOLT_PYTHON_DIR}/__init__.py COPYONLY)
+file(GENERATE OUTPUT ${UNBOLT_PYTHON_DIR}/_paths.py CONTENT "UNBOLT_CLI = \"$<TARGET_FILE:unbolt>\"\n")
+include(GNUInstallDirs)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
+     CONTENT "UNBOLT_CLI = \"${CMAKE_INSTALL_FULL_BINDIR}/unbolt\"\n")
 
 # Installing: -DUNBOLT_INSTALL_PYTHON=ON puts the package into UNBOLT_PYTHON_INSTALL_DIR on `cmake --install`
 # (default <prefix>/lib/python3.X/dist-packages: /usr/local/lib/python3.11/dist-packages is on Debian's sys.path).
@@ -38,7 +43,8 @@ else()
     set(exclude EXCLUDE_FROM_ALL)
 endif()
 install(TARGETS unbolt_python LIBRARY DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
-install(FILES unbolt/__init__.py DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
+install(FILES unbolt/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
+        DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
 message(STATUS "unbolt: Python module for ${Python_EXECUTABLE} (${Python_VERSION}) in ${UNBOLT_PYTHON_DIR}; "
                "installed by `cmake --install`: ${UNBOLT_INSTALL_PYTHON} (UNBOLT_INSTALL_PYTHON)")
 

@@ -101,3 +101,39 @@ def test_the_gil_is_released_while_planning():
     assert r["time_s"] >= 0.4 or r["solved"]
     # With the GIL held for the whole call, the other thread could not have ticked in between.
     assert seconds > 0.2 and during >= 20, (seconds, during)
+
+
+# The T-bolt at 1 mm: mabrrt's probes solve it before any iteration; without them the bandit grows a tree.
+PROBED = dict(scenario="t-bolt", clearance=1, seed=7, time_limit=600, max_checks=100000)
+
+
+def test_params_reach_the_planner_and_result_json_records_them():
+    plain = unbolt.plan(**PROBED)
+    no_probes = unbolt.plan(**PROBED, params={"axis_probes": False})
+    assert plain["params"] == {}
+    assert no_probes["params"] == {"axis_probes": "0"}
+    assert plain["iterations"] == 0 and no_probes["iterations"] > 0
+    assert plain["tree"]["fingerprint"] != no_probes["tree"]["fingerprint"]
+
+
+def test_an_unknown_param_raises_input_error_listing_the_planners():
+    with pytest.raises(unbolt.InputError) as e:
+        unbolt.plan("t-bolt", time_limit=1, params={"no_such_thing": 1})
+    assert e.value.where == "--param no_such_thing"
+    assert "delta" in str(e.value) and "axis_probes" in str(e.value)
+    with pytest.raises(unbolt.InputError) as e:
+        unbolt.plan("t-bolt", time_limit=1, params={"window": 2.5})
+    assert e.value.where == "--param window=2.5"
+
+
+def test_bench_plans_every_run_with_the_params(tmp_path):
+    b = unbolt.bench(["t-bolt"], planners=["mabrrt", "rrt"], runs=1, time_limit=600, max_checks=20000,
+                     params={"range": 2}, out=tmp_path / "b")
+    assert b["bench"]["params"] == {"range": "2"}
+    assert sorted(r["planner"] for r in b["runs"]) == ["mabrrt", "rrt"]
+    for planner in ("mabrrt", "rrt"):
+        result = json.loads((tmp_path / "b" / "runs" / "t-bolt" / planner / "0" / "result.json").read_text())
+        assert result["params"] == {"range": "2"}
+    with pytest.raises(unbolt.InputError) as e:
+        unbolt.bench("t-bolt", planners="mabrrt,rrt", runs=1, time_limit=600, params={"delta": 2}, out=tmp_path / "c")
+    assert e.value.where == "--param delta"

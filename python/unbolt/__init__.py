@@ -7,6 +7,12 @@ writes: plan() gives result.json as a dict, with "path" as a numpy array of shap
 (time_limit=5 is --time-limit 5; True is a flag; None or False leaves it out), so every option of
 `unbolt COMMAND --help` can be passed, also ones this file does not name.
 
+Planner parameters: params={"delta": 2, "axis_probes": False} on plan() and bench() is `--param delta=2
+--param axis_probes=0` (any OMPL parameter the planner declares; result.json's "params" records them).
+
+bench() runs the `unbolt` executable (its runs are processes of their own): $UNBOLT_CLI, else the one
+built or installed with this package.
+
 Bad input raises unbolt.InputError (a ValueError) with the CLI's one-line error text and .where, the
 file, folder or option at fault. One command runs at a time in a process: calls from several threads
 wait for each other; for parallel runs use processes. Ctrl-C is seen when the running command returns
@@ -18,8 +24,11 @@ start at 1 (OMPL does not take 0).
 """
 
 import contextlib
+import csv
 import json
 import os
+import subprocess
+import sys
 import tempfile
 
 import numpy as np
@@ -27,7 +36,7 @@ import numpy as np
 from . import _core
 from ._core import InputError
 
-__all__ = ["InputError", "Scene", "export", "load", "planners", "plan", "render", "replay", "scenarios"]
+__all__ = ["InputError", "Scene", "bench", "export", "load", "planners", "plan", "render", "replay", "scenarios"]
 
 # Options that make a command write files of its own: they need an output folder the caller keeps.
 _FILE_OPTIONS = ("render", "trace", "animate")
@@ -53,11 +62,22 @@ def _text(value):
     return str(value)
 
 
+def _param_text(value):
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    return _text(value)
+
+
 def _argv(**options):
-    """CLI arguments of keyword options: key_name=v is --key-name v, True a flag, None and False nothing."""
+    """CLI arguments of keyword options: key_name=v is --key-name v, True a flag, None and False nothing;
+    params={name: value} is --param name=value for each."""
     argv = []
     for key, value in options.items():
-        if value is None or value is False:
+        if key == "params" and value:
+            for name, v in value.items():
+                argv += ["--param", f"{name}={_param_text(v)}"]
+            continue
+        if value is None or value is False or key == "params":
             continue
         flag = "--" + key.replace("_", "-")
         argv += [flag] if value is True else [flag, _text(value)]
@@ -119,8 +139,11 @@ def _columns(path):
 
 
 def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=30, rotation=False, clearance=None,
-         penetration_tolerance=None, replay=False, max_checks=None, out=None, **options):
+         penetration_tolerance=None, replay=False, max_checks=None, params=None, out=None, **options):
     """Plans the extraction (`unbolt plan`) and returns result.json as a dict, "path" as a numpy array.
+
+    params: the planner's parameters by name ({"delta": 2}); an unknown name raises InputError listing the
+    planner's.
 
     out=None writes into a temporary folder that is removed afterwards (render=True or trace=True need
     out). Not solved is not an error: see result["solved"] and result["status"].
@@ -133,10 +156,53 @@ def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=3
     with _folder(out, "plan", options) as folder:
         _run("plan", scenario=scenario, assembly=assembly, planner=planner, seed=seed, time_limit=time_limit,
              rotation=rotation, clearance=clearance, penetration_tolerance=penetration_tolerance, replay=replay,
-             max_checks=max_checks, out=folder, **options)
+             max_checks=max_checks, params=params, out=folder, **options)
         result = _read_json(os.path.join(folder, "result.json"))
     result["path"] = _states(result["path"], 7 if result["state_space"] == "SE3" else 3)
     return result
+
+
+def _cli():
+    exe = os.environ.get("UNBOLT_CLI")
+    if exe:
+        return exe
+    from ._paths import UNBOLT_CLI
+    return UNBOLT_CLI
+
+
+def _input_error(command, lines):
+    """The InputError of the CLI's "unbolt COMMAND: error: WHERE: WHAT" line."""
+    prefix = f"unbolt {command}: error: "
+    text = next((line[len(prefix):] for line in reversed(lines) if line.startswith(prefix)), "".join(lines[-1:]))
+    error = InputError(text.strip())
+    error.where = text.split(": ", 1)[0]
+    return error
+
+
+def bench(scenarios=None, *, planners, runs, time_limit, out, assemblies=None, clearances=None, max_checks=None,
+          params=None, jobs=None, **options):
+    """Runs `unbolt bench` (the unbolt executable: each run is a process of its own) into `out`; returns
+    {"bench": bench.json, "runs": runs.csv's rows as dicts}. Progress goes to stderr, the summary to stdout.
+
+    scenarios, planners, clearances: lists or comma-separated text ("all" for every one); params: the
+    parameters of every planner of the list ({"range": 2}), each of which must declare them.
+    """
+    argv = [_cli(), "bench"] + _argv(scenarios=scenarios, assemblies=assemblies, clearances=clearances,
+                                      planners=planners, runs=runs, time_limit=time_limit, max_checks=max_checks,
+                                      params=params, jobs=jobs, out=out, **options)
+    stderr = []
+    with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as child:
+        for line in child.stderr:
+            stderr.append(line)
+            sys.stderr.write(line)
+        sys.stdout.write(child.stdout.read())
+    if child.returncode == 2:
+        raise _input_error("bench", stderr)
+    if child.returncode != 0:
+        raise RuntimeError(f"unbolt bench exited with code {child.returncode}")
+    with open(os.path.join(os.fspath(out), "runs.csv"), newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    return {"bench": _read_json(os.path.join(os.fspath(out), "bench.json")), "runs": rows}
 
 
 def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None, penetration_tolerance=None,
