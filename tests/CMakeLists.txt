@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(planners)
 add_subdirectory(assets)
 add_subdirectory(baselines)
+add_subdirectory(registry)
 add_subdirectory(sim)
 add_subdirectory(tools)
 
