@@ -10,10 +10,10 @@
 namespace unbolt {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using test::readText;
 using test::runUnbolt;
+namespace fs = std::filesystem;
 
 json plan(const std::string& args, const fs::path& out) {
     const auto run = runUnbolt("plan --scenario t-bolt --clearance 1 --seed 7 --time-limit 600 --max-checks 100000 " +

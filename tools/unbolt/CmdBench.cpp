@@ -497,6 +497,38 @@ int RunPool::run() {
     return code;
 }
 
+/// Creates `out` and takes its lock: one bench per folder at a time (two would run and record the same runs). The
+/// lock dies with the process.
+void lockFolder(const fs::path& out) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw InputError("--out " + out.string(), "cannot create the folder: " + ec.message());
+    const int lockFd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
+        throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
+                         "wait for it, or stop it (a stopped bench resumes with the same command)");
+}
+
+/// The runs of a shard and which of them runs.csv holds already.
+struct Resume {
+    std::vector<RunRow> rows;  ///< runs.csv's complete rows
+    std::size_t dropped = 0;   ///< lines cut short by a kill, or duplicates
+    std::vector<RunKey> list, todo;
+};
+
+/// Resume: keeps every complete row of runs.csv, drops lines cut short by a kill, rewrites the file cleanly.
+Resume resume(const fs::path& runsCsv, const BenchGrid& grid, int shardIndex, int shardCount) {
+    Resume r;
+    r.rows = readRunsCsv(runsCsv, &r.dropped);
+    writeRunsCsv(runsCsv, r.rows);
+    std::set<RunKey> done;
+    for (const auto& row : r.rows) done.insert(row.key);
+    r.list = runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount);
+    for (const auto& k : r.list)
+        if (!done.count(k)) r.todo.push_back(k);
+    return r;
+}
+
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
@@ -524,32 +556,15 @@ int runBench(const std::vector<std::string>& argv) {
     const int jobs = static_cast<int>(args.integer("jobs", 1, 1, 1024));
     const auto [shardIndex, shardCount] = parseShard(args.get("shard"));
     const fs::path out = *outOpt;
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw InputError("--out " + out.string(), "cannot create the folder: " + ec.message());
-
-    // One bench per folder at a time: two would run (and record) the same runs. The lock dies with the process.
-    const int lockFd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
-        throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
-                         "wait for it, or stop it (a stopped bench resumes with the same command)");
+    lockFolder(out);
     const auto config = benchConfig(out, grid, std::to_string(shardIndex) + "/" + std::to_string(shardCount));
     Settings settings = readSettings(out / "settings.json");
     completeSettings(settings, grid.cells, grid.planners, grid.params);  // InputError for a bad --param
     writeFileAtomic(out / "bench.json", config.dump(2) + "\n");
     writeSettings(out / "settings.json", settings);
 
-    // Resume: keep every complete row, drop lines cut short by a kill, rewrite the file cleanly.
     const fs::path runsCsv = out / "runs.csv";
-    std::size_t dropped = 0;
-    std::vector<RunRow> rows = readRunsCsv(runsCsv, &dropped);
-    writeRunsCsv(runsCsv, rows);
-    std::set<RunKey> done;
-    for (const auto& r : rows) done.insert(r.key);
-    const auto list = runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount);
-    std::vector<RunKey> todo;
-    for (const auto& k : list)
-        if (!done.count(k)) todo.push_back(k);
+    const auto [rows, dropped, list, todo] = resume(runsCsv, grid, shardIndex, shardCount);
     const std::size_t already = list.size() - todo.size();
     std::fprintf(stderr, "bench: %zu runs (%zu scenarios x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
                  "%d at a time, %.3g s each\n",
@@ -581,9 +596,10 @@ int runBench(const std::vector<std::string>& argv) {
     std::printf("bench        %zu runs done (%zu this time) in %.1f s wall, %.1f s of run time, %d at a time\n",
                 mine.size(), pool.finished(), pool.elapsed(), pool.wallSum(), jobs);
     for (const auto& [name, value] : grid.params) std::printf("parameter    %s = %s\n", name.c_str(), value.c_str());
+    std::set<std::string> cells;
+    for (const auto& c : grid.cells) cells.insert(c.cell());
     for (const auto& [cell, why] : loadFailures(settings))
-        if (std::any_of(grid.cells.begin(), grid.cells.end(), [&](const BenchScenario& c) { return c.cell() == cell; }))
-            std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
+        if (cells.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
     std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), grid.cells.size());
     return 0;
 }

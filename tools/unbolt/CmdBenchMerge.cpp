@@ -23,15 +23,6 @@ namespace fs = std::filesystem;
 using namespace bench;
 
 namespace {
-const char* kMergeHelp =
-    "usage: unbolt bench-merge --from DIR1,DIR2[,...] --out DIR\n\n"
-    "Combines benches (typically the shards of one `unbolt bench --shard I/N` grid, run on different\n"
-    "machines) into DIR: runs.csv (each scenario,clearance,planner,run once), bench.json, settings.json\n"
-    "and the OMPL benchmark logs DIR/<scenario>.log. The inputs must share their time limit and --param. Reports\n"
-    "runs that no input holds.\n\n"
-    "  --from LIST          comma-separated bench output folders\n"
-    "  --out DIR            output folder (created; may be one of the inputs)\n";
-
 nlohmann::json readJsonFile(const fs::path& f) {
     std::ifstream in(f);
     if (!in) throw InputError(f.string(), "missing", "is this the --out folder of an `unbolt bench`?");
@@ -41,6 +32,16 @@ nlohmann::json readJsonFile(const fs::path& f) {
         throw InputError(f.string(), std::string("is not valid JSON: ") + e.what());
     }
 }
+
+const char* kMergeHelp =
+    "usage: unbolt bench-merge --from DIR1,DIR2[,...] --out DIR\n\n"
+    "Combines benches (typically the shards of one `unbolt bench --shard I/N` grid, run on different\n"
+    "machines) into DIR: runs.csv (each scenario,clearance,planner,run once), bench.json, settings.json\n"
+    "and the OMPL benchmark logs DIR/<scenario>.log. The inputs must share their time limit and --param. Reports\n"
+    "runs that no input holds.\n\n"
+    "  --from LIST          comma-separated bench output folders\n"
+    "  --out DIR            output folder (created; may be one of the inputs)\n";
+
 /// The benches being merged: their runs (each key once, the first input's), settings, grids and configuration.
 struct Merge {
     std::vector<RunRow> rows;

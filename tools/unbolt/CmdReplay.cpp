@@ -39,28 +39,18 @@ nlohmann::json replayJson(const sim::ReplayResult& r, bool rotation) {
         for (double v : {r.finalPose.rotation.x(), r.finalPose.rotation.y(), r.finalPose.rotation.z(),
                          r.finalPose.rotation.w()})
             final.push_back(v);
-    return {{"followed", r.followed},
-            {"max_penetration", r.maxPenetration},
-            {"separated", r.separated},
-            {"physical", r.physical},
-            {"status", r.status},
-            {"geometry", r.geometry},
-            {"follow_tolerance", r.followTolerance},
-            {"max_tracking_error", r.maxTrackingError},
+    // The verdict, how closely the part followed, what the contacts did, the simulation's extent.
+    return {{"followed", r.followed}, {"max_penetration", r.maxPenetration}, {"separated", r.separated},
+            {"physical", r.physical}, {"status", r.status}, {"geometry", r.geometry},
+            {"follow_tolerance", r.followTolerance}, {"max_tracking_error", r.maxTrackingError},
             {"final_tracking_error", r.finalTrackingError},
             {"max_orientation_error_deg", r.maxOrientationError * kDegrees},
             {"final_orientation_error_deg", r.finalOrientationError * kDegrees},
-            {"reference_turn_deg", r.referenceTurn * kDegrees},
-            {"first_deviation_segment", r.firstDeviationSegment},
-            {"max_bullet_depth", r.maxBulletDepth},
-            {"max_contact_impulse", r.maxContactImpulse},
-            {"total_contact_impulse", r.totalContactImpulse},
-            {"contact_steps", r.contactSteps},
-            {"clear_steps", r.clearSteps},
-            {"steps", r.steps},
-            {"simulated_time_s", r.simulatedTime},
-            {"wall_time_s", r.wallTime},
-            {"final_pose", final}};
+            {"reference_turn_deg", r.referenceTurn * kDegrees}, {"first_deviation_segment", r.firstDeviationSegment},
+            {"max_bullet_depth", r.maxBulletDepth}, {"max_contact_impulse", r.maxContactImpulse},
+            {"total_contact_impulse", r.totalContactImpulse}, {"contact_steps", r.contactSteps},
+            {"clear_steps", r.clearSteps}, {"steps", r.steps}, {"simulated_time_s", r.simulatedTime},
+            {"wall_time_s", r.wallTime}, {"final_pose", final}};
 }
 
 std::function<void(std::size_t, std::size_t)> replayProgress() {
