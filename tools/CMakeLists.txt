@@ -10,6 +10,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdPlan.cpp
     unbolt/PlanPipeline.cpp
     unbolt/BenchData.cpp
+    unbolt/BenchRuns.cpp
     unbolt/CmdBench.cpp
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdBenchSlurm.cpp
