@@ -50,7 +50,7 @@ message(STATUS "unbolt: Python module for ${Python_EXECUTABLE} (${Python_VERSION
 
 if(UNBOLT_BUILD_TESTS)
     # One CTest test per pytest file, so ctest -j runs them side by side.
-    foreach(suite test_plan test_scenes test_errors test_install test_quickstart)
+    foreach(suite test_plan test_scenes test_errors test_install test_quickstart test_output)
         add_test(NAME python.${suite}
                  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${suite}
                          ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)

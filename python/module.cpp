@@ -8,11 +8,19 @@
 #include <pybind11/stl.h>
 #include <spdlog/spdlog.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "assets/Scenarios.h"
@@ -23,6 +31,7 @@
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/SceneSource.h"
+#include "unbolt/Version.h"
 
 namespace py = pybind11;
 
@@ -47,8 +56,33 @@ public:
     }
 };
 
-/// Runs `unbolt COMMAND ARGS...` in-process without the GIL; returns its exit code (InputError propagates).
-int runCommand(const std::string& command, const std::vector<std::string>& args) {
+/// Points file descriptor `fd` at `file` (or /dev/null) while it lives, and back at what it was after.
+class FdRedirect {
+public:
+    FdRedirect(int fd, const std::string& file) : fd_(fd), saved_(::dup(fd)) {
+        std::fflush(fd == 1 ? stdout : stderr);
+        const int to = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+        if (saved_ < 0 || to < 0) throw std::runtime_error("cannot redirect the output of an unbolt command");
+        ::dup2(to, fd);
+        ::close(to);
+    }
+    ~FdRedirect() {
+        std::fflush(fd_ == 1 ? stdout : stderr);
+        ::dup2(saved_, fd_);
+        ::close(saved_);
+    }
+    FdRedirect(const FdRedirect&) = delete;
+    FdRedirect& operator=(const FdRedirect&) = delete;
+
+private:
+    int fd_, saved_;
+};
+
+/// Runs `unbolt COMMAND ARGS...` in-process without the GIL; returns its exit code and what it printed on stdout
+/// (InputError propagates). The summary is returned, not printed, so that Python prints it through sys.stdout;
+/// `quiet` also sends stderr (progress, warnings) to /dev/null.
+std::pair<int, std::string> runCommand(const std::string& command, const std::vector<std::string>& args,
+                                       bool quiet, const std::string& stdoutFile) {
     static const std::map<std::string, Command> commands = {
         {"plan", unbolt::cli::runPlan},     {"replay", unbolt::cli::runReplay},     {"render", unbolt::cli::runRender},
         {"info", unbolt::cli::runInfo},     {"export", unbolt::cli::runExport},     {"bench", unbolt::cli::runBench},
@@ -57,13 +91,15 @@ int runCommand(const std::string& command, const std::vector<std::string>& args)
     if (it == commands.end()) throw py::value_error("unknown unbolt command \"" + command + "\"");
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(cliMutex());
-    struct Flush {  // the command's summary lines reach the terminal before Python prints anything after it
-        ~Flush() {
-            std::fflush(stdout);
-            std::fflush(stderr);
-        }
-    } flush;
-    return it->second(args);
+    int code = 0;
+    {
+        const FdRedirect out(1, stdoutFile);
+        std::optional<FdRedirect> err;
+        if (quiet) err.emplace(2, "/dev/null");
+        code = it->second(args);
+    }
+    std::ifstream in(stdoutFile);
+    return {code, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
 }
 
 /// A loaded scene and its extraction problem, as `unbolt info` builds them.
@@ -159,24 +195,27 @@ PYBIND11_MODULE(_core, m) {
         }
     });
 
-    m.def("run", &runCommand, py::arg("command"), py::arg("args"),
-          "Runs `unbolt COMMAND ARGS...` in this process (GIL released); returns its exit code.");
+    m.def("run", &runCommand, py::arg("command"), py::arg("args"), py::arg("quiet"), py::arg("stdout_file"),
+          "Runs `unbolt COMMAND ARGS...` in this process (GIL released), its stdout into stdout_file (and stderr to\n"
+          "/dev/null when quiet); returns (exit code, what it printed on stdout).");
+    m.attr("__version__") = UNBOLT_VERSION;
     m.def(
         "scenarios",
         [] {
             py::list out;
             for (const auto& s : unbolt::assets::builtinScenarios()) {
                 py::dict d;
-                d["name"] = s.name;
-                d["default_clearance"] = s.defaultClearance;
+                d["name"] = s.name;  // the keys of `unbolt scenarios --json`
+                d["clearance"] = s.defaultClearance;
                 d["max_clearance"] = s.maxClearance;
-                d["summary"] = s.summary;
+                d["description"] = s.summary;
                 d["rotation_required"] = s.rotationRequired;
                 out.append(d);
             }
             return out;
         },
-        "The built-in scenarios: name, default_clearance and max_clearance (mm), summary, rotation_required.");
+        "The built-in scenarios as `unbolt scenarios --json`: name, clearance (the default) and max_clearance (mm),\n"
+        "description, rotation_required.");
     m.def(
         "planners",
         [] {

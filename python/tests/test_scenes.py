@@ -14,8 +14,8 @@ def test_scenarios_lists_the_built_ins_as_the_cli_does(cli):
     assert printed.returncode == 0
     assert names == [line.split()[0] for line in printed.stdout.splitlines() if line.strip()]
     for s in listed:
-        assert set(s) == {"name", "default_clearance", "max_clearance", "summary", "rotation_required"}
-        assert 0 < s["default_clearance"] <= s["max_clearance"] and s["summary"]
+        assert set(s) == {"name", "clearance", "max_clearance", "description", "rotation_required"}
+        assert 0 < s["clearance"] <= s["max_clearance"] and s["description"]
 
 
 def test_planners_lists_the_registry(cli):

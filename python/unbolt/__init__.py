@@ -16,7 +16,9 @@ built or installed with this package.
 Bad input raises unbolt.InputError (a ValueError) with the CLI's one-line error text and .where, the
 file, folder or option at fault. One command runs at a time in a process: calls from several threads
 wait for each other; for parallel runs use processes. Ctrl-C is seen when the running command returns
-(time_limit and max_checks bound it). The commands print the CLI's summary lines to stdout, progress to stderr.
+(time_limit and max_checks bound it). The commands print the CLI's summary lines through sys.stdout (so
+contextlib.redirect_stdout takes them), progress to stderr; quiet=True prints neither. A summary line naming a
+temporary folder (out=None) is left out: the folder is gone when the call returns.
 
 Seeds: plan(seed=s) reproduces a run within one Python process too (OMPL's seed is set again before
 each run and every random generator of a run is created after it), as it does across processes; seeds
@@ -36,14 +38,21 @@ import numpy as np
 from . import _core
 from ._core import InputError
 
+__version__ = _core.__version__
 __all__ = ["InputError", "Scene", "bench", "export", "load", "planners", "plan", "render", "replay", "scenarios"]
+
+
+def __dir__():
+    """The API only (not the modules this file imports)."""
+    return sorted(__all__ + ["__version__"])
 
 # Options that make a command write files of its own: they need an output folder the caller keeps.
 _FILE_OPTIONS = ("render", "trace", "animate")
 
 
 def scenarios():
-    """The built-in scenarios: a list of dicts with name, default_clearance, max_clearance (mm), summary."""
+    """The built-in scenarios, as `unbolt scenarios --json`: a list of dicts with name, clearance (the default),
+    max_clearance (mm), description, rotation_required."""
     return _core.scenarios()
 
 
@@ -84,8 +93,20 @@ def _argv(**options):
     return argv
 
 
-def _run(command, **options):
-    code = _core.run(command, _argv(**options))
+def _run(command, quiet=False, temporary=None, **options):
+    """Runs the command; prints its summary through sys.stdout unless quiet, without the lines that name the
+    `temporary` folder."""
+    handle, stdout_file = tempfile.mkstemp(prefix=f"unbolt-{command}-", suffix=".out")
+    os.close(handle)
+    try:
+        code, text = _core.run(command, _argv(**options), bool(quiet), stdout_file)
+    finally:
+        os.remove(stdout_file)
+    if not quiet:
+        lines = text.splitlines(keepends=True)
+        if temporary is not None:
+            lines = [line for line in lines if not (line.startswith("wrote") and temporary in line)]
+        sys.stdout.write("".join(lines))
     if code not in (0, 1):
         raise RuntimeError(f"unbolt {command} exited with code {code}")
     return code
@@ -139,7 +160,7 @@ def _columns(path):
 
 
 def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=30, rotation=False, clearance=None,
-         penetration_tolerance=None, replay=False, max_checks=None, params=None, out=None, **options):
+         penetration_tolerance=None, replay=False, max_checks=None, params=None, out=None, quiet=False, **options):
     """Plans the extraction (`unbolt plan`) and returns result.json as a dict, "path" as a numpy array.
 
     params: the planner's parameters by name ({"delta": 2}); an unknown name raises InputError listing the
@@ -154,7 +175,8 @@ def plan(scenario=None, *, assembly=None, planner="mabrrt", seed=1, time_limit=3
         error.where = "seed"
         raise error
     with _folder(out, "plan", options) as folder:
-        _run("plan", scenario=scenario, assembly=assembly, planner=planner, seed=seed, time_limit=time_limit,
+        _run("plan", quiet, None if out is not None else folder, scenario=scenario, assembly=assembly,
+             planner=planner, seed=seed, time_limit=time_limit,
              rotation=rotation, clearance=clearance, penetration_tolerance=penetration_tolerance, replay=replay,
              max_checks=max_checks, params=params, out=folder, **options)
         result = _read_json(os.path.join(folder, "result.json"))
@@ -180,7 +202,7 @@ def _input_error(command, lines):
 
 
 def bench(scenarios=None, *, planners, runs, time_limit, out, assemblies=None, clearances=None, max_checks=None,
-          params=None, jobs=None, **options):
+          params=None, jobs=None, quiet=False, **options):
     """Runs `unbolt bench` (the unbolt executable: each run is a process of its own) into `out`; returns
     {"bench": bench.json, "runs": runs.csv's rows as dicts}. Progress goes to stderr, the summary to stdout.
 
@@ -194,8 +216,11 @@ def bench(scenarios=None, *, planners, runs, time_limit, out, assemblies=None, c
     with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as child:
         for line in child.stderr:
             stderr.append(line)
-            sys.stderr.write(line)
-        sys.stdout.write(child.stdout.read())
+            if not quiet:
+                sys.stderr.write(line)
+        summary = child.stdout.read()
+        if not quiet:
+            sys.stdout.write(summary)
     if child.returncode == 2:
         raise _input_error("bench", stderr)
     if child.returncode != 0:
@@ -206,7 +231,7 @@ def bench(scenarios=None, *, planners, runs, time_limit, out, assemblies=None, c
 
 
 def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None, penetration_tolerance=None,
-           follow_factor=None, speed_fraction=None, out=None, **options):
+           follow_factor=None, speed_fraction=None, out=None, quiet=False, **options):
     """Drives `path` in the Bullet simulation (`unbolt replay`); returns replay.json as a dict, with
     "trajectory" (the simulated poses) and "final_pose" as numpy arrays.
 
@@ -216,9 +241,9 @@ def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None,
     if rotation is None:
         rotation = _columns(path) == 7
     with _folder(out, "replay", options) as folder, _path_file(path) as file:
-        _run("replay", scenario=scenario, assembly=assembly, path=file, clearance=clearance, rotation=rotation,
-             penetration_tolerance=penetration_tolerance, follow_factor=follow_factor,
-             speed_fraction=speed_fraction, out=folder, **options)
+        _run("replay", quiet, None if out is not None else folder, scenario=scenario, assembly=assembly, path=file,
+             clearance=clearance, rotation=rotation, penetration_tolerance=penetration_tolerance,
+             follow_factor=follow_factor, speed_fraction=speed_fraction, out=folder, **options)
         result = _read_json(os.path.join(folder, "replay.json"))
         trajectory = np.loadtxt(os.path.join(folder, "replay_path.csv"), delimiter=",", skiprows=1, ndmin=2)
     result["trajectory"] = trajectory
@@ -226,11 +251,11 @@ def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None,
     return result
 
 
-def render(scenario=None, *, assembly=None, out, path=None, clearance=None, **options):
+def render(scenario=None, *, assembly=None, out=None, path=None, clearance=None, quiet=False, **options):
     """Renders the start and end states (`unbolt render`: frames=K, width=, height=, cutaway=True ...) into
-    `out`; returns the files it wrote, sorted. path: as for replay(); a built-in scenario without a path
-    uses its reference path."""
-    out = os.fspath(out)
+    `out`; returns the files it wrote, sorted. out=None: a new temporary folder, which is kept (the images are
+    the result). path: as for replay(); a built-in scenario without a path uses its reference path."""
+    out = tempfile.mkdtemp(prefix="unbolt-render-") if out is None else os.fspath(out)
 
     def stamps():
         if not os.path.isdir(out):
@@ -239,13 +264,13 @@ def render(scenario=None, *, assembly=None, out, path=None, clearance=None, **op
 
     before = stamps()
     with _path_file(path) as file:
-        _run("render", scenario=scenario, assembly=assembly, path=file, clearance=clearance, out=out, **options)
+        _run("render", quiet, scenario=scenario, assembly=assembly, path=file, clearance=clearance, out=out, **options)
     return sorted(os.path.join(out, n) for n, t in stamps().items() if before.get(n) != t)
 
 
-def export(scenario, *, out, clearance=None, **options):
+def export(scenario, *, out, clearance=None, quiet=False, **options):
     """Writes a built-in scenario as an Assemble-Them-All folder (`unbolt export`); returns `out`."""
-    _run("export", scenario=scenario, clearance=clearance, out=out, **options)
+    _run("export", quiet, scenario=scenario, clearance=clearance, out=out, **options)
     return os.fspath(out)
 
 
