@@ -34,7 +34,7 @@
 
 #include "assets/Primitives.h"
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerRegistry.h"
 #include "core/Fnv1a.h"
 #include "core/Problem.h"
 #include "planners/MabRrt.h"

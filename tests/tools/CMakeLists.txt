@@ -38,7 +38,7 @@ add_dependencies(test_slurm unbolt)
 # Issue 8: same seed, same tree and path, for every registered planner (plan runs and bench --jobs).
 unbolt_add_test(test_determinism
     SOURCES test_determinism.cpp
-    LIBS unbolt::baselines nlohmann_json::nlohmann_json)
+    LIBS unbolt::registry nlohmann_json::nlohmann_json)
 add_dependencies(test_determinism unbolt)
 
 unbolt_add_test(test_time_limit
@@ -50,3 +50,9 @@ unbolt_add_test(test_simplify
     SOURCES test_simplify.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_simplify unbolt)
+
+# plan and bench --param NAME=VALUE: set, checked, recorded (result.json, bench.json, the OMPL logs).
+unbolt_add_test(test_params
+    SOURCES test_params.cpp
+    LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_params unbolt)

@@ -1,34 +1,27 @@
-// unbolt bench: the paper's protocol (scenarios x planners x runs), each run an `unbolt plan` child process,
-// every finished run appended durably to runs.csv, OMPL benchmark logs regenerated from it.
+// unbolt bench: the paper's protocol (scenarios x planners x runs), each run an `unbolt plan` child process
+// (BenchRuns.h), every finished run appended durably to runs.csv, OMPL benchmark logs regenerated from it.
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/file.h>
-#include <sys/ioctl.h>
-#include <sys/prctl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <set>
-#include <thread>
 
 #include "assets/Scenarios.h"
-#include "baselines/PlannerRegistry.h"
+#include "registry/PlannerParams.h"
+#include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/BenchRuns.h"
 #include "tools/unbolt/BenchSlurm.h"
 #include "tools/unbolt/Commands.h"
 
@@ -42,7 +35,7 @@ namespace {
 const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
-    "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
+    "                    [--jobs J] [--shard I/N] [--max-checks N] [--param NAME=VALUE ...]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
     "                    [--partition P] [--sbatch-args=\"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: its 8 scenarios x 7 planners x 10 x 100 s), each run an\n"
@@ -65,14 +58,12 @@ const char* kBenchHelp =
     "  --runs N             runs per scenario and planner\n"
     "  --time-limit S       seconds per run (must match when resuming)\n"
     "  --max-checks N       each run also stops after N collision checks (`unbolt plan --help`): runs that\n"
-    "                       end on it are the same on any machine and load (must match when resuming)\n"
+    "                       end on it are the same on any machine and load (must match when resuming)\n"    "  --param NAME=VALUE   a parameter of every planner of the list (`unbolt plan --help`; repeatable; each\n"
+    "                       planner must declare it; must match when resuming); the OMPL logs list the values\n"
     "  --out DIR            output folder (created; an existing bench there is resumed)\n"
     "  --jobs J             runs at a time (default 1)\n"
     "  --shard I/N          only every N-th run of the list, starting at the I-th (1 <= I <= N), for\n"
     "                       running on N machines; `unbolt bench-merge` combines the outputs\n";
-
-volatile sig_atomic_t gInterrupted = 0;
-void onSignal(int) { gInterrupted = 1; }
 
 std::vector<std::string> splitList(const std::string& s) {
     std::vector<std::string> out;
@@ -139,191 +130,37 @@ std::string hostName() {
     return buf;
 }
 
-std::string duration(double s) {
-    char buf[64];
-    if (!std::isfinite(s) || s < 0) return "?";
-    const long t = static_cast<long>(std::lround(s));
-    if (t >= 3600)
-        std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-    else if (t >= 60)
-        std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-    else
-        std::snprintf(buf, sizeof buf, "%lds", t);
-    return buf;
-}
-
-struct Child {
-    pid_t pid = -1;
-    RunKey key;
-    std::uint32_t seed = 0;
-    fs::path dir;
-    std::chrono::steady_clock::time_point started;
-    bool killedByWatchdog = false;
-};
-
-Child launch(const std::string& exe, const RunKey& key, const BenchScenario& source, double timeLimit, long maxChecks,
-             const fs::path& outDir) {
-    Child c;
-    c.key = key;
-    c.seed = runSeed(key);
-    c.dir = outDir / "runs" / key.cell() / key.planner / std::to_string(key.run);
-    fs::create_directories(c.dir);
-    fs::remove(c.dir / "result.json");
-    char limit[64];
-    std::snprintf(limit, sizeof limit, "%.17g", timeLimit);
-    std::vector<std::string> argv = {exe, "plan"};
-    if (!source.assembly.empty()) {
-        argv.insert(argv.end(), {"--assembly", source.assembly.string()});
-    } else {
-        argv.insert(argv.end(), {"--scenario", key.scenario});
-        if (key.clearance > 0.0) {
-            char c17[64];
-            std::snprintf(c17, sizeof c17, "%.17g", key.clearance);
-            argv.insert(argv.end(), {"--clearance", c17});
-        }
-    }
-    argv.insert(argv.end(), {"--planner", key.planner, "--time-limit", limit, "--seed", std::to_string(c.seed), "--out",
-                             c.dir.string()});
-    if (maxChecks > 0) argv.insert(argv.end(), {"--max-checks", std::to_string(maxChecks)});
-    const std::string log = (c.dir / "plan.log").string();
-    std::vector<char*> cargv;
-    for (auto& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    c.started = std::chrono::steady_clock::now();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-    if (pid == 0) {
-        // Child: its own process group (a terminal's Ctrl-C reaches only the bench, which stops the runs
-        // itself), killed if the bench dies, output to the run's plan.log.
-        ::setpgid(0, 0);
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (::getppid() != parent) ::_exit(127);
-        signal(SIGINT, SIG_DFL);
-        signal(SIGTERM, SIG_DFL);
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-            ::close(fd);
-        }
-        ::execv(cargv[0], cargv.data());
-        ::_exit(127);
-    }
-    c.pid = pid;
-    return c;
-}
-
-std::string lastLine(const fs::path& file) {
-    std::ifstream in(file);
-    std::string line, last;
-    while (std::getline(in, line))
-        if (!line.empty()) last = line;
-    return last;
-}
-
-RunRow collect(const Child& c, int status, const rusage& usage) {
-    RunRow r;
-    r.key = c.key;
-    r.seed = c.seed;
-    r.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
-    r.maxRssKb = usage.ru_maxrss;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    r.timeS = r.wallS;
-    if (WIFSIGNALED(status)) {
-        r.status = c.killedByWatchdog ? "crash: killed after exceeding the time limit"
-                                      : std::string("crash: ") + strsignal(WTERMSIG(status));
-        return r;
-    }
-    if (r.exitCode == 0 || r.exitCode == 1) {
-        try {
-            std::ifstream in(c.dir / "result.json");
-            const auto j = nlohmann::json::parse(in);
-            r.solved = j.at("solved").get<bool>();
-            r.status = j.at("status").get<std::string>();
-            r.timeS = j.at("time_s").get<double>();
-            r.iterations = j.value("iterations", 0LL);
-            r.collisionChecks = j.value("collision_checks", 0LL);
-            r.pathLength = j.value("raw_path_length", j.value("path_length", 0.0));
-            if (j.contains("simplification") && j["simplification"].contains("time_s")) {
-                r.simplificationTimeS = j["simplification"]["time_s"].get<double>();
-                r.simplifiedLength = j.value("path_length", 0.0);  // the final path: simplified, or raw if kept
-            }
-            r.pathValid = j.contains("path_check") && j["path_check"].value("valid", false) &&
-                          j["path_check"].value("ends_in_goal", false);
-            return r;
-        } catch (const std::exception& e) {
-            r.status = std::string("crash: unreadable result.json: ") + e.what();
-            r.solved = false;
-            r.timeS = r.wallS;
-            return r;
-        }
-    }
-    r.status = "crash: exit " + std::to_string(r.exitCode) + ": " + lastLine(c.dir / "plan.log");
-    return r;
-}
-
-}  // namespace
-
-int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
-                                    "max-checks", "out", "jobs", "shard"};
-    valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
-    Args args(argv, valued, slurmFlagOptions());
-    if (args.help()) {
-        std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
-        return 0;
-    }
+/// The grid the arguments ask for (scenarios, clearances, assemblies, planners, runs, limits, parameters).
+BenchGrid benchGrid(const Args& args) {
+    BenchGrid g;
     std::vector<std::string> scenarioNames;
     for (const auto& s : assets::builtinScenarios()) scenarioNames.push_back(s.name);
     const auto assemblies = args.get("assemblies");
     if (!args.has("scenarios") && !assemblies)
         throw InputError("--scenarios", "missing",
                          "give a comma-separated list of scenarios, or all, or --assemblies DIR");
-    const auto scenarios =
-        args.has("scenarios") ? pickList(args, "scenarios", scenarioNames, "scenarios") : std::vector<std::string>{};
-    const auto clearances = parseClearances(args.get("clearances"));
+    if (args.has("scenarios")) g.scenarios = pickList(args, "scenarios", scenarioNames, "scenarios");
+    g.clearances = parseClearances(args.get("clearances"));
     std::vector<std::string> notes;
-    const auto cells = selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    g.cells = selectScenarios(g.scenarios, g.clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
-    if (cells.empty())
+    if (g.cells.empty())
         throw InputError("--clearances", "leaves no scenario to run (every clearance is above every scenario's maximum)",
                          "give smaller clearances (`unbolt scenarios` lists each maximum)");
-    const auto planners = pickList(args, "planners", plannerRegistry().names(), "planners");
+    if (assemblies) g.assemblies = fs::absolute(*assemblies).lexically_normal().string();
+    g.planners = pickList(args, "planners", plannerRegistry().names(), "planners");
     if (!args.has("runs")) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
-    const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
+    g.runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
     if (!args.has("time-limit")) throw InputError("--time-limit", "missing", "give the seconds per run");
-    const double timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
-    const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
-    const auto outOpt = args.get("out");
-    if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
-    if (args.flag("slurm")) {
-        if (args.has("jobs"))
-            throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
-        if (args.has("shard"))
-            throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
-        return runBenchSlurm(args,
-                             BenchGrid{scenarios, planners, runs, timeLimit, maxChecks, clearances,
-                                       assemblies ? fs::absolute(*assemblies).lexically_normal().string() : "", cells},
-                             *outOpt);
-    }
-    for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
-        for (const auto& o : *options)
-            if (args.has(o)) throw InputError("--" + o, "goes with --slurm", "add --slurm to run the bench on Slurm");
-    const int jobs = static_cast<int>(args.integer("jobs", 1, 1, 1024));
-    const auto [shardIndex, shardCount] = parseShard(args.get("shard"));
-    const fs::path out = *outOpt;
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw InputError("--out " + out.string(), "cannot create the folder: " + ec.message());
+    g.timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
+    g.maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
+    g.params = parsePlannerParams(args.all("param"));
+    return g;
+}
 
-    // One bench per folder at a time: two would run (and record) the same runs. The lock dies with the process.
-    const int lockFd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
-        throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
-                         "wait for it, or stop it (a stopped bench resumes with the same command)");
-
-    // Configuration: a resumed bench must keep its time limit (runs with another limit would mix).
+/// bench.json as it is to be written: the one in `out` (a resumed bench must keep its time limit, check budget and
+/// parameters: runs with others would mix) updated with this grid.
+nlohmann::json benchConfig(const fs::path& out, const BenchGrid& grid, const std::string& shard) {
     const fs::path benchJson = out / "bench.json";
     nlohmann::json config;
     if (fs::exists(benchJson)) {
@@ -333,25 +170,28 @@ int runBench(const std::vector<std::string>& argv) {
         } catch (const std::exception& e) {
             throw InputError(benchJson.string(), std::string("is not valid JSON: ") + e.what());
         }
-        const double previous = config.value("time_limit", timeLimit);
-        if (std::abs(previous - timeLimit) > 1e-9 * std::max(1.0, previous))
-            throw InputError("--time-limit", "differs from the bench already in " + out.string() + " (" +
-                                                 std::to_string(previous) + " s)",
-                             "resume with the same --time-limit, or use another --out");
-        if (config.value("max_checks", 0L) != maxChecks)
-            throw InputError("--max-checks", "differs from the bench already in " + out.string() + " (" +
-                                                 std::to_string(config.value("max_checks", 0L)) + ", 0: none)",
-                             "resume with the same --max-checks, or use another --out");
+        const double previous = config.value("time_limit", grid.timeLimit);
+        const auto differs = [&](const std::string& option, const std::string& was) {
+            return InputError(option, "differs from the bench already in " + out.string() + " (" + was + ")",
+                              "resume with the same " + option + ", or use another --out");
+        };
+        if (std::abs(previous - grid.timeLimit) > 1e-9 * std::max(1.0, previous))
+            throw differs("--time-limit", std::to_string(previous) + " s");
+        if (config.value("max_checks", 0L) != grid.maxChecks)
+            throw differs("--max-checks", std::to_string(config.value("max_checks", 0L)) + ", 0: none");
+        if (config.value("params", nlohmann::json::object()) != nlohmann::json(grid.params))
+            throw differs("--param", config.value("params", nlohmann::json::object()).dump());
     } else {
         config["started"] = nowIso();
         config["host"] = hostName();
     }
-    config["time_limit"] = timeLimit;
-    config["max_checks"] = maxChecks;
-    config["runs"] = std::max(runs, config.value("runs", 0));
+    config["time_limit"] = grid.timeLimit;
+    config["max_checks"] = grid.maxChecks;
+    config["params"] = grid.params;
+    config["runs"] = std::max(grid.runs, config.value("runs", 0));
     std::vector<std::string> scenarioList;
     nlohmann::json cellList = nlohmann::json::array();
-    for (const auto& c : cells) {
+    for (const auto& c : grid.cells) {
         if (std::find(scenarioList.begin(), scenarioList.end(), c.name) == scenarioList.end())
             scenarioList.push_back(c.name);
         nlohmann::json cell = {{"scenario", c.name}};
@@ -361,177 +201,117 @@ int runBench(const std::vector<std::string>& argv) {
     }
     config["scenarios"] = scenarioList;
     config["cells"] = cellList;
-    if (!clearances.empty()) config["clearances"] = clearances;
-    if (assemblies) config["assemblies"] = fs::absolute(*assemblies).lexically_normal().string();
-    config["planners"] = planners;
-    config["shard"] = std::to_string(shardIndex) + "/" + std::to_string(shardCount);
-    writeFileAtomic(benchJson, config.dump(2) + "\n");
+    if (!grid.clearances.empty()) config["clearances"] = grid.clearances;
+    if (!grid.assemblies.empty()) config["assemblies"] = grid.assemblies;
+    config["planners"] = grid.planners;
+    config["shard"] = shard;
+    return config;
+}
 
+/// Creates `out` and takes its lock: one bench per folder at a time (two would run and record the same runs). The
+/// lock dies with the process.
+void lockFolder(const fs::path& out) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw InputError("--out " + out.string(), "cannot create the folder: " + ec.message());
+    const int lockFd = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lockFd < 0 || ::flock(lockFd, LOCK_EX | LOCK_NB) != 0)
+        throw InputError("--out " + out.string(), "another `unbolt bench` is running on this folder",
+                         "wait for it, or stop it (a stopped bench resumes with the same command)");
+}
+
+/// The runs of a shard and which of them runs.csv holds already.
+struct Resume {
+    std::vector<RunRow> rows;  ///< runs.csv's complete rows
+    std::size_t dropped = 0;   ///< lines cut short by a kill, or duplicates
+    std::vector<RunKey> list, todo;
+};
+
+/// Resume: keeps every complete row of runs.csv, drops lines cut short by a kill, rewrites the file cleanly.
+Resume resume(const fs::path& runsCsv, const BenchGrid& grid, int shardIndex, int shardCount) {
+    Resume r;
+    r.rows = readRunsCsv(runsCsv, &r.dropped);
+    writeRunsCsv(runsCsv, r.rows);
+    std::set<RunKey> done;
+    for (const auto& row : r.rows) done.insert(row.key);
+    r.list = runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount);
+    for (const auto& k : r.list)
+        if (!done.count(k)) r.todo.push_back(k);
+    return r;
+}
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
+                                    "max-checks", "out", "jobs", "shard"};
+    valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
+    const Args args(argv, valued, slurmFlagOptions(), {"param"});
+    if (args.help()) {
+        std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
+        return 0;
+    }
+    const BenchGrid grid = benchGrid(args);
+    const auto outOpt = args.get("out");
+    if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
+    if (args.flag("slurm")) {
+        if (args.has("jobs"))
+            throw InputError("--jobs", "does not go with --slurm", "--cpus-per-task sets the runs at a time of each task");
+        if (args.has("shard"))
+            throw InputError("--shard", "does not go with --slurm", "--shards N sets the shards; each array task runs one");
+        return runBenchSlurm(args, grid, *outOpt);
+    }
+    for (const auto* options : {&slurmValuedOptions(), &slurmFlagOptions()})
+        for (const auto& o : *options)
+            if (args.has(o)) throw InputError("--" + o, "goes with --slurm", "add --slurm to run the bench on Slurm");
+    const int jobs = static_cast<int>(args.integer("jobs", 1, 1, 1024));
+    const auto [shardIndex, shardCount] = parseShard(args.get("shard"));
+    const fs::path out = *outOpt;
+    lockFolder(out);
+    const auto config = benchConfig(out, grid, std::to_string(shardIndex) + "/" + std::to_string(shardCount));
     Settings settings = readSettings(out / "settings.json");
-    completeSettings(settings, cells, planners);
+    completeSettings(settings, grid.cells, grid.planners, grid.params);  // InputError for a bad --param
+    writeFileAtomic(out / "bench.json", config.dump(2) + "\n");
     writeSettings(out / "settings.json", settings);
 
-    // Resume: keep every complete row, drop lines cut short by a kill, rewrite the file cleanly.
     const fs::path runsCsv = out / "runs.csv";
-    std::size_t dropped = 0;
-    std::vector<RunRow> rows = readRunsCsv(runsCsv, &dropped);
-    writeRunsCsv(runsCsv, rows);
-    std::set<RunKey> done;
-    for (const auto& r : rows) done.insert(r.key);
-    const auto list = runList(cells, planners, runs, shardIndex, shardCount);
-    std::map<std::string, BenchScenario> sources;  // cell -> where its scene comes from
-    for (const auto& c : cells) sources[c.cell()] = c;
-    std::vector<RunKey> todo;
-    for (const auto& k : list)
-        if (!done.count(k)) todo.push_back(k);
+    const auto [rows, dropped, list, todo] = resume(runsCsv, grid, shardIndex, shardCount);
     const std::size_t already = list.size() - todo.size();
     std::fprintf(stderr, "bench: %zu runs (%zu scenarios x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
                  "%d at a time, %.3g s each\n",
-                 list.size(), cells.size(), planners.size(), runs,
+                 list.size(), grid.cells.size(), grid.planners.size(), grid.runs,
                  shardCount > 1 ? (", shard " + config["shard"].get<std::string>()).c_str() : "", already,
                  runsCsv.c_str(), dropped ? (" (" + std::to_string(dropped) + " incomplete lines dropped)").c_str() : "",
-                 todo.size(), jobs, timeLimit);
+                 todo.size(), jobs, grid.timeLimit);
 
-    LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), timeLimit,
+    LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), grid.timeLimit,
                  config["runs"].get<int>()};
     auto regenerate = [&]() { writeOmplLogs(out, readRunsCsv(runsCsv), settings, meta); };
     if (!rows.empty()) regenerate();  // the logs match runs.csv even if this session is killed too
 
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    struct sigaction oldInt {}, oldTerm {}, oldHup {};
-    sigaction(SIGINT, &sa, &oldInt);
-    sigaction(SIGTERM, &sa, &oldTerm);
-    sigaction(SIGHUP, &sa, &oldHup);
-    gInterrupted = 0;
-
-    const bool tty = ::isatty(2);
-    const std::string exe = selfExe();
-    std::map<std::string, std::pair<int, int>> success;  // planner -> solved, runs (this list)
-    std::set<RunKey> inList(list.begin(), list.end());
+    RunPool pool(grid, out, todo, already, list.size(), jobs);
+    const std::set<RunKey> inList(list.begin(), list.end());
     for (const auto& r : rows)
-        if (inList.count(r.key)) {
-            success[r.key.planner].second++;
-            success[r.key.planner].first += r.solved;
-        }
-    std::vector<Child> running;
-    std::size_t next = 0, finished = 0;
-    double wallSum = 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto lastDraw = t0 - std::chrono::seconds(10);
-
-    auto progressLine = [&]() {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const std::size_t left = todo.size() - finished;
-        double eta = finished ? elapsed / static_cast<double>(finished) * static_cast<double>(left)
-                              : static_cast<double>(left) * (timeLimit + 1.0) / jobs;
-        std::string rates;
-        for (const auto& p : planners) {
-            const auto it = success.find(p);
-            if (it == success.end() || it->second.second == 0) continue;
-            char b[96];
-            std::snprintf(b, sizeof b, " %s %d/%d", p.c_str(), it->second.first, it->second.second);
-            rates += b;
-        }
-        char head[160];
-        std::snprintf(head, sizeof head, "[%zu/%zu] %3.0f%% elapsed %s ETA %s | solved:", already + finished,
-                      list.size(), 100.0 * static_cast<double>(already + finished) / std::max<std::size_t>(1, list.size()),
-                      duration(elapsed).c_str(), duration(eta).c_str());
-        std::string line = std::string(head) + rates;
-        // On a terminal the line is redrawn in place: it must not wrap.
-        winsize ws{};
-        if (tty && ::ioctl(2, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10 && line.size() >= ws.ws_col)
-            line = line.substr(0, ws.ws_col - 4) + "...";
-        return line;
-    };
-
-    int exitCode = 0;
-    try {
-        while ((next < todo.size() || !running.empty()) && !gInterrupted) {
-            while (next < todo.size() && static_cast<int>(running.size()) < jobs && !gInterrupted)
-            {
-                const RunKey& key = todo[next++];
-                running.push_back(launch(exe, key, sources.at(key.cell()), timeLimit, maxChecks, out));
-            }
-            int status = 0;
-            rusage usage{};
-            const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);
-            if (pid > 0) {
-                auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
-                if (it == running.end()) continue;
-                const Child c = *it;
-                running.erase(it);
-                // A run stopped by the interruption is not a result: it runs again on resume.
-                if (gInterrupted && !WIFEXITED(status)) break;
-                const RunRow row = collect(c, status, usage);
-                appendLineDurable(runsCsv, toCsvLine(row));
-                ++finished;
-                wallSum += row.wallS;
-                success[row.key.planner].second++;
-                success[row.key.planner].first += row.solved;
-                char line[512];
-                std::snprintf(line, sizeof line, "%-14s %-14s run %-3d %-10s %8.3f s  %s", row.key.cell().c_str(),
-                              row.key.planner.c_str(), row.key.run, row.solved ? "solved" : "not solved", row.timeS,
-                              row.status.c_str());
-                if (tty)
-                    std::fprintf(stderr, "\r\033[K%s\n%s", line, progressLine().c_str());
-                else
-                    std::fprintf(stderr, "%s  %s\n", progressLine().c_str(), line);
-                lastDraw = std::chrono::steady_clock::now();
-                continue;
-            }
-            // Watchdog: a run that overstays its limit by far is a crash, not a hang of the bench.
-            const auto now = std::chrono::steady_clock::now();
-            for (auto& c : running)
-                if (!c.killedByWatchdog &&
-                    std::chrono::duration<double>(now - c.started).count() > runWallBound(timeLimit)) {
-                    c.killedByWatchdog = true;
-                    ::kill(c.pid, SIGKILL);
-                }
-            if (tty && now - lastDraw > std::chrono::milliseconds(1000)) {
-                std::fprintf(stderr, "\r\033[K%s", progressLine().c_str());
-                lastDraw = now;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-    } catch (...) {
-        for (const auto& c : running) ::kill(c.pid, SIGKILL);
-        for (const auto& c : running) ::waitpid(c.pid, nullptr, 0);
-        throw;
-    }
-    if (gInterrupted) {
-        for (const auto& c : running) ::kill(c.pid, SIGTERM);
-        for (const auto& c : running) {
-            for (int i = 0; i < 50 && ::waitpid(c.pid, nullptr, WNOHANG) == 0; ++i)
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            ::kill(c.pid, SIGKILL);
-            ::waitpid(c.pid, nullptr, 0);
-        }
-        exitCode = 130;
-    }
-    sigaction(SIGINT, &oldInt, nullptr);
-    sigaction(SIGTERM, &oldTerm, nullptr);
-    sigaction(SIGHUP, &oldHup, nullptr);
-    if (tty) std::fprintf(stderr, "\r\033[K%s\n", progressLine().c_str());
-
+        if (inList.count(r.key)) pool.count(r);
+    const int exitCode = pool.run();
     regenerate();
-    const auto all = readRunsCsv(runsCsv);
     std::vector<RunRow> mine;
-    for (const auto& r : all)
+    for (const auto& r : readRunsCsv(runsCsv))
         if (inList.count(r.key)) mine.push_back(r);
     if (exitCode == 130) {
         std::fprintf(stderr, "bench: interrupted with %zu of %zu runs done; run the same command to resume\n",
                      mine.size(), list.size());
         return exitCode;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s", summaryTable(mine).c_str());
     std::printf("bench        %zu runs done (%zu this time) in %.1f s wall, %.1f s of run time, %d at a time\n",
-                mine.size(), finished, elapsed, wallSum, jobs);
+                mine.size(), pool.finished(), pool.elapsed(), pool.wallSum(), jobs);
+    for (const auto& [name, value] : grid.params) std::printf("parameter    %s = %s\n", name.c_str(), value.c_str());
+    std::set<std::string> cells;
+    for (const auto& c : grid.cells) cells.insert(c.cell());
     for (const auto& [cell, why] : loadFailures(settings))
-        if (sources.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
-    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), cells.size());
+        if (cells.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
+    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), grid.cells.size());
     return 0;
 }
 
