@@ -4,6 +4,7 @@
 # Python package (python/, pybind11) use Debian's /usr/bin/python3 with these python3-* packages.
 # ffmpeg is only run by `--animate FILE.mp4` (on top of the rest it adds 89 packages, 156 MB); it is here so
 # that CI tests the MP4 path too. Without it unbolt builds and writes GIFs (libgif-dev); MP4 exits 2 saying so.
+# libjs-three is read by `unbolt view` at run time; chromium only runs the browser tests (tests/view, skipped without it).
 # Run as root on Debian 12. Idempotent: packages already present are left as they are.
 set -euo pipefail
 
@@ -32,6 +33,9 @@ packages=(
     ffmpeg
     sqlite3
     slurmctld slurmd slurm-client munge
+    libjs-three  # three.js r111 (build/three.min.js, examples/js/controls/OrbitControls.js), inlined by `unbolt view`
+    chromium     # headless, for the browser tests of view.html and report.html (tests/view)
+    zlib1g-dev   # the pages' compressed meshes
 )
 
 export DEBIAN_FRONTEND=noninteractive
