@@ -27,6 +27,7 @@
 #include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
+#include "tools/view/PlannerFile.h"
 #include "unbolt/Version.h"
 
 namespace unbolt::cli {
@@ -284,6 +285,7 @@ int runPlan(const std::vector<std::string>& argv) {
             rawPath.emplace(*geometric);
             solved = true;
         }
+        view::writePlannerFile(*outDir + "/planner.json", data, problem, path);  // `unbolt view`: tree, raw path
         if (mab && args.flag("trace")) {  // written like every other output: whole or not at all
             std::ostringstream csv;
             mab->trace().writeCsv(csv);

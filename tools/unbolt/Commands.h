@@ -14,5 +14,7 @@ int runBench(const std::vector<std::string>& args);
 int runBenchMerge(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
+int runView(const std::vector<std::string>& args);
+int runReport(const std::vector<std::string>& args);
 
 }  // namespace unbolt::cli
