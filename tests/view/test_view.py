@@ -2,7 +2,8 @@
 """view.html in a real browser: `unbolt plan` the cross-pin, `unbolt view` it, open the page in headless chromium
 (network offline) and check that the moving part's pixels move with the slider, that the path's clearance
 colours and its minimum marker are drawn, that the raw path and the tree are there, and that the console has
-no error. Saves the screenshot (view.png) in the output folder.
+no error. Then the view of a disassembly (a sequence.json of two steps on the exported cross-pin): the steps are
+listed and each part leaves in turn. Saves the screenshot (view.png) in the output folder.
 
     test_view.py UNBOLT_EXE OUT_DIR
 """
@@ -79,7 +80,40 @@ def main():
         errors = b.errors + b.eval("window.unbolt.errors")
         if errors:
             fail(f"JavaScript errors: {errors}")
+        check_sequence(exe, out, b)
     print("PASS")
+
+
+def check_sequence(exe, out, b):
+    """`unbolt disassemble`'s output layout: sequence.json naming the assembly, steps with part, path, centre."""
+    folder, seq = os.path.join(out, "assembly"), os.path.join(out, "sequence")
+    subprocess.run([exe, "export", "--scenario", "cross-pin", "--out", folder], check=True, stdout=subprocess.DEVNULL)
+    os.makedirs(seq, exist_ok=True)
+    steps = [{"part": "0.obj", "time_s": 0.01, "rotation_center": [0, 0, 0], "path": [[0, 0, 0], [0, 0, -40]]},
+             {"part": "1.obj", "time_s": 0.02, "blocked_by": ["0.obj"], "path": [[0, 0, 0], [40, 0, 0]]}]
+    with open(os.path.join(seq, "sequence.json"), "w") as f:
+        json.dump({"assembly": folder, "steps": steps}, f)
+    subprocess.run([exe, "view", seq], check=True, stdout=subprocess.DEVNULL)
+    if not b.open("file://" + os.path.join(seq, "view.html")):
+        fail(f"the disassembly page did not get ready: {b.errors}")
+    items = b.eval("[...document.querySelectorAll('#steps li')].map((li) => li.textContent)")
+    if len(items) != 2 or not items[0].startswith("0.obj") or "blocked earlier by 0.obj" not in items[1]:
+        fail(f"the steps listed: {items}")
+    # Both parts are drawn in the moving colour (each moves in its step); their pixels shift at each step's end.
+    duration = b.eval("window.unbolt.duration")
+    frames = []
+    for t in (0, duration / 2, duration):
+        b.eval(f"window.unbolt.setTime({t})")
+        frames.append(b.eval("window.unbolt.pixels()")["part"])
+    print("disassembly frames:", json.dumps(frames))
+    if frames[0]["cx"] == frames[1]["cx"] or frames[1]["cx"] == frames[2]["cx"]:
+        fail("a step moved no part")
+    current = b.eval("document.querySelector('#steps li.current').textContent")
+    if not current.startswith("1.obj"):
+        fail(f"at the end the current step is {current!r}")
+    errors = b.errors + b.eval("window.unbolt.errors")
+    if errors:
+        fail(f"JavaScript errors in the disassembly page: {errors}")
 
 
 if __name__ == "__main__":

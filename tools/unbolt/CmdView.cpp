@@ -193,7 +193,11 @@ void fromSequence(const Args& args, const fs::path& dir, view::ViewInput& in, Lo
         nlohmann::json s = {{"part", scene.parts[part].name}};
         for (const char* key : {"time_s", "collision_checks"})
             if (st.contains(key)) s[key] = st[key];
-        if (st.contains("blocked_by")) s["note"] = "blocked earlier by " + st["blocked_by"].dump();
+        if (st.contains("blocked_by") && st["blocked_by"].is_array() && !st["blocked_by"].empty()) {
+            std::string names;
+            for (const auto& b : st["blocked_by"]) names += (names.empty() ? "" : ", ") + (b.is_string() ? b.get<std::string>() : b.dump());
+            s["note"] = "blocked earlier by " + names;
+        }
         in.steps.push_back(s);
     }
     in.summary = {{"assembly", loaded.label}, {"steps", steps.size()}};
