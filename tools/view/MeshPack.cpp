@@ -88,17 +88,27 @@ nlohmann::json packMesh(const Mesh& mesh) {
 }
 
 nlohmann::json packPieces(const std::vector<ConvexPiece>& pieces, std::size_t maxTriangles) {
-    Mesh all;
-    std::vector<std::size_t> starts;
+    std::vector<Mesh> meshes;
+    std::size_t total = 0;
     for (const auto& p : pieces) {
         Mesh m;
         m.vertices = p.points;
         m.triangles = p.triangles;
         if (m.triangles.empty() && p.points.size() == 3) m.triangles.push_back({0, 1, 2});
+        total += m.triangles.size();
+        meshes.push_back(std::move(m));
+    }
+    Mesh all;
+    std::vector<std::size_t> starts;
+    for (Mesh& m : meshes) {
+        if (total > maxTriangles) {  // each piece its share of the budget (a piece of a few triangles stays whole)
+            const auto share = static_cast<std::size_t>(static_cast<double>(m.triangles.size()) * maxTriangles / total);
+            m = decimateForDisplay(m, std::max<std::size_t>(share, 12));
+        }
         starts.push_back(all.vertices.size());
         all.append(m);
-        if (all.triangles.size() > maxTriangles) return nullptr;
     }
+    if (all.triangles.size() > maxTriangles) return nullptr;
     nlohmann::json j = packMesh(all);
     j["piece_vertices"] = starts;
     return j;

@@ -24,7 +24,8 @@ Mesh decimateForDisplay(const Mesh& mesh, std::size_t maxTriangles);
 nlohmann::json packMesh(const Mesh& mesh);
 
 /// A part's convex pieces as one packed mesh plus "piece_vertices" (the first vertex of each piece, so a page
-/// colours them apart); null JSON when the pieces have more than `maxTriangles` triangles together.
+/// colours them apart). Over `maxTriangles` together, each piece is decimated to its share of them; null JSON when
+/// they still exceed it (many small pieces, e.g. one flat piece per triangle of an open surface).
 nlohmann::json packPieces(const std::vector<ConvexPiece>& pieces, std::size_t maxTriangles);
 
 }  // namespace unbolt::view

@@ -2,7 +2,7 @@
 // window.unbolt is the page's interface for scripts and tests: ready, errors, duration, setTime(t), pixels().
 (function () {
   'use strict';
-  const api = window.unbolt = { ready: false, errors: [], firstFrameMs: null };
+  const api = window.unbolt = { ready: false, errors: [], firstFrameMs: null, marks: { script: performance.now() } };
   window.addEventListener('error', (e) => api.errors.push(String(e.message || e)));
   window.addEventListener('unhandledrejection', (e) => api.errors.push('unhandled rejection: ' + String(e.reason)));
   const data = JSON.parse(document.getElementById('unbolt-data').textContent);
@@ -32,6 +32,7 @@
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.localClippingEnabled = true;
   host.appendChild(renderer.domElement);
+  api.marks.context = performance.now();
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xffffff);
   const camera = new THREE.PerspectiveCamera(40, 1, 1e-3, 1e3);
@@ -79,14 +80,17 @@
   const movingParts = new Set(data.tracks.map((t) => t.part));
 
   async function buildParts() {
+    // Every mesh inflates at once (the browser decompresses them in parallel).
+    const meshes = await Promise.all(data.parts.map((p) => geometryOf(p.mesh)));
+    const pieceMeshes = await Promise.all(data.parts.map((p) => p.pieces ? geometryOf(p.pieces) : null));
     for (let i = 0; i < data.parts.length; ++i) {
       const p = data.parts[i];
       const group = new THREE.Group();
-      const mesh = new THREE.Mesh(await geometryOf(p.mesh), partMaterial(movingParts.has(i) ? COLOURS.moving : COLOURS.fixed));
+      const mesh = new THREE.Mesh(meshes[i], partMaterial(movingParts.has(i) ? COLOURS.moving : COLOURS.fixed));
       group.add(mesh);
       group.userData = { mesh, pieces: null, moving: movingParts.has(i) };
       if (p.pieces) {
-        const g = await geometryOf(p.pieces);
+        const g = pieceMeshes[i];
         g.setAttribute('color', pieceColours(p.pieces.piece_vertices.length, p.pieces.piece_vertices, p.pieces.vertices));
         const m = new THREE.MeshStandardMaterial({ vertexColors: THREE.VertexColors, flatShading: true,
                                                    side: THREE.DoubleSide, roughness: 0.8 });
@@ -432,19 +436,35 @@
     return out;
   };
   api.setTime = (t) => { stop(); setTime(t); render(); };
+  // Mean time of n frames drawn to completion (turning the camera a little each time), ms.
+  api.frameMs = function (n) {
+    const gl = renderer.getContext(), t0 = performance.now();
+    for (let i = 0; i < n; ++i) {
+      const offset = camera.position.clone().sub(controls.target).applyAxisAngle(camera.up, 0.02);
+      camera.position.copy(controls.target).add(offset);
+      controls.update();
+      render();
+      gl.finish();
+    }
+    return (performance.now() - t0) / n;
+  };
   api.render = render;
 
   async function start() {
     const t0 = performance.now();
     await buildParts();
+    api.marks.parts = performance.now();
     buildPaths();
+    api.marks.paths = performance.now();
     buildTree();
     buildPanel();
     wire();
+    api.marks.panel = performance.now();
     resize();
     frameCamera();
     setTime(0);
     applySection();
+    api.marks.built = performance.now();
     render();
     api.duration = durationOf(finalLine);
     api.rawDuration = durationOf(rawLine);
