@@ -31,11 +31,7 @@ const char* kReportHelp =
 
 int runReport(const std::vector<std::string>& argvIn) {
     std::vector<std::string> argv = argvIn;
-    std::optional<fs::path> dir;
-    if (!argv.empty() && argv[0].rfind("--", 0) != 0 && argv[0] != "-h") {
-        dir = argv[0];
-        argv.erase(argv.begin());
-    }
+    const std::optional<fs::path> dir = takeFolderArgument(argv);
     Args args(argv, {"ours", "out"}, {});
     if (args.help()) {
         std::printf("%s", kReportHelp);

@@ -205,13 +205,16 @@ void fromSequence(const Args& args, const fs::path& dir, view::ViewInput& in, Lo
 
 }  // namespace
 
+std::optional<std::string> takeFolderArgument(std::vector<std::string>& argv) {
+    if (argv.empty() || argv[0].rfind("--", 0) == 0 || argv[0] == "-h") return std::nullopt;
+    std::string folder = argv[0];
+    argv.erase(argv.begin());
+    return folder;
+}
+
 int runView(const std::vector<std::string>& argvIn) {
     std::vector<std::string> argv = argvIn;
-    std::optional<fs::path> dir;
-    if (!argv.empty() && argv[0].rfind("--", 0) != 0 && argv[0] != "-h") {
-        dir = argv[0];
-        argv.erase(argv.begin());
-    }
+    const std::optional<fs::path> dir = takeFolderArgument(argv);
     std::set<std::string> valued = kSceneOptions;
     valued.insert({"path", "out", "display-triangles"});
     std::set<std::string> flags = kSceneFlags;

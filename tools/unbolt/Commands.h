@@ -1,6 +1,7 @@
 #pragma once
 // The `unbolt` subcommands. Each returns the process exit code: 0 success, 1 failed to solve,
 // 2 bad input (InputError is caught in main and turned into one line on stderr).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,7 @@ int runRender(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
 int runReport(const std::vector<std::string>& args);
+/// Removes and returns a leading argument that is not an option (the DIR of `view DIR`, `report BENCH_DIR`).
+std::optional<std::string> takeFolderArgument(std::vector<std::string>& argv);
 
 }  // namespace unbolt::cli
