@@ -30,7 +30,8 @@ std::string readThree(const std::string& relative) {
 }  // namespace
 
 std::string threeScripts() {
-    return readThree("build/three.min.js") + "\n;\n" + readThree("examples/js/controls/OrbitControls.js") + "\n";
+    std::string scripts = readThree("build/three.min.js");
+    return scripts + "\n;\n" + readThree("examples/js/controls/OrbitControls.js") + "\n";
 }
 
 std::string base64(std::string_view bytes) {
