@@ -132,8 +132,14 @@ class Browser:
             time.sleep(0.05)
         raise RuntimeError(f"{url}: not ready after {self.wait_s} s")
 
-    def screenshot(self, file):
-        png = base64.b64decode(self.call("Page.captureScreenshot", session=True, format="png")["data"])
+    def screenshot(self, file, max_height=0):
+        """The viewport as PNG; with max_height, the page from its top down to that height (or its end)."""
+        params = {"format": "png"}
+        if max_height:
+            size = self.call("Page.getLayoutMetrics", session=True)["cssContentSize"]
+            params.update(captureBeyondViewport=True,
+                          clip={"x": 0, "y": 0, "width": size["width"], "height": min(size["height"], max_height), "scale": 1})
+        png = base64.b64decode(self.call("Page.captureScreenshot", session=True, **params)["data"])
         with open(file, "wb") as f:
             f.write(png)
 

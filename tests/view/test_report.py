@@ -77,7 +77,7 @@ def main():
     with browser.Browser(1200, 900) as b:
         if not b.open("file://" + os.path.join(folder, "report.html")):
             fail(f"the page did not get ready: {b.errors}")
-        b.screenshot(os.path.join(out, "report.png"))
+        b.screenshot(os.path.join(out, "report.png"), max_height=1500)
         charts = b.eval("""[...document.querySelectorAll('svg.success, svg.boxes, svg.sweep')].map((s) => ({
             kind: s.classList[1], cell: s.dataset.cell || s.dataset.scenario,
             series: [...s.querySelectorAll('.series')].map((e) => e.dataset.planner)}))""")

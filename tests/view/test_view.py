@@ -43,7 +43,6 @@ def main():
             fail(f"the path has no duration ({duration})")
         b.eval("window.unbolt.setTime(0)")
         start = b.eval("window.unbolt.pixels()")
-        b.screenshot(os.path.join(out, "view.png"))
         b.eval(f"window.unbolt.setTime({duration})")
         end = b.eval("window.unbolt.pixels()")
         print("pixels at t=0:", json.dumps(start))
@@ -62,6 +61,7 @@ def main():
         b.eval("(() => { const s = document.getElementById('slider'); s.value = s.max / 2;"
                " s.dispatchEvent(new Event('input')); })()")
         mid = b.eval("window.unbolt.pixels()")
+        b.screenshot(os.path.join(out, "view.png"))
         if not min(start["part"]["cx"], end["part"]["cx"]) - 2 <= mid["part"]["cx"] <= max(start["part"]["cx"], end["part"]["cx"]) + 2:
             fail(f"halfway on the slider the part is not between the ends: {mid['part']}")
         # The raw path plays the planner's own path; the tree draws its (sampled) edges.

@@ -57,10 +57,12 @@
     const ticks = (r, log) => {
       if (!log) return [0, 0.25, 0.5, 0.75, 1].map((f) => r[0] + f * (r[1] - r[0]));
       const out = [];
-      for (let e = Math.floor(Math.log10(r[0])); e <= Math.ceil(Math.log10(r[1])); ++e) if (10 ** e >= r[0] * 0.999 && 10 ** e <= r[1] * 1.001) out.push(10 ** e);
+      const within = (v) => v >= r[0] * 0.999 && v <= r[1] * 1.001;
+      const steps = Math.log10(r[1] / r[0]) < 2 ? [1, 2, 5] : [1];  // a short log axis also gets 2 and 5
+      for (let e = Math.floor(Math.log10(r[0])); e <= Math.ceil(Math.log10(r[1])); ++e) steps.forEach((m) => { if (within(m * 10 ** e)) out.push(m * 10 ** e); });
       return out;
     };
-    const label = (v, log) => log ? (v >= 1 ? String(v) : v.toExponential(0)) : String(+v.toFixed(2));
+    const label = (v, log) => log ? (v >= 1 ? String(+v.toPrecision(2)) : v.toExponential(0)) : String(+v.toFixed(2));
     ticks(xr, xlog).forEach((v) => {
       el('line', { x1: x(v), x2: x(v), y1: m.t, y2: h - m.b, class: 'grid' }, axis);
       text(axis, x(v), h - m.b + 13, label(v, xlog), 'middle');
@@ -114,7 +116,7 @@
     });
     return c.svg;
   }
-  function legend(parent) {
+  function legend(parent) {  // the planners' colours; appended to parent when given
     const div = document.createElement('div');
     planners.forEach((p) => {
       const s = document.createElement('span');
@@ -122,7 +124,8 @@
       s.textContent = '\u25a0 ' + p;
       div.appendChild(s);
     });
-    parent.appendChild(div);
+    if (parent) parent.appendChild(div);
+    return div;
   }
   function table(headCells, bodyRows) {
     const t = document.createElement('table');
@@ -177,6 +180,7 @@
     rows.filter((r) => r.clearance > 0).forEach((r) => { ((by[r.scenario] = by[r.scenario] || {})[r.clearance] = 1); });
     const swept = Object.keys(by).filter((s) => Object.keys(by[s]).length >= 2).sort();
     if (!swept.length) { $('sweeps-section').style.display = 'none'; return; }
+    $('sweeps-section').insertBefore(legend(), $('sweeps'));
     swept.forEach((s) => {
       const cs = Object.keys(by[s]).map(Number).sort((a, b) => a - b);
       const c = chart(420, 250, [cs[0] / 1.5, cs[cs.length - 1] * 1.5], [tmin, limit], true, true, `clearance of ${s} (mm, log)`, 'median time (s, log)');
