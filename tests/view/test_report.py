@@ -60,6 +60,20 @@ def expect_exit(args, code, words):
         fail(f"{' '.join(args)}: exit {p.returncode}, stderr {p.stderr!r}; expected exit {code} naming {words}")
 
 
+def check_views(exe, out):
+    """A real bench of one run: `report --views` writes the run's view.html and links it."""
+    folder = os.path.join(out, "real")
+    subprocess.run([exe, "bench", "--scenarios", "cross-pin", "--planners", "mabrrt", "--runs", "1", "--time-limit", "10",
+                    "--max-checks", "20000", "--out", folder], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([exe, "report", folder, "--views"], check=True, stdout=subprocess.DEVNULL)
+    view = os.path.join(folder, "runs", "cross-pin", "mabrrt", "0", "view.html")
+    if not os.path.exists(view):
+        fail("report --views wrote no view.html for the solved run")
+    page = open(os.path.join(folder, "report.html")).read()
+    if '"cross-pin/mabrrt/0":"runs/cross-pin/mabrrt/0/view.html"' not in page.replace("<\\/", "</"):
+        fail("report.html does not link the run's view.html")
+
+
 def main():
     exe, out = sys.argv[1], os.path.abspath(sys.argv[2])
     shutil.rmtree(out, ignore_errors=True)
@@ -67,6 +81,7 @@ def main():
     expect_exit([exe, "report", os.path.join(out, "none")], 2, ["none", "not a folder"])
     expect_exit([exe, "report", out], 2, ["runs.csv", "not found"])
     expect_exit([exe, "view", out], 2, ["result.json"])
+    check_views(exe, out)
     folder = os.path.join(out, "bench")
     runs = bench(folder)
     subprocess.run([exe, "report", folder], check=True)
