@@ -305,15 +305,17 @@
   function styleParts() {
     const translucent = $('show-translucent').checked, pieces = $('show-pieces').checked;
     groups.forEach((g) => {
-      const m = g.userData.mesh.material;
-      const fade = g.userData.gone || (!g.userData.moving && translucent) || (g.userData.moving && g.userData.gone);
+      const fade = g.userData.gone || (!g.userData.moving && translucent);
       const opacity = g.userData.gone ? 0.15 : fade ? 0.35 : 1;
-      if (m.opacity !== opacity) {
+      const materials = [g.userData.mesh.material];
+      if (g.userData.pieces) materials.push(g.userData.pieces.material);
+      materials.forEach((m) => {
+        if (m.opacity === opacity) return;
         m.transparent = opacity < 1;
         m.opacity = opacity;
         m.depthWrite = opacity === 1;
         m.needsUpdate = true;
-      }
+      });
       if (g.userData.pieces) { g.userData.pieces.visible = pieces; g.userData.mesh.visible = !pieces; }
     });
   }
