@@ -23,8 +23,9 @@ set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "plans how to pull a part out of an asse
 The unbolt command line: MAB-RRT and the baselines of the paper, physical replay in Bullet, renders,
 benchmarks (also as a Slurm job array), and the plot scripts in /usr/share/unbolt/plots.")
 # The plot scripts and the Slurm merge job's plot run /usr/bin/python3 with matplotlib; `bench --slurm` needs
-# Slurm's sbatch; bench's OMPL logs turn into Planner Arena's database with ompl-demos' ompl_benchmark_statistics.
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib")
+# Slurm's sbatch; bench's OMPL logs turn into Planner Arena's database with ompl-demos' ompl_benchmark_statistics;
+# `unbolt view` inlines libjs-three's three.js into its pages.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib, libjs-three")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "slurm-client, ompl-demos")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME unbolt-dev)
