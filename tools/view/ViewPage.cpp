@@ -84,6 +84,7 @@ nlohmann::json viewData(const ViewInput& in, ViewStats* statsOut) {
     j["scale"] = scene.scale();
     j["rotation"] = in.rotation;
     j["speed"] = speed;
+    j["tolerance"] = in.problem ? in.problem->tolerance : 0.0;  // clearances below it are contact (the ramp's red)
     j["parts"] = partsJson(scene, in.displayTriangles, stats);
     j["tracks"] = nlohmann::json::array();
     for (const Track& t : in.tracks) {

@@ -197,7 +197,8 @@
       t.clearance.d.forEach((d) => { if (d > 0) lo = Math.min(lo, d); });
       hi = Math.max(hi, t.clearance.search_radius);
     });
-    if (hi > 0) clearanceRange = { lo: Math.min(Math.max(lo, 1e-7 * scale), hi / 10), hi };
+    // Red at the penetration tolerance and below (contact), green from the search radius (0.1 L) on.
+    if (hi > 0) clearanceRange = { lo: Math.min(Math.max(lo, data.tolerance || 0, 1e-7 * scale), hi / 10), hi };
     for (const t of data.tracks) {
       if (t.clearance && t.clearance.t.length > 1 && clearanceRange) {
         const pts = [], cols = [], col = new THREE.Color(), c = t.center;
