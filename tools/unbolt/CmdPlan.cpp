@@ -147,6 +147,7 @@ int runPlan(const std::vector<std::string>& argv) {
 
     const PlanOutcome out = runPipeline(problem, loaded.label, request);
     if (!out.traceCsv.empty()) writeFileAtomic(*outDir + "/trace.csv", out.traceCsv);  // whole or not at all
+    if (!out.plannerData.is_null()) writeFileAtomic(*outDir + "/planner.json", out.plannerData.dump() + "\n");
     writeFileAtomic(*outDir + "/result.json", out.result.dump(2) + "\n");
     writeFileAtomic(*outDir + "/path.csv", sim::formatPathCsv(out.path, problem.rotation));
     if (trajectoryFile && out.solved)

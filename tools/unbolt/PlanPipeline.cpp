@@ -1,4 +1,5 @@
 #include "tools/unbolt/PlanPipeline.h"
+#include "tools/view/PlannerFile.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -155,6 +156,7 @@ Planned solve(const ExtractionProblem& problem, const std::string& label, const 
         p.raw.emplace(*geometric);
         p.solved = true;
     }
+    out.plannerData = view::plannerJson(data, problem, p.path);
     if (mab && request.trace) {
         std::ostringstream csv;
         mab->trace().writeCsv(csv);

@@ -36,6 +36,7 @@ struct PlanOutcome {
     std::optional<ClearanceResult> clearance;  ///< of a solved path
     std::optional<sim::ReplayResult> replay;   ///< with request.replay and a path
     std::string traceCsv;                      ///< with request.trace and a MabRrt
+    nlohmann::json plannerData;  ///< the sampled tree and the raw path (planner.json, read by `unbolt view`)
 };
 
 /// Plans `problem` (the scene `label` names; OMPL seeded before it was built) as `request` says, re-validates the
