@@ -6,6 +6,7 @@ add_library(unbolt_planners
     PcaCylinderSampler.cpp
     SlidingWindowUcb.cpp
     MabRrtTrace.cpp
+    TreeFingerprint.cpp
     MabRrt.cpp
     MabRrtProbes.cpp
     MabRrtRotation.cpp

@@ -35,9 +35,9 @@
 #include "assets/Primitives.h"
 #include "assets/Scenarios.h"
 #include "baselines/PlannerRegistry.h"
-#include "core/Fnv1a.h"
 #include "core/Problem.h"
 #include "planners/MabRrt.h"
+#include "planners/TreeFingerprint.h"
 
 namespace unbolt {
 namespace {
@@ -88,25 +88,6 @@ std::shared_ptr<Scene> sceneIn(const std::string& scenario, const std::string& u
     return scene;
 }
 
-/// FNV-1a over the planner data, as `unbolt plan` computes result.json's tree fingerprint.
-std::string fingerprint(const ompl::base::PlannerData& data, const ompl::base::StateSpacePtr& space) {
-    Fnv1a h;
-    std::vector<double> reals;
-    std::vector<unsigned int> edges;
-    for (unsigned int v = 0; v < data.numVertices(); ++v) {
-        space->copyToReals(reals, data.getVertex(v).getState());
-        h.mix(reals.data(), reals.size() * sizeof(double));
-        data.getEdges(v, edges);
-        std::sort(edges.begin(), edges.end());
-        const std::uint64_t count = edges.size();
-        h.mix(&count, sizeof count);
-        h.mix(edges.data(), edges.size() * sizeof(unsigned int));
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.value));
-    return hex;
-}
-
 std::string exact(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.17g", v);
@@ -144,7 +125,7 @@ json runOnce(const RunKey& key) {
     record["checks"] = checker->queryCount() - before;
     record["vertices"] = data.numVertices();
     record["edges"] = data.numEdges();
-    record["fingerprint"] = fingerprint(data, problem.si->getStateSpace());
+    record["fingerprint"] = planners::treeFingerprint(data, problem.si->getStateSpace());
     json path = json::array();
     if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
         std::vector<double> reals;

@@ -16,10 +16,10 @@
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
-#include "core/Fnv1a.h"
 #include "core/PathCheck.h"
 #include "core/PathQuality.h"
 #include "planners/MabRrt.h"
+#include "planners/TreeFingerprint.h"
 #include "sim/Replay.h"
 #include "tools/render/SceneImages.h"
 #include "sim/PathFile.h"
@@ -69,26 +69,6 @@ nlohmann::json poseJson(const Pose& p, bool rotation) {
     if (rotation)
         for (double v : {p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) a.push_back(v);
     return a;
-}
-
-/// FNV-1a over the planner data: every vertex's state (in order) and every edge. Two runs with equal
-/// fingerprints grew the same tree; the determinism tests compare them across runs and --jobs values.
-std::string treeFingerprint(const ompl::base::PlannerData& data, const ompl::base::StateSpacePtr& space) {
-    Fnv1a h;
-    std::vector<double> reals;
-    std::vector<unsigned int> edges;
-    for (unsigned int v = 0; v < data.numVertices(); ++v) {
-        space->copyToReals(reals, data.getVertex(v).getState());
-        h.mix(reals.data(), reals.size() * sizeof(double));
-        data.getEdges(v, edges);
-        std::sort(edges.begin(), edges.end());
-        const std::uint64_t count = edges.size();
-        h.mix(&count, sizeof count);
-        h.mix(edges.data(), edges.size() * sizeof(unsigned int));
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.value));
-    return hex;
 }
 
 double lengthOf(const std::vector<Pose>& path) { return translationLength(path); }
@@ -277,7 +257,7 @@ int runPlan(const std::vector<std::string>& argv) {
         iterations = mab ? mab->iterations() : data.numVertices();
         result["tree"] = {{"vertices", data.numVertices()},
                           {"edges", data.numEdges()},
-                          {"fingerprint", treeFingerprint(data, problem.si->getStateSpace())}};
+                          {"fingerprint", planners::treeFingerprint(data, problem.si->getStateSpace())}};
         if (st == ompl::base::PlannerStatus::EXACT_SOLUTION) {
             auto geometric = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
             path = posesOf(problem, geometric->getStates());
