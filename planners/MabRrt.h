@@ -236,12 +236,19 @@ private:
     /// Length per radian of a turn: turn_radius, else rho once the scale search has found it, else L / 4.
     double turnRadius() const {
         if (p_.turnRadius > 0.0) return p_.turnRadius;
-        return core_.angularResult.radius > 0.0 ? view_.rotationScale() : 0.25 * sceneScaleOrExtent();
+        return core_.angularResult.radius > 0.0 ? view_.rotationScale() : kTurnRadiusFraction * sceneScaleOrExtent();
     }
     /// L before the scale search has fixed it (scene_scale, else the largest side of the bounds).
     double sceneScaleOrExtent() const;
     /// Length of a contact: contact_length, else 1e-4 L.
-    double contactLengthInUse() const { return p_.contactLength > 0.0 ? p_.contactLength : 1e-4 * sceneScaleOrExtent(); }
+    double contactLengthInUse() const {
+        return p_.contactLength > 0.0 ? p_.contactLength : kContactFraction * sceneScaleOrExtent();
+    }
+    /// turn_radius 0, before the scale search: a part of size L turns about its centre, its points at most about
+    /// L / 4 from it on the parts these scenes hold (the registry gives the moving part's radius instead).
+    static constexpr double kTurnRadiusFraction = 0.25;
+    /// contact_length 0: 1e-4 L, the order of the default penetration tolerance (1e-3 L) over ten.
+    static constexpr double kContactFraction = 1e-4;
     /// How far a probe leg's node (translation or turn) stays short of its contact (length): axis_probe_backoff
     /// x L, at least axis_probe_backoff_contacts contact lengths, and in SE(3) at least se3_probe_clearance.
     double probeBackoff() const {

@@ -20,6 +20,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kHalfPi = 1.5707963267948966;
+/// A probe turns at most this far (radians): slerp goes the short way below pi.
+constexpr double kMaxProbeTurn = 0.9 * M_PI;
+/// An axis probe creeps on to its contact only past this share of axis_probe_min_travel (play inside the
+/// clearance is discarded anyway).
+constexpr double kRefineFrom = 0.25;
 /// A tangent more than this far (radians) from the blocked direction turns back: not a slide.
 constexpr double kMaxSlideTurn = 1.4;
 /// A pivot slides' end is a node only past this many of the turn scan's angular plays (as its free turns):
@@ -50,7 +55,7 @@ double MabRrt::probe(const Context& ctx, const Motion* from, const Eigen::Vector
         const double turnRate = pv->mode() == DisplacementView::Mode::Rotation
                                     ? dir.norm()
                                     : dir.tail(3).norm() / pv->rotationScale();
-        if (turnRate > 0.0) reach = std::min(reach, 0.9 * M_PI / turnRate);
+        if (turnRate > 0.0) reach = std::min(reach, kMaxProbeTurn / turnRate);
     }
     reach *= 1.0 - 1e-9;  // just inside the bounds
     if (!std::isfinite(reach) || !(reach > 0.0)) {
@@ -375,14 +380,14 @@ private:
         bool wait = false;
         if (p.probeSlides == 0) {
             // Play inside the clearance is discarded anyway: only a probe that got somewhere is refined.
-            travel = m_.probe(ctx_, node.motion, dir, target_, reached_, m_.probeBackoff(), 0.25 * minTravel_);
+            travel = m_.probe(ctx_, node.motion, dir, target_, reached_, m_.probeBackoff(), kRefineFrom * minTravel_);
             if (travel >= minTravel_) {
                 m = m_.addMotion(reached_, node.motion, kTagAxisProbe);
                 m_.checkGoal(m);
             }
         } else {
             m = m_.slideProbe(ctx_, node.motion, dir, kTagAxisProbe, p.probeSlides, m_.probeBackoff(),
-                              0.25 * minTravel_, &travel, &last, mayDefer ? minTravel_ : 0.0, &wait);
+                              kRefineFrom * minTravel_, &travel, &last, mayDefer ? minTravel_ : 0.0, &wait);
         }
         if (wait) {
             deferred_.emplace_back(node, k);
