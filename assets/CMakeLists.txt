@@ -15,6 +15,9 @@ add_library(unbolt_assets
     bent_passages.cpp
     rotation_scenarios.cpp
     Environments2D.cpp
+    Assemblies.cpp
+    stacks.cpp
+    burr.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)
 target_include_directories(unbolt_assets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

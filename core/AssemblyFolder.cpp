@@ -37,7 +37,8 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
     static const std::map<std::string, json::value_t> known = {
         {"name", json::value_t::string},     {"units", json::value_t::string},
         {"moving", json::value_t::string},   {"rotation", json::value_t::boolean},
-        {"description", json::value_t::string}, {"penetration_tolerance", json::value_t::number_float}};
+        {"description", json::value_t::string}, {"penetration_tolerance", json::value_t::number_float},
+        {"fixed", json::value_t::array}};
     std::string moving;
     for (const auto& [key, value] : doc.items()) {
         auto it = known.find(key);
@@ -49,7 +50,10 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
         const bool numberWanted = it->second == json::value_t::number_float;
         const bool ok = numberWanted ? value.is_number() : value.type() == it->second;
         if (!ok) {
-            const char* wanted = numberWanted ? "a number" : it->second == json::value_t::boolean ? "true or false" : "a string";
+            const char* wanted = numberWanted                               ? "a number"
+                                 : it->second == json::value_t::boolean ? "true or false"
+                                 : it->second == json::value_t::array   ? "a list of part file names"
+                                                                        : "a string";
             throw InputError(where, "key \"" + key + "\" must be " + wanted + ", got " + value.dump());
         }
     }
@@ -57,6 +61,15 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
     if (doc.contains("units")) scene.units = doc["units"].get<std::string>();
     if (doc.contains("rotation")) scene.rotationAllowed = doc["rotation"].get<bool>();
     if (doc.contains("moving")) moving = doc["moving"].get<std::string>();
+    if (doc.contains("fixed")) {
+        scene.fixedParts.clear();
+        for (const auto& name : doc["fixed"]) {
+            if (!name.is_string())
+                throw InputError(where, "\"fixed\" must list part file names, got " + name.dump(),
+                                 "write \"fixed\": [\"0.obj\"]");
+            scene.fixedParts.push_back(name.get<std::string>());
+        }
+    }
     if (doc.contains("penetration_tolerance")) {
         const double tol = doc["penetration_tolerance"].get<double>();
         if (!(tol > 0) || !std::isfinite(tol))
@@ -275,6 +288,10 @@ std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& o
                              "name one of the numbered mesh files");
         std::rotate(order.begin(), it, it + 1);
     }
+    for (const auto& name : scene->fixedParts)
+        if (std::none_of(order.begin(), order.end(), [&](const fs::path& p) { return p.filename() == name; }))
+            throw InputError(jsonFile.string(), "\"fixed\" names " + name + ", which is not a part file here",
+                             "name numbered mesh files of the folder, e.g. \"fixed\": [\"0.obj\"]");
     const fs::path cacheDir = usableCacheDir(folder, options.cacheNextToMesh);
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -331,6 +348,12 @@ void exportAssembly(const Scene& scene, const fs::path& folder) {
     doc["moving"] = "0.obj";
     doc["rotation"] = scene.rotationAllowed;
     if (scene.penetrationTolerance) doc["penetration_tolerance"] = *scene.penetrationTolerance;
+    if (!scene.fixedParts.empty()) {  // by the exported file names: part i is written as i.obj
+        doc["fixed"] = json::array();
+        for (const auto& name : scene.fixedParts)
+            for (std::size_t i = 0; i < scene.parts.size(); ++i)
+                if (scene.parts[i].name == name) doc["fixed"].push_back(std::to_string(i) + ".obj");
+    }
     writeFileAtomic(folder / "scenario.json", doc.dump(2) + "\n");
 }
 

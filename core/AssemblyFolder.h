@@ -32,7 +32,7 @@ std::shared_ptr<Scene> loadAssembly(const std::filesystem::path& folder, const L
 /// it back gives the same pieces) and scenario.json. Creates the folder.
 void exportAssembly(const Scene& scene, const std::filesystem::path& folder);
 
-/// Parses scenario.json text into `scene` (name, units, moving, rotation, penetration_tolerance,
+/// Parses scenario.json text into `scene` (name, units, moving, rotation, penetration_tolerance, fixed,
 /// description). Unknown keys and wrong types throw InputError naming `where`. Returns the "moving" file
 /// name if given (empty otherwise).
 std::string applyScenarioJson(const std::string& text, const std::string& where, Scene& scene);

@@ -85,6 +85,9 @@ struct Scene {
     std::optional<double> derivedTolerance;
     std::string toleranceRule;  ///< how derivedTolerance was found, one line (for `info`)
     std::vector<LoadStage> loadStages;  ///< how long each loading stage took (assembly folders)
+    /// Whole disassembly: the parts that stay in place (scenario.json "fixed": a base, a housing), by name;
+    /// every other part may come out.
+    std::vector<std::string> fixedParts;
 
     const Part& moving() const { return parts.at(0); }
     /// Bounding box of every fixed part together.

@@ -16,6 +16,7 @@ add_subdirectory(assets)
 add_subdirectory(baselines)
 add_subdirectory(sim)
 add_subdirectory(tools)
+add_subdirectory(sequence)
 
 add_library(unbolt_test_geometry STATIC core/TestGeometry.cpp)
 target_include_directories(unbolt_test_geometry PUBLIC ${PROJECT_SOURCE_DIR})
