@@ -96,7 +96,7 @@ BlockingReport BlockingAnalysis::analyse(std::size_t part, const std::vector<boo
             rest.add(boxes_[i]);
         }
     const Aabb& box = boxes_[part];
-    const double margin = 1e-2 * assembly_.scale;
+    const double margin = 5e-2 * assembly_.scale;  // past the boxes by a visible gap
     for (const Eigen::Vector3d& dir : directions()) {
         const double escape = pastDistance(box, rest, dir) + margin;
         // Others in the order the swept box reaches them; stop once the nearest hit comes before the next box.

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace unbolt::sequence {
@@ -87,7 +88,12 @@ std::string sequenceJson(const MultiPartAssembly& a, const SequenceResult& r) {
         step["path"] = json::array();
         for (const Pose& p : c.path) step["path"].push_back(poseJson(p, a.rotation));
         doc["steps"].push_back(std::move(step));
-        if (!s.blockedBy.empty()) doc["precedence"].push_back({{"part", a.name(s.part)}, {"after", names(a, s.blockedBy)}});
+        // Precedence: the blockers that came out before it (a fixed part that blocked it stays and is no edge).
+        std::vector<std::size_t> after;
+        for (std::size_t b : s.blockedBy)
+            if (std::find(order.begin(), order.begin() + static_cast<long>(k), b) != order.begin() + static_cast<long>(k))
+                after.push_back(b);
+        if (!after.empty()) doc["precedence"].push_back({{"part", a.name(s.part)}, {"after", names(a, after)}});
     }
     doc["remaining"] = names(a, r.remaining);
     doc["attempts"] = json::array();

@@ -15,9 +15,10 @@ add_library(unbolt_cli STATIC
     unbolt/CmdRender.cpp
     unbolt/ImageOptions.cpp
     unbolt/CmdReplay.cpp
+    unbolt/CmdDisassemble.cpp
 )
 target_include_directories(unbolt_cli PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(unbolt_cli PUBLIC unbolt::baselines unbolt::assets unbolt::core unbolt::render unbolt::sim
+target_link_libraries(unbolt_cli PUBLIC unbolt::sequence unbolt::baselines unbolt::assets unbolt::core unbolt::render unbolt::sim
                                  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 # The merge job of `unbolt bench --slurm` draws the success-rate plot with this folder's script (an installed
 # unbolt uses <prefix>/share/unbolt/plots instead: CmdBenchSlurm.cpp plotsDir).

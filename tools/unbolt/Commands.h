@@ -14,5 +14,6 @@ int runBench(const std::vector<std::string>& args);
 int runBenchMerge(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
+int runDisassemble(const std::vector<std::string>& args);
 
 }  // namespace unbolt::cli

@@ -23,7 +23,8 @@ const char* kUsage =
     "              (--slurm: as one Slurm job array, a task per shard, and a merge job)\n"
     "  bench-merge combine the outputs of sharded benches\n"
     "  render      headless PNG renders of the start and end states (and frames along a path)\n"
-    "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n\n"
+    "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n"
+    "  disassemble plan the whole disassembly of a multi-part assembly: order and each part's path\n\n"
     "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n"
     "unbolt --version prints the version\n";
 }
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
         if (command == "bench-merge") return unbolt::cli::runBenchMerge(rest);
         if (command == "render") return unbolt::cli::runRender(rest);
         if (command == "replay") return unbolt::cli::runReplay(rest);
-        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render, replay\n",
+        if (command == "disassemble") return unbolt::cli::runDisassemble(rest);
+        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render, replay, disassemble\n",
                      command.c_str());
         return 2;
     } catch (const unbolt::InputError& e) {
