@@ -93,7 +93,10 @@ CandidateResult planCandidate(const MultiPartAssembly& assembly, const Candidate
                 break;
             }
         }
-        if (!r.solved) {
+        if (!r.solved && !task.usePlanner) {
+            r.method = "straight-pull";
+            r.status = "straight-pulls-failed";
+        } else if (!r.solved) {
             r.method = task.planner;
             PlannerContext context{problem.si, problem.scale, &problem};
             ompl::base::PlannerPtr planner = plannerRegistry().create(task.planner, context);

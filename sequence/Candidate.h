@@ -19,6 +19,7 @@ struct CandidateTask {
     double seconds = 1.0;             ///< time slice of the part planner
     std::uint32_t seed = 1;           ///< OMPL's seed for this candidate (set before its problem is built)
     std::vector<FreePull> straight;   ///< straight pulls to try before the planner (each checked like a path)
+    bool usePlanner = true;           ///< false: the straight pulls only
 };
 
 struct CandidateResult {

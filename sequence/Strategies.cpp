@@ -1,7 +1,6 @@
 // The sequence planners: batch (unbolt's) and Assemble-Them-All's random, queue and progressive queue.
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "sequence/detail/Engine.h"
 
@@ -24,23 +23,9 @@ void runBatch(Engine& e) {
     const std::size_t n = e.assembly.size();
     std::vector<int> failures(n, 0);
     std::vector<bool> due(n, true);  // first round: every part
-    bool stalled = false;
     int round = 0;
-    while (!e.done()) {
-        if (e.remaining() <= 0) {
-            e.finish("timeout");
-            return;
-        }
-        ++round;
-        std::vector<std::size_t> candidates;
-        for (std::size_t p : e.movable())
-            if (due[p] || stalled) candidates.push_back(p);
-        if (candidates.empty()) candidates = e.movable();  // everyone waits for someone: try all, with more time
-        std::vector<CandidateTask> tasks;
-        for (std::size_t p : candidates) {
-            const BlockingReport report = e.blocking.analyse(p, e.present);
-            tasks.push_back(e.task(p, std::min(o.slice * std::pow(o.growth, failures[p]), e.remaining()), &report));
-        }
+    // Runs one batch of tries; parts that came out make the parts they blocked due again. Returns how many came out.
+    auto run = [&](std::vector<CandidateTask>& tasks, bool planned) {
         std::size_t finished = 0;
         e.report(round, tasks.size(), 0);
         std::vector<CandidateResult> results = runCandidates(e.assembly, tasks, o.jobs, [&](std::size_t) {
@@ -48,19 +33,43 @@ void runBatch(Engine& e) {
         });
         const std::size_t before = e.result.steps.size();
         const std::size_t removed = e.absorb(tasks, results, round);
-        std::set<std::size_t> out;
-        for (std::size_t k = before; k < e.result.steps.size(); ++k) out.insert(e.result.steps[k].part);
         for (const CandidateTask& t : tasks)
-            if (e.present[t.part]) {
-                ++failures[t.part];
-                due[t.part] = false;
-            }
-        // A part that failed waits until one of the parts that stop its pulls has come out.
-        for (std::size_t p : e.movable())
-            for (std::size_t b : out)
-                if (e.blockedBy[p].count(b)) due[p] = true;
-        stalled = removed == 0;
+            if (e.present[t.part] && planned) ++failures[t.part];
+        for (std::size_t k = before; k < e.result.steps.size(); ++k)
+            for (std::size_t p : e.movable())
+                if (e.blockedBy[p].count(e.result.steps[k].part)) due[p] = true;
+        return removed;
+    };
+    while (!e.done()) {
+        if (e.remaining() <= 0) {
+            e.finish("timeout");
+            return;
+        }
+        ++round;
         e.result.rounds = round;
+        // The due parts' straight pulls first (cheap); a part whose every pull is blocked waits for a blocker.
+        std::vector<CandidateTask> pulls;
+        for (std::size_t p : e.movable()) {
+            if (!due[p]) continue;
+            due[p] = false;
+            const BlockingReport report = e.blocking.analyse(p, e.present);
+            if (report.free.empty()) {  // held this round: its blockers come first
+                e.blockedBy[p].insert(report.blockers.begin(), report.blockers.end());
+                continue;
+            }
+            if (!o.straightPulls) continue;
+            pulls.push_back(e.task(p, 0.0, &report));
+            pulls.back().usePlanner = false;
+        }
+        if (!pulls.empty() && run(pulls, false) > 0) continue;
+        // No straight pull took a part out: every part left gets the part planner, its slice grown by its failures.
+        std::vector<CandidateTask> tasks;
+        for (std::size_t p : e.movable()) {
+            const BlockingReport report = e.blocking.analyse(p, e.present);
+            tasks.push_back(e.task(p, std::min(o.slice * std::pow(o.growth, failures[p]), e.remaining()), &report));
+            tasks.back().straight.clear();
+        }
+        run(tasks, true);
     }
     e.finish("success");
 }

@@ -71,10 +71,11 @@ TEST(Sequence, ABlockedPartListsItsBlocker) {
     const auto& lid1 = stepOf(a, r, "lid-1").blockedBy;
     EXPECT_NE(lid1.end(), std::find_if(lid1.begin(), lid1.end(), [&](std::size_t p) { return a.name(p) == "lid-0"; }));
     EXPECT_TRUE(stepOf(a, r, "lid-0").blockedBy.empty());  // free from the start
-    // Only due parts are tried again: lid-2 waits for lid-1, so it is tried twice (round 1, then once lid-1 is out).
-    const auto tries = std::count_if(r.attempts.begin(), r.attempts.end(),
-                                     [&](const sequence::Attempt& t) { return a.name(t.part) == "lid-2"; });
-    EXPECT_EQ(2, tries);
+    // A part whose every pull is blocked waits for a blocker instead of being planned: each lid and box is tried
+    // once, when the part above it is out, and comes out by a straight pull.
+    EXPECT_EQ(5u, r.attempts.size());
+    for (const auto& t : r.attempts) EXPECT_TRUE(t.solved) << a.name(t.part);
+    EXPECT_EQ(static_cast<int>(kBoxesOrder.size()), r.rounds);
 }
 
 TEST(Sequence, OnlyTheBurrsKeyComesOutInTheFirstRound) {
