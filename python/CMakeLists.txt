@@ -25,6 +25,7 @@ set_target_properties(unbolt_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_
 target_link_libraries(unbolt_python PRIVATE unbolt_cli spdlog::spdlog)
 # The pure-Python part beside it (copied again whenever it changes).
 configure_file(unbolt/__init__.py ${UNBOLT_PYTHON_DIR}/__init__.py COPYONLY)
+configure_file(unbolt/sequence.py ${UNBOLT_PYTHON_DIR}/sequence.py COPYONLY)
 
 # Installing: -DUNBOLT_INSTALL_PYTHON=ON puts the package into UNBOLT_PYTHON_INSTALL_DIR on `cmake --install`
 # (default <prefix>/lib/python3.X/dist-packages: /usr/local/lib/python3.11/dist-packages is on Debian's sys.path).
@@ -38,13 +39,13 @@ else()
     set(exclude EXCLUDE_FROM_ALL)
 endif()
 install(TARGETS unbolt_python LIBRARY DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
-install(FILES unbolt/__init__.py DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
+install(FILES unbolt/__init__.py unbolt/sequence.py DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
 message(STATUS "unbolt: Python module for ${Python_EXECUTABLE} (${Python_VERSION}) in ${UNBOLT_PYTHON_DIR}; "
                "installed by `cmake --install`: ${UNBOLT_INSTALL_PYTHON} (UNBOLT_INSTALL_PYTHON)")
 
 if(UNBOLT_BUILD_TESTS)
     # One CTest test per pytest file, so ctest -j runs them side by side.
-    foreach(suite test_plan test_scenes test_errors test_install test_quickstart)
+    foreach(suite test_plan test_scenes test_errors test_install test_quickstart test_disassemble)
         add_test(NAME python.${suite}
                  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${suite}
                          ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)

@@ -52,7 +52,8 @@ int runCommand(const std::string& command, const std::vector<std::string>& args)
     static const std::map<std::string, Command> commands = {
         {"plan", unbolt::cli::runPlan},     {"replay", unbolt::cli::runReplay},     {"render", unbolt::cli::runRender},
         {"info", unbolt::cli::runInfo},     {"export", unbolt::cli::runExport},     {"bench", unbolt::cli::runBench},
-        {"bench-merge", unbolt::cli::runBenchMerge}, {"scenarios", unbolt::cli::runScenarios}};
+        {"bench-merge", unbolt::cli::runBenchMerge}, {"scenarios", unbolt::cli::runScenarios},
+        {"disassemble", unbolt::cli::runDisassemble}};
     const auto it = commands.find(command);
     if (it == commands.end()) throw py::value_error("unknown unbolt command \"" + command + "\"");
     py::gil_scoped_release release;

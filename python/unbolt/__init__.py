@@ -221,3 +221,6 @@ def load(scenario=None, *, assembly=None, clearance=None, rotation=False, penetr
     problem = {k: v for k, v in dict(rotation=rotation, penetration_tolerance=penetration_tolerance,
                                      **options).items() if v is not None and v is not False}
     return Scene(source, problem, _core.LoadedScene(_argv(**source, **problem)))
+
+
+from .sequence import disassemble  # noqa: E402  (whole disassembly: python/unbolt/sequence.py)
