@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -169,11 +170,26 @@ CandidateResult planSafely(const MultiPartAssembly& assembly, const CandidateTas
 }  // namespace
 
 std::vector<CandidateResult> runCandidates(const MultiPartAssembly& assembly, const std::vector<CandidateTask>& tasks,
-                                           int jobs, const std::function<void(std::size_t)>& done) {
+                                           int jobs, const std::function<void(std::size_t)>& done,
+                                           double secondsLeft) {
+    const auto t0 = Clock::now();
     std::vector<CandidateResult> results(tasks.size());
+    // The task as it starts now: its slice cut to what the sequence has left; false when nothing is left.
+    auto starting = [&](std::size_t i, CandidateTask& t) {
+        t = tasks[i];
+        const double left = secondsLeft - since(t0);
+        if (left <= 0) {
+            results[i].part = t.part;
+            results[i].status = "sequence-time-limit";
+            return false;
+        }
+        t.seconds = std::min(t.seconds, left);
+        return true;
+    };
+    CandidateTask task;
     if (jobs <= 1 || tasks.size() <= 1) {
         for (std::size_t i = 0; i < tasks.size(); ++i) {
-            results[i] = planSafely(assembly, tasks[i]);
+            if (starting(i, task)) results[i] = planSafely(assembly, task);
             if (done) done(i);
         }
         return results;
@@ -186,12 +202,17 @@ std::vector<CandidateResult> runCandidates(const MultiPartAssembly& assembly, co
     std::size_t next = 0;
     while (next < tasks.size() || !running.empty()) {
         while (next < tasks.size() && static_cast<int>(running.size()) < jobs) {
+            if (!starting(next, task)) {
+                if (done) done(next);
+                ++next;
+                continue;
+            }
             std::fflush(stdout);
             std::fflush(stderr);
             const pid_t pid = ::fork();
             if (pid < 0) throw std::runtime_error("fork failed");
             if (pid == 0) {
-                const CandidateResult r = planSafely(assembly, tasks[next]);
+                const CandidateResult r = planSafely(assembly, task);
                 {
                     std::ofstream out(fileOf(next));
                     writeResult(out, r);

@@ -48,8 +48,11 @@ CandidateResult checkStep(const MultiPartAssembly& assembly, std::size_t part, c
                           const std::vector<Pose>& path);
 
 /// Plans every task, up to `jobs` at a time in forked worker processes (jobs 1: in this process), and returns
-/// the results in the tasks' order. `done(i)` is called in this process as task i finishes.
+/// the results in the tasks' order. `done(i)` is called in this process as task i finishes. A task started less
+/// than its slice before `secondsLeft` runs out gets what is left; one due after it is not run (status
+/// "sequence-time-limit").
 std::vector<CandidateResult> runCandidates(const MultiPartAssembly& assembly, const std::vector<CandidateTask>& tasks,
-                                           int jobs, const std::function<void(std::size_t)>& done = {});
+                                           int jobs, const std::function<void(std::size_t)>& done = {},
+                                           double secondsLeft = 1e300);
 
 }  // namespace unbolt::sequence

@@ -12,7 +12,7 @@ namespace {
 bool tryOne(Engine& e, std::size_t part, double seconds, int round) {
     std::vector<CandidateTask> tasks = {e.task(part, std::min(seconds, std::max(1e-3, e.remaining())))};
     e.report(round, 1, 0);
-    std::vector<CandidateResult> results = runCandidates(e.assembly, tasks, 1);
+    std::vector<CandidateResult> results = runCandidates(e.assembly, tasks, 1, {}, e.remaining());
     return e.absorb(tasks, results, round) > 0;
 }
 
@@ -28,9 +28,8 @@ void runBatch(Engine& e) {
     auto run = [&](std::vector<CandidateTask>& tasks, bool planned) {
         std::size_t finished = 0;
         e.report(round, tasks.size(), 0);
-        std::vector<CandidateResult> results = runCandidates(e.assembly, tasks, o.jobs, [&](std::size_t) {
-            e.report(round, tasks.size(), ++finished);
-        });
+        std::vector<CandidateResult> results = runCandidates(
+            e.assembly, tasks, o.jobs, [&](std::size_t) { e.report(round, tasks.size(), ++finished); }, e.remaining());
         const std::size_t before = e.result.steps.size();
         const std::size_t removed = e.absorb(tasks, results, round);
         for (const CandidateTask& t : tasks)
@@ -61,6 +60,8 @@ void runBatch(Engine& e) {
             pulls.push_back(e.task(p, 0.0, &report));
             pulls.back().usePlanner = false;
         }
+        // Without a fixed part the last one stays: no more tries than parts still to come out.
+        if (pulls.size() > e.partsLeft()) pulls.resize(e.partsLeft());
         if (!pulls.empty() && run(pulls, false) > 0) continue;
         // No straight pull took a part out: every part left gets the part planner, its slice grown by its failures.
         std::vector<CandidateTask> tasks;
@@ -69,6 +70,7 @@ void runBatch(Engine& e) {
             tasks.push_back(e.task(p, std::min(o.slice * std::pow(o.growth, failures[p]), e.remaining()), &report));
             tasks.back().straight.clear();
         }
+        if (tasks.size() > e.partsLeft()) tasks.resize(e.partsLeft());
         run(tasks, true);
     }
     e.finish("success");
