@@ -204,7 +204,7 @@ void checkNoOverlap(const MultiPartAssembly& assembly, BlockingAnalysis& blockin
 
 }  // namespace
 
-SequenceResult planSequence(const MultiPartAssembly& assembly, const SequenceOptions& options) {
+void checkPlannerNames(const SequenceOptions& options) {
     const auto& list = sequencePlanners();
     if (std::none_of(list.begin(), list.end(), [&](const SequencePlannerInfo& s) { return s.name == options.sequencePlanner; })) {
         std::string names;
@@ -212,6 +212,10 @@ SequenceResult planSequence(const MultiPartAssembly& assembly, const SequenceOpt
         throw InputError("--sequence", "unknown sequence planner \"" + options.sequencePlanner + "\"", "known: " + names);
     }
     if (!plannerRegistry().find(options.partPlanner)) plannerRegistry().create(options.partPlanner, {});  // throws
+}
+
+SequenceResult planSequence(const MultiPartAssembly& assembly, const SequenceOptions& options) {
+    checkPlannerNames(options);
     if (!(options.slice > 0)) throw InputError("--slice", "must be > 0 seconds");
     if (!(options.growth >= 1)) throw InputError("--growth", "must be >= 1");
     detail::Engine engine(assembly, options);

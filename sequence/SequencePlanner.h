@@ -76,6 +76,9 @@ struct SequencePlannerInfo {
 /// batch (unbolt's), random, queue, prog-queue (Assemble-Them-All's).
 const std::vector<SequencePlannerInfo>& sequencePlanners();
 
+/// Throws InputError (naming the known ones) for an unknown sequence or part planner in `options`.
+void checkPlannerNames(const SequenceOptions& options);
+
 /// Plans the whole disassembly. Throws InputError for an unknown sequence or part planner, and for two parts
 /// whose pieces already overlap deeper than the tolerance at the assembled pose (naming both).
 SequenceResult planSequence(const MultiPartAssembly& assembly, const SequenceOptions& options);

@@ -185,6 +185,7 @@ int runDisassemble(const std::vector<std::string>& argv) {
     options.straightPulls = !args.flag("no-straight-pulls");
     options.progress = progressLine();
     const bool rotation = args.flag("rotation");
+    sequence::checkPlannerNames(options);  // before a long load
     if (const auto file = args.get("animate")) render::checkAnimationFile(*file);  // before planning
 
     sequence::MultiPartAssembly assembly;

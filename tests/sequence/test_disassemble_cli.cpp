@@ -1,0 +1,78 @@
+// `unbolt disassemble` end to end: sequence.json and a path.csv per step, replay verdicts, clear errors (exit 2).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string output;
+};
+
+CliRun unbolt(const std::string& args) {
+    const std::string cmd = std::string(UNBOLT_BINARY_DIR) + "/tools/unbolt " + args + " 2>&1";
+    CliRun r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("unbolt-test-disassemble-" + name);
+    fs::remove_all(dir);
+    return dir;
+}
+
+TEST(DisassembleCli, WritesTheSequenceAndEveryStepsPathAndReplaysThem) {
+    const fs::path folder = scratch("folder"), out = scratch("out");
+    ASSERT_EQ(0, unbolt("disassemble --builtin stack-5 --export " + folder.string()).code);
+    const CliRun r = unbolt("disassemble --assembly " + folder.string() + " --out " + out.string() + " --replay --seed 4");
+    ASSERT_EQ(0, r.code) << r.output;
+    EXPECT_NE(std::string::npos, r.output.find("round 1:")) << "progress on stderr: " << r.output;
+    std::ifstream in(out / "sequence.json");
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    EXPECT_TRUE(doc["success"].get<bool>());
+    EXPECT_TRUE(doc["replay_physical"].get<bool>());
+    // plate-0 p-1 b-1 p-2 b-2 exported as 0..4.obj: top down, bolt before its plate.
+    EXPECT_EQ((std::vector<std::string>{"4.obj", "3.obj", "2.obj", "1.obj"}), doc["order"].get<std::vector<std::string>>());
+    for (const auto& step : doc["steps"]) {
+        EXPECT_TRUE(fs::exists(out / step["path_csv"].get<std::string>())) << step["path_csv"];
+        EXPECT_TRUE(step["triangle_check"]["valid"].get<bool>());
+        EXPECT_TRUE(step["replay"]["physical"].get<bool>());
+        EXPECT_EQ(3u, step["rotation_center"].size());
+    }
+    fs::remove_all(folder);
+    fs::remove_all(out);
+}
+
+TEST(DisassembleCli, HelpAndErrors) {
+    EXPECT_EQ(0, unbolt("disassemble --help").code);
+    EXPECT_NE(std::string::npos, unbolt("disassemble --list").output.find("prog-queue"));
+    const CliRun noSource = unbolt("disassemble --out /tmp/x");
+    EXPECT_EQ(2, noSource.code);
+    const CliRun badSequence = unbolt("disassemble --builtin burr --sequence nope --out /tmp/x");
+    EXPECT_EQ(2, badSequence.code);
+    EXPECT_NE(std::string::npos, badSequence.output.find("known: batch")) << badSequence.output;
+    // A folder with one part.
+    const fs::path folder = scratch("single");
+    ASSERT_EQ(0, unbolt("disassemble --builtin stack-2 --export " + folder.string()).code);
+    fs::remove(folder / "1.obj");
+    const CliRun single = unbolt("disassemble --assembly " + folder.string() + " --out /tmp/x");
+    EXPECT_EQ(2, single.code);
+    EXPECT_NE(std::string::npos, single.output.find("one part only")) << single.output;
+    fs::remove_all(folder);
+}
+
+}  // namespace
