@@ -143,6 +143,26 @@ void writeImages(const sequence::MultiPartAssembly& a, const sequence::SequenceR
     std::printf("wrote        %s (%zu frames)\n", animation->c_str(), frames.size());
 }
 
+/// The terminal summary: the assembly, one line per step, the result.
+void printSummary(const sequence::MultiPartAssembly& assembly, const sequence::SequenceResult& result,
+                  const sequence::SequenceOptions& options, const nlohmann::json& doc, bool replayed) {
+    std::printf("assembly     %s, %zu parts (%zu fixed), tolerance %.6g %s\n", assembly.label.c_str(), assembly.size(),
+                doc["fixed"].size(), assembly.tolerance, assembly.scene->units.c_str());
+    std::printf("planners     %s / %s, seed %u\n", options.sequencePlanner.c_str(), options.partPlanner.c_str(),
+                options.seed);
+    for (std::size_t k = 0; k < result.steps.size(); ++k) {
+        const sequence::Step& s = result.steps[k];
+        std::printf("step %-3zu     %-16s round %d, %s, %.3f s, %llu checks, %zu states%s%s\n", k + 1,
+                    assembly.name(s.part).c_str(), s.round, s.result.method.c_str(), s.result.seconds,
+                    static_cast<unsigned long long>(s.result.checks), s.result.path.size(),
+                    replayed ? (doc["steps"][k]["replay"]["physical"].get<bool>() ? ", PHYSICAL" : ", NOT physical") : "",
+                    s.blockedBy.empty() ? "" : (", after " + doc["steps"][k]["blocked_by"].dump()).c_str());
+    }
+    std::printf("result       %s (%s): %zu parts out in %.3f s, %zu tries in %d rounds, %llu collision checks\n",
+                result.success ? "DISASSEMBLED" : "not disassembled", result.status.c_str(), result.steps.size(),
+                result.seconds, result.attempts.size(), result.rounds, static_cast<unsigned long long>(result.checks));
+}
+
 }  // namespace
 
 int runDisassemble(const std::vector<std::string>& argv) {
@@ -223,21 +243,7 @@ int runDisassemble(const std::vector<std::string>& argv) {
     if (args.flag("replay")) doc["replay_physical"] = physical && !result.steps.empty();
     writeFileAtomic(*outDir + "/sequence.json", doc.dump(2) + "\n");
 
-    std::printf("assembly     %s, %zu parts (%zu fixed), tolerance %.6g %s\n", assembly.label.c_str(), assembly.size(),
-                doc["fixed"].size(), assembly.tolerance, assembly.scene->units.c_str());
-    std::printf("planners     %s / %s, seed %u\n", options.sequencePlanner.c_str(), options.partPlanner.c_str(),
-                options.seed);
-    for (std::size_t k = 0; k < result.steps.size(); ++k) {
-        const sequence::Step& s = result.steps[k];
-        std::printf("step %-3zu     %-16s round %d, %s, %.3f s, %llu checks, %zu states%s%s\n", k + 1,
-                    assembly.name(s.part).c_str(), s.round, s.result.method.c_str(), s.result.seconds,
-                    static_cast<unsigned long long>(s.result.checks), s.result.path.size(),
-                    args.flag("replay") ? (doc["steps"][k]["replay"]["physical"].get<bool>() ? ", PHYSICAL" : ", NOT physical") : "",
-                    s.blockedBy.empty() ? "" : (", after " + doc["steps"][k]["blocked_by"].dump()).c_str());
-    }
-    std::printf("result       %s (%s): %zu parts out in %.3f s, %zu tries in %d rounds, %llu collision checks\n",
-                result.success ? "DISASSEMBLED" : "not disassembled", result.status.c_str(), result.steps.size(),
-                result.seconds, result.attempts.size(), result.rounds, static_cast<unsigned long long>(result.checks));
+    printSummary(assembly, result, options, doc, args.flag("replay"));
     std::printf("wrote        %s/sequence.json, %zu path.csv\n", outDir->c_str(), result.steps.size());
     if (args.has("animate") || args.has("exploded")) writeImages(assembly, result, args.get("animate"), args.get("exploded"));
     return result.success && (!args.flag("replay") || physical) ? 0 : 1;
