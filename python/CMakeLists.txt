@@ -30,6 +30,7 @@ file(GENERATE OUTPUT ${UNBOLT_PYTHON_DIR}/_paths.py CONTENT "UNBOLT_CLI = \"$<TA
 include(GNUInstallDirs)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
      CONTENT "UNBOLT_CLI = \"${CMAKE_INSTALL_FULL_BINDIR}/unbolt\"\n")
+configure_file(unbolt/sequence.py ${UNBOLT_PYTHON_DIR}/sequence.py COPYONLY)
 
 # Installing: -DUNBOLT_INSTALL_PYTHON=ON puts the package into UNBOLT_PYTHON_INSTALL_DIR on `cmake --install`
 # (default <prefix>/lib/python3.X/dist-packages: /usr/local/lib/python3.11/dist-packages is on Debian's sys.path).
@@ -43,14 +44,14 @@ else()
     set(exclude EXCLUDE_FROM_ALL)
 endif()
 install(TARGETS unbolt_python LIBRARY DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
-install(FILES unbolt/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
+install(FILES unbolt/__init__.py unbolt/sequence.py ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
         DESTINATION ${UNBOLT_PYTHON_INSTALL_DIR}/unbolt COMPONENT python ${exclude})
 message(STATUS "unbolt: Python module for ${Python_EXECUTABLE} (${Python_VERSION}) in ${UNBOLT_PYTHON_DIR}; "
                "installed by `cmake --install`: ${UNBOLT_INSTALL_PYTHON} (UNBOLT_INSTALL_PYTHON)")
 
 if(UNBOLT_BUILD_TESTS)
     # One CTest test per pytest file, so ctest -j runs them side by side.
-    foreach(suite test_plan test_scenes test_errors test_install test_quickstart test_output)
+    foreach(suite test_plan test_scenes test_errors test_install test_quickstart test_output test_disassemble)
         add_test(NAME python.${suite}
                  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${suite}
                          ${CMAKE_CURRENT_SOURCE_DIR}/tests/${suite}.py)

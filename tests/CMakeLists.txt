@@ -18,6 +18,7 @@ add_subdirectory(registry)
 add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(view)
+add_subdirectory(sequence)
 
 add_library(unbolt_test_geometry STATIC core/TestGeometry.cpp)
 target_include_directories(unbolt_test_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -19,5 +19,6 @@ int runView(const std::vector<std::string>& args);
 int runReport(const std::vector<std::string>& args);
 /// Removes and returns a leading argument that is not an option (the DIR of `view DIR`, `report BENCH_DIR`).
 std::optional<std::string> takeFolderArgument(std::vector<std::string>& argv);
+int runDisassemble(const std::vector<std::string>& args);
 
 }  // namespace unbolt::cli

@@ -25,7 +25,8 @@ const char* kUsage =
     "  render      headless PNG renders of the start and end states (and frames along a path)\n"
     "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n"
     "  view        view.html: a plan or disassembly in the browser (self-contained, three.js)\n"
-    "  report      report.html: a bench's charts and tables in the browser (self-contained)\n\n"
+    "  report      report.html: a bench's charts and tables in the browser (self-contained)\n"
+    "  disassemble plan the whole disassembly of a multi-part assembly: order and each part's path\n\n"
     "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n"
     "unbolt --version prints the version\n";
 }
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
         if (command == "replay") return unbolt::cli::runReplay(rest);
         if (command == "view") return unbolt::cli::runView(rest);
         if (command == "report") return unbolt::cli::runReport(rest);
-        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render, replay, view, report\n",
+        if (command == "disassemble") return unbolt::cli::runDisassemble(rest);
+        std::fprintf(stderr, "unbolt: unknown command \"%s\"; commands: scenarios, info, plan, export, bench, bench-merge, render, replay, view, report, disassemble\n",
                      command.c_str());
         return 2;
     } catch (const unbolt::InputError& e) {
