@@ -14,6 +14,11 @@ add_library(unbolt_assets
     cross_pin.cpp
     bent_passages.cpp
     rotation_scenarios.cpp
+    Puzzles.cpp
+    puzzle_alpha.cpp
+    puzzle_trap.cpp
+    puzzle_buzz_wire.cpp
+    puzzle_twisted_slot.cpp
     Environments2D.cpp
 )
 add_library(unbolt::assets ALIAS unbolt_assets)

@@ -31,6 +31,26 @@ std::pair<double, double> zRange(const std::vector<Polytope>& pieces) {
     return {lo, hi};
 }
 
+Scenario rotationScenario(const std::string& name, std::vector<Part> parts, double c, double passageLength) {
+    Scenario s;
+    s.scene = makeScene(name, std::move(parts), c);
+    s.scene->rotationAllowed = true;
+    s.passageLength = passageLength;
+    return s;
+}
+
+Pose turnedAbout(const Scene& scene, const Vec3& axis, double angle, const Vec3& q, const Vec3& qGoes) {
+    return placedAbout(scene, Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized())), q, qGoes);
+}
+
+Pose placedAbout(const Scene& scene, const Eigen::Quaterniond& rotation, const Vec3& q, const Vec3& qGoes) {
+    const Vec3 c = scene.rotationCenter();
+    Pose p;
+    p.rotation = rotation;
+    p.translation = p.rotation * (c - q) + qGoes - c;
+    return p;
+}
+
 }  // namespace detail
 
 const std::vector<ScenarioInfo>& builtinScenarios() {
@@ -87,9 +107,16 @@ const std::vector<ScenarioInfo>& builtinScenarios() {
     return list;
 }
 
+const ScenarioInfo* findScenario(const std::string& name) {
+    for (const auto* list : {&builtinScenarios(), &puzzleScenarios()})
+        for (const auto& info : *list)
+            if (info.name == name) return &info;
+    return nullptr;
+}
+
 Scenario makeScenario(const std::string& name, std::optional<double> clearance) {
-    for (const auto& info : builtinScenarios()) {
-        if (info.name != name) continue;
+    if (const ScenarioInfo* found = findScenario(name)) {
+        const ScenarioInfo& info = *found;
         const double c = clearance.value_or(info.defaultClearance);
         if (!(c > 0.0)) {
             std::ostringstream os;
@@ -116,7 +143,8 @@ Scenario makeScenario(const std::string& name, std::optional<double> clearance) 
         return s;
     }
     std::string known;
-    for (const auto& info : builtinScenarios()) known += (known.empty() ? "" : ", ") + info.name;
+    for (const auto* list : {&builtinScenarios(), &puzzleScenarios()})
+        for (const auto& info : *list) known += (known.empty() ? "" : ", ") + info.name;
     throw InputError("scenario " + name, "unknown built-in scenario", "known scenarios: " + known);
 }
 

@@ -42,6 +42,8 @@ struct ScenarioInfo {
     double defaultClearance, maxClearance;  ///< mm; clearance must be in (0, maxClearance]
     std::function<Scenario(double clearance)> make;
     bool rotationRequired = false;  ///< see Scenario::rotationRequired
+    /// The tightest clearance (mm) a puzzle is built, tested and benchmarked at; 0 for the other built-ins.
+    double tightestClearance = 0.0;
 };
 
 /// socket, eye-bolt, u-bolt, motor-flange, gear-reducer, t-bolt, ring-bolt, cross-pin (straight pulls);
@@ -49,7 +51,18 @@ struct ScenarioInfo {
 /// key-lock, l-bracket (rotation required, assets/rotation_scenarios.cpp).
 const std::vector<ScenarioInfo>& builtinScenarios();
 
-/// Finds a scenario by name; unset clearance = its default. Throws InputError for an unknown name
+/// The twisting puzzles, a family of their own (assets/puzzle_*.cpp): alpha (two interlocked bent tubes),
+/// trap (a rod in a closed shell with one funnel exit), buzz-wire (a ring on a wire with four bends), twisted-slot
+/// (a flat part through a slot whose section turns). Each needs a long sequence of coupled turns and slides, in
+/// SE(3); no straight pull, single turn or helix from the start extracts the part. They are not among
+/// builtinScenarios(): the loops over "every built-in" (tests, `bench --scenarios all`) leave them out, and
+/// `plan`, `export`, `info` and `bench` take them by name (`bench --scenarios puzzles` runs them all).
+const std::vector<ScenarioInfo>& puzzleScenarios();
+
+/// The entry of a scenario of either list by name, or nullptr.
+const ScenarioInfo* findScenario(const std::string& name);
+
+/// Finds a scenario (built-in or puzzle) by name; unset clearance = its default. Throws InputError for an unknown name
 /// (listing the known ones) or a clearance outside (0, maxClearance] (naming the limit).
 Scenario makeScenario(const std::string& name, std::optional<double> clearance = {});
 

@@ -25,24 +25,6 @@ Polytope sector(double a0, double a1, double rIn, double rOut, double z0, double
     return Polytope::prism({polar(rIn, a0), polar(rOut, a0), polar(rOut, a1), polar(rIn, a1)}, z0, z1);
 }
 
-/// The pose that turns the moving part by `angle` about `axis` through its point `q` (assembled frame)
-/// and carries q to `qGoes`: x' = R (x - q) + qGoes, written about the rotation centre c.
-Pose turnedAbout(const Scene& scene, const Vec3& axis, double angle, const Vec3& q, const Vec3& qGoes) {
-    const Vec3 c = scene.rotationCenter();
-    Pose p;
-    p.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
-    p.translation = p.rotation * (c - q) + qGoes - c;
-    return p;
-}
-
-Scenario rotationScenario(const std::string& name, std::vector<Part> parts, double c, double passageLength) {
-    Scenario s;
-    s.scene = makeScene(name, std::move(parts), c);
-    s.scene->rotationAllowed = true;
-    s.passageLength = passageLength;
-    return s;
-}
-
 }  // namespace
 
 Scenario makeBayonet(double c) {
