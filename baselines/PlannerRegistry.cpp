@@ -10,6 +10,7 @@
 
 #include "baselines/BkRrt.h"
 #include "baselines/DisassemblyBfs.h"
+#include "baselines/FclReference.h"
 #include "baselines/MateVecTrrt.h"
 #include "baselines/SamplerRrt.h"
 #include "core/Errors.h"
@@ -134,6 +135,17 @@ PlannerRegistry makeRegistry() {
                return ompl::base::PlannerPtr(std::make_shared<baselines::DisassemblyBfs>(c.si, *c.problem));
            },
            /*needsScene=*/true});
+    // The reference users pick instead: OMPL.app's setup (FCL discrete mesh-mesh check of the original triangles).
+    for (auto [name, kind, what] : {std::tuple{"bkpiece-fcl", baselines::FclPlannerKind::Bkpiece, "BKPIECE1"},
+                                    std::tuple{"rrtconnect-fcl", baselines::FclPlannerKind::RrtConnect, "RRT-Connect"}}) {
+        r.add({name,
+               std::string("OMPL ") + what + " on FCL's discrete mesh-mesh check of the triangles at OMPL's default "
+                                            "resolution (OMPL.app's setup)",
+               [kind = kind](const PlannerContext& c) {
+                   return ompl::base::PlannerPtr(std::make_shared<baselines::FclReferencePlanner>(c.si, *c.problem, kind));
+               },
+               /*needsScene=*/true});
+    }
     return r;
 }
 }  // namespace

@@ -61,6 +61,9 @@ public:
     std::shared_ptr<const Scene> scenePtr() const { return scene_; }
     /// Number of isValid/penetrationDepth queries answered so far (all threads).
     std::uint64_t queryCount() const { return queries_.load(std::memory_order_relaxed); }
+    /// Counts `n` queries answered for this scene by another collision model (the FCL reference planners), so
+    /// that budgets in checks (`--max-checks`) and the reported check counts cover them.
+    void countQueries(std::uint64_t n) const { queries_.fetch_add(n, std::memory_order_relaxed); }
 
     struct Impl;
 

@@ -50,3 +50,8 @@ unbolt_add_test(test_simplify
     SOURCES test_simplify.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_simplify unbolt)
+# bkpiece-fcl and rrtconnect-fcl (OMPL.app's setup): an easy built-in solved; a path through a thin wall rejected.
+unbolt_add_test(test_fcl_reference
+    SOURCES test_fcl_reference.cpp
+    LIBS unbolt::baselines unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_fcl_reference unbolt)
