@@ -1,6 +1,7 @@
 # unbolt::core — scene model, mesh I/O, convex pieces, Bullet collision, OMPL problem setup.
 add_library(unbolt_core
     AssemblyFolder.cpp
+    MeshSoup.cpp
     AtomicFile.cpp
     CollisionChecker.cpp
     PieceTree.cpp

@@ -76,9 +76,8 @@ std::vector<BenchScenario> selectScenarios(const std::vector<std::string>& built
             out.push_back({name, 0.0, {}});
             continue;
         }
-        double maxClearance = 0.0;
-        for (const auto& info : assets::builtinScenarios())
-            if (info.name == name) maxClearance = info.maxClearance;
+        const assets::ScenarioInfo* info = assets::findScenario(name);
+        const double maxClearance = info ? info->maxClearance : 0.0;
         std::string skipped;
         for (double c : clearances) {
             if (c > maxClearance)

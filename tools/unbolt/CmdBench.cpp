@@ -40,7 +40,7 @@ using namespace bench;
 namespace {
 
 const char* kBenchHelp =
-    "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR]\n"
+    "usage: unbolt bench --scenarios a,b|all|puzzles [--clearances C1,C2,...] [--assemblies DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
@@ -53,7 +53,8 @@ const char* kBenchHelp =
     "(`ompl_benchmark_statistics DIR/*.log -d bench.db` gives Planner Arena's database), DIR/bench.json,\n"
     "DIR/settings.json and each run's plan output in DIR/runs/<scenario>/<planner>/<run>/. A scenario at a\n"
     "swept clearance is named <scenario>@<clearance> in the logs, the summary and runs/.\n\n"
-    "  --scenarios LIST     comma-separated built-in scenarios, or all (`unbolt scenarios` lists them)\n"
+    "  --scenarios LIST     comma-separated built-in scenarios, or all (`unbolt scenarios` lists them), or\n"
+    "                       puzzles: the twisting puzzles (`unbolt scenarios --puzzles`), which all leaves out\n"
     "  --clearances LIST    comma-separated clearances (mm): every built-in scenario runs at each of them\n"
     "                       (one above a scenario's maximum is skipped for it); runs.csv's clearance column\n"
     "                       says which. Without it: each scenario's default, the clearance column empty\n"
@@ -274,14 +275,20 @@ int runBench(const std::vector<std::string>& argv) {
         std::printf("%s%s", kBenchHelp, kBenchSlurmHelp);
         return 0;
     }
-    std::vector<std::string> scenarioNames;
-    for (const auto& s : assets::builtinScenarios()) scenarioNames.push_back(s.name);
+    // "all": the sixteen built-ins; "puzzles": the twisting puzzles; or names from either.
+    std::vector<std::string> builtinNames, puzzleNames, scenarioNames;
+    for (const auto& s : assets::builtinScenarios()) builtinNames.push_back(s.name);
+    for (const auto& s : assets::puzzleScenarios()) puzzleNames.push_back(s.name);
+    scenarioNames = builtinNames;
+    scenarioNames.insert(scenarioNames.end(), puzzleNames.begin(), puzzleNames.end());
     const auto assemblies = args.get("assemblies");
     if (!args.has("scenarios") && !assemblies)
         throw InputError("--scenarios", "missing",
-                         "give a comma-separated list of scenarios, or all, or --assemblies DIR");
-    const auto scenarios =
-        args.has("scenarios") ? pickList(args, "scenarios", scenarioNames, "scenarios") : std::vector<std::string>{};
+                         "give a comma-separated list of scenarios, or all, or puzzles, or --assemblies DIR");
+    const auto scenarios = !args.has("scenarios")                ? std::vector<std::string>{}
+                           : args.get("scenarios") == "all"     ? builtinNames
+                           : args.get("scenarios") == "puzzles" ? puzzleNames
+                                                                : pickList(args, "scenarios", scenarioNames, "scenarios");
     const auto clearances = parseClearances(args.get("clearances"));
     std::vector<std::string> notes;
     const auto cells = selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
