@@ -3,12 +3,18 @@
 // helix from the start extracts the part.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 
 #include "assets/Primitives.h"
 #include "assets/Scenarios.h"
+#include "core/AssemblyFolder.h"
 #include "core/Errors.h"
+#include "core/MeshSoup.h"
 #include "core/PathCheck.h"
 #include "tests/assets/Probes.h"
 
@@ -182,6 +188,36 @@ TEST_P(Puzzle, ReferencePathWithoutItsTurnsCollides) {
     std::vector<Pose> flat;
     for (const auto& p : f.scenario.referencePoses) flat.push_back(at(p.translation));
     EXPECT_FALSE(checkPath(f.problem, flat).valid);
+}
+
+TEST_P(Puzzle, TheSoupFolderLoadsAsOpenShellsWithAValidStart) {
+    // `unbolt export --soup`: one unwelded float32 STL per part, every face twice (both windings), no faces
+    // inside a part. It loads back (the loader repairs it) with the start valid, still captive.
+    const Fixture& f = fixture(GetParam());
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("unbolt-soup-" + GetParam() + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    exportSoup(*f.scenario.scene, dir);
+    for (std::size_t i = 0; i < f.scenario.scene->parts.size(); ++i) {
+        const std::filesystem::path stl = dir / (std::to_string(i) + ".stl");
+        const Mesh soup = boundarySoup(f.scenario.scene->parts[i]);
+        EXPECT_LT(soup.triangles.size(), f.scenario.scene->parts[i].mesh.triangles.size() + 1);
+        EXPECT_EQ(std::filesystem::file_size(stl), 84u + 2u * 50u * soup.triangles.size()) << stl;
+    }
+    LoadOptions options;
+    options.cacheNextToMesh = false;
+    const auto loaded = loadAssembly(dir, options);
+    ASSERT_EQ(loaded->parts.size(), f.scenario.scene->parts.size());
+    EXPECT_TRUE(loaded->rotationAllowed);
+    std::size_t open = 0;
+    for (const auto& part : loaded->parts) open += countOpenEdges(part.mesh);
+    EXPECT_GT(open, 0u) << "the pieces' shared faces are gone: the shells are open";
+    ProblemOptions o;
+    o.rotation = true;
+    const ExtractionProblem p = makeProblem(loaded, o);
+    EXPECT_EQ(p.startStatus, StartStatus::Valid) << toString(p.startStatus) << " depth " << p.startDepth;
+    EXPECT_FALSE(straightProbeExtracts(p, Eigen::Vector3d::UnitZ(), 2.0 * p.scale, 0.25 * f.scenario.clearance));
+    std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Puzzles, Puzzle, ::testing::ValuesIn(puzzleNames()),
