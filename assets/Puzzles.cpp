@@ -24,14 +24,9 @@ std::vector<Polytope> polylineTube(const std::vector<Vec3>& points, double radiu
         Polytope leg = cylinder(segments, radius, RadiusKind::Circumscribed, i > 0 ? -ext : 0.0,
                                 i + 1 < legs ? length + ext : length)
                            .transformed(frame);
-        if (i > 0) {
-            const Vec3 m = (dir(i - 1) + d).normalized();  // keep m . x >= m . p_i
-            leg = leg.clipped(-m, -m.dot(points[i]));
-        }
-        if (i + 1 < legs) {
-            const Vec3 m = (d + dir(i + 1)).normalized();  // keep m . x <= m . p_{i+1}
-            leg = leg.clipped(m, m.dot(points[i + 1]));
-        }
+        // Mitre cuts: keep m . x >= m . p_i at the start, m . x <= m . p_{i+1} at the end (m: the bisector).
+        if (i > 0) leg = leg.clipped(-(dir(i - 1) + d).normalized(), -(dir(i - 1) + d).normalized().dot(points[i]));
+        if (i + 1 < legs) leg = leg.clipped((d + dir(i + 1)).normalized(), (d + dir(i + 1)).normalized().dot(points[i + 1]));
         out.push_back(leg);
     }
     return out;

@@ -325,10 +325,14 @@ void exportAssembly(const Scene& scene, const fs::path& folder) {
         for (const auto& piece : scene.parts[i].pieces) objects.push_back(piece.toMesh());
         writeObj(objects, folder / (std::to_string(i) + ".obj"));
     }
+    writeScenarioFile(scene, folder, "0.obj");
+}
+
+void writeScenarioFile(const Scene& scene, const fs::path& folder, const std::string& movingFile) {
     json doc;
     doc["name"] = scene.name;
     doc["units"] = scene.units;
-    doc["moving"] = "0.obj";
+    doc["moving"] = movingFile;
     doc["rotation"] = scene.rotationAllowed;
     if (scene.penetrationTolerance) doc["penetration_tolerance"] = *scene.penetrationTolerance;
     writeFileAtomic(folder / "scenario.json", doc.dump(2) + "\n");

@@ -31,6 +31,8 @@ std::shared_ptr<Scene> loadAssembly(const std::filesystem::path& folder, const L
 /// Writes a scene in the folder layout: one OBJ per part (each convex piece its own object, so loading
 /// it back gives the same pieces) and scenario.json. Creates the folder.
 void exportAssembly(const Scene& scene, const std::filesystem::path& folder);
+/// The scenario.json of an exported folder: name, units, the moving part's file, rotation, penetration tolerance.
+void writeScenarioFile(const Scene& scene, const std::filesystem::path& folder, const std::string& movingFile);
 
 /// Parses scenario.json text into `scene` (name, units, moving, rotation, penetration_tolerance,
 /// description). Unknown keys and wrong types throw InputError naming `where`. Returns the "moving" file

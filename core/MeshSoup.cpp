@@ -2,9 +2,9 @@
 
 #include <cstdint>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/AssemblyFolder.h"
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 
@@ -96,13 +96,7 @@ void exportSoup(const Scene& scene, const std::filesystem::path& folder) {
     if (ec) throw InputError(folder.string(), "cannot create folder: " + ec.message());
     for (std::size_t i = 0; i < scene.parts.size(); ++i)
         writeStlSoup(boundarySoup(scene.parts[i]), folder / (std::to_string(i) + ".stl"));
-    nlohmann::json doc;
-    doc["name"] = scene.name;
-    doc["units"] = scene.units;
-    doc["moving"] = "0.stl";
-    doc["rotation"] = scene.rotationAllowed;
-    if (scene.penetrationTolerance) doc["penetration_tolerance"] = *scene.penetrationTolerance;
-    writeFileAtomic(folder / "scenario.json", doc.dump(2) + "\n");
+    writeScenarioFile(scene, folder, "0.stl");
 }
 
 }  // namespace unbolt

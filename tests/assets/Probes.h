@@ -112,6 +112,13 @@ inline Pose helixPose(const Eigen::Vector3d& axis, double pitch, double s) {
     return q;
 }
 
+/// The path's translations with every turn left out.
+inline std::vector<Pose> withoutTurns(const std::vector<Pose>& path) {
+    std::vector<Pose> flat;
+    for (const auto& p : path) flat.push_back(at(p.translation));
+    return flat;
+}
+
 /// The registry entry of a built-in scenario (nullptr if unknown).
 inline const assets::ScenarioInfo* scenarioInfo(const std::string& name) {
     for (const auto& i : assets::builtinScenarios())

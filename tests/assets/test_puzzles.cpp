@@ -42,14 +42,11 @@ ExtractionProblem se3(const Scenario& s) {
 
 const Fixture& fixture(const std::string& name) {
     static std::map<std::string, Fixture> cache;
-    auto it = cache.find(name);
-    if (it == cache.end()) {
-        Fixture f;
-        f.scenario = makeScenario(name);
-        f.problem = se3(f.scenario);
-        it = cache.emplace(name, std::move(f)).first;
+    if (!cache.count(name)) {
+        const Scenario s = makeScenario(name);
+        cache.emplace(name, Fixture{s, se3(s)});
     }
-    return it->second;
+    return cache.at(name);
 }
 
 class Puzzle : public ::testing::TestWithParam<std::string> {};
@@ -185,9 +182,7 @@ TEST_P(Puzzle, NoHelixExtractsThePart) {
 
 TEST_P(Puzzle, ReferencePathWithoutItsTurnsCollides) {
     const Fixture& f = fixture(GetParam());
-    std::vector<Pose> flat;
-    for (const auto& p : f.scenario.referencePoses) flat.push_back(at(p.translation));
-    EXPECT_FALSE(checkPath(f.problem, flat).valid);
+    EXPECT_FALSE(checkPath(f.problem, withoutTurns(f.scenario.referencePoses)).valid);
 }
 
 TEST_P(Puzzle, TheSoupFolderLoadsAsOpenShellsWithAValidStart) {

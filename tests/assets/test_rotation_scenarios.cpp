@@ -125,9 +125,7 @@ TEST(RotationScenarios, NutReferencePathPassesTheTriangleCheck) {
 TEST_P(RotationScenario, TheReferencePathWithoutItsTurnCollides) {
     // The same translations with the rotation left out hit the fixed parts: the turn is needed.
     const Fixture& f = fixture(GetParam());
-    std::vector<Pose> flat;
-    for (const auto& p : f.scenario.referencePoses) flat.push_back(at(p.translation));
-    EXPECT_FALSE(checkPath(f.r3, flat).valid);
+    EXPECT_FALSE(checkPath(f.r3, withoutTurns(f.scenario.referencePoses)).valid);
 }
 
 TEST_P(RotationScenario, NoStraightTranslationExtractsThePart) {
