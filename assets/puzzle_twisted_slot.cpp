@@ -9,6 +9,7 @@
 // (OMPL's SE(3) interpolation about a fixed axis with linear translation is exactly a helix).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "assets/detail/Builtin.h"
 

@@ -1,5 +1,7 @@
 #include "core/MeshSoup.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
