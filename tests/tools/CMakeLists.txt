@@ -56,3 +56,9 @@ unbolt_add_test(test_params
     SOURCES test_params.cpp
     LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_params unbolt)
+
+# bkpiece-fcl and rrtconnect-fcl (OMPL.app's setup): an easy built-in solved; a path through a thin wall rejected.
+unbolt_add_test(test_fcl_reference
+    SOURCES test_fcl_reference.cpp
+    LIBS unbolt::registry unbolt::baselines unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_fcl_reference unbolt)
