@@ -13,6 +13,7 @@
 #include "baselines/MateVecTrrt.h"
 #include "baselines/SamplerRrt.h"
 #include "core/Errors.h"
+#include "core/PoseGoal.h"
 #include "core/Problem.h"
 #include "planners/MabRrt.h"
 
@@ -42,7 +43,9 @@ ompl::base::PlannerPtr PlannerRegistry::create(const std::string& name, const Pl
     if (entry->needsScene && !context.problem)
         throw InputError("--planner " + name, "needs a 3-D assembly (it uses the scene's geometry)",
                          "plan on --scenario or --assembly");
-    return entry->make(context);
+    ompl::base::PlannerPtr planner = entry->make(context);
+    if (context.problem) takeGoalPose(*planner, *context.problem);  // goal_bias for a goal pose
+    return planner;
 }
 
 namespace {

@@ -26,6 +26,51 @@ namespace unbolt {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+namespace {
+/// "goal": {"position": [x, y, z], "orientation": [qx, qy, qz, qw], "tolerance": T} (orientation and tolerance
+/// optional), relative to the assembled pose as every pose of unbolt.
+GoalPose goalPoseJson(const json& g, const std::string& where) {
+    const std::string todo =
+        "write \"goal\": {\"position\": [x, y, z], \"orientation\": [qx, qy, qz, qw], \"tolerance\": T}";
+    for (const auto& [key, value] : g.items())
+        if (key != "position" && key != "orientation" && key != "tolerance")
+            throw InputError(where, "unknown key \"goal\".\"" + key + "\"", todo);
+    const auto numbers = [&](const char* key, std::size_t n) {
+        if (!g.contains(key)) throw InputError(where, std::string("\"goal\" has no \"") + key + "\"", todo);
+        const json& a = g[key];
+        if (!a.is_array() || a.size() != n)
+            throw InputError(where, std::string("\"goal\".\"") + key + "\" must be a list of " + std::to_string(n) +
+                                        " numbers, got " + a.dump(), todo);
+        std::vector<double> v;
+        for (const auto& x : a) {
+            if (!x.is_number() || !std::isfinite(x.get<double>()))
+                throw InputError(where, std::string("\"goal\".\"") + key + "\" holds " + x.dump() +
+                                            ", not a finite number", todo);
+            v.push_back(x.get<double>());
+        }
+        return v;
+    };
+    GoalPose goal;
+    const auto p = numbers("position", 3);
+    goal.pose.translation = {p[0], p[1], p[2]};
+    if (g.contains("orientation")) {
+        const auto q = numbers("orientation", 4);
+        const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
+        if (std::abs(quat.norm() - 1.0) > 1e-3)
+            throw InputError(where, "\"goal\".\"orientation\" has norm " + std::to_string(quat.norm()) + ", not 1",
+                             "write a unit quaternion [qx, qy, qz, qw]");
+        goal.pose.rotation = quat.normalized();
+    }
+    if (g.contains("tolerance")) {
+        if (!g["tolerance"].is_number() || !(g["tolerance"].get<double>() >= 0))
+            throw InputError(where, "\"goal\".\"tolerance\" must be a number >= 0, got " + g["tolerance"].dump(),
+                             "omit it for OMPL's default (machine epsilon), or give a distance >= 0");
+        goal.tolerance = g["tolerance"].get<double>();
+    }
+    return goal;
+}
+}  // namespace
+
 std::string applyScenarioJson(const std::string& text, const std::string& where, Scene& scene) {
     json doc;
     try {
@@ -37,7 +82,8 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
     static const std::map<std::string, json::value_t> known = {
         {"name", json::value_t::string},     {"units", json::value_t::string},
         {"moving", json::value_t::string},   {"rotation", json::value_t::boolean},
-        {"description", json::value_t::string}, {"penetration_tolerance", json::value_t::number_float}};
+        {"description", json::value_t::string}, {"penetration_tolerance", json::value_t::number_float},
+        {"goal", json::value_t::object}};
     std::string moving;
     for (const auto& [key, value] : doc.items()) {
         auto it = known.find(key);
@@ -57,6 +103,7 @@ std::string applyScenarioJson(const std::string& text, const std::string& where,
     if (doc.contains("units")) scene.units = doc["units"].get<std::string>();
     if (doc.contains("rotation")) scene.rotationAllowed = doc["rotation"].get<bool>();
     if (doc.contains("moving")) moving = doc["moving"].get<std::string>();
+    if (doc.contains("goal")) scene.goal = goalPoseJson(doc["goal"], where);
     if (doc.contains("penetration_tolerance")) {
         const double tol = doc["penetration_tolerance"].get<double>();
         if (!(tol > 0) || !std::isfinite(tol))
@@ -236,6 +283,65 @@ void checkDecomposition(const Scene& scene, double tol) {
 
 }  // namespace
 
+fs::path cacheFolderFor(const fs::path& folder, bool wanted) { return usableCacheDir(folder, wanted); }
+
+void loadParts(Scene& scene, const std::vector<fs::path>& order, const LoadOptions& options, const fs::path& cacheDir,
+               const std::function<void(std::size_t, Part&)>& place) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+    LoadProgress progress(options.showProgress);
+    std::vector<LoadStage>& stages = scene.loadStages;
+    auto timed = [&](const std::string& name, std::size_t triangles, auto&& work) {
+        progress.stage(name, triangles);
+        const auto t0 = Clock::now();
+        work();
+        stages.push_back({name, since(t0), triangles});
+        spdlog::debug("{} ({} triangles) in {:.3f} s", name, triangles, stages.back().seconds);
+    };
+    for (const auto& path : order) {
+        timed("read and repair " + path.filename().string(), 0, [&] {
+            scene.parts.push_back(loadPartMesh(path));
+            if (place) place(scene.parts.size() - 1, scene.parts.back());
+        });
+        stages.back().triangles = scene.parts.back().mesh.triangles.size();
+    }
+    std::size_t allTriangles = 0;
+    for (const auto& part : scene.parts) allTriangles += part.mesh.triangles.size();
+    // The tolerance the plan will use: the user's, else scenario.json's, else derived from the triangles.
+    if (!scene.penetrationTolerance) {
+        timed("tolerance", allTriangles, [&] {
+            const DerivedTolerance derived = cachedDerivedTolerance(scene, cacheDir);
+            scene.derivedTolerance = derived.tolerance;
+            scene.toleranceRule = derived.rule;
+        });
+    }
+    const double tol = options.penetrationTolerance.value_or(
+        scene.penetrationTolerance.value_or(scene.derivedTolerance.value_or(1e-3 * scene.scale())));
+    spdlog::debug("tolerance {}", tol);
+    for (auto& part : scene.parts) {
+        std::vector<LoadStage> inner;
+        timed("pieces " + part.name, part.mesh.triangles.size(),
+              [&] { buildPieces(part, options, cacheDir, tol, inner); });
+        for (const auto& st : inner) spdlog::debug("  {} in {:.3f} s", st.name, st.seconds);
+        stages.insert(stages.end(), inner.begin(), inner.end());
+    }
+    scene.validate();
+    timed("decomposition safety check", allTriangles, [&] { checkDecomposition(scene, tol); });
+}
+
+void checkGoalPose(const Scene& scene, const std::string& where) {
+    if (!scene.goal) return;
+    auto shared = std::make_shared<Scene>(scene);
+    const double tol = scene.penetrationTolerance.value_or(scene.derivedTolerance.value_or(1e-3 * scene.scale()));
+    const double depth = CollisionChecker(shared, tol).penetrationDepth(scene.goal->pose);
+    if (depth > tol) {
+        std::ostringstream what;
+        what << "the moving part penetrates the fixed parts by " << depth << " at the goal pose (tolerance " << tol
+             << ")";
+        throw InputError(where, what.str(), "move the goal pose to where the part is free");
+    }
+}
+
 std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& options) {
     const std::string where = folder.string();
     std::error_code ec;
@@ -275,44 +381,8 @@ std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& o
                              "name one of the numbered mesh files");
         std::rotate(order.begin(), it, it + 1);
     }
-    const fs::path cacheDir = usableCacheDir(folder, options.cacheNextToMesh);
-    using Clock = std::chrono::steady_clock;
-    auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-    LoadProgress progress(options.showProgress);
-    std::vector<LoadStage>& stages = scene->loadStages;
-    auto timed = [&](const std::string& name, std::size_t triangles, auto&& work) {
-        progress.stage(name, triangles);
-        const auto t0 = Clock::now();
-        work();
-        stages.push_back({name, since(t0), triangles});
-        spdlog::debug("{} ({} triangles) in {:.3f} s", name, triangles, stages.back().seconds);
-    };
-    for (const auto& path : order) {
-        timed("read and repair " + path.filename().string(), 0, [&] { scene->parts.push_back(loadPartMesh(path)); });
-        stages.back().triangles = scene->parts.back().mesh.triangles.size();
-    }
-    std::size_t allTriangles = 0;
-    for (const auto& part : scene->parts) allTriangles += part.mesh.triangles.size();
-    // The tolerance the plan will use: the user's, else scenario.json's, else derived from the triangles.
-    if (!scene->penetrationTolerance) {
-        timed("tolerance", allTriangles, [&] {
-            const DerivedTolerance derived = cachedDerivedTolerance(*scene, cacheDir);
-            scene->derivedTolerance = derived.tolerance;
-            scene->toleranceRule = derived.rule;
-        });
-    }
-    const double tol = options.penetrationTolerance.value_or(
-        scene->penetrationTolerance.value_or(scene->derivedTolerance.value_or(1e-3 * scene->scale())));
-    spdlog::debug("tolerance {}", tol);
-    for (auto& part : scene->parts) {
-        std::vector<LoadStage> inner;
-        timed("pieces " + part.name, part.mesh.triangles.size(),
-              [&] { buildPieces(part, options, cacheDir, tol, inner); });
-        for (const auto& st : inner) spdlog::debug("  {} in {:.3f} s", st.name, st.seconds);
-        stages.insert(stages.end(), inner.begin(), inner.end());
-    }
-    scene->validate();
-    timed("decomposition safety check", allTriangles, [&] { checkDecomposition(*scene, tol); });
+    loadParts(*scene, order, options, usableCacheDir(folder, options.cacheNextToMesh));
+    checkGoalPose(*scene, jsonFile.string() + " \"goal\"");
     return scene;
 }
 
@@ -331,6 +401,12 @@ void exportAssembly(const Scene& scene, const fs::path& folder) {
     doc["moving"] = "0.obj";
     doc["rotation"] = scene.rotationAllowed;
     if (scene.penetrationTolerance) doc["penetration_tolerance"] = *scene.penetrationTolerance;
+    if (scene.goal) {
+        const Pose& g = scene.goal->pose;
+        doc["goal"] = {{"position", {g.translation.x(), g.translation.y(), g.translation.z()}},
+                       {"orientation", {g.rotation.x(), g.rotation.y(), g.rotation.z(), g.rotation.w()}},
+                       {"tolerance", scene.goal->tolerance}};
+    }
     writeFileAtomic(folder / "scenario.json", doc.dump(2) + "\n");
 }
 

@@ -9,6 +9,10 @@ add_library(unbolt_core
     Decomposition.cpp
     LoadProgress.cpp
     DisassembledGoal.cpp
+    OmplAppConfig.cpp
+    OmplAppProblem.cpp
+    PoseGoal.cpp
+    ReversedPlanner.cpp
     Mesh.cpp
     MeshIO.cpp
     MeshShapes.cpp

@@ -32,6 +32,17 @@ void forEachPoseAlong(const std::vector<Pose>& path, double step, double radius,
 }
 
 namespace {
+/// Whether the last pose satisfies the problem's goal ("disassembled", or a goal pose within its tolerance).
+bool endsInGoal(const ExtractionProblem& problem, const Pose& last) {
+    if (const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get()))
+        return goal->isDisassembled(last);
+    ompl::base::ScopedState<> state(problem.si);
+    problem.setState(state.get(), last);
+    return problem.pdef->getGoal()->isSatisfied(state.get());
+}
+}  // namespace
+
+namespace {
 
 /// What one probe of a pose along a motion gives: the depth there (pieces: measured only where `travel` proves
 /// nothing, see walkPath) and how far in the motion's parameter every pose provably stays within the tolerance.
@@ -102,8 +113,7 @@ PathCheckResult walkPath(const ExtractionProblem& problem, const std::vector<Pos
     if (result.valid)
             record(probe(path.back(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), minRadius, 1.0),
                static_cast<long>(path.size() > 1 ? path.size() - 2 : 0));
-    const auto* goal = dynamic_cast<const DisassembledGoal*>(problem.pdef->getGoal().get());
-    result.endsInGoal = goal && goal->isDisassembled(path.back());
+    result.endsInGoal = endsInGoal(problem, path.back());
     return result;
 }
 

@@ -11,7 +11,7 @@ struct PathCheckResult {
     bool valid = true;                  ///< every checked pose within the penetration tolerance
     long firstInvalidSegment = -1;      ///< index of the first segment with a colliding pose, -1 if none
     double maxDepth = 0.0;              ///< deepest penetration seen along the path
-    bool endsInGoal = false;            ///< the last pose satisfies the disassembled goal
+    bool endsInGoal = false;            ///< the last pose satisfies the goal ("disassembled" or the goal pose)
     std::size_t posesChecked = 0;
 };
 

@@ -11,6 +11,7 @@
 #include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 #include "core/MotionValidator.h"
+#include "core/PoseGoal.h"
 
 namespace unbolt {
 
@@ -26,6 +27,29 @@ const char* toString(StartStatus status) {
             return "already-separated";
     }
     return "unknown";
+}
+
+Aabb assemblyTranslationBounds(const Scene& scene) {
+    const Aabb fixed = scene.fixedBounds();
+    const Aabb moving = scene.moving().bounds();
+    const Eigen::Vector3d size = moving.size();
+    Aabb box;
+    box.min = (fixed.min - moving.max) - 0.5 * size;
+    box.max = (fixed.max - moving.min) + 0.5 * size;
+    return box;
+}
+
+Aabb translationBox(const Scene& scene) {
+    if (scene.translationBounds) return *scene.translationBounds;
+    // Assemble-Them-All's box, widened to hold a start or goal pose beyond it (with the same margin).
+    Aabb box = assemblyTranslationBounds(scene);
+    const Eigen::Vector3d margin = 0.5 * scene.moving().bounds().size();
+    for (const auto& pose : {scene.start, scene.goal ? std::optional<Pose>(scene.goal->pose) : std::nullopt})
+        if (pose) {
+            box.add(pose->translation - margin);
+            box.add(pose->translation + margin);
+        }
+    return box;
 }
 
 Pose poseFromState(const ob::State* state, bool rotation) {
@@ -80,17 +104,24 @@ private:
     bool rotation_;
 };
 
-/// Translation bounds of Assemble-Them-All: the moving part can reach half its size beyond any fixed part.
 ob::RealVectorBounds translationBounds(const Scene& scene) {
-    const Aabb fixed = scene.fixedBounds();
-    const Aabb moving = scene.moving().bounds();
-    const Eigen::Vector3d size = moving.size();
+    const Aabb box = translationBox(scene);
     ob::RealVectorBounds bounds(3);
     for (int i = 0; i < 3; ++i) {
-        bounds.setLow(i, (fixed.min[i] - moving.max[i]) - 0.5 * size[i]);
-        bounds.setHigh(i, (fixed.max[i] - moving.min[i]) + 0.5 * size[i]);
+        bounds.setLow(i, box.min[i]);
+        bounds.setHigh(i, box.max[i]);
     }
     return bounds;
+}
+
+/// A start or goal pose must be a state of the space: no rotation in R^3, inside the bounds.
+void checkPose(const ExtractionProblem& problem, const ob::State* state, const Pose& pose, const std::string& what) {
+    if (!problem.rotation && pose.rotation.angularDistance(Eigen::Quaterniond::Identity()) > 1e-12)
+        throw InputError(what, "turns the part, and the problem is translation-only (R^3)",
+                         "plan in SE(3) (--rotation, or \"rotation\": true), or give the pose without a rotation");
+    if (!problem.si->satisfiesBounds(state))
+        throw InputError(what, "lies outside the translation bounds of the problem",
+                         "move the pose inside the volume (or the assembly's bounds)");
 }
 
 }  // namespace
@@ -118,7 +149,8 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     // Measure the start depth first (penetrationDepth does not depend on the tolerance), then apply the rule;
     // the collision structures are built once and shared.
     const CollisionChecker structures(scene, tolerance > 0 && std::isfinite(tolerance) ? tolerance : problem.scale);
-    problem.startDepth = structures.penetrationDepth(Pose{});
+    problem.start = scene->start.value_or(Pose{});
+    problem.startDepth = structures.penetrationDepth(problem.start);
     if (options.adaptiveTolerance) tolerance = problem.startDepth + options.toleranceFraction * problem.scale;
     problem.tolerance = tolerance;
     problem.checker = std::make_shared<CollisionChecker>(structures, tolerance);
@@ -160,16 +192,34 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
 
     problem.pdef = std::make_shared<ob::ProblemDefinition>(problem.si);
     ob::ScopedState<> start(space);
-    problem.setState(start.get(), Pose{});
+    problem.setState(start.get(), problem.start);
+    checkPose(problem, start.get(), problem.start, "the start pose");
     problem.pdef->addStartState(start);
-    const bool rotation = problem.rotation;
-    auto goal = std::make_shared<DisassembledGoal>(
-        problem.si, scene, [rotation](const ob::State* st) { return poseFromState(st, rotation); });
-    problem.pdef->setGoal(goal);
+    bool arrived = false;
+    if (scene->goal) {
+        GoalPose goalPose = *scene->goal;
+        if (options.goalTolerance) goalPose.tolerance = *options.goalTolerance;
+        if (!(goalPose.tolerance >= 0) || !std::isfinite(goalPose.tolerance))
+            throw InputError("--goal-tolerance", "must be a number >= 0, got " + std::to_string(goalPose.tolerance),
+                             "pass a distance in the state space's metric (default: OMPL's, machine epsilon)");
+        ob::ScopedState<> goalState(space);
+        problem.setState(goalState.get(), goalPose.pose);
+        checkPose(problem, goalState.get(), goalPose.pose, "the goal pose");
+        auto goal = std::make_shared<PoseGoal>(problem.si, goalState.get(), goalPose);
+        arrived = goal->isSatisfied(start.get());
+        problem.pdef->setGoal(goal);
+        problem.goalPose = goalPose;
+    } else {
+        const bool rotation = problem.rotation;
+        auto goal = std::make_shared<DisassembledGoal>(
+            problem.si, scene, [rotation](const ob::State* st) { return poseFromState(st, rotation); });
+        arrived = goal->isDisassembled(problem.start);
+        problem.pdef->setGoal(goal);
+    }
 
     if (problem.startDepth > tolerance)
         problem.startStatus = StartStatus::Penetrating;
-    else if (goal->isDisassembled(Pose{}))
+    else if (arrived)
         problem.startStatus = StartStatus::AlreadySeparated;
     else
         problem.startStatus = StartStatus::Valid;
@@ -205,6 +255,14 @@ std::string describe(const ExtractionProblem& problem) {
         for (const auto& note : r.notes) out << "note         " << p.name << ": " << note << "\n";
     }
     out << "start        " << toString(problem.startStatus) << ", depth " << problem.startDepth << "\n";
+    if (problem.goalPose) {
+        const Pose& g = problem.goalPose->pose;
+        out << "goal         pose (" << g.translation.x() << ", " << g.translation.y() << ", " << g.translation.z()
+            << "), turned " << g.rotation.angularDistance(Eigen::Quaterniond::Identity()) << " rad, tolerance "
+            << problem.goalPose->tolerance << "\n";
+    } else {
+        out << "goal         disassembled\n";
+    }
     return out.str();
 }
 

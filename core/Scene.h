@@ -1,6 +1,7 @@
 #pragma once
 // The scene model: rigid parts in assembled pose, one of them moves.
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,6 +67,18 @@ inline Pose interpolate(const Pose& a, const Pose& b, double t) {
     return p;
 }
 
+/// A goal pose of the moving part (relative to its assembled pose, as Pose) and how close a state must come to
+/// it: OMPL's GoalState threshold, in the state space's distance (SE(3): translation distance plus rotation
+/// distance; R^3: translation distance).
+struct GoalPose {
+    Pose pose;
+    /// OMPL's default goal threshold (ProblemDefinition::setStartAndGoalStates): the path ends on the pose.
+    static constexpr double kDefaultTolerance = std::numeric_limits<double>::epsilon();
+    double tolerance = kDefaultTolerance;
+};
+
+struct OmplAppSource;
+
 /// One timed stage of loading a scene (what `info` and --log-level debug show).
 struct LoadStage {
     std::string name;  ///< e.g. "read 1.obj", "tolerance", "pieces 1.obj"
@@ -85,6 +98,15 @@ struct Scene {
     std::optional<double> derivedTolerance;
     std::string toleranceRule;  ///< how derivedTolerance was found, one line (for `info`)
     std::vector<LoadStage> loadStages;  ///< how long each loading stage took (assembly folders)
+    /// Where the plan starts; unset: the assembled pose (identity), as an extraction does.
+    std::optional<Pose> start;
+    /// A goal pose; unset: the "disassembled" goal (DisassembledGoal.h).
+    std::optional<GoalPose> goal;
+    /// Bounds of the translation; unset: Assemble-Them-All's, from the parts' boxes (Problem.cpp).
+    std::optional<Aabb> translationBounds;
+    /// What an OMPL.app problem file gave beyond the scene (its frame, benchmark settings, planners); null for
+    /// built-ins and assembly folders (OmplAppProblem.h).
+    std::shared_ptr<const OmplAppSource> omplApp;
 
     const Part& moving() const { return parts.at(0); }
     /// Bounding box of every fixed part together.

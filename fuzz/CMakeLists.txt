@@ -27,4 +27,5 @@ unbolt_add_fuzzer(mesh_obj SOURCES fuzz_mesh.cpp LIBS unbolt::core DEFINITIONS U
 unbolt_add_fuzzer(mesh_stl SOURCES fuzz_mesh.cpp LIBS unbolt::core DEFINITIONS UNBOLT_FUZZ_FORMAT="stl")
 unbolt_add_fuzzer(scenario_json SOURCES fuzz_scenario_json.cpp LIBS unbolt::core)
 unbolt_add_fuzzer(path_csv SOURCES fuzz_path_csv.cpp LIBS unbolt::sim unbolt::assets unbolt::core)
+unbolt_add_fuzzer(omplapp_cfg SOURCES fuzz_omplapp_cfg.cpp LIBS unbolt::core)
 unbolt_add_fuzzer(map_image SOURCES fuzz_map_image.cpp LIBS unbolt::assets unbolt::core)

@@ -42,3 +42,8 @@ endif()
 unbolt_add_test(test_path_quality
     SOURCES core/test_path_quality.cpp
     LIBS unbolt_test_geometry unbolt::assets unbolt::planners unbolt::core)
+
+# OMPL.app problem files, goal poses, the .path format (core/OmplApp*, PoseGoal, ReversedPlanner).
+unbolt_add_test(test_omplapp
+    SOURCES core/test_omplapp.cpp
+    LIBS unbolt_test_geometry unbolt::core)

@@ -4,6 +4,7 @@ add_subdirectory(render)
 add_library(unbolt_cli STATIC
     unbolt/Args.cpp
     unbolt/SceneSource.cpp
+    unbolt/OmplAppCli.cpp
     unbolt/CmdScenarios.cpp
     unbolt/CmdInfo.cpp
     unbolt/CmdExport.cpp

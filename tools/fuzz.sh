@@ -9,7 +9,7 @@ usage() {
 usage: tools/fuzz.sh [--build DIR] [--seconds S] [--seed N] [TARGET...]
 
 Builds fuzz/ with clang into DIR (default build-fuzz) and fuzzes each TARGET (default: all of
-mesh_obj mesh_stl scenario_json path_csv map_image) for S seconds (default 60) with libFuzzer seed N
+mesh_obj mesh_stl scenario_json path_csv map_image omplapp_cfg) for S seconds (default 60) with libFuzzer seed N
 (default 1, so a run is repeatable). New inputs go to DIR/fuzz-work/TARGET, never into the repository.
 
 A finding (crash, sanitizer report, leak, input slower than 10 s) fails the run. To keep it as a
@@ -33,7 +33,7 @@ while [ $# -gt 0 ]; do
         *) targets+=("$1"); shift ;;
     esac
 done
-[ ${#targets[@]} -gt 0 ] || targets=(mesh_obj mesh_stl scenario_json path_csv map_image)
+[ ${#targets[@]} -gt 0 ] || targets=(mesh_obj mesh_stl scenario_json path_csv map_image omplapp_cfg)
 case "$seconds" in ''|*[!0-9]*) echo "fuzz.sh: --seconds expects a whole number, got '$seconds'" >&2; exit 2 ;; esac
 for t in "${targets[@]}"; do
     [ -d "$root/fuzz/corpus/$t" ] || { echo "fuzz.sh: unknown target '$t' (no fuzz/corpus/$t)" >&2; exit 2; }

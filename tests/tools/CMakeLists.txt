@@ -50,3 +50,9 @@ unbolt_add_test(test_simplify
     SOURCES test_simplify.cpp
     LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_simplify unbolt)
+
+# OMPL.app problem files end to end: export --omplapp, --problem, --insert, --export-omplapp, bad files.
+unbolt_add_test(test_omplapp_cli
+    SOURCES test_omplapp_cli.cpp
+    LIBS unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_omplapp_cli unbolt)

@@ -3,6 +3,7 @@
 
 #include "core/Problem.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/SceneSource.h"
 
 namespace unbolt::cli {
@@ -22,7 +23,7 @@ int runInfo(const std::vector<std::string>& argv) {
     const auto t1 = std::chrono::steady_clock::now();
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
     const auto t2 = std::chrono::steady_clock::now();
-    std::printf("%s", describe(problem).c_str());
+    std::printf("%s%s", describe(problem).c_str(), describeOmplApp(*loaded.scene).c_str());
     // Where the load went: every stage of the assembly loader, then the collision structures of the problem.
     auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     for (const auto& stage : loaded.scene->loadStages)

@@ -26,6 +26,7 @@
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/ReplayReport.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/SceneSource.h"
 #include "unbolt/Version.h"
 
@@ -34,7 +35,7 @@ namespace unbolt::cli {
 namespace {
 
 const char* kPlanHelp =
-    "usage: unbolt plan (--scenario NAME | --assembly DIR) --out DIR [options]\n\n"
+    "usage: unbolt plan (--scenario NAME | --assembly DIR | --problem FILE.cfg) --out DIR [options]\n\n"
     "Plans the extraction of the moving part, then re-validates the path in steps of the penetration tolerance\n"
     "twice: on the convex pieces (the planner's collision model) and on the ORIGINAL triangle meshes; the run\n"
     "counts as solved only when both hold and the path ends disassembled. Writes DIR/result.json and\n"
@@ -62,6 +63,12 @@ const char* kPlanHelp =
     "  --speed V                    trajectory speed, scene units/s: no point of the part moves faster\n"
     "                               (default %g L per second)\n"
     "  --trajectory-step D          trajectory rows at most D apart (default %g L)\n"
+    "  --insert                     built-ins: plan the insertion, from the extracted pose (the end of the\n"
+    "                               reference path) into the assembled pose (a goal pose, --goal-tolerance)\n"
+    "  --insert-direction D         reverse (default: plan out of the assembly, then run the path backwards) or\n"
+    "                               forward (from the extracted pose toward the goal pose)\n"
+    "  --export-omplapp FILE.path   also write the final path as OMPL.app's .path (x y z qx qy qz qw per line, in\n"
+    "                               its robot frame: OMPL.app's GUI plays it back on the export --omplapp files)\n"
     "  --out DIR                    output folder (created)\n";
 
 nlohmann::json poseJson(const Pose& p, bool rotation) {
@@ -177,7 +184,7 @@ std::pair<std::vector<Pose>, FinalCheck> simplifyChecked(const ExtractionProblem
 int runPlan(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kSceneOptions;
     valued.insert({"planner", "time-limit", "max-checks", "seed", "out", "simplify-time", "export-trajectory", "speed",
-                   "trajectory-step"});
+                   "trajectory-step", "export-omplapp", "insert-direction"});
     valued.insert(kImageOptions.begin(), kImageOptions.end());
     std::set<std::string> flags = kSceneFlags;
     flags.insert("trace");
@@ -186,6 +193,7 @@ int runPlan(const std::vector<std::string>& argv) {
     flags.insert("replay");
     flags.insert("no-simplify");
     flags.insert("smooth");
+    flags.insert("insert");
     Args args(argv, valued, flags);
     if (args.help()) {
         std::printf(kPlanHelp, kSceneHelp, kImageHelp, kSimplifyTimeFraction, kTrajectorySpeedFraction,
@@ -211,7 +219,8 @@ int runPlan(const std::vector<std::string>& argv) {
     render::ImageSettings images = imageSettings(args);  // before planning: --animate's format, ffmpeg
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 
-    const LoadedScene loaded = loadScene(args);
+    LoadedScene loaded = loadScene(args);
+    if (args.flag("insert")) loaded.scene = insertionScene(args, loaded.scene);  // from extracted to assembled
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
     const double tiny = std::numeric_limits<double>::min();
     const double speed = args.number("speed", kTrajectorySpeedFraction * problem.scale, tiny, 1e300);
@@ -243,10 +252,11 @@ int runPlan(const std::vector<std::string>& argv) {
     } else if (problem.startStatus == StartStatus::AlreadySeparated) {
         status = "already-separated";
         solved = true;
-        path.push_back(Pose{});
+        path.push_back(problem.start);
     } else {
         PlannerContext context{problem.si, problem.scale, &problem};
         ompl::base::PlannerPtr planner = plannerRegistry().create(plannerName, context);
+        if (args.flag("insert")) planner = insertionPlanner(args, planner);
         auto* mab = dynamic_cast<planners::MabRrt*>(planner.get());
         if (mab && args.flag("trace")) mab->setTrace(true);
         planner->setProblemDefinition(problem.pdef);
@@ -357,6 +367,8 @@ int runPlan(const std::vector<std::string>& argv) {
 
     writeFileAtomic(*outDir + "/result.json", result.dump(2) + "\n");
     writeFileAtomic(*outDir + "/path.csv", sim::formatPathCsv(path, problem.rotation));
+    if (const auto omplappFile = args.get("export-omplapp"); omplappFile && solved)
+        writeOmplAppPathFile(*omplappFile, path, *loaded.scene);
     if (trajectoryFile && solved)
         writeFileAtomic(*trajectoryFile,
                         trajectoryCsv(path, problem.rotation, problem.scene->movingRadius(), speed, trajectoryStep));

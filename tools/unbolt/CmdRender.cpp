@@ -13,6 +13,7 @@
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ImageOptions.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/SceneSource.h"
 
 namespace unbolt::cli {
@@ -29,7 +30,9 @@ const char* kRenderHelp =
     "  --clearance MM               its clearance (default: the scenario's)\n"
     "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
     "  --hacd-concavity F           HACD concavity for non-convex meshes (0.002)\n"
-    "  --path FILE                  path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`\n"
+    "  --problem FILE.cfg           an OMPL.app problem\n"
+    "  --path FILE                  path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`, or OMPL.app's\n"
+    "                               FILE.path (x y z qx qy qz qw per line, its robot frame)\n"
     "%s"
     "  --out DIR                    output folder (created)\n";
 
@@ -99,7 +102,7 @@ std::vector<Pose> readPath(const std::string& file) {
 
 int runRender(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kImageOptions;
-    valued.insert({"scenario", "assembly", "clearance", "hacd-concavity", "path", "out"});
+    valued.insert({"scenario", "assembly", "problem", "clearance", "hacd-concavity", "path", "out"});
     Args args(argv, valued, kImageFlags);
     if (args.help()) {
         std::printf(kRenderHelp, kImageHelp);
@@ -108,10 +111,14 @@ int runRender(const std::vector<std::string>& argv) {
     const auto outDir = args.get("out");
     if (!outDir) throw InputError("--out", "missing", "name the folder for the PNG files");
     const render::ImageSettings settings = imageSettings(args);
-    std::vector<Pose> path;
-    if (const auto file = args.get("path")) path = readPath(*file);
-
     const LoadedScene loaded = loadScene(args);
+    std::vector<Pose> path;
+    if (const auto file = args.get("path")) {
+        if (auto omplapp = readOmplAppPathFile(*file, *loaded.scene, true))
+            path = *omplapp;
+        else
+            path = readPath(*file);
+    }
     if (!args.has("path") && args.has("scenario")) path = referencePoses(args);
     const auto files = render::renderPathImages(*loaded.scene, path, *outDir, settings);
     for (const auto& f : files) std::printf("wrote        %s\n", f.c_str());

@@ -10,6 +10,7 @@
 #include "sim/PathFile.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ReplayReport.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/SceneSource.h"
 
 namespace unbolt::cli {
@@ -120,9 +121,12 @@ int runReplay(const std::vector<std::string>& argv) {
     const LoadedScene loaded = loadScene(args);
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
     std::vector<Pose> path;
-    if (pathFile)
-        path = sim::readPathCsv(*pathFile, problem);
-    else
+    if (pathFile) {
+        if (auto omplapp = readOmplAppPathFile(*pathFile, *loaded.scene, problem.rotation))
+            path = *omplapp;
+        else
+            path = sim::readPathCsv(*pathFile, problem);
+    } else
         path = referencePoses(args);
     const std::string pathLabel = pathFile ? *pathFile : std::string("the reference path");
     std::fprintf(stderr, "replaying %zu states of %s on %s...\n", path.size(), pathLabel.c_str(), loaded.label.c_str());

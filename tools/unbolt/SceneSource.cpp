@@ -3,16 +3,20 @@
 #include "assets/Scenarios.h"
 #include "core/AssemblyFolder.h"
 #include "core/Errors.h"
+#include "tools/unbolt/OmplAppCli.h"
 
 namespace unbolt::cli {
 
-const std::set<std::string> kSceneOptions = {"scenario", "assembly", "clearance", "penetration-tolerance",
-                                             "hacd-concavity"};
+const std::set<std::string> kSceneOptions = {"scenario", "assembly", "problem", "clearance", "penetration-tolerance",
+                                             "hacd-concavity", "goal-tolerance"};
 const std::set<std::string> kSceneFlags = {"rotation", "adaptive-tolerance"};
 const char* kSceneHelp =
     "  --scenario NAME              a built-in scenario (see `unbolt scenarios`)\n"
     "  --clearance MM               its clearance (default: the scenario's)\n"
     "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
+    "  --problem FILE.cfg           an OMPL.app problem (robot and world meshes, start, goal, volume)\n"
+    "  --goal-tolerance D           how close a path must end to a goal pose (.cfg, scenario.json \"goal\", --insert),\n"
+    "                               in OMPL's state distance (default: the problem's, else OMPL's: machine epsilon)\n"
     "  --hacd-concavity F           HACD concavity for non-convex meshes, fraction of the part size (0.002)\n"
     "  --rotation                   plan in SE(3) instead of translation-only R^3\n"
     "  --penetration-tolerance T    allowed penetration depth, scene units (default: the scene's; for an assembly\n"
@@ -36,11 +40,12 @@ std::vector<Pose> referencePoses(const Args& args) {
 LoadedScene loadScene(const Args& args) {
     const auto scenario = args.get("scenario");
     const auto assembly = args.get("assembly");
-    if (scenario && assembly)
-        throw InputError("--scenario/--assembly", "give one of them, not both");
-    if (!scenario && !assembly)
-        throw InputError("--scenario/--assembly", "no scene given",
-                         "pass --scenario NAME (see `unbolt scenarios`) or --assembly DIR");
+    const auto problem = args.get("problem");
+    if ((scenario ? 1 : 0) + (assembly ? 1 : 0) + (problem ? 1 : 0) > 1)
+        throw InputError("--scenario/--assembly/--problem", "give one of them, not more");
+    if (!scenario && !assembly && !problem)
+        throw InputError("--scenario/--assembly/--problem", "no scene given",
+                         "pass --scenario NAME (see `unbolt scenarios`), --assembly DIR or --problem FILE.cfg");
     LoadedScene out;
     if (scenario) {
         out.scene = assets::makeScenario(*scenario, clearanceOption(args)).scene;
@@ -53,8 +58,13 @@ LoadedScene loadScene(const Args& args) {
         if (args.has("penetration-tolerance"))  // the decompositions are checked with the plan's tolerance
             options.penetrationTolerance = args.number("penetration-tolerance", 0.0, 1e-300, 1e300);
         options.showProgress = true;  // stage and triangle count on stderr once a load passes 2 s
-        out.scene = loadAssembly(*assembly, options);
-        out.label = *assembly;
+        if (problem) {
+            out.scene = loadProblemFile(*problem, options);
+            out.label = out.scene->name;
+        } else {
+            out.scene = loadAssembly(*assembly, options);
+            out.label = *assembly;
+        }
     }
     return out;
 }
@@ -68,6 +78,7 @@ ProblemOptions problemOptions(const Args& args, const Scene& scene) {
             throw InputError("--penetration-tolerance", "conflicts with --adaptive-tolerance", "pick one");
         o.penetrationTolerance = args.number("penetration-tolerance", 0.0, -1e300, 1e300);
     }
+    if (args.has("goal-tolerance")) o.goalTolerance = args.number("goal-tolerance", 0.0, 0.0, 1e300);
     return o;
 }
 

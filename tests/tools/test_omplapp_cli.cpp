@@ -1,0 +1,135 @@
+// OMPL.app problems end to end: export --omplapp, plan/info/replay/render --problem, plan --insert,
+// plan --export-omplapp, and one clear exit-2 error per bad problem file.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <regex>
+
+#include "tests/tools/CliTestUtil.h"
+
+namespace fs = std::filesystem;
+using namespace unbolt::test;
+
+namespace {
+
+nlohmann::json readJson(const fs::path& f) { return nlohmann::json::parse(readText(f)); }
+
+void writeFile(const fs::path& f, const std::string& text) {
+    std::ofstream out(f);
+    out << text;
+}
+
+/// Replaces the line starting with `key =` (the whole line) by `line`; the line must exist.
+std::string replaceLine(const std::string& cfg, const std::string& key, const std::string& line) {
+    const std::regex re("(^|\n)" + std::regex_replace(key, std::regex(R"([.])"), R"(\.)") + " = [^\n]*");
+    EXPECT_TRUE(std::regex_search(cfg, re)) << key;
+    return std::regex_replace(cfg, re, "$1" + line, std::regex_constants::format_first_only);
+}
+
+/// The largest distance between two result.json paths' states (same length asserted).
+double pathDistance(const nlohmann::json& a, const nlohmann::json& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        for (std::size_t k = 0; k < a[i].size(); ++k) worst = std::max(worst, std::abs(a[i][k].get<double>() - b[i][k].get<double>()));
+    return worst;
+}
+
+}  // namespace
+
+class OmplAppRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+// A built-in written as OMPL.app's .cfg + Collada and planned with --problem plans as the built-in does: the same
+// start validity, tolerance and, for one seed, the same path (to rounding: Collada's coordinates are read in
+// single precision).
+TEST_P(OmplAppRoundTrip, PlansTheSameAsTheBuiltIn) {
+    const std::string name = GetParam();
+    const fs::path dir = tempDir("omplapp-rt-" + paramName(name));
+    ASSERT_EQ(runUnbolt("export --scenario " + name + " --omplapp " + (dir / "cfg").string()).code, 0);
+    const fs::path cfg = dir / "cfg" / (name + ".cfg");
+    ASSERT_TRUE(fs::exists(cfg)) << cfg;
+    const std::string common = " --planner mabrrt --seed 3 --time-limit 20 --max-checks 200000 --no-simplify";
+    const CliRun a = runUnbolt("plan --scenario " + name + common + " --out " + (dir / "a").string());
+    const CliRun b = runUnbolt("plan --problem " + cfg.string() + common + " --out " + (dir / "b").string() +
+                               " --export-omplapp " + (dir / "b.path").string());
+    ASSERT_EQ(a.code, 0) << a.output;
+    ASSERT_EQ(b.code, 0) << b.output;
+    const auto ra = readJson(dir / "a" / "result.json"), rb = readJson(dir / "b" / "result.json");
+    EXPECT_EQ(ra["status"], rb["status"]);
+    EXPECT_EQ(ra["state_space"], rb["state_space"]);
+    EXPECT_DOUBLE_EQ(ra["penetration_tolerance"].get<double>(), rb["penetration_tolerance"].get<double>());
+    EXPECT_LT(pathDistance(ra["path"], rb["path"]), 1e-5) << ra["path"].dump() << "\n" << rb["path"].dump();
+    // The .path has one OMPL.app state per path state, and replay reads it back as the same path.
+    std::istringstream lines(readText(dir / "b.path"));
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(lines, line)) n += line.empty() ? 0 : 1;
+    EXPECT_EQ(n, rb["path"].size());
+    const CliRun replay = runUnbolt("replay --problem " + cfg.string() + " --path " + (dir / "b.path").string() +
+                                    " --out " + (dir / "replay").string());
+    EXPECT_EQ(replay.code == 0 || replay.code == 1, true) << replay.output;
+    EXPECT_NE(replay.output.find("replaying " + std::to_string(n) + " states"), std::string::npos) << replay.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIns, OmplAppRoundTrip, ::testing::Values("socket", "key-lock"),
+                         [](const auto& info) { return paramName(info.param); });
+
+// plan --insert: from the end of the reference path into the assembled pose, the path ending on it.
+TEST(OmplAppCli, InsertEndsOnTheAssembledPose) {
+    const fs::path dir = tempDir("omplapp-insert");
+    const CliRun r = runUnbolt("plan --scenario socket --insert --seed 2 --time-limit 20 --max-checks 200000 --out " +
+                               dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = readJson(dir / "result.json");
+    EXPECT_TRUE(j["triangle_check"]["valid"].get<bool>());
+    EXPECT_TRUE(j["triangle_check"]["ends_in_goal"].get<bool>());
+    const auto& path = j["path"];
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(path.back()[k].get<double>(), 0.0) << path.dump();
+    EXPECT_GT(std::abs(path.front()[2].get<double>()), 1.0) << path.dump();  // started outside the socket
+    EXPECT_EQ(runUnbolt("plan --assembly /nonexistent --insert --out " + dir.string()).code, 2);
+    const CliRun noScenario = runUnbolt("plan --scenario socket --insert --insert-direction sideways --out " + dir.string());
+    EXPECT_EQ(noScenario.code, 2) << noScenario.output;
+}
+
+// Every bad problem file: exit 2, one message naming the file, the key and what to do.
+TEST(OmplAppCli, BadProblemFilesNameTheFileAndTheKey) {
+    const fs::path dir = tempDir("omplapp-bad");
+    ASSERT_EQ(runUnbolt("export --scenario socket --omplapp " + dir.string()).code, 0);
+    const std::string good = readText(dir / "socket.cfg");
+    ASSERT_EQ(runUnbolt("info --problem " + (dir / "socket.cfg").string()).code, 0);
+    struct Case {
+        std::string name, text, key, what;
+    };
+    const std::vector<Case> cases = {
+        {"no-robot", replaceLine(good, "robot", ""), "[problem] robot", "missing"},
+        {"robot-file", replaceLine(good, "robot", "robot = nowhere.dae"), "[problem] robot", "does not exist"},
+        {"no-theta", replaceLine(good, "start.theta", ""), "[problem] start.theta", "missing"},
+        {"not-a-number", replaceLine(good, "goal.x", "goal.x = ten"), "[problem] goal.x", "not a finite number"},
+        {"section", good + "\n[solver]\nx = 1\n", "[solver]", "unknown section"},
+        {"unknown-key", replaceLine(good, "start.x", "start.xx = 0"), "start.xx", "unknown key"},
+        {"twice", good + "\n[problem]\nworld = again.dae\n", "[problem] world", "given twice"},
+        {"outside", replaceLine(good, "start.z", "start.z = 1e6"), "[problem] start.z", "outside the volume"},
+        {"volume", replaceLine(good, "volume.max.z", ""), "[problem] volume.max.z", "missing"},
+        {"axis", replaceLine(replaceLine(good, "start.axis.x", "start.axis.x = 0"), "start.theta", "start.theta = 1"),
+         "[problem] start.axis.x", "length 0"},
+        {"runs", replaceLine(good, "run_count", "run_count = 0"), "[benchmark] run_count", "whole number"},
+        {"goal-kind", replaceLine(good, "goal", "goal = sideways"), "[unbolt] goal", "neither disassembled nor pose"},
+        {"before-section", "robot = r.dae\n" + good, "robot", "before any section"},
+        {"start-collides", replaceLine(good, "start.z", "start.z = 8"), "[problem] start.x/y/z", "penetrates"},
+        {"goal-collides",
+         replaceLine(replaceLine(good, "goal", "goal = pose"), "goal.z", "goal.z = 8"), "[problem] goal",
+         "penetrates"},
+    };
+    for (const auto& c : cases) {
+        const fs::path file = dir / (c.name + ".cfg");
+        writeFile(file, c.text);
+        const CliRun r = runUnbolt("info --problem " + file.string());
+        EXPECT_EQ(r.code, 2) << c.name << ": " << r.output;
+        EXPECT_NE(r.output.find(file.string()), std::string::npos) << c.name << ": " << r.output;
+        EXPECT_NE(r.output.find(c.key), std::string::npos) << c.name << ": " << r.output;
+        EXPECT_NE(r.output.find(c.what), std::string::npos) << c.name << ": " << r.output;
+        EXPECT_NE(r.output.find(';'), std::string::npos) << c.name << " says what to do: " << r.output;
+    }
+}

@@ -1,0 +1,100 @@
+#include "tools/unbolt/OmplAppCli.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "assets/Scenarios.h"
+#include "baselines/PlannerRegistry.h"
+#include "core/AtomicFile.h"
+#include "core/Errors.h"
+#include "core/OmplAppProblem.h"
+#include "core/ReversedPlanner.h"
+#include "tools/unbolt/Args.h"
+#include "tools/unbolt/SceneSource.h"
+
+namespace unbolt::cli {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<Scene> loadProblemFile(const std::string& file, const LoadOptions& options) {
+    auto scene = loadOmplAppProblem(file, options, plannerRegistry().names());
+    for (const auto& p : scene->omplApp->unmappedPlanners)
+        std::fprintf(stderr, "%s: [planner] %s: unbolt has no such planner (skipped; `unbolt scenarios --planners`)\n",
+                     file.c_str(), p.c_str());
+    return scene;
+}
+
+std::shared_ptr<const Scene> insertionScene(const Args& args, const std::shared_ptr<const Scene>& scene) {
+    const auto name = args.get("scenario");
+    if (!name)
+        throw InputError("--insert", "needs a built-in scenario (--scenario NAME): its reference path gives the "
+                                     "extracted pose",
+                         "for an assembly folder or a .cfg, give the goal pose in scenario.json \"goal\" or goal.*");
+    const std::vector<Pose> reference = referencePoses(args);
+    auto inserted = std::make_shared<Scene>(*scene);
+    inserted->start = reference.back();
+    GoalPose assembled;  // the assembled pose, within OMPL's threshold (or --goal-tolerance)
+    inserted->goal = assembled;
+    return inserted;
+}
+
+ompl::base::PlannerPtr insertionPlanner(const Args& args, ompl::base::PlannerPtr planner) {
+    const std::string direction = args.get("insert-direction", "reverse");
+    if (direction == "forward") return planner;
+    if (direction != "reverse")
+        throw InputError("--insert-direction " + direction, "is neither reverse nor forward",
+                         "reverse (plan out of the assembly, then run the path backwards; default) or forward");
+    return std::make_shared<ReversedPlanner>(std::move(planner));
+}
+
+std::optional<std::vector<Pose>> readOmplAppPathFile(const std::string& file, const Scene& scene, bool rotation) {
+    if (fs::path(file).extension() != ".path") return std::nullopt;
+    std::ifstream in(file);
+    if (!in) throw InputError(file, "cannot be read", "check the path");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parseOmplAppPath(ss.str(), file, scene, rotation);
+}
+
+void writeOmplAppPathFile(const std::string& file, const std::vector<Pose>& path, const Scene& scene) {
+    writeFileAtomic(file, formatOmplAppPath(path, scene));
+}
+
+std::string describeOmplApp(const Scene& scene) {
+    if (!scene.omplApp) return {};
+    const OmplAppSource& s = *scene.omplApp;
+    std::ostringstream out;
+    out.precision(10);
+    const auto list = [](const std::vector<std::string>& v) {
+        std::string out;
+        for (const auto& x : v) out += (out.empty() ? "" : ", ") + x;
+        return out.empty() ? std::string("none") : out;
+    };
+    out << "problem file " << s.file << "\n";
+    out << "robot centre " << s.frame.robotCenter.transpose() << " (OMPL.app's: mean vertex of " << s.config.robot
+        << ")\n";
+    out << "planners     " << list(s.planners) << " (unmapped: " << list(s.unmappedPlanners) << ")\n";
+    if (s.config.timeLimit || s.config.runCount)
+        out << "benchmark    time_limit " << s.config.timeLimit.value_or(0) << " s, run_count "
+            << s.config.runCount.value_or(0) << "\n";
+    if (!s.config.ignored.empty()) out << "not used     " << list(s.config.ignored) << "\n";
+    return out.str();
+}
+
+std::vector<std::string> problemFiles(const std::string& folder) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw InputError("--problems " + folder, "is not a folder", "pass a folder holding OMPL.app .cfg files");
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(folder))
+        if (e.is_regular_file() && e.path().extension() == ".cfg") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (files.empty())
+        throw InputError("--problems " + folder, "holds no .cfg file", "put OMPL.app problem files (.cfg) there");
+    return files;
+}
+
+}  // namespace unbolt::cli
