@@ -17,6 +17,7 @@
 #include "core/Errors.h"
 #include "core/Fnv1a.h"
 #include "core/LoadProgress.h"
+#include "core/OmplAppProblem.h"
 #include "core/MeshIO.h"
 #include "core/ToleranceRule.h"
 #include "core/TriangleChecker.h"
@@ -345,6 +346,7 @@ void checkGoalPose(const Scene& scene, const std::string& where) {
 std::shared_ptr<Scene> loadAssembly(const fs::path& folder, const LoadOptions& options) {
     const std::string where = folder.string();
     std::error_code ec;
+    if (folder.extension() == ".cfg" && fs::is_regular_file(folder, ec)) return loadOmplAppProblem(folder, options);
     if (!fs::exists(folder, ec)) throw InputError(where, "assembly folder does not exist", "check the path");
     if (!fs::is_directory(folder, ec))
         throw InputError(where, "is not a folder", "pass the folder holding 0.obj and 1.obj");

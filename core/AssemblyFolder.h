@@ -24,7 +24,7 @@ struct LoadOptions {
     bool showProgress = false;
 };
 
-/// Loads an assembly folder. Throws InputError (naming the file and what to do) for a missing folder,
+/// Loads an assembly folder (or, given a .cfg file, OMPL.app's problem: loadOmplAppProblem in OmplAppProblem.h). Throws InputError (naming the file and what to do) for a missing folder,
 /// a missing or ambiguous part, an unreadable, empty, non-finite or open mesh, a bad scenario.json, or a
 /// decomposition that makes the start collide although the triangle meshes do not. Every stage is timed
 /// (Scene::loadStages, and a debug log line each); the derived tolerance and the pieces are cached in

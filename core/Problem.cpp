@@ -193,7 +193,7 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     problem.pdef = std::make_shared<ob::ProblemDefinition>(problem.si);
     ob::ScopedState<> start(space);
     problem.setState(start.get(), problem.start);
-    checkPose(problem, start.get(), problem.start, "the start pose");
+    if (scene->start) checkPose(problem, start.get(), problem.start, "the start pose");  // the assembled one is a given
     problem.pdef->addStartState(start);
     bool arrived = false;
     if (scene->goal) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <map>
 #include <regex>
 
 #include "tests/tools/CliTestUtil.h"
@@ -132,4 +133,33 @@ TEST(OmplAppCli, BadProblemFilesNameTheFileAndTheKey) {
         EXPECT_NE(r.output.find(c.what), std::string::npos) << c.name << ": " << r.output;
         EXPECT_NE(r.output.find(';'), std::string::npos) << c.name << " says what to do: " << r.output;
     }
+}
+
+// bench --problems DIR: each .cfg a scenario under its [problem] name, with its own time limit and run count.
+TEST(OmplAppCli, BenchTakesEachProblemsTimeLimitAndRunCount) {
+    const fs::path dir = tempDir("omplapp-bench");
+    ASSERT_EQ(runUnbolt("export --scenario socket --omplapp " + (dir / "problems").string() + " --time-limit 7 --runs 2")
+                  .code,
+              0);
+    ASSERT_EQ(
+        runUnbolt("export --scenario slide-lift --omplapp " + (dir / "problems").string() + " --time-limit 9 --runs 3")
+            .code,
+        0);
+    const CliRun r = runUnbolt("bench --problems " + (dir / "problems").string() + " --planners mabrrt --out " +
+                               (dir / "out").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::map<std::string, int> rows;
+    for (const auto& line : dataLines(dir / "out" / "runs.csv")) ++rows[line.substr(0, line.find(','))];
+    EXPECT_EQ(rows["socket"], 2);
+    EXPECT_EQ(rows["slide-lift"], 3);
+    const std::string log = readText(dir / "out" / "slide-lift.log");
+    EXPECT_NE(log.find("Experiment slide-lift"), std::string::npos);
+    EXPECT_NE(log.find("\n9 seconds per run"), std::string::npos) << log.substr(0, 400);
+    EXPECT_NE(log.find("\n3 runs per planner"), std::string::npos);
+    EXPECT_NE(readText(dir / "out" / "socket.log").find("\n7 seconds per run"), std::string::npos);
+    // Given on the command line, --runs applies to every problem.
+    const CliRun one = runUnbolt("bench --problems " + (dir / "problems").string() + " --planners mabrrt --runs 1 --out " +
+                                 (dir / "out1").string());
+    ASSERT_EQ(one.code, 0) << one.output;
+    EXPECT_EQ(dataLines(dir / "out1" / "runs.csv").size(), 2u);
 }

@@ -29,6 +29,7 @@
 #include "core/Errors.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/BenchSlurm.h"
 #include "tools/unbolt/Commands.h"
 
@@ -40,7 +41,7 @@ using namespace bench;
 namespace {
 
 const char* kBenchHelp =
-    "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR]\n"
+    "usage: unbolt bench --scenarios a,b|all [--clearances C1,C2,...] [--assemblies DIR] [--problems DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
@@ -61,9 +62,12 @@ const char* kBenchHelp =
     "                       Assemble-Them-All layout, e.g. written by `unbolt export`) is a scenario named\n"
     "                       by the subfolder; with or without --scenarios. One that fails to load is named\n"
     "                       in the summary (its runs are recorded as failed) and the others go on\n"
+    "  --problems DIR       every OMPL.app .cfg in DIR is a scenario named by its [problem] name, with its own\n"
+    "                       time_limit and run_count unless --time-limit / --runs are given; with or without\n"
+    "                       --scenarios and --assemblies\n"
     "  --planners LIST      comma-separated planners, or all (`unbolt scenarios --planners`)\n"
-    "  --runs N             runs per scenario and planner\n"
-    "  --time-limit S       seconds per run (must match when resuming)\n"
+    "  --runs N             runs per scenario and planner (a .cfg's run_count without it)\n"
+    "  --time-limit S       seconds per run (a .cfg's time_limit without it; must match when resuming)\n"
     "  --max-checks N       each run also stops after N collision checks (`unbolt plan --help`): runs that\n"
     "                       end on it are the same on any machine and load (must match when resuming)\n"
     "  --out DIR            output folder (created; an existing bench there is resumed)\n"
@@ -173,7 +177,7 @@ Child launch(const std::string& exe, const RunKey& key, const BenchScenario& sou
     std::snprintf(limit, sizeof limit, "%.17g", timeLimit);
     std::vector<std::string> argv = {exe, "plan"};
     if (!source.assembly.empty()) {
-        argv.insert(argv.end(), {"--assembly", source.assembly.string()});
+        argv.insert(argv.end(), {isProblemFile(source.assembly) ? "--problem" : "--assembly", source.assembly.string()});
     } else {
         argv.insert(argv.end(), {"--scenario", key.scenario});
         if (key.clearance > 0.0) {
@@ -266,7 +270,7 @@ RunRow collect(const Child& c, int status, const rusage& usage) {
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
+    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "problems", "planners", "runs", "time-limit",
                                     "max-checks", "out", "jobs", "shard"};
     valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
     Args args(argv, valued, slurmFlagOptions());
@@ -277,23 +281,29 @@ int runBench(const std::vector<std::string>& argv) {
     std::vector<std::string> scenarioNames;
     for (const auto& s : assets::builtinScenarios()) scenarioNames.push_back(s.name);
     const auto assemblies = args.get("assemblies");
-    if (!args.has("scenarios") && !assemblies)
+    const auto problemsDir = args.get("problems");
+    if (!args.has("scenarios") && !assemblies && !problemsDir)
         throw InputError("--scenarios", "missing",
                          "give a comma-separated list of scenarios, or all, or --assemblies DIR");
     const auto scenarios =
         args.has("scenarios") ? pickList(args, "scenarios", scenarioNames, "scenarios") : std::vector<std::string>{};
     const auto clearances = parseClearances(args.get("clearances"));
     std::vector<std::string> notes;
-    const auto cells = selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    auto cells = problemsDir && !args.has("scenarios") && !assemblies
+                     ? std::vector<BenchScenario>{}
+                     : selectScenarios(scenarios, clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    const ProblemBench own =
+        problemsDir ? addProblemScenarios(*problemsDir, args.has("time-limit"), args.has("runs"), cells) : ProblemBench{};
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
     if (cells.empty())
         throw InputError("--clearances", "leaves no scenario to run (every clearance is above every scenario's maximum)",
                          "give smaller clearances (`unbolt scenarios` lists each maximum)");
     const auto planners = pickList(args, "planners", plannerRegistry().names(), "planners");
-    if (!args.has("runs")) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
-    const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
-    if (!args.has("time-limit")) throw InputError("--time-limit", "missing", "give the seconds per run");
-    const double timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
+    const auto [ownTimeLimits, ownRuns] = own.defaults();  // the .cfg's, where --time-limit/--runs are not given
+    if (!args.has("runs") && !ownRuns) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
+    const int runs = static_cast<int>(args.integer("runs", ownRuns, 1, 1000000));
+    if (!args.has("time-limit") && !(ownTimeLimits > 0)) throw InputError("--time-limit", "missing", "give the seconds per run");
+    const double timeLimit = args.number("time-limit", ownTimeLimits, 1e-3, 1e7);
     const long maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
     const auto outOpt = args.get("out");
     if (!outOpt) throw InputError("--out", "missing", "name the folder for runs.csv and the logs");
@@ -357,6 +367,7 @@ int runBench(const std::vector<std::string>& argv) {
         nlohmann::json cell = {{"scenario", c.name}};
         if (c.clearance > 0.0) cell["clearance"] = c.clearance;
         if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
+        own.describe(c.cell(), cell);
         cellList.push_back(cell);
     }
     config["scenarios"] = scenarioList;
@@ -378,7 +389,7 @@ int runBench(const std::vector<std::string>& argv) {
     writeRunsCsv(runsCsv, rows);
     std::set<RunKey> done;
     for (const auto& r : rows) done.insert(r.key);
-    const auto list = runList(cells, planners, runs, shardIndex, shardCount);
+    const auto list = own.keep(runList(cells, planners, runs, shardIndex, shardCount));  // a .cfg's run_count
     std::map<std::string, BenchScenario> sources;  // cell -> where its scene comes from
     for (const auto& c : cells) sources[c.cell()] = c;
     std::vector<RunKey> todo;
@@ -394,7 +405,11 @@ int runBench(const std::vector<std::string>& argv) {
 
     LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), timeLimit,
                  config["runs"].get<int>()};
-    auto regenerate = [&]() { writeOmplLogs(out, readRunsCsv(runsCsv), settings, meta); };
+    auto regenerate = [&]() {
+        const auto all = readRunsCsv(runsCsv);
+        writeOmplLogs(out, all, settings, meta);
+        own.writeLogs(out, all, settings, meta);  // a .cfg's log carries its own time limit and run count
+    };
     if (!rows.empty()) regenerate();  // the logs match runs.csv even if this session is killed too
 
     struct sigaction sa {};
@@ -452,7 +467,8 @@ int runBench(const std::vector<std::string>& argv) {
             while (next < todo.size() && static_cast<int>(running.size()) < jobs && !gInterrupted)
             {
                 const RunKey& key = todo[next++];
-                running.push_back(launch(exe, key, sources.at(key.cell()), timeLimit, maxChecks, out));
+                running.push_back(launch(exe, key, sources.at(key.cell()), own.timeLimit(key.cell(), timeLimit),
+                                         maxChecks, out));
             }
             int status = 0;
             rusage usage{};

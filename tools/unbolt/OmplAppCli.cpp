@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "assets/Scenarios.h"
@@ -84,17 +86,80 @@ std::string describeOmplApp(const Scene& scene) {
     return out.str();
 }
 
-std::vector<std::string> problemFiles(const std::string& folder) {
+bool isProblemFile(const fs::path& source) { return source.extension() == ".cfg"; }
+
+std::pair<double, int> ProblemBench::defaults() const {
+    std::pair<double, int> out{0.0, 0};
+    for (const auto& [cell, t] : timeLimits) out.first = std::max(out.first, t);
+    for (const auto& [cell, n] : runs) out.second = std::max(out.second, n);
+    return out;
+}
+
+double ProblemBench::timeLimit(const std::string& cell, double fallback) const {
+    const auto it = timeLimits.find(cell);
+    return it == timeLimits.end() ? fallback : it->second;
+}
+
+std::vector<bench::RunKey> ProblemBench::keep(std::vector<bench::RunKey> list) const {
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [&](const bench::RunKey& k) {
+                                  const auto it = runs.find(k.cell());
+                                  return it != runs.end() && k.run >= it->second;
+                              }),
+               list.end());
+    return list;
+}
+
+void ProblemBench::describe(const std::string& cell, nlohmann::json& entry) const {
+    if (timeLimits.count(cell)) entry["time_limit"] = timeLimits.at(cell);
+    if (runs.count(cell)) entry["runs"] = runs.at(cell);
+}
+
+void ProblemBench::writeLogs(const fs::path& dir, const std::vector<bench::RunRow>& rows,
+                             const bench::Settings& settings, const bench::LogMeta& meta) const {
+    std::set<std::string> cells;
+    for (const auto& [c, t] : timeLimits) cells.insert(c);
+    for (const auto& [c, n] : runs) cells.insert(c);
+    for (const auto& cell : cells) {
+        std::vector<bench::RunRow> mine;
+        for (const auto& r : rows)
+            if (r.key.cell() == cell) mine.push_back(r);
+        if (mine.empty()) continue;
+        bench::LogMeta m = meta;
+        m.timeLimit = timeLimit(cell, meta.timeLimit);
+        if (runs.count(cell)) m.runsPerPlanner = runs.at(cell);
+        bench::writeOmplLogs(dir, mine, settings, m);
+    }
+}
+
+ProblemBench addProblemScenarios(const std::string& folder, bool timeLimitGiven, bool runsGiven,
+                                 std::vector<bench::BenchScenario>& cells) {
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
         throw InputError("--problems " + folder, "is not a folder", "pass a folder holding OMPL.app .cfg files");
-    std::vector<std::string> files;
+    std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(folder))
-        if (e.is_regular_file() && e.path().extension() == ".cfg") files.push_back(e.path().string());
+        if (e.is_regular_file() && isProblemFile(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     if (files.empty())
         throw InputError("--problems " + folder, "holds no .cfg file", "put OMPL.app problem files (.cfg) there");
-    return files;
+    ProblemBench own;
+    for (const auto& f : files) {
+        const OmplAppConfig cfg = readOmplAppConfig(f.string());
+        bench::BenchScenario c;
+        c.name = cfg.name.empty() ? f.stem().string() : cfg.name;
+        c.assembly = fs::absolute(f).lexically_normal();
+        for (const auto& other : cells)
+            if (other.name == c.name)
+                throw InputError(f.string() + ": [problem] name",
+                                 "\"" + c.name + "\" is already a scenario of this bench" +
+                                     (other.assembly.empty() ? "" : " (" + other.assembly.string() + ")"),
+                                 "give each problem its own name");
+        if (!timeLimitGiven && cfg.timeLimit) own.timeLimits[c.cell()] = *cfg.timeLimit;
+        if (!runsGiven && cfg.runCount) own.runs[c.cell()] = static_cast<int>(std::min<long>(*cfg.runCount, 1000000));
+        cells.push_back(c);
+    }
+    return own;
 }
 
 }  // namespace unbolt::cli

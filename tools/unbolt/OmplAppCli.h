@@ -1,6 +1,8 @@
 #pragma once
 // The command line's OMPL.app parts: --problem FILE.cfg, plan --insert, plan --export-omplapp, export --omplapp,
 // reading .path files, bench --problems DIR.
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,7 +10,9 @@
 
 #include "core/AssemblyFolder.h"
 #include "core/Problem.h"
-#include "ompl/base/Planner.h"
+#include <nlohmann/json_fwd.hpp>
+#include <ompl/base/Planner.h>
+#include "tools/unbolt/BenchData.h"
 
 namespace unbolt::cli {
 
@@ -36,7 +40,32 @@ void writeOmplAppPathFile(const std::string& file, const std::vector<Pose>& path
 /// Lines for `info` on a .cfg problem: its planners (mapped, unmapped), the keys read but not used, the frame.
 std::string describeOmplApp(const Scene& scene);
 
-/// The .cfg files of a folder (sorted), for bench --problems DIR; InputError when there are none.
-std::vector<std::string> problemFiles(const std::string& folder);
+/// Whether a scenario source is an OMPL.app problem file (.cfg) rather than an assembly folder.
+bool isProblemFile(const std::filesystem::path& source);
+
+/// bench --problems: the .cfg scenarios' own time limits and run counts, by cell name.
+struct ProblemBench {
+    std::map<std::string, double> timeLimits;
+    std::map<std::string, int> runs;
+    /// The largest own time limit and run count (0 when none): the bench's when --time-limit / --runs are not given.
+    std::pair<double, int> defaults() const;
+    double timeLimit(const std::string& cell, double fallback) const;
+    /// The runs of `list` within their scenario's own run count.
+    std::vector<bench::RunKey> keep(std::vector<bench::RunKey> list) const;
+    /// Adds "time_limit" and "runs" to a cell's bench.json entry when it has its own.
+    void describe(const std::string& cell, nlohmann::json& entry) const;
+    /// Rewrites the OMPL log of every scenario with its own settings, with those in its header.
+    void writeLogs(const std::filesystem::path& dir, const std::vector<bench::RunRow>& rows,
+                   const bench::Settings& settings, const bench::LogMeta& meta) const;
+};
+
+/// bench --problems DIR: appends one scenario per .cfg of the folder (sorted by file name), named by its [problem]
+/// name (so the OMPL logs and Planner Arena show OMPL.app's problem names), its source the .cfg (loadAssembly and
+/// `plan --problem` read it); returns their own time_limit and run_count, except where `timeLimitGiven` /
+/// `runsGiven` (the command line's then apply). Only the text is read here (a problem whose meshes fail to load is
+/// reported like a failing assembly). InputError for a folder without .cfg files, a bad .cfg, or a name already
+/// taken by another scenario.
+ProblemBench addProblemScenarios(const std::string& folder, bool timeLimitGiven, bool runsGiven,
+                                 std::vector<bench::BenchScenario>& cells);
 
 }  // namespace unbolt::cli
