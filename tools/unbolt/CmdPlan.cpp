@@ -256,7 +256,7 @@ int runPlan(const std::vector<std::string>& argv) {
     } else {
         PlannerContext context{problem.si, problem.scale, &problem};
         ompl::base::PlannerPtr planner = plannerRegistry().create(plannerName, context);
-        if (args.flag("insert")) planner = insertionPlanner(args, planner);
+        if (args.flag("insert")) planner = insertionPlanner(args, planner, problem);
         auto* mab = dynamic_cast<planners::MabRrt*>(planner.get());
         if (mab && args.flag("trace")) mab->setTrace(true);
         planner->setProblemDefinition(problem.pdef);

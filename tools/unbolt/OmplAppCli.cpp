@@ -11,6 +11,7 @@
 #include "assets/Scenarios.h"
 #include "baselines/PlannerRegistry.h"
 #include "core/AtomicFile.h"
+#include "core/DisassembledGoal.h"
 #include "core/Errors.h"
 #include "core/OmplAppProblem.h"
 #include "core/ReversedPlanner.h"
@@ -43,13 +44,18 @@ std::shared_ptr<const Scene> insertionScene(const Args& args, const std::shared_
     return inserted;
 }
 
-ompl::base::PlannerPtr insertionPlanner(const Args& args, ompl::base::PlannerPtr planner) {
+ompl::base::PlannerPtr insertionPlanner(const Args& args, ompl::base::PlannerPtr planner,
+                                        const ExtractionProblem& problem) {
     const std::string direction = args.get("insert-direction", "reverse");
     if (direction == "forward") return planner;
     if (direction != "reverse")
         throw InputError("--insert-direction " + direction, "is neither reverse nor forward",
                          "reverse (plan out of the assembly, then run the path backwards; default) or forward");
-    return std::make_shared<ReversedPlanner>(std::move(planner));
+    // Out of the assembly to "disassembled" (the extraction), then on to the extracted pose, then backwards.
+    const bool rotation = problem.rotation;
+    auto escape = std::make_shared<DisassembledGoal>(
+        problem.si, problem.scene, [rotation](const ompl::base::State* st) { return poseFromState(st, rotation); });
+    return std::make_shared<ReversedPlanner>(std::move(planner), escape);
 }
 
 std::optional<std::vector<Pose>> readOmplAppPathFile(const std::string& file, const Scene& scene, bool rotation) {

@@ -27,8 +27,10 @@ std::shared_ptr<Scene> loadProblemFile(const std::string& file, const LoadOption
 std::shared_ptr<const Scene> insertionScene(const Args& args, const std::shared_ptr<const Scene>& scene);
 
 /// The planner that plans `problem` (a goal pose) for plan --insert: `planner` itself (--insert-direction
-/// forward), or planning from the goal back to the start and reversing the path (reverse, the default).
-ompl::base::PlannerPtr insertionPlanner(const Args& args, ompl::base::PlannerPtr planner);
+/// forward), or (reverse, the default) `planner` extracting the part from the assembled pose to "disassembled",
+/// a straight motion or RRT-Connect on to the extracted pose, the whole path reversed (ReversedPlanner).
+ompl::base::PlannerPtr insertionPlanner(const Args& args, ompl::base::PlannerPtr planner,
+                                        const ExtractionProblem& problem);
 
 /// Reads a path file for replay and render: OMPL.app's .path (by extension) in the scene's OMPL.app frame;
 /// std::nullopt for any other extension (the caller reads its own formats).
