@@ -5,6 +5,7 @@ add_subdirectory(view)
 add_library(unbolt_cli STATIC
     unbolt/Args.cpp
     unbolt/SceneSource.cpp
+    unbolt/OmplAppCli.cpp
     unbolt/CmdScenarios.cpp
     unbolt/CmdInfo.cpp
     unbolt/CmdExport.cpp

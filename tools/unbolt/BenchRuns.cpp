@@ -50,10 +50,10 @@ Child launch(const std::string& exe, const RunKey& key, const BenchScenario& sou
     fs::create_directories(c.dir);
     fs::remove(c.dir / "result.json");
     char limit[64];
-    std::snprintf(limit, sizeof limit, "%.17g", grid.timeLimit);
+    std::snprintf(limit, sizeof limit, "%.17g", grid.problems.timeLimit(key.cell(), grid.timeLimit));
     std::vector<std::string> argv = {exe, "plan"};
     if (!source.assembly.empty()) {
-        argv.insert(argv.end(), {"--assembly", source.assembly.string()});
+        argv.insert(argv.end(), {isProblemFile(source.assembly) ? "--problem" : "--assembly", source.assembly.string()});
     } else {
         argv.insert(argv.end(), {"--scenario", key.scenario});
         if (key.clearance > 0.0) {

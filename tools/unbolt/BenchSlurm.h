@@ -9,6 +9,7 @@
 #include "registry/PlannerParams.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/OmplAppCli.h"
 
 namespace unbolt::cli {
 
@@ -22,6 +23,7 @@ struct BenchGrid {
     std::string assemblies;               ///< --assemblies folder, absolute (empty: none)
     std::vector<bench::BenchScenario> cells;  ///< what scenarios, clearances and assemblies expand to
     PlannerParams params;                 ///< plan --param of every run (every planner of the list declares them)
+    ProblemBench problems;                ///< --problems: the .cfg scenarios' own time limits and run counts
 };
 
 /// The --help text of the Slurm options.

@@ -33,7 +33,7 @@ using namespace bench;
 namespace {
 
 const char* kBenchHelp =
-    "usage: unbolt bench --scenarios a,b|all|puzzles [--clearances C1,C2,...] [--assemblies DIR]\n"
+    "usage: unbolt bench --scenarios a,b|all|puzzles [--clearances C1,C2,...] [--assemblies DIR] [--problems DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N] [--param NAME=VALUE ...]\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
@@ -55,9 +55,12 @@ const char* kBenchHelp =
     "                       Assemble-Them-All layout, e.g. written by `unbolt export`) is a scenario named\n"
     "                       by the subfolder; with or without --scenarios. One that fails to load is named\n"
     "                       in the summary (its runs are recorded as failed) and the others go on\n"
+    "  --problems DIR       every OMPL.app .cfg in DIR is a scenario named by its [problem] name, with its own\n"
+    "                       time_limit and run_count unless --time-limit / --runs are given; with or without\n"
+    "                       --scenarios and --assemblies\n"
     "  --planners LIST      comma-separated planners, or all (`unbolt scenarios --planners`)\n"
-    "  --runs N             runs per scenario and planner\n"
-    "  --time-limit S       seconds per run (must match when resuming)\n"
+    "  --runs N             runs per scenario and planner (a .cfg's run_count without it)\n"
+    "  --time-limit S       seconds per run (a .cfg's time_limit without it; must match when resuming)\n"
     "  --max-checks N       each run also stops after N collision checks (`unbolt plan --help`): runs that\n"
     "                       end on it are the same on any machine and load (must match when resuming)\n"    "  --param NAME=VALUE   a parameter of every planner of the list (`unbolt plan --help`; repeatable; each\n"
     "                       planner must declare it; must match when resuming); the OMPL logs list the values\n"
@@ -141,7 +144,8 @@ BenchGrid benchGrid(const Args& args) {
     std::vector<std::string> scenarioNames = builtinNames;
     scenarioNames.insert(scenarioNames.end(), puzzleNames.begin(), puzzleNames.end());
     const auto assemblies = args.get("assemblies");
-    if (!args.has("scenarios") && !assemblies)
+    const auto problemsDir = args.get("problems");
+    if (!args.has("scenarios") && !assemblies && !problemsDir)
         throw InputError("--scenarios", "missing",
                          "give a comma-separated list of scenarios, or all, or puzzles, or --assemblies DIR");
     if (args.has("scenarios"))
@@ -150,17 +154,22 @@ BenchGrid benchGrid(const Args& args) {
                                                            : pickList(args, "scenarios", scenarioNames, "scenarios");
     g.clearances = parseClearances(args.get("clearances"));
     std::vector<std::string> notes;
-    g.cells = selectScenarios(g.scenarios, g.clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    if (args.has("scenarios") || assemblies)
+        g.cells = selectScenarios(g.scenarios, g.clearances, assemblies ? fs::path(*assemblies) : fs::path(), &notes);
+    if (problemsDir) g.problems = addProblemScenarios(*problemsDir, args.has("time-limit"), args.has("runs"), g.cells);
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
     if (g.cells.empty())
         throw InputError("--clearances", "leaves no scenario to run (every clearance is above every scenario's maximum)",
                          "give smaller clearances (`unbolt scenarios` lists each maximum)");
     if (assemblies) g.assemblies = fs::absolute(*assemblies).lexically_normal().string();
     g.planners = pickList(args, "planners", plannerRegistry().names(), "planners");
-    if (!args.has("runs")) throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
-    g.runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
-    if (!args.has("time-limit")) throw InputError("--time-limit", "missing", "give the seconds per run");
-    g.timeLimit = args.number("time-limit", 1.0, 1e-3, 1e7);
+    const auto [ownTimeLimits, ownRuns] = g.problems.defaults();  // the .cfg's, where --time-limit/--runs are not given
+    if (!args.has("runs") && !ownRuns)
+        throw InputError("--runs", "missing", "give the number of runs per scenario and planner");
+    g.runs = static_cast<int>(args.integer("runs", ownRuns > 0 ? ownRuns : 1, 1, 1000000));
+    if (!args.has("time-limit") && !(ownTimeLimits > 0))
+        throw InputError("--time-limit", "missing", "give the seconds per run");
+    g.timeLimit = args.number("time-limit", ownTimeLimits > 0 ? ownTimeLimits : 1.0, 1e-3, 1e7);
     g.maxChecks = args.integer("max-checks", 0, 1, std::numeric_limits<long>::max());  // 0: not given
     g.params = parsePlannerParams(args.all("param"));
     return g;
@@ -205,6 +214,7 @@ nlohmann::json benchConfig(const fs::path& out, const BenchGrid& grid, const std
         nlohmann::json cell = {{"scenario", c.name}};
         if (c.clearance > 0.0) cell["clearance"] = c.clearance;
         if (!c.assembly.empty()) cell["assembly"] = c.assembly.string();
+        grid.problems.describe(c.cell(), cell);
         cellList.push_back(cell);
     }
     config["scenarios"] = scenarioList;
@@ -242,7 +252,7 @@ Resume resume(const fs::path& runsCsv, const BenchGrid& grid, int shardIndex, in
     writeRunsCsv(runsCsv, r.rows);
     std::set<RunKey> done;
     for (const auto& row : r.rows) done.insert(row.key);
-    r.list = runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount);
+    r.list = grid.problems.keep(runList(grid.cells, grid.planners, grid.runs, shardIndex, shardCount));
     for (const auto& k : r.list)
         if (!done.count(k)) r.todo.push_back(k);
     return r;
@@ -251,7 +261,7 @@ Resume resume(const fs::path& runsCsv, const BenchGrid& grid, int shardIndex, in
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "planners", "runs", "time-limit",
+    std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "problems", "planners", "runs", "time-limit",
                                     "max-checks", "out", "jobs", "shard"};
     valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());
     const Args args(argv, valued, slurmFlagOptions(), {"param"});
@@ -294,7 +304,11 @@ int runBench(const std::vector<std::string>& argv) {
 
     LogMeta meta{config.value("host", hostName()), config.value("started", nowIso()), grid.timeLimit,
                  config["runs"].get<int>()};
-    auto regenerate = [&]() { writeOmplLogs(out, readRunsCsv(runsCsv), settings, meta); };
+    auto regenerate = [&]() {
+        const auto all = readRunsCsv(runsCsv);
+        writeOmplLogs(out, all, settings, meta);
+        grid.problems.writeLogs(out, all, settings, meta);  // a .cfg's log carries its own time limit and run count
+    };
     if (!rows.empty()) regenerate();  // the logs match runs.csv even if this session is killed too
 
     RunPool pool(grid, out, todo, already, list.size(), jobs);

@@ -12,6 +12,7 @@
 #include "tools/render/SceneImages.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/ImageOptions.h"
+#include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/PlanPipeline.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/unbolt/SceneSource.h"
@@ -21,7 +22,7 @@ namespace unbolt::cli {
 namespace {
 
 const char* kPlanHelp =
-    "usage: unbolt plan (--scenario NAME | --assembly DIR) --out DIR [options]\n\n"
+    "usage: unbolt plan (--scenario NAME | --assembly DIR | --problem FILE.cfg) --out DIR [options]\n\n"
     "Plans the extraction of the moving part, then re-validates the path in steps of the penetration tolerance\n"
     "twice: on the convex pieces (the planner's collision model) and on the ORIGINAL triangle meshes; the run\n"
     "counts as solved only when both hold and the path ends disassembled. Writes DIR/result.json and\n"
@@ -52,6 +53,12 @@ const char* kPlanHelp =
     "  --speed V                    trajectory speed, scene units/s: no point of the part moves faster\n"
     "                               (default %g L per second)\n"
     "  --trajectory-step D          trajectory rows at most D apart (default %g L)\n"
+    "  --insert                     built-ins: plan the insertion, from the extracted pose (the end of the\n"
+    "                               reference path) into the assembled pose (a goal pose, --goal-tolerance)\n"
+    "  --insert-direction D         reverse (default: plan out of the assembly, then run the path backwards) or\n"
+    "                               forward (from the extracted pose toward the goal pose)\n"
+    "  --export-omplapp FILE.path   also write the final path as OMPL.app's .path (x y z qx qy qz qw per line, in\n"
+    "                               its robot frame: OMPL.app's GUI plays it back on the export --omplapp files)\n"
     "  --out DIR                    output folder (created)\n";
 
 /// The plan the arguments ask for (what does not depend on the scene).
@@ -77,10 +84,10 @@ PlanRequest planRequest(const Args& args) {
 Args planArgs(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kSceneOptions;
     valued.insert({"planner", "time-limit", "max-checks", "seed", "out", "simplify-time", "export-trajectory", "speed",
-                   "trajectory-step"});
+                   "trajectory-step", "export-omplapp", "insert-direction"});
     valued.insert(kImageOptions.begin(), kImageOptions.end());
     std::set<std::string> flags = kSceneFlags;
-    flags.insert({"trace", "render", "replay", "no-simplify", "smooth"});
+    flags.insert({"trace", "render", "replay", "no-simplify", "smooth", "insert"});
     flags.insert(kImageFlags.begin(), kImageFlags.end());
     return Args(argv, valued, flags, {"param"});
 }
@@ -131,7 +138,7 @@ int runPlan(const std::vector<std::string>& argv) {
     }
     const auto outDir = args.get("out");
     if (!outDir) throw InputError("--out", "missing", "name the folder for result.json and path.csv");
-    const PlanRequest request = planRequest(args);
+    PlanRequest request = planRequest(args);
     const auto trajectoryFile = args.get("export-trajectory");
     for (const char* o : {"speed", "trajectory-step"})
         if (args.has(o) && !trajectoryFile)
@@ -139,8 +146,11 @@ int runPlan(const std::vector<std::string>& argv) {
     render::ImageSettings images = imageSettings(args);  // before planning: --animate's format, ffmpeg
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(request.seed));
 
-    const LoadedScene loaded = loadScene(args);
+    LoadedScene loaded = loadScene(args);
+    if (args.flag("insert")) loaded.scene = insertionScene(args, loaded.scene);  // from extracted to assembled
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    if (args.flag("insert"))
+        request.wrapPlanner = [&](const ompl::base::PlannerPtr& p) { return insertionPlanner(args, p, problem); };
     const double tiny = std::numeric_limits<double>::min();
     const double speed = args.number("speed", kTrajectorySpeedFraction * problem.scale, tiny, 1e300);
     const double trajectoryStep = args.number("trajectory-step", kTrajectoryStepFraction * problem.scale, tiny, 1e300);
@@ -150,6 +160,8 @@ int runPlan(const std::vector<std::string>& argv) {
     if (!out.plannerData.is_null()) writeFileAtomic(*outDir + "/planner.json", out.plannerData.dump() + "\n");
     writeFileAtomic(*outDir + "/result.json", out.result.dump(2) + "\n");
     writeFileAtomic(*outDir + "/path.csv", sim::formatPathCsv(out.path, problem.rotation));
+    if (const auto omplappFile = args.get("export-omplapp"); omplappFile && out.solved)
+        writeOmplAppPathFile(*omplappFile, out.path, *loaded.scene);
     if (trajectoryFile && out.solved)
         writeFileAtomic(*trajectoryFile, trajectoryCsv(out.path, problem.rotation, problem.scene->movingRadius(), speed,
                                                        trajectoryStep));

@@ -71,7 +71,7 @@ ompl::base::PlannerPtr makePlanner(const ExtractionProblem& problem, const PlanR
     PlannerContext context{problem.si, problem.scale, &problem};
     ompl::base::PlannerPtr planner = plannerRegistry().create(request.planner, context);
     setPlannerParams(*planner, request.planner, request.params);
-    return planner;
+    return request.wrapPlanner ? request.wrapPlanner(planner) : planner;
 }
 
 /// The time limit, or it and the check budget: collision checks since `from`, or simulation steps of a physics
@@ -271,7 +271,7 @@ PlanOutcome runPipeline(const ExtractionProblem& problem, const std::string& lab
     } else if (problem.startStatus == StartStatus::AlreadySeparated) {
         planned.status = "already-separated";
         planned.solved = true;
-        planned.path.push_back(Pose{});
+        planned.path.push_back(problem.start);
     } else {
         planned = solve(problem, label, request, planner, checksBefore, out);
     }

@@ -3,6 +3,7 @@
 // (and so every run of `unbolt bench` and Python's plan()) is this function plus its arguments and its summary.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ struct PlanRequest {
     double simplifyTime = 0.0;       ///< seconds of simplification
     bool smooth = false;             ///< B-spline smoothing after the simplification
     bool replay = false;             ///< replay the final path in the Bullet simulation
+    /// Wraps the registry's planner before it plans (plan --insert: ReversedPlanner); empty: the planner itself.
+    std::function<ompl::base::PlannerPtr(const ompl::base::PlannerPtr&)> wrapPlanner;
 };
 
 /// What a plan gives: result.json, the final path and the facts of the summary.
