@@ -2,6 +2,10 @@
 // tools/plots/ (Debian's python3-matplotlib) turns its input into a non-empty image.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstdlib>
+#include <sstream>
+
 #include "tests/tools/CliTestUtil.h"
 
 namespace fs = std::filesystem;
@@ -31,7 +35,21 @@ TEST(Plots, FigureDataAndTheTwoDimensionalFigures) {
     EXPECT_EQ(r.code, 0) << r.output;
     expectImage(out / "scale_search.png");
     r = runShell("/usr/bin/python3 " + kPlots + "tunnels.py " + out.string() + " --out " + (out / "tunnels.png").string());
-    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.code, 0) << r.output;  // exits 1 on a vertex tag it does not know
+    // Every edge in a legend entry: the per-tag counts add up to the edges of the file.
+    for (const char* file : {"tunnel_5.json: ", "tunnel_10.json: ", "tunnel_15.json: "}) {
+        const auto at = r.output.find(file);
+        ASSERT_NE(at, std::string::npos) << r.output;
+        const std::size_t from = at + std::string(file).size();
+        std::istringstream line(r.output.substr(from, r.output.find('\n', from) - from));
+        long edges = 0, sum = 0;
+        std::string word;
+        line >> edges >> word >> word;  // "N edges ="
+        while (line >> word)
+            if (std::isdigit(static_cast<unsigned char>(word[0]))) sum += std::atol(word.c_str());
+        EXPECT_GT(edges, 0) << file;
+        EXPECT_EQ(sum, edges) << r.output;
+    }
     expectImage(out / "tunnels.png");
     r = runShell("/usr/bin/python3 " + kPlots + "bandit_dynamics.py " + (out / "trace_tunnel_10.csv").string() +
                  " --out " + (out / "bandit.png").string());
@@ -49,6 +67,21 @@ TEST(Plots, SuccessRateFromABench) {
                               (out / "success.png").string());
     EXPECT_EQ(r.code, 0) << r.output;
     expectImage(out / "success.png");
+    // The time axis starts below every solved run's time (mabrrt solves these in well under 0.01 s).
+    const auto axis = r.output.find("time axis    ");
+    ASSERT_NE(axis, std::string::npos) << r.output;
+    const double tMin = std::atof(r.output.c_str() + axis + 13);
+    std::size_t solved = 0;
+    for (const auto& line : dataLines(out / "runs.csv")) {
+        std::vector<std::string> f;
+        std::istringstream in(line);
+        for (std::string cell; std::getline(in, cell, ',');) f.push_back(cell);
+        if (f.size() > 6 && f[4] == "1") {
+            ++solved;
+            EXPECT_LT(tMin, std::atof(f[6].c_str())) << line;
+        }
+    }
+    EXPECT_GT(solved, 0u);
     fs::remove_all(out);
 }
 

@@ -21,8 +21,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
+# The vertex tags of planners/MabRrt.h: the arm that added a vertex (Arm), or kTagBurnIn ... kTagRotate.
 ARMS = {0: ("uniform", "tab:grey"), 1: ("pc-positive", "tab:orange"), 2: ("pc-negative", "tab:blue"),
-        3: ("burn-in", "tab:green"), 4: ("start", "black")}
+        3: ("connect-positive", "gold"), 4: ("connect-negative", "tab:cyan"), 5: ("burn-in", "tab:green"),
+        6: ("start", "black"), 7: ("axis probe", "tab:purple"), 8: ("re-anchoring", "tab:brown"),
+        9: ("rotation", "tab:pink")}
 
 
 def main():
@@ -40,30 +43,39 @@ def main():
             t = json.load(fh)
         for poly in t["obstacles"]:
             ax.add_patch(Polygon(poly, closed=True, color="0.35"))
+        unknown = sorted({int(e[4]) for e in t["edges"]} - set(ARMS))
+        if unknown:
+            sys.exit(f"tunnels.py: {f}: unknown vertex tags {unknown} (see planners/MabRrt.h)")
+        counts = []
         for tag, (name, colour) in ARMS.items():
             segs = [[(e[0], e[1]), (e[2], e[3])] for e in t["edges"] if int(e[4]) == tag]
             if segs:
                 ax.add_collection(LineCollection(segs, colors=colour, linewidths=0.6, label=f"{name} ({len(segs)})"))
+                counts.append(f"{name} {len(segs)}")
+        print(f"{os.path.basename(f)}: {len(t['edges'])} edges = " + " + ".join(counts))
         sx, sy = t["start"]
         ax.add_patch(Circle((sx, sy), t["burn_in_radius"], fill=False, ls="--", color="tab:green", lw=1.2,
-                            label=f"burn-in radius r* = {t['burn_in_radius']:.3g}"))
+                            label=f"burn-in radius (scale search) {t['burn_in_radius']:.3g}"))
         if len(t.get("axis", [])) >= 2 and any(t["axis"]):
             ax_len = t["burn_in_radius"]
             ax.annotate("", xy=(sx + ax_len * t["axis"][0], sy + ax_len * t["axis"][1]), xytext=(sx, sy),
                         arrowprops=dict(arrowstyle="->", color="tab:red", lw=1.5))
+            ax.plot([], [], color="tab:red", lw=1.5, label="principal axis")
         if t["path"]:
             px, py = zip(*t["path"])
             ax.plot(px, py, color="crimson", lw=2, label="path")
-        ax.plot([sx], [sy], "ko", ms=5)
-        ax.plot([t["goal"][0]], [t["goal"][1]], "r*", ms=12)
+        ax.plot([sx], [sy], "ko", ms=5, label="start state")
+        ax.plot([t["goal"][0]], [t["goal"][1]], "r*", ms=12, label="goal")
         (x0, y0), (x1, y1) = t["bounds"]
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal")
-        ax.set_title(f"{t['title']}: {t['status']}, {t['iterations']} iterations")
-        ax.legend(fontsize=6, loc="lower left")
+        r_star = f", r* {t['r_star']:.4g}" if "r_star" in t else ""
+        ax.set_title(f"{t['title']}: {t['status']}\n{t['iterations']} loop iterations, {len(t['edges'])} tree edges"
+                     f"{r_star}", fontsize=9)
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(0.0, -0.05), ncol=3)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=130)
+    fig.savefig(args.out, dpi=130, bbox_inches="tight")
     print(f"wrote        {args.out}")
 
 
