@@ -1,11 +1,29 @@
 #include "tools/unbolt/Args.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/Errors.h"
 
 namespace unbolt::cli {
+
+std::string shortNumber(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
+
+std::string readableSeconds(double seconds) {
+    char buf[48];
+    if (seconds >= 0.1)
+        std::snprintf(buf, sizeof buf, "%.3f s", seconds);
+    else if (seconds >= 1e-3)
+        std::snprintf(buf, sizeof buf, "%.3g ms", seconds * 1e3);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g us", seconds * 1e6);
+    return buf;
+}
 
 Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& valued,
            const std::set<std::string>& flags, const std::set<std::string>& repeated) {
@@ -67,7 +85,7 @@ double Args::number(const std::string& name, double fallback, double lo, double 
     if (v->empty() || *end != '\0' || !std::isfinite(x))
         throw InputError("--" + name, "expects a number, got \"" + *v + "\"");
     if (x < lo || x > hi)
-        throw InputError("--" + name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + *v);
+        throw InputError("--" + name, "must be in [" + shortNumber(lo) + ", " + shortNumber(hi) + "], got " + *v);
     return x;
 }
 

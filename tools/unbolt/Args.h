@@ -9,6 +9,11 @@
 
 namespace unbolt::cli {
 
+/// A number as a user writes it (%g): 0.001, 1e+07, 100, 2.5.
+std::string shortNumber(double x);
+/// A duration as a user reads it: "1.234 s" from 0.1 s on, else "45 ms", "1.5 ms", "45 us".
+std::string readableSeconds(double seconds);
+
 class Args {
 public:
     /// `valued`: options that take a value; `flags`: options that do not; `repeated`: valued options that may be

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,18 @@ const char* kUsage =
     "  replay      drive a saved path in the Bullet simulation: followed, penetration, separated\n\n"
     "global options (before or after the command): --log-level trace|debug|info|warn|error|off\n"
     "unbolt --version prints the version\n";
+
+const char* kLevels = "trace, debug, info, warn, error, off";
+
+/// The spdlog level of one of kLevels, or nothing for any other word.
+std::optional<spdlog::level::level_enum> logLevel(const std::string& name) {
+    const std::pair<const char*, spdlog::level::level_enum> levels[] = {
+        {"trace", spdlog::level::trace}, {"debug", spdlog::level::debug}, {"info", spdlog::level::info},
+        {"warn", spdlog::level::warn},   {"error", spdlog::level::err},   {"off", spdlog::level::off}};
+    for (const auto& [word, level] : levels)
+        if (name == word) return level;
+    return std::nullopt;
+}
 }
 
 int main(int argc, char** argv) {
@@ -33,19 +47,38 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::warn);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     spdlog::set_pattern("[%l] %v");
-    for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    // --log-level LEVEL or --log-level=LEVEL, before or after the command.
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string value;
+        std::size_t taken = 1;
         if (args[i] == "--log-level") {
-            const auto level = spdlog::level::from_str(args[i + 1]);
-            spdlog::set_level(level);
-            // OMPL's own messages follow the same level.
-            ompl::msg::setLogLevel(level <= spdlog::level::debug  ? ompl::msg::LOG_DEBUG
-                                   : level == spdlog::level::info ? ompl::msg::LOG_INFO
-                                   : level == spdlog::level::warn ? ompl::msg::LOG_WARN
-                                   : level == spdlog::level::off  ? ompl::msg::LOG_NONE
-                                                                  : ompl::msg::LOG_ERROR);
-            args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
-            break;
+            if (i + 1 >= args.size()) {
+                std::fprintf(stderr, "unbolt: error: --log-level: needs a value: %s\n", kLevels);
+                return 2;
+            }
+            value = args[i + 1];
+            taken = 2;
+        } else if (args[i].rfind("--log-level=", 0) == 0) {
+            value = args[i].substr(std::string("--log-level=").size());
+        } else {
+            continue;
         }
+        const auto level = logLevel(value);
+        if (!level) {
+            std::fprintf(stderr, "unbolt: error: --log-level: unknown level \"%s\"; the levels are %s\n",
+                         value.c_str(), kLevels);
+            return 2;
+        }
+        spdlog::set_level(*level);
+        // OMPL's own messages follow the same level.
+        ompl::msg::setLogLevel(*level <= spdlog::level::debug  ? ompl::msg::LOG_DEBUG
+                               : *level == spdlog::level::info ? ompl::msg::LOG_INFO
+                               : *level == spdlog::level::warn ? ompl::msg::LOG_WARN
+                               : *level == spdlog::level::off  ? ompl::msg::LOG_NONE
+                                                               : ompl::msg::LOG_ERROR);
+        args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i + taken));
+        break;
+    }
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         std::printf("%s", kUsage);
         return args.empty() ? 2 : 0;
