@@ -29,12 +29,22 @@ const char* kRenderHelp =
     "  --clearance MM               its clearance (default: the scenario's)\n"
     "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
     "  --hacd-concavity F           HACD concavity for non-convex meshes (0.002)\n"
-    "  --path FILE                  path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`\n"
+    "  --path FILE                  path.csv (x,y,z[,qx,qy,qz,qw]) or result.json of `unbolt plan`; 7 columns\n"
+    "                               (SE(3)) need a scene that allows rotation or --rotation, as for `replay`\n"
+    "  --rotation                   the path is an SE(3) one planned with `plan --rotation`\n"
     "%s"
-    "  --out DIR                    output folder (created)\n";
+    "  --out DIR                    output folder (created); start.png, end.png or frame_NNN.png an earlier run left\n"
+    "                               there and this one does not rewrite are removed (said on stderr)\n";
 
-std::vector<Pose> readPathCsv(const std::string& file, std::istream& in) {
-    std::vector<Pose> path;
+/// The poses of a path file and whether it holds orientations (7 values per state).
+struct PathFile {
+    std::vector<Pose> poses;
+    bool rotation = false;
+};
+
+PathFile readPathCsv(const std::string& file, std::istream& in) {
+    PathFile out;
+    std::vector<Pose>& path = out.poses;
     std::string line;
     std::size_t lineNo = 0, columns = 0;
     while (std::getline(in, line)) {
@@ -61,12 +71,13 @@ std::vector<Pose> readPathCsv(const std::string& file, std::istream& in) {
         Pose p;
         p.translation = Eigen::Vector3d(v[0], v[1], v[2]);
         if (v.size() == 7) p.rotation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
+        out.rotation = out.rotation || v.size() == 7;
         path.push_back(p);
     }
-    return path;
+    return out;
 }
 
-std::vector<Pose> readPath(const std::string& file) {
+PathFile readPath(const std::string& file) {
     std::ifstream in(file);
     if (!in) throw InputError("--path " + file, "cannot open the file", "pass a path.csv or result.json");
     if (file.size() >= 5 && file.substr(file.size() - 5) == ".json") {
@@ -78,7 +89,8 @@ std::vector<Pose> readPath(const std::string& file) {
         }
         if (!j.contains("path") || !j["path"].is_array())
             throw InputError("--path " + file, "has no \"path\" list", "pass the result.json of `unbolt plan`");
-        std::vector<Pose> path;
+        PathFile out;
+        std::vector<Pose>& path = out.poses;
         for (const auto& s : j["path"]) {
             if (!s.is_array() || (s.size() != 3 && s.size() != 7))
                 throw InputError("--path " + file, "a path state is not [x, y, z] or [x, y, z, qx, qy, qz, qw]");
@@ -88,9 +100,10 @@ std::vector<Pose> readPath(const std::string& file) {
                 p.rotation = Eigen::Quaterniond(s[6].get<double>(), s[3].get<double>(), s[4].get<double>(),
                                                 s[5].get<double>())
                                  .normalized();
+            out.rotation = out.rotation || s.size() == 7;
             path.push_back(p);
         }
-        return path;
+        return out;
     }
     return readPathCsv("--path " + file, in);
 }
@@ -100,7 +113,9 @@ std::vector<Pose> readPath(const std::string& file) {
 int runRender(const std::vector<std::string>& argv) {
     std::set<std::string> valued = kImageOptions;
     valued.insert({"scenario", "assembly", "clearance", "hacd-concavity", "path", "out"});
-    Args args(argv, valued, kImageFlags);
+    std::set<std::string> flags = kImageFlags;
+    flags.insert("rotation");
+    Args args(argv, valued, flags);
     if (args.help()) {
         std::printf(kRenderHelp, kImageHelp);
         return 0;
@@ -108,13 +123,19 @@ int runRender(const std::vector<std::string>& argv) {
     const auto outDir = args.get("out");
     if (!outDir) throw InputError("--out", "missing", "name the folder for the PNG files");
     const render::ImageSettings settings = imageSettings(args);
-    std::vector<Pose> path;
-    if (const auto file = args.get("path")) path = readPath(*file);
+    PathFile given;
+    if (const auto file = args.get("path")) given = readPath(*file);
+    std::vector<Pose> path = given.poses;
 
     const LoadedScene loaded = loadScene(args);
+    if (given.rotation && !args.flag("rotation") && !loaded.scene->rotationAllowed)
+        throw InputError("--path " + *args.get("path"),
+                         "holds SE(3) states (x,y,z,qx,qy,qz,qw), the scene is translation-only (R^3, x,y,z)",
+                         "render an R^3 path, or pass --rotation for an SE(3) one");
     if (!args.has("path") && args.has("scenario")) path = referencePoses(args);
     const auto files = render::renderPathImages(*loaded.scene, path, *outDir, settings);
     for (const auto& f : files) std::printf("wrote        %s\n", f.c_str());
+    removeStaleImages(*outDir, files);
     if (files.size() == 1)
         std::printf("note         no path moves the part: only the start state (pass --path path.csv for the end)\n");
     return 0;

@@ -16,7 +16,7 @@ namespace unbolt::cli {
 
 namespace {
 const char* kReplayHelp =
-    "usage: unbolt replay (--scenario NAME | --assembly DIR) --path FILE [options]\n\n"
+    "usage: unbolt replay (--scenario NAME | --assembly DIR) [--path FILE] [options]\n\n"
     "Drives the moving part along a saved path (path.csv of `unbolt plan`, any planner) in the Bullet\n"
     "simulation with a stiff tracking force, and reports whether it followed, the deepest penetration, the\n"
     "contact impulses and whether it ended physically separated. Exit 0 physical (followed, within the\n"
@@ -72,14 +72,18 @@ std::function<void(std::size_t, std::size_t)> replayProgress() {
 
 std::string replaySummary(const sim::ReplayResult& r, const std::string& units) {
     char buf[1024];
+    // Bullet's impulses on a part of unit mass: mass x length / time.
+    std::snprintf(buf, sizeof buf, "largest contact impulse of a step %.3g (unit mass x %s/s)", r.maxContactImpulse,
+                  units.c_str());
+    const std::string impulse = r.maxContactImpulse > 0 ? std::string(buf) : std::string("no contact impulse");
     std::snprintf(buf, sizeof buf,
                   "replay       %s: %s, max penetration %.3g %s, %s (status %s)\n"
                   "             tracking error max %.3g %s (tolerance %.3g), %zu steps, %zu in contact, %zu proven clear, "
-                  "max contact impulse %.3g m L/s\n"
+                  "%s\n"
                   "             simulated: %s\n",
                   r.physical ? "PHYSICAL" : "NOT PHYSICAL", r.followed ? "followed" : "did NOT follow",
                   r.maxPenetration, units.c_str(), r.separated ? "separated" : "NOT separated", r.status.c_str(),
-                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.clearSteps, r.maxContactImpulse,
+                  r.maxTrackingError, units.c_str(), r.followTolerance, r.steps, r.contactSteps, r.clearSteps, impulse.c_str(),
                   r.geometry.c_str());
     std::string out = buf;
     if (r.referenceTurn > 0.0 || r.maxOrientationError > 0.0) {
