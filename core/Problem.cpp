@@ -106,20 +106,35 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
         throw InputError("tolerance fraction", "must be > 0, got " + std::to_string(options.toleranceFraction));
 
     double tolerance = options.toleranceFraction * problem.scale;
-    if (scene->derivedTolerance) tolerance = *scene->derivedTolerance;
-    if (scene->penetrationTolerance) tolerance = *scene->penetrationTolerance;
+    std::ostringstream fraction;
+    fraction << options.toleranceFraction << " L";
+    problem.toleranceSource = fraction.str();
+    if (scene->derivedTolerance) {
+        tolerance = *scene->derivedTolerance;
+        problem.toleranceSource = "derived: " + scene->toleranceRule;
+    }
+    if (scene->penetrationTolerance) {
+        tolerance = *scene->penetrationTolerance;
+        problem.toleranceSource = "the scene's";
+    }
     if (options.penetrationTolerance) {
         if (!(*options.penetrationTolerance > 0) || !std::isfinite(*options.penetrationTolerance))
             throw InputError("--penetration-tolerance",
                              "must be a positive number, got " + std::to_string(*options.penetrationTolerance),
                              "pass a value > 0 in scene units, or --adaptive-tolerance");
         tolerance = *options.penetrationTolerance;
+        problem.toleranceSource = "--penetration-tolerance";
     }
     // Measure the start depth first (penetrationDepth does not depend on the tolerance), then apply the rule;
     // the collision structures are built once and shared.
     const CollisionChecker structures(scene, tolerance > 0 && std::isfinite(tolerance) ? tolerance : problem.scale);
     problem.startDepth = structures.penetrationDepth(Pose{});
-    if (options.adaptiveTolerance) tolerance = problem.startDepth + options.toleranceFraction * problem.scale;
+    if (options.adaptiveTolerance) {
+        tolerance = problem.startDepth + options.toleranceFraction * problem.scale;
+        std::ostringstream rule;
+        rule << "adaptive: start depth " << problem.startDepth << " + " << fraction.str();
+        problem.toleranceSource = rule.str();
+    }
     problem.tolerance = tolerance;
     problem.checker = std::make_shared<CollisionChecker>(structures, tolerance);
 
@@ -190,11 +205,10 @@ std::string describe(const ExtractionProblem& problem) {
     }
     out << "scale L      " << problem.scale << "\n";
     out << "state space  " << (problem.rotation ? "SE(3)" : "R^3 (translation)") << "\n";
-    out << "tolerance    " << problem.tolerance << " (penetration; "
-        << (scene.penetrationTolerance ? "the scene's"
-                                       : scene.derivedTolerance ? "derived: " + scene.toleranceRule : "1e-3 L")
-        << ")\n";
-    out << "motion step  " << problem.motionStep << " (" << problem.motionStepSource << ")\n";
+    out << "tolerance    " << problem.tolerance << " " << scene.units << " (penetration depth allowed; "
+        << problem.toleranceSource << ")\n";
+    out << "motion step  " << problem.motionStep << " " << scene.units
+        << " (" << problem.motionStepSource << "; the longest unchecked move of a point of the part)\n";
     for (std::size_t i = 0; i < scene.parts.size(); ++i) {
         const Part& p = scene.parts[i];
         const PartReport& r = p.report;

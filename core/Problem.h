@@ -42,6 +42,7 @@ struct ExtractionProblem {
     bool rotation = false;
     double scale = 1.0;           ///< L
     double tolerance = 0.0;       ///< penetration tolerance used
+    std::string toleranceSource;  ///< the rule tolerance comes from, as the summary (describe) says it
     double motionStep = 0.0;      ///< longest unchecked step (moving-point displacement), <= half thinnest piece
     std::string motionStepSource;  ///< where motionStep comes from, as the summary (describe) says it
     StartStatus startStatus = StartStatus::Valid;

@@ -42,7 +42,9 @@ def test_unsolved_plan_is_a_result_not_an_error():
     r = unbolt.plan(scenario="t-bolt", planner="mabrrt-paper", max_checks=50, time_limit=60)
     assert r["solved"] is False
     assert r["collision_checks"] >= 50
-    assert r["path"].shape == (0, 3)
+    # an approximate path, if the planner returned one, is kept for a look but never counts as solved
+    assert r["path"].ndim == 2 and r["path"].shape[1] == 3
+    assert (r["path"].shape[0] > 0) == (r["status"] == "Approximate solution")
 
 
 def _same_run(a, b):

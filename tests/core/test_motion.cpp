@@ -217,12 +217,12 @@ TEST(ProblemSummary, SaysWhereTheMotionStepComesFrom) {
     // Two boxes: half the thinner one (the 0.5-thick box), as the summary says.
     const std::string boxes =
         summaryOf(twoPartScene(boxPart("box", {0, 0, 0.5}, {1, 1, 1}), boxPart("plate", {-5, -5, -1}, {5, 5, 0})));
-    EXPECT_NE(boxes.find("motion step  0.25 (half the thinnest solid piece)"), std::string::npos) << boxes;
+    EXPECT_NE(boxes.find("motion step  0.25 mm (half the thinnest solid piece;"), std::string::npos) << boxes;
     // Two triangles (surface pieces only): no solid piece to halve.
     const std::string fins = summaryOf(twoPartScene(finPart(0.0, 1.0), finPart(5.0, 1.0)));
-    EXPECT_NE(fins.find("(1e-2 L: no solid piece)"), std::string::npos) << fins;
+    EXPECT_NE(fins.find("(1e-2 L: no solid piece;"), std::string::npos) << fins;
     // A sliver far thinner than 1e-4 L: the step is floored, not half of it.
     const std::string sliver = summaryOf(
         twoPartScene(boxPart("sliver", {0, 0, 0.5}, {1, 1, 0.5 + 1e-7}), boxPart("plate", {-5, -5, -1}, {5, 5, 0})));
-    EXPECT_NE(sliver.find("(floored: the thinnest solid piece is thinner)"), std::string::npos) << sliver;
+    EXPECT_NE(sliver.find("(floored: the thinnest solid piece is thinner;"), std::string::npos) << sliver;
 }

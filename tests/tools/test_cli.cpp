@@ -216,3 +216,103 @@ TEST(Cli, PlanTraceWritesOneRowPerIteration) {
     while (std::getline(csv, line)) rows += !line.empty();
     EXPECT_EQ(rows, readJson(out / "result.json")["iterations"].get<std::size_t>());
 }
+
+TEST(Cli, LogLevelRejectsUnknownLevelsAndTakesEqualsBeforeOrAfterTheCommand) {
+    const CliRun bad = runUnbolt("--log-level chatty scenarios");
+    EXPECT_EQ(bad.code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("\"chatty\""), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("trace, debug, info, warn, error, off"), std::string::npos) << bad.output;
+    EXPECT_EQ(runUnbolt("scenarios --log-level=chatty").code, 2);
+    EXPECT_EQ(runUnbolt("scenarios --log-level").code, 2);
+    for (const char* args : {"--log-level=debug scenarios", "scenarios --log-level=off", "--log-level error scenarios"}) {
+        const CliRun r = runUnbolt(args);
+        EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("cross-pin"), std::string::npos) << args;
+    }
+}
+
+TEST(Cli, RangesPrintAsNumbersAreWritten) {
+    const CliRun r = runUnbolt("plan --scenario cross-pin --time-limit 0 --out " + tmp("range").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("must be in [0.001, 1e+07], got 0"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ReplayUsageMarksThePathOptional) {
+    const CliRun r = runUnbolt("replay --help");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.output.find("(--scenario NAME | --assembly DIR) [--path FILE]"), std::string::npos) << r.output;
+}
+
+// As replay does: an SE(3) path does not belong to a translation-only scene.
+TEST(Cli, RenderRefusesAnSe3PathOnATranslationOnlyScene) {
+    const fs::path d = tmp("render-se3");
+    fs::create_directories(d);
+    std::ofstream(d / "path.csv") << "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,5,0,0,0,1\n";
+    const std::string args = "--scenario cross-pin --path " + (d / "path.csv").string() + " --out " + (d / "img").string();
+    const CliRun r = runUnbolt("render " + args + " --width 32 --height 24");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("translation-only"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "img" / "start.png"));
+    EXPECT_EQ(runUnbolt("replay " + args).code, 2);
+}
+
+// bfs stopped by its budget returns the closest state it reached as an approximate solution.
+TEST(Cli, AnApproximateSolutionIsSavedButNotSolved) {
+    const fs::path d = tmp("approximate");
+    const CliRun r = runUnbolt("plan --scenario socket --planner bfs --max-checks 500 --seed 3 --out " + d.string());
+    ASSERT_EQ(r.code, 1) << r.output;
+    const auto j = readJson(d / "result.json");
+    ASSERT_EQ(j["status"], "Approximate solution") << j.dump(1);
+    EXPECT_FALSE(j["solved"].get<bool>());
+    EXPECT_GE(j["path"].size(), 1u);
+    EXPECT_GT(j["approximate_goal_distance"].get<double>(), 0.0);
+    std::ifstream csv(d / "path.csv");
+    std::string line;
+    std::size_t lines = 0;
+    while (std::getline(csv, line)) lines += !line.empty();
+    EXPECT_EQ(lines, 1 + j["path"].size());  // header + every state
+}
+
+TEST(Cli, PlanRemovesTheImagesOfAnEarlierRunInItsFolder) {
+    const fs::path d = tmp("stale");
+    fs::create_directories(d);
+    for (const char* f : {"start.png", "end.png", "frame_000.png", "notes.png"}) std::ofstream(d / f) << "old";
+    const CliRun r = runUnbolt("plan --scenario cross-pin --planner mabrrt --time-limit 60 --out " + d.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const char* f : {"start.png", "end.png", "frame_000.png"}) EXPECT_FALSE(fs::exists(d / f)) << f;
+    EXPECT_TRUE(fs::exists(d / "notes.png"));  // not one of ours
+    EXPECT_NE(r.output.find("removed      " + (d / "end.png").string()), std::string::npos) << r.output;
+}
+
+TEST(Cli, AdaptiveToleranceNamesItsRule) {
+    const CliRun r = runUnbolt("info --scenario cross-pin --adaptive-tolerance");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("adaptive: start depth "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("derived:"), std::string::npos) << r.output;
+}
+
+// The summary gives units and says what its counts are: a probe-solved MAB-RRT run says so, short times read
+// in ms or us, the tolerance and the motion step carry the scene's unit.
+TEST(Cli, PlanSummarySaysUnitsAndWhatItCounts) {
+    const fs::path d = tmp("summary");
+    const CliRun r = runUnbolt("plan --scenario cross-pin --planner mabrrt --time-limit 60 --out " + d.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = readJson(d / "result.json");
+    EXPECT_NE(r.output.find("tolerance    0.005 mm (penetration depth allowed; the scene's)"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(" mm (half the thinnest solid piece;"), std::string::npos) << r.output;
+    const double t = j["time_s"].get<double>();
+    const char* unit = t >= 0.1 ? " s, " : t >= 1e-3 ? " ms, " : " us, ";
+    const auto result = r.output.find("result       SOLVED");
+    ASSERT_NE(result, std::string::npos) << r.output;
+    const std::string line = r.output.substr(result, r.output.find('\n', result) - result);
+    EXPECT_NE(line.find(unit), std::string::npos) << line;
+    EXPECT_EQ(line.find(" 0.000 s"), std::string::npos) << line;
+    if (j["iterations"].get<long>() == 0)
+        EXPECT_NE(line.find("solved by the probes before the RRT loop, 0 iterations"), std::string::npos) << line;
+    else
+        EXPECT_NE(line.find(" iterations, "), std::string::npos) << line;
+    // A planner other than MAB-RRT counts its tree's vertices, and says so.
+    const CliRun bfs = runUnbolt("plan --scenario socket --planner bfs --max-checks 500 --out " + tmp("summary-bfs").string());
+    EXPECT_NE(bfs.output.find(" tree vertices, "), std::string::npos) << bfs.output;
+}

@@ -52,7 +52,8 @@ const char* kPlanHelp =
     "  --speed V                    trajectory speed, scene units/s: no point of the part moves faster\n"
     "                               (default %g L per second)\n"
     "  --trajectory-step D          trajectory rows at most D apart (default %g L)\n"
-    "  --out DIR                    output folder (created)\n";
+    "  --out DIR                    output folder (created); start.png, end.png or frame_NNN.png an earlier run left\n"
+    "                               there and this one does not rewrite are removed (said on stderr)\n";
 
 /// The plan the arguments ask for (what does not depend on the scene).
 PlanRequest planRequest(const Args& args) {
@@ -92,22 +93,27 @@ void printSummary(const ExtractionProblem& problem, const PlanOutcome& out, cons
     std::printf("planner      %s, seed %ld\n", result["planner"].get<std::string>().c_str(), result["seed"].get<long>());
     for (const auto& [name, value] : result["params"].items())
         std::printf("parameter    %s = %s\n", name.c_str(), value.get<std::string>().c_str());
-    std::printf("result       %s (%s) in %.3f s, %zu iterations, %llu collision checks\n",
-                out.solved ? "SOLVED" : "not solved", result["status"].get<std::string>().c_str(),
-                result["time_s"].get<double>(), result["iterations"].get<std::size_t>(),
-                static_cast<unsigned long long>(result["collision_checks"].get<std::uint64_t>()));
+    const std::size_t iterations = result["iterations"].get<std::size_t>();
+    std::string work = std::to_string(iterations) + (out.loopIterations ? " iterations" : " tree vertices");
+    if (out.loopIterations && iterations == 0 && out.solved) work = "solved by the probes before the RRT loop, 0 iterations";
+    std::printf("result       %s (%s) in %s, %s, %llu collision checks\n", out.solved ? "SOLVED" : "not solved",
+                result["status"].get<std::string>().c_str(), readableSeconds(result["time_s"].get<double>()).c_str(),
+                work.c_str(), static_cast<unsigned long long>(result["collision_checks"].get<std::uint64_t>()));
+    // In SE(3) every length is the translation's (the path's turn is not in it).
+    const char* length = problem.rotation ? "translation length" : "length";
     if (!out.path.empty())
-        std::printf("path         %zu states, length %.6g %s, re-validated in %.3f s: pieces %s, triangles %s\n",
-                    out.path.size(), result["path_length"].get<double>(), units.c_str(),
-                    result["validate_s"].get<double>(),
+        std::printf("path         %zu states, %s %.6g %s, re-validated in %s: pieces %s, triangles %s\n",
+                    out.path.size(), length, result["path_length"].get<double>(), units.c_str(),
+                    readableSeconds(result["validate_s"].get<double>()).c_str(),
                     result["path_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDE",
                     result["triangle_check"]["valid"].get<bool>() ? "collision-free" : "COLLIDE");
     if (result.contains("simplification")) {
         const auto& s = result["simplification"];
         if (s.contains("time_s"))
-            std::printf("simplified   raw %zu states, length %.6g -> %zu states, length %.6g in %.3f s: kept %s%s\n",
-                        result["raw_path_states"].get<std::size_t>(), result["raw_path_length"].get<double>(),
-                        s["states"].get<std::size_t>(), s["length"].get<double>(), s["time_s"].get<double>(),
+            std::printf("simplified   raw %zu states, %s %.6g %s -> %zu states, %s %.6g %s in %s: kept %s%s\n",
+                        result["raw_path_states"].get<std::size_t>(), length, result["raw_path_length"].get<double>(),
+                        units.c_str(), s["states"].get<std::size_t>(), length, s["length"].get<double>(), units.c_str(),
+                        readableSeconds(s["time_s"].get<double>()).c_str(),
                         s["kept"].get<std::string>().c_str(),
                         s.contains("reason") ? (" (" + s["reason"].get<std::string>() + ")").c_str() : "");
         else
@@ -158,10 +164,11 @@ int runPlan(const std::vector<std::string>& argv) {
     std::printf("wrote        %s/result.json, %s/path.csv\n", outDir->c_str(), outDir->c_str());
     if (trajectoryFile && out.solved) std::printf("wrote        %s\n", trajectoryFile->c_str());
     if (!out.solved || out.path.size() < 2) images.animation.clear();  // nothing moves: no animation
+    std::vector<std::filesystem::path> rendered;
     if (args.flag("render") || args.has("animate"))
-        for (const auto& f : render::renderPathImages(*loaded.scene, out.solved ? out.path : std::vector<Pose>{},
-                                                      *outDir, images))
-            std::printf("wrote        %s\n", f.c_str());
+        rendered = render::renderPathImages(*loaded.scene, out.solved ? out.path : std::vector<Pose>{}, *outDir, images);
+    for (const auto& f : rendered) std::printf("wrote        %s\n", f.c_str());
+    removeStaleImages(*outDir, rendered);
     return out.solved ? 0 : 1;
 }
 

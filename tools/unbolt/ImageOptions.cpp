@@ -1,5 +1,8 @@
 #include "tools/unbolt/ImageOptions.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "tools/render/Animation.h"
 
 namespace unbolt::cli {
@@ -29,6 +32,26 @@ render::ImageSettings imageSettings(const Args& args) {
     settings.animationFrames = static_cast<int>(args.integer("animate-frames", 60, 2, 100000));
     settings.fps = args.number("fps", 20.0, 0.1, 100.0);
     return settings;
+}
+
+void removeStaleImages(const std::filesystem::path& dir, const std::vector<std::filesystem::path>& written) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return;
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const bool image = name == "start.png" || name == "end.png" ||
+                           (name.size() == 13 && name.rfind("frame_", 0) == 0 && name.substr(9) == ".png");
+        if (!image || !entry.is_regular_file()) continue;
+        bool rewritten = false;
+        for (const auto& w : written) rewritten = rewritten || fs::equivalent(w, entry.path(), ec);
+        if (!rewritten) stale.push_back(entry.path());
+    }
+    std::sort(stale.begin(), stale.end());
+    for (const auto& f : stale)
+        if (fs::remove(f, ec))
+            std::fprintf(stderr, "removed      %s (an earlier run's image, not of this path)\n", f.c_str());
 }
 
 }  // namespace unbolt::cli

@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #include "baselines/PhysicsPlanner.h"
@@ -61,11 +64,51 @@ struct FinalCheck {
     bool passes() const { return piecesPass() && triangles.valid && triangles.endsInGoal; }
 };
 
+/// A progress line on stderr while a check runs past 2 s (then every 10 s): what it checks and for how long.
+class SlowCheckNotice {
+public:
+    explicit SlowCheckNotice(std::size_t states) : thread_([this, states] { watch(states); }) {}
+    SlowCheckNotice(const SlowCheckNotice&) = delete;
+    SlowCheckNotice& operator=(const SlowCheckNotice&) = delete;
+    ~SlowCheckNotice() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            done_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+    /// What is being checked now, for the next line.
+    void stage(const char* what) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stage_ = what;
+    }
+
+private:
+    void watch(std::size_t states) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::unique_lock<std::mutex> lock(mutex_);
+        auto next = t0 + std::chrono::seconds(2);
+        while (!wake_.wait_until(lock, next, [this] { return done_; })) {
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::fprintf(stderr, "re-validating the path (%zu states) on the %s... %.0f s\n", states, stage_, s);
+            next += std::chrono::seconds(10);
+        }
+    }
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    bool done_ = false;
+    const char* stage_ = "convex pieces";
+    std::thread thread_;  // last: started once the members it reads exist
+};
+
 /// THE final check of a path, raw or simplified: a path is reported solved only if it passes this.
 FinalCheck finalCheck(const ExtractionProblem& problem, const std::vector<Pose>& path) {
     const auto t0 = std::chrono::steady_clock::now();
     FinalCheck check;
+    SlowCheckNotice notice(path.size());
     check.pieces = checkPath(problem, path);
+    notice.stage("original triangles");
     check.triangles = checkPathOnTriangles(problem, path);
     check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return check;
@@ -108,7 +151,7 @@ ompl::base::PlannerTerminationCondition planningStop(const ExtractionProblem& pr
 
 /// What the planning gives the later stages.
 struct Planned {
-    std::vector<Pose> path;  ///< the planner's exact solution (empty without one)
+    std::vector<Pose> path;  ///< the planner's exact solution, or its approximate one (not solved), or empty
     std::optional<ompl::geometric::PathGeometric> raw;
     std::string status;
     bool solved = false;
@@ -139,13 +182,14 @@ Planned solve(const ExtractionProblem& problem, const std::string& label, const 
     const ompl::base::PlannerStatus st = planner->solve(ptc);
     problem.setStop({});
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    p.status = st.asString();
+    p.status = st == ompl::base::PlannerStatus::ABORT ? "Abort" : st.asString();  // asString() says "Unknown status"
     if (st == ompl::base::PlannerStatus::CRASH && physics)  // say why (the simulation blew up)
         p.status = physics->simulationStatus();
     if (physics) out.result["simulation_steps"] = physics->simulationSteps();
     ompl::base::PlannerData data(problem.si);
     planner->getPlannerData(data);
     p.iterations = mab ? mab->iterations() : data.numVertices();
+    out.loopIterations = mab != nullptr;
     out.result["tree"] = {{"vertices", data.numVertices()},
                           {"edges", data.numEdges()},
                           {"fingerprint", treeFingerprint(data, problem.si->getStateSpace())}};
@@ -154,6 +198,11 @@ Planned solve(const ExtractionProblem& problem, const std::string& label, const 
         p.path = posesOf(problem, geometric->getStates());
         p.raw.emplace(*geometric);
         p.solved = true;
+    } else if (st == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION && problem.pdef->getSolutionPath()) {
+        // Kept and written (path.csv, result.json's path) for a look at how far it got; never solved.
+        auto* approximate = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        p.path = posesOf(problem, approximate->getStates());
+        out.result["approximate_goal_distance"] = problem.pdef->getSolutionDifference();
     }
     if (mab && request.trace) {
         std::ostringstream csv;

@@ -36,6 +36,8 @@ struct PlanOutcome {
     std::optional<ClearanceResult> clearance;  ///< of a solved path
     std::optional<sim::ReplayResult> replay;   ///< with request.replay and a path
     std::string traceCsv;                      ///< with request.trace and a MabRrt
+    /// What result["iterations"] counts: MAB-RRT's loop iterations (true), else the tree's vertices.
+    bool loopIterations = false;
 };
 
 /// Plans `problem` (the scene `label` names; OMPL seeded before it was built) as `request` says, re-validates the

@@ -16,9 +16,11 @@ const char* kSceneHelp =
     "  --hacd-concavity F           HACD concavity for non-convex meshes, fraction of the part size (0.002)\n"
     "  --rotation                   plan in SE(3) instead of translation-only R^3\n"
     "  --penetration-tolerance T    allowed penetration depth, scene units (default: the scene's; for an assembly\n"
-    "                               without one, a tenth of its clearance: half the smallest free play of the\n"
-    "                               part at the start along 81 probed directions, in [1e-7 L, 1e-3 L]; `info` says it)\n"
-    "  --adaptive-tolerance         tolerance = start depth + 1e-3 L (for CAD starts that overlap)\n";
+    "                               without one, 0.095 of its clearance (a tenth less a 5 % margin): half the\n"
+    "                               smallest free play of the part at the start along 160 probed directions (80\n"
+    "                               axes, both ways), in [1e-7 L, 1e-3 L]; `info` says it)\n"
+    "  --adaptive-tolerance         tolerance = start depth + 1e-3 L (for CAD starts that overlap); the summary's\n"
+    "                               tolerance line names this rule and the start depth\n";
 
 namespace {
 std::optional<double> clearanceOption(const Args& args) {
