@@ -249,3 +249,44 @@ TEST(Bench, BadArgumentsExitTwoNamingTheArgument) {
     EXPECT_NE(r.output.find("--time-limit"), std::string::npos) << r.output;
     fs::remove_all(out);
 }
+
+// What a user reads of a bench: the grid counted as scenarios x clearances, the logs named, a table whose
+// columns line up, and OMPL logs that carry a run's real seed, the measured memory and distinct status names.
+TEST(Bench, SummaryAndLogsSayWhatTheyHold) {
+    const fs::path out = tempDir("bench-words");
+    const CliRun r = runUnbolt("bench --scenarios socket --clearances 0.8,0.5,0.2 --planners mabrrt --runs 1 "
+                               "--time-limit 0.3 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("(1 scenario x 3 clearances x 1 planners x 1 runs)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(3 OMPL benchmark logs, one per scenario and clearance)"), std::string::npos) << r.output;
+    // The table: every line of it as long as its header.
+    std::istringstream table(r.output.substr(r.output.find("solved/runs")));
+    std::string header, line;
+    std::getline(table, header);
+    for (int i = 0; i < 3 && std::getline(table, line); ++i) EXPECT_EQ(line.size(), header.size()) << line;
+
+    const auto rows = dataLines(out / "runs.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    std::string seed;  // of the run at 0.8 mm: runs.csv's fields are scenario,planner,run,seed,...,clearance,end
+    for (const auto& row : rows) {
+        std::vector<std::string> f;
+        std::istringstream in(row);
+        for (std::string cell; std::getline(in, cell, ',');) f.push_back(cell);
+        ASSERT_GE(f.size(), 4u) << row;
+        if (f[f.size() - 2] == "0.8") seed = f[3];
+    }
+    ASSERT_FALSE(seed.empty());
+    const std::string log = readText(out / "socket@0.8.log");
+    ASSERT_FALSE(log.empty());
+    EXPECT_NE(log.find("\n" + seed + " is the random seed\n"), std::string::npos) << log;
+    EXPECT_EQ(log.find("\n0 is the random seed\n"), std::string::npos);
+    const auto mb = log.find(" MB per run\n");
+    ASSERT_NE(mb, std::string::npos);
+    EXPECT_GT(std::atol(log.c_str() + log.rfind('\n', mb) + 1), 0) << log;
+    const auto status = log.find("\nstatus|");
+    ASSERT_NE(status, std::string::npos);
+    std::istringstream names(log.substr(status + 8, log.find('\n', status + 1) - status - 8));
+    std::set<std::string> seen;
+    for (std::string name; std::getline(names, name, '|');) EXPECT_TRUE(seen.insert(name).second) << name;
+    fs::remove_all(out);
+}

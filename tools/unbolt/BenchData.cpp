@@ -1,5 +1,7 @@
 #include "tools/unbolt/BenchData.h"
 
+#include "tools/unbolt/Args.h"
+
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
@@ -255,10 +257,18 @@ void writeRunsCsv(const std::filesystem::path& file, const std::vector<RunRow>& 
     writeFileAtomic(file, text);
 }
 
+namespace {
+std::string statusName(int status) {
+    using PS = ompl::base::PlannerStatus;
+    if (status == PS::ABORT) return "Abort";  // OMPL's asString() says "Unknown status", as for UNKNOWN
+    return PS(static_cast<PS::StatusType>(status)).asString();
+}
+}  // namespace
+
 int statusEnumValue(const RunRow& row) {
     using PS = ompl::base::PlannerStatus;
     for (int i = 0; i < PS::TYPE_COUNT; ++i)
-        if (PS(static_cast<PS::StatusType>(i)).asString() == row.status) return i;
+        if (statusName(i) == row.status) return i;
     if (row.status == "invalid-start") return PS::INVALID_START;
     if (row.status == "path-failed-revalidation") return PS::TYPE_COUNT;
     if (row.status == "already-separated") return PS::TYPE_COUNT + 1;
@@ -377,14 +387,27 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
         if (setup.empty() || setup.back() != '\n') setup += "\n";
         o << "<<<|\n" << setup << "Benchmarked by unbolt bench\n|>>>\n";
         o << "<<<|\n|>>>\n";  // cpuinfo
-        o << "0 is the random seed\n";  // every run has its own seed (the "seed" property)
+        // Every run has its own seed (the "seed" property): the header gives the first run's. OMPL's "MB per run"
+        // is a memory limit; there is none, so it holds the largest resident memory a run of the log measured.
+        std::uint32_t firstSeed = 0;
+        long long maxRssKb = 0;
+        int firstRun = -1;
+        for (const auto& p : plannerOrder[scenario])
+            for (const auto& r : byPlanner[p]) {
+                if (firstRun < 0 || r.key.run < firstRun) {
+                    firstRun = r.key.run;
+                    firstSeed = r.seed;
+                }
+                maxRssKb = std::max(maxRssKb, r.maxRssKb);
+            }
+        o << firstSeed << " is the random seed\n";
         o << num(meta.timeLimit) << " seconds per run\n";
-        o << "0 MB per run\n";
+        o << static_cast<long long>(std::ceil(static_cast<double>(maxRssKb) / 1024.0)) << " MB per run\n";
         o << meta.runsPerPlanner << " runs per planner\n";
         o << num(total) << " seconds spent to collect the data\n";
         o << "1 enum type\nstatus";
         for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
-            o << "|" << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
+            o << "|" << statusName(i);
         for (const auto& e : extraStatuses()) o << "|" << e;
         o << "\n";
         o << byPlanner.size() << " planners\n";
@@ -421,6 +444,22 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
     return written;
 }
 
+std::string gridText(const std::vector<BenchScenario>& cells) {
+    std::set<std::string> names;
+    std::set<double> clearances;
+    for (const auto& c : cells) {
+        names.insert(c.name);
+        clearances.insert(c.clearance);
+    }
+    const auto count = [](std::size_t n, const char* what) {
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    if (clearances.size() <= 1) return count(names.size(), "scenario");
+    if (names.size() * clearances.size() == cells.size())
+        return count(names.size(), "scenario") + " x " + count(clearances.size(), "clearance");
+    return count(cells.size(), "scenario-clearance pair") + " (" + count(names.size(), "scenario") + ")";
+}
+
 std::string summaryTable(const std::vector<RunRow>& rows) {
     std::map<std::string, std::map<std::string, std::vector<const RunRow*>>> g;
     std::vector<std::string> planners;
@@ -431,35 +470,42 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
     }
     int width = 14;
     for (const auto& [s, byPlanner] : g) width = std::max(width, static_cast<int>(s.size()) + 1);
+    // Every column as wide as its longest entry, right-aligned, so headers and cells line up.
+    std::map<std::string, std::map<std::string, std::string>> cellText;
+    std::vector<int> columns;
+    for (const auto& p : planners) {
+        int column = static_cast<int>(p.size());
+        for (const auto& [s, byPlanner] : g) {
+            auto it = byPlanner.find(p);
+            std::string text = "-";
+            if (it != byPlanner.end()) {
+                std::vector<double> t;
+                for (const auto* r : it->second)
+                    if (r->solved) t.push_back(r->timeS);
+                std::sort(t.begin(), t.end());
+                text = std::to_string(t.size()) + "/" + std::to_string(it->second.size());
+                if (const std::size_t n = t.size())
+                    text += " " + readableSeconds(n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]));
+            }
+            column = std::max(column, static_cast<int>(text.size()));
+            cellText[s][p] = text;
+        }
+        columns.push_back(column);
+    }
     std::ostringstream o;
     char buf[512];
     std::snprintf(buf, sizeof buf, "%-*s", width, "solved/runs");
     o << buf;
-    for (const auto& p : planners) {
-        std::snprintf(buf, sizeof buf, " %16s", p.c_str());
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+        std::snprintf(buf, sizeof buf, "  %*s", columns[i], planners[i].c_str());
         o << buf;
     }
     o << "\n";
     for (const auto& [s, byPlanner] : g) {
         std::snprintf(buf, sizeof buf, "%-*s", width, s.c_str());
         o << buf;
-        for (const auto& p : planners) {
-            auto it = byPlanner.find(p);
-            if (it == byPlanner.end()) {
-                std::snprintf(buf, sizeof buf, " %16s", "-");
-            } else {
-                std::vector<double> t;
-                for (const auto* r : it->second)
-                    if (r->solved) t.push_back(r->timeS);
-                std::sort(t.begin(), t.end());
-                if (t.empty())
-                    std::snprintf(buf, sizeof buf, " %9zu/%-6zu", t.size(), it->second.size());
-                else {
-                    const std::size_t n = t.size();
-                    const double median = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-                    std::snprintf(buf, sizeof buf, " %3zu/%-3zu %7.3gs", n, it->second.size(), median);
-                }
-            }
+        for (std::size_t i = 0; i < planners.size(); ++i) {
+            std::snprintf(buf, sizeof buf, "  %*s", columns[i], cellText[s][planners[i]].c_str());
             o << buf;
         }
         o << "\n";

@@ -138,6 +138,9 @@ struct LogMeta {
 std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
                                                  const Settings& settings, const LogMeta& meta);
 
+/// The grid's scenarios as a user counts them: "2 scenarios", "1 scenario x 3 clearances".
+std::string gridText(const std::vector<BenchScenario>& cells);
+
 /// Prints the success table (scenario x planner: solved/runs, median time of the solved).
 std::string summaryTable(const std::vector<RunRow>& rows);
 

@@ -45,7 +45,12 @@ const char* kBenchHelp =
     "interrupted bench without losing or repeating a run. Writes DIR/<scenario>.log, OMPL benchmark logs\n"
     "(`ompl_benchmark_statistics DIR/*.log -d bench.db` gives Planner Arena's database), DIR/bench.json,\n"
     "DIR/settings.json and each run's plan output in DIR/runs/<scenario>/<planner>/<run>/. A scenario at a\n"
-    "swept clearance is named <scenario>@<clearance> in the logs, the summary and runs/.\n\n"
+    "swept clearance is named <scenario>@<clearance> in the logs, the summary and runs/.\n"
+    "runs.csv, one line a run: path_length is the planner's raw path (in SE(3) its translation),\n"
+    "simplified_length the final one (simplified, or raw when that was kept), time_s the planning time alone;\n"
+    "its last column holds the word end, so a line cut short by a kill is recognised and dropped on resume.\n"
+    "The OMPL logs' \"random seed\" is the seed of the log's first run (each run's is its seed property) and\n"
+    "their \"MB per run\" the largest resident memory a run of the log measured (unbolt sets no limit).\n\n"
     "  --scenarios LIST     comma-separated built-in scenarios, or all (`unbolt scenarios` lists them)\n"
     "  --clearances LIST    comma-separated clearances (mm): every built-in scenario runs at each of them\n"
     "                       (one above a scenario's maximum is skipped for it); runs.csv's clearance column\n"
@@ -176,7 +181,7 @@ nlohmann::json benchConfig(const fs::path& out, const BenchGrid& grid, const std
                               "resume with the same " + option + ", or use another --out");
         };
         if (std::abs(previous - grid.timeLimit) > 1e-9 * std::max(1.0, previous))
-            throw differs("--time-limit", std::to_string(previous) + " s");
+            throw differs("--time-limit", shortNumber(previous) + " s");
         if (config.value("max_checks", 0L) != grid.maxChecks)
             throw differs("--max-checks", std::to_string(config.value("max_checks", 0L)) + ", 0: none");
         if (config.value("params", nlohmann::json::object()) != nlohmann::json(grid.params))
@@ -277,9 +282,9 @@ int runBench(const std::vector<std::string>& argv) {
     const fs::path runsCsv = out / "runs.csv";
     const auto [rows, dropped, list, todo] = resume(runsCsv, grid, shardIndex, shardCount);
     const std::size_t already = list.size() - todo.size();
-    std::fprintf(stderr, "bench: %zu runs (%zu scenarios x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
+    std::fprintf(stderr, "bench: %zu runs (%s x %zu planners x %d runs%s), %zu already in %s%s, %zu to go, "
                  "%d at a time, %.3g s each\n",
-                 list.size(), grid.cells.size(), grid.planners.size(), grid.runs,
+                 list.size(), gridText(grid.cells).c_str(), grid.planners.size(), grid.runs,
                  shardCount > 1 ? (", shard " + config["shard"].get<std::string>()).c_str() : "", already,
                  runsCsv.c_str(), dropped ? (" (" + std::to_string(dropped) + " incomplete lines dropped)").c_str() : "",
                  todo.size(), jobs, grid.timeLimit);
@@ -311,7 +316,9 @@ int runBench(const std::vector<std::string>& argv) {
     for (const auto& c : grid.cells) cells.insert(c.cell());
     for (const auto& [cell, why] : loadFailures(settings))
         if (cells.count(cell)) std::printf("not loaded   %s: %s\n", cell.c_str(), why.c_str());
-    std::printf("wrote        %s, %s/<scenario>.log (%zu)\n", runsCsv.c_str(), out.c_str(), grid.cells.size());
+    std::printf("wrote        %s, %s/<scenario>.log (%zu OMPL benchmark log%s, one per scenario%s)\n", runsCsv.c_str(),
+                out.c_str(), grid.cells.size(), grid.cells.size() == 1 ? "" : "s",
+                grid.clearances.empty() ? "" : " and clearance");
     return 0;
 }
 

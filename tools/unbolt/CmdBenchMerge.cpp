@@ -64,8 +64,8 @@ void Merge::add(const fs::path& d) {
     const auto config = readJsonFile(d / "bench.json");
     const double t = config.value("time_limit", 0.0);
     if (timeLimit && std::abs(*timeLimit - t) > 1e-9 * std::max(1.0, t))
-        throw InputError("--from " + d.string(), "was run with --time-limit " + std::to_string(t) + ", not " +
-                                                     std::to_string(*timeLimit),
+        throw InputError("--from " + d.string(), "was run with --time-limit " + shortNumber(t) + ", not " +
+                                                     shortNumber(*timeLimit),
                          "merge only benches with the same time limit");
     const auto params = config.value("params", nlohmann::json::object());
     if (timeLimit && merged["params"] != params)
@@ -184,8 +184,8 @@ int runBenchMerge(const std::vector<std::string>& argv) {
         std::printf("duplicates   %zu runs held by more than one input (first kept%s)\n", duplicates,
                     conflicting ? (", " + std::to_string(conflicting) + " of them differ").c_str() : "");
     if (missing)
-        std::printf("missing      %zu of the %zu runs of the grid (%zu scenarios x %zu planners x %d runs)\n", missing,
-                    cells.size() * planners.size() * static_cast<std::size_t>(runs), cells.size(),
+        std::printf("missing      %zu of the %zu runs of the grid (%s x %zu planners x %d runs)\n", missing,
+                    cells.size() * planners.size() * static_cast<std::size_t>(runs), gridText(cells).c_str(),
                     planners.size(), runs);
     else
         std::printf("complete     every run of the grid is present\n");
