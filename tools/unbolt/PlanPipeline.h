@@ -40,6 +40,8 @@ struct PlanOutcome {
     std::optional<sim::ReplayResult> replay;   ///< with request.replay and a path
     std::string traceCsv;                      ///< with request.trace and a MabRrt
     nlohmann::json plannerData;  ///< the sampled tree and the raw path (planner.json, read by `unbolt view`)
+    /// What result["iterations"] counts: MAB-RRT's loop iterations (true), else the tree's vertices.
+    bool loopIterations = false;
 };
 
 /// Plans `problem` (the scene `label` names; OMPL seeded before it was built) as `request` says, re-validates the
