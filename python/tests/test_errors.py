@@ -42,7 +42,7 @@ def test_a_missing_folder_and_an_unknown_planner_are_input_errors(tmp_path, cli)
 def test_scene_and_option_mistakes_name_the_option():
     with pytest.raises(unbolt.InputError, match="no scene given"):
         unbolt.plan(time_limit=1)
-    with pytest.raises(unbolt.InputError, match="not both"):
+    with pytest.raises(unbolt.InputError, match="give one of them, not more"):
         unbolt.load(scenario="t-bolt", assembly="x")
     with pytest.raises(unbolt.InputError) as e:
         unbolt.load(scenario="t-bolt", clearance=1e6)

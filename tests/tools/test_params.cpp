@@ -51,13 +51,16 @@ TEST(PlanParam, UnknownNamesAndRefusedValuesExitTwoSayingWhy) {
     const auto rrtUnknown = runUnbolt(base + "--planner rrt --param delta=1");
     EXPECT_EQ(rrtUnknown.code, 2) << rrtUnknown.output;
     EXPECT_NE(rrtUnknown.output.find("range"), std::string::npos) << rrtUnknown.output;  // rrt's own names
-    // Values the parameter's type cannot hold, or would hold as another value, name the declared range.
+    // Values the parameter's type cannot hold, or would hold as another value, say so; a parameter that declares
+    // a range suggestion (a bool's 0,1) names it.
     for (const char* bad : {"window=2.5", "window=-1", "delta=1x", "axis_probes=2", "range=1e400"}) {
         const auto run = runUnbolt(base + "--planner mabrrt --param " + bad);
         EXPECT_EQ(run.code, 2) << bad << ": " << run.output;
         EXPECT_NE(run.output.find(std::string("--param ") + bad), std::string::npos) << run.output;
-        EXPECT_NE(run.output.find("its "), std::string::npos) << bad << ": no range in " << run.output;
+        EXPECT_NE(run.output.find("cannot take"), std::string::npos) << bad << ": " << run.output;
     }
+    const auto boolean = runUnbolt(base + "--planner mabrrt --param axis_probes=2");
+    EXPECT_NE(boolean.output.find("its values are 0,1"), std::string::npos) << boolean.output;
     // A value of the right type that the planner's setup refuses.
     const auto zero = runUnbolt(base + "--planner mabrrt --param window=0");
     EXPECT_EQ(zero.code, 2) << zero.output;
