@@ -57,6 +57,18 @@ TEST(DisassembleCli, WritesTheSequenceAndEveryStepsPathAndReplaysThem) {
     fs::remove_all(out);
 }
 
+TEST(DisassembleCli, TheViewerOpensTheOutputOfABuiltIn) {
+    // A --builtin sequence names its assembly, not a folder: `unbolt view` must rebuild that scene.
+    const fs::path out = scratch("builtin-view");
+    ASSERT_EQ(0, unbolt("disassemble --builtin nested-boxes --out " + out.string()).code);
+    const CliRun view = unbolt("view " + out.string());
+    ASSERT_EQ(0, view.code) << view.output;
+    EXPECT_TRUE(fs::exists(out / "view.html"));
+    const CliRun unknown = unbolt("view " + out.string() + " --assembly " + (out / "no-such-folder").string());
+    EXPECT_EQ(2, unknown.code) << unknown.output;
+    fs::remove_all(out);
+}
+
 TEST(DisassembleCli, HelpAndErrors) {
     EXPECT_EQ(0, unbolt("disassemble --help").code);
     EXPECT_NE(std::string::npos, unbolt("disassemble --list").output.find("prog-queue"));

@@ -12,6 +12,7 @@
 #include "core/AtomicFile.h"
 #include "core/Errors.h"
 #include "sim/PathFile.h"
+#include "assets/Assemblies.h"
 #include "tools/unbolt/Commands.h"
 #include "tools/unbolt/SceneSource.h"
 #include "tools/view/PlannerFile.h"
@@ -96,6 +97,15 @@ LoadedScene sceneOf(const Args& args, const std::string& label, const fs::path& 
     }
     fs::path folder = label;
     if (!fs::is_directory(folder) && fs::is_directory(dir / label)) folder = dir / label;
+    if (!fs::is_directory(folder)) {  // a built-in assembly of `disassemble --builtin`
+        const auto& builtins = assets::builtinAssemblies();
+        const bool sized = label.rfind("stack-", 0) == 0 || label.rfind("tower-", 0) == 0;
+        if (sized || std::any_of(builtins.begin(), builtins.end(), [&](const auto& a) { return a.name == label; })) {
+            out.scene = assets::makeAssembly(label).scene;
+            out.label = label;
+            return out;
+        }
+    }
     if (!fs::is_directory(folder))
         throw InputError(file, "names \"" + label + "\", neither a built-in scenario nor a folder found from here",
                          "pass --assembly DIR (or --scenario NAME)");
