@@ -155,7 +155,11 @@ ReplayResult replayPath(const ExtractionProblem& problem, const std::vector<Pose
     out.simulatedTime = static_cast<double>(out.steps) * dt;
     const bool ok = out.status == "ok";
     out.followed = ok && out.maxTrackingError <= out.followTolerance;
-    out.separated = ok && goal && goal->isDisassembled(out.finalPose);
+    // Reached the goal: the disassembled test on the final pose, or, for a goal pose, the final pose within the
+    // follow tolerance of it (the goal's own tolerance is OMPL's threshold, far below any simulated tracking).
+    const auto& goalPose = problem.scene->goal;
+    out.separated = ok && (goal ? goal->isDisassembled(out.finalPose)
+                                : goalPose && pointTravel(out.finalPose, goalPose->pose, radius) <= out.followTolerance);
     out.physical = out.followed && out.separated && out.maxPenetration <= problem.tolerance;
     out.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;

@@ -80,10 +80,13 @@ INSTANTIATE_TEST_SUITE_P(BuiltIns, OmplAppRoundTrip, ::testing::Values("socket",
 // plan --insert: from the end of the reference path into the assembled pose, the path ending on it.
 TEST(OmplAppCli, InsertEndsOnTheAssembledPose) {
     const fs::path dir = tempDir("omplapp-insert");
-    const CliRun r = runUnbolt("plan --scenario socket --insert --seed 2 --time-limit 20 --max-checks 200000 --out " +
+    const CliRun r = runUnbolt("plan --scenario socket --insert --replay --seed 2 --time-limit 20 --max-checks 200000 --out " +
                                dir.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const auto j = readJson(dir / "result.json");
+    // The replay's goal is the pose too: the part tracked into the assembled pose counts as having reached it.
+    EXPECT_TRUE(j["replay"]["separated"].get<bool>()) << j["replay"].dump();
+    EXPECT_TRUE(j["replay"]["physical"].get<bool>()) << j["replay"].dump();
     EXPECT_TRUE(j["triangle_check"]["valid"].get<bool>());
     EXPECT_TRUE(j["triangle_check"]["ends_in_goal"].get<bool>());
     const auto& path = j["path"];
