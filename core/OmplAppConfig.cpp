@@ -114,11 +114,10 @@ bool parseBool(const std::string& v, bool* out) {
     return false;
 }
 
-}  // namespace
-
-OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& where) {
-    OmplAppConfig cfg;
-    cfg.where = where;
+/// The key = value lines of the file by section (with their line numbers), the [planner] names and the keys read
+/// and not used into `cfg`; InputError for a line that is none of those.
+std::map<std::string, std::map<std::string, Entry>> readKeys(const std::string& text, const std::string& where,
+                                                             OmplAppConfig& cfg) {
     std::map<std::string, std::map<std::string, Entry>> keys;
     const std::set<std::string> known = problemKeys();
     std::istringstream in(text);
@@ -181,17 +180,11 @@ OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& whe
                                      std::to_string(it->second.line) + ")",
                              "keep one of them");
     }
-    const Reader r(where, keys);
-    const std::string meshTodo = "name the mesh file, relative to the .cfg's folder (any format assimp reads)";
-    cfg.robot = r.text("problem", "robot", meshTodo);
-    cfg.world = r.text("problem", "world", meshTodo);
-    if (const Entry* e = r.find("problem", "name")) cfg.name = e->value;
-    cfg.start = r.pose("start");
-    cfg.goal = r.pose("goal");
-    cfg.threshold = r.optionalNumber("problem", "threshold", "give the goal tolerance as a number >= 0");
-    if (cfg.threshold && *cfg.threshold < 0)
-        throw InputError(r.at("problem", "threshold"), "is negative", "give a goal tolerance >= 0");
+    return keys;
+}
 
+/// volume.min/max.*: all six or none; start and goal inside.
+void readVolume(const Reader& r, OmplAppConfig& cfg) {
     int volumeKeys = 0;
     for (const char* m : {"volume.min.", "volume.max."})
         for (char c : std::string("xyz")) volumeKeys += r.find("problem", std::string(m) + c) ? 1 : 0;
@@ -219,7 +212,10 @@ OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& whe
         cfg.volumeMin = lo;
         cfg.volumeMax = hi;
     }
+}
 
+/// [benchmark] time_limit and run_count.
+void readBenchmark(const Reader& r, OmplAppConfig& cfg) {
     cfg.timeLimit = r.optionalNumber("benchmark", "time_limit", "give the time limit in seconds, > 0");
     if (cfg.timeLimit && !(*cfg.timeLimit > 0))
         throw InputError(r.at("benchmark", "time_limit"), "must be > 0", "give the time limit in seconds, > 0");
@@ -230,7 +226,10 @@ OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& whe
                              "give the number of runs, e.g. run_count = 10");
         cfg.runCount = static_cast<long>(runs);
     }
+}
 
+/// [unbolt]: goal, rotation, penetration_tolerance, units.
+void readUnboltSection(const Reader& r, OmplAppConfig& cfg) {
     if (const Entry* e = r.find("unbolt", "goal")) {
         if (e->value != "disassembled" && e->value != "pose")
             throw InputError(r.at("unbolt", "goal"), "\"" + e->value + "\" is neither disassembled nor pose",
@@ -250,6 +249,27 @@ OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& whe
         throw InputError(r.at("unbolt", "penetration_tolerance"), "must be > 0",
                          "give a positive length in the meshes' units, or remove the key");
     if (const Entry* e = r.find("unbolt", "units")) cfg.units = e->value;
+}
+
+}  // namespace
+
+OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& where) {
+    OmplAppConfig cfg;
+    cfg.where = where;
+    const auto keys = readKeys(text, where, cfg);
+    const Reader r(where, keys);
+    const std::string meshTodo = "name the mesh file, relative to the .cfg's folder (any format assimp reads)";
+    cfg.robot = r.text("problem", "robot", meshTodo);
+    cfg.world = r.text("problem", "world", meshTodo);
+    if (const Entry* e = r.find("problem", "name")) cfg.name = e->value;
+    cfg.start = r.pose("start");
+    cfg.goal = r.pose("goal");
+    cfg.threshold = r.optionalNumber("problem", "threshold", "give the goal tolerance as a number >= 0");
+    if (cfg.threshold && *cfg.threshold < 0)
+        throw InputError(r.at("problem", "threshold"), "is negative", "give a goal tolerance >= 0");
+    readVolume(r, cfg);
+    readBenchmark(r, cfg);
+    readUnboltSection(r, cfg);
     return cfg;
 }
 
