@@ -8,14 +8,20 @@ add_library(unbolt_planners
     MabRrtTrace.cpp
     TreeFingerprint.cpp
     MabRrt.cpp
-    MabRrtProbes.cpp
     MabRrtRotation.cpp
-    MabRrtScrew.cpp
-    MabRrtConnect.cpp
-    MabRrtTurnScan.cpp
     MabRrtExtensions.cpp
     mabrrt/Context.cpp
-    mabrrt/Params.cpp)
+    mabrrt/Core.cpp
+    mabrrt/Params.cpp
+    mabrrt/Tree.cpp
+    mabrrt/ext/AxisProbes.cpp
+    mabrrt/ext/ConnectArm.cpp
+    mabrrt/ext/Probes.cpp
+    mabrrt/ext/Reanchoring.cpp
+    mabrrt/ext/RotationArm.cpp
+    mabrrt/ext/ScrewProbe.cpp
+    mabrrt/ext/ScrewWalks.cpp
+    mabrrt/ext/TurnScan.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(unbolt_planners PUBLIC unbolt::ompl)

@@ -22,9 +22,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, const std::string& name)
-    : ob::Planner(si, name), p_(params), view_(si->getStateSpace().get(), DisplacementView::Mode::Translation),
-      probeView_(si->getStateSpace().get(), DisplacementView::Mode::Translation),
-      bandit_(3, params.window) {
+    : ob::Planner(si, name), p_(params), core_(si, p_, counters_), bandit_(3, params.window) {
     specs_.approximateSolutions = false;
     specs_.directed = true;
 
@@ -40,28 +38,15 @@ MabRrt::MabRrt(const ob::SpaceInformationPtr& si, const MabRrtParams& params, co
     addPlannerProgressProperty("goal test time REAL", [this] { return ompl::toString(counters_.stats.goalSeconds); });
 }
 
-MabRrt::~MabRrt() { freeMemory(); }
-
-void MabRrt::freeMemory() {
-    for (Motion* m : motions_) {
-        if (m->state != nullptr) si_->freeState(m->state);
-        delete m;
-    }
-    motions_.clear();
-    if (slideTest_ != nullptr) si_->freeState(slideTest_);
-    slideTest_ = nullptr;
-    root_ = nullptr;
-    goalMotion_ = nullptr;
-}
+MabRrt::~MabRrt() = default;
 
 void MabRrt::clear() {
     Planner::clear();
     sampler_.reset();
-    freeMemory();
-    if (nn_) nn_->clear();
+    core_.tree.clear();
     bandit_.reset();
-    core_ = CoreState{};
-    ext_ = ExtensionState{};
+    core_.resetSearch();
+    for (const auto& phase : phases_) phase->clear();
     for (const auto& arm : arms_) arm->clear();
     counters_ = mabrrt::Counters{};
 }
@@ -70,14 +55,14 @@ void MabRrt::setup() {
     Planner::setup();
     ompl::tools::SelfConfig sc(si_, getName());
     sc.configurePlannerRange(p_.range);
-    if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
-    nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
+    core_.tree.setup(this);
+    core_.name = getName();
     const ob::StateSpace* space = si_->getStateSpace().get();
     const bool turn = p_.rotation && DisplacementView::hasRotation(space) && TranslationView::isSupported(space);
-    view_ = DisplacementView(space, turn ? DisplacementView::Mode::Full : DisplacementView::Mode::Translation);
-    probeView_ = DisplacementView(space, DisplacementView::Mode::Translation);
-    rotationPossible_ = turn;
-    if (!view_.supported())
+    core_.view = DisplacementView(space, turn ? DisplacementView::Mode::Full : DisplacementView::Mode::Translation);
+    core_.probeView = DisplacementView(space, DisplacementView::Mode::Translation);
+    core_.rotationPossible = turn;
+    if (!core_.view.supported())
         OMPL_WARN("%s: state space '%s' has no R^N translation subspace; only the uniform arm is used (plain RRT)",
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
     try {
@@ -90,40 +75,19 @@ void MabRrt::setup() {
 
 Eigen::VectorXd MabRrt::axis() const { return core_.pca ? core_.pca->axis() : Eigen::VectorXd(); }
 
-MabRrt::Motion* MabRrt::addMotion(const ob::State* state, Motion* parent, int tag) {
-    auto* m = new Motion;
-    m->state = si_->allocState();
-    si_->copyState(m->state, state);
-    m->parent = parent;
-    m->tag = tag;
-    nn_->add(m);
-    motions_.push_back(m);
-    return m;
-}
-
-bool MabRrt::checkGoal(Motion* motion) {
-    const auto t0 = Clock::now();
-    ++counters_.stats.goalTests;
-    const bool ok = pdef_->getGoal()->isSatisfied(motion->state);
-    counters_.stats.goalSeconds += since(t0);
-    if (!ok) return false;
-    if (goalMotion_ == nullptr) goalMotion_ = motion;
-    return true;
-}
-
 bool MabRrt::initialise(const Context& ctx) {
     const auto t0 = Clock::now();
-    const double scale = sceneScaleOrExtent();
-    sceneScaleUsed_ = scale;
-    rmin_ = p_.rminFraction * scale;
-    rmax_ = p_.rmaxFraction * scale;
+    const double scale = core_.sceneScaleOrExtent();
+    core_.sceneScaleUsed = scale;
+    core_.rmin = p_.rminFraction * scale;
+    core_.rmax = p_.rmaxFraction * scale;
 
     ScaleSearchParams sp = p_.search();
     sp.r0 = p_.r0Fraction * scale;
-    sp.rmin = rmin_;
-    sp.rmax = rmax_;
+    sp.rmin = core_.rmin;
+    sp.rmax = core_.rmax;
     core_.search = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = core_.search->run(root_->state, &ctx.ptc());
+    ScaleSearchResult result = core_.search->run(core_.tree.root()->state, &ctx.ptc());
     counters_.motionChecks += result.motionChecks;
     counters_.stats.scaleSearchChecks += result.motionChecks;
     if (result.interrupted) {  // discarded; the next solve() searches again
@@ -134,14 +98,14 @@ bool MabRrt::initialise(const Context& ctx) {
     core_.scaleResult = std::move(result);
     core_.rStar = core_.scaleResult.radius;
     std::vector<Eigen::VectorXd> burnIn = core_.scaleResult.validPoints;
-    if (rotationInUse()) {
-        view_.setReference(root_->state);
+    if (core_.rotationInUse()) {
+        core_.view.setReference(core_.tree.root()->state);
         if (!searchRotation(ctx)) {
             counters_.stats.scaleSearchSeconds += since(t0);
             return false;
         }
         core_.rStar = core_.jointRadius;  // the cylinders' heights count in the joint displacement
-        const auto n = static_cast<Eigen::Index>(view_.translationView().dimension());
+        const auto n = static_cast<Eigen::Index>(core_.view.translationView().dimension());
         for (auto& point : burnIn) {  // translation samples: no turn
             Eigen::VectorXd full = Eigen::VectorXd::Zero(n + 3);
             full.head(n) = point;
@@ -149,31 +113,9 @@ bool MabRrt::initialise(const Context& ctx) {
         }
         burnIn.insert(burnIn.end(), core_.jointPoints.begin(), core_.jointPoints.end());
     }
-    core_.startTranslation = view_.get(root_->state);
-    core_.anchor = root_;
-    core_.anchorTranslation = core_.startTranslation;
-    restartConnectArms(root_);
-    core_.pca = std::make_unique<PcaCylinderSampler>(view_.dimension());
-    core_.pca->setRadiusQuantile(p_.radiusQuantile);
-    core_.pca->setIsotropyRatio(p_.isotropyRatio);
-    core_.pca->setRadiusFloor(p_.radiusFloor * core_.rStar);  // floor relative to the scale-search r*
-    ob::State* tmp = si_->allocState();
-    const std::size_t translationOnly = rotationInUse() ? core_.scaleResult.validPoints.size() : 0;
-    for (std::size_t i = 0; i < burnIn.size(); ++i) {
-        si_->copyState(tmp, root_->state);
-        view_.set(tmp, burnIn[i]);
-        Motion* m = addMotion(tmp, root_, kTagBurnIn);  // Alg. 3 line 2: children of the start
-        if (i >= translationOnly) core_.pca->addSample(burnIn[i] - core_.startTranslation);  // SE(3): the joint samples
-        checkGoal(m);
-    }
-    si_->freeState(tmp);
-    core_.pca->recompute();
-    {
-        const Eigen::VectorXd& ax = core_.pca->axis();
-        std::string text;
-        for (Eigen::Index i = 0; i < ax.size(); ++i) text += " " + std::to_string(ax[i]);
-        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), core_.pca->sampleCount());
-    }
+    core_.startTranslation = core_.view.get(core_.tree.root()->state);
+    core_.moveAnchor(core_.tree.root(), core_.startTranslation);  // the connect arms start there
+    addBurnIn(burnIn, core_.rotationInUse() ? core_.scaleResult.validPoints.size() : 0);
     bandit_.configure(armCount_, p_.window, p_.beta);
     core_.initialised = true;
     counters_.stats.scaleSearchSeconds += since(t0);
@@ -183,41 +125,66 @@ bool MabRrt::initialise(const Context& ctx) {
     return true;
 }
 
-double MabRrt::sceneScaleOrExtent() const {
-    if (p_.sceneScale > 0.0) return p_.sceneScale;
-    const double e = view_.largestExtent();
-    return e > 0.0 && std::isfinite(e) ? e : si_->getMaximumExtent();
+void MabRrt::addBurnIn(const std::vector<Eigen::VectorXd>& burnIn, std::size_t translationOnly) {
+    core_.pca = std::make_unique<PcaCylinderSampler>(core_.view.dimension());
+    core_.pca->setRadiusQuantile(p_.radiusQuantile);
+    core_.pca->setIsotropyRatio(p_.isotropyRatio);
+    core_.pca->setRadiusFloor(p_.radiusFloor * core_.rStar);  // floor relative to the scale-search r*
+    ob::State* tmp = si_->allocState();
+    for (std::size_t i = 0; i < burnIn.size(); ++i) {
+        si_->copyState(tmp, core_.tree.root()->state);
+        core_.view.set(tmp, burnIn[i]);
+        Motion* m = core_.tree.add(tmp, core_.tree.root(), kTagBurnIn);  // Alg. 3 line 2: children of the start
+        if (i >= translationOnly) core_.pca->addSample(burnIn[i] - core_.startTranslation);  // SE(3): the joint samples
+        core_.tree.checkGoal(m);
+    }
+    si_->freeState(tmp);
+    core_.pca->recompute();
+    {
+        const Eigen::VectorXd& ax = core_.pca->axis();
+        std::string text;
+        for (Eigen::Index i = 0; i < ax.size(); ++i) text += " " + std::to_string(ax[i]);
+        OMPL_DEBUG("%s: escape axis (%s ) from %zu samples", getName().c_str(), text.c_str(), core_.pca->sampleCount());
+    }
+}
+
+void MabRrt::setProbeDirections(const std::vector<Eigen::VectorXd>& directions) {
+    std::vector<Eigen::VectorXd> kept;
+    for (const auto& d : directions)
+        if (d.size() > 0 && d.norm() > 0.0 && d.allFinite() && (kept.empty() || d.size() == kept.front().size()))
+            kept.push_back(d.normalized());
+    Eigen::MatrixXd& given = core_.givenDirections;
+    given.resize(kept.empty() ? 0 : kept.front().size(), static_cast<Eigen::Index>(kept.size()));
+    for (std::size_t i = 0; i < kept.size(); ++i) given.col(static_cast<Eigen::Index>(i)) = kept[i];
+    core_.probeFrame.resize(0, 0);
 }
 
 ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
     checkValidity();
 
-    while (const ob::State* st = pis_.nextStart()) {
-        Motion* m = addMotion(st, nullptr, kTagStart);
-        if (root_ == nullptr) root_ = m;
-        checkGoal(m);
-    }
-    if (root_ == nullptr) {
+    core_.tree.setGoal(pdef_->getGoal().get());
+    while (const ob::State* st = pis_.nextStart()) core_.tree.checkGoal(core_.tree.add(st, nullptr, kTagStart));
+    if (core_.tree.root() == nullptr) {
         OMPL_ERROR("%s: there are no valid initial states!", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
     }
     if (!sampler_) sampler_ = si_->allocStateSampler();
 
-    const Context ctx(*si_, counters_, view_, ptc);
-    const bool useArms = view_.supported();
+    const Context ctx(*si_, counters_, core_.view, ptc);
+    const bool useArms = core_.view.supported();
     if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
-    if (useArms && !core_.initialised && goalMotion_ == nullptr && !initialise(ctx)) {
+    if (useArms && !core_.initialised && !core_.tree.solved() && !initialise(ctx)) {
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
     if (useArms && core_.initialised) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
-    OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
+    OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), core_.tree.size());
     grow(ctx, useArms);
     logStats();
-    if (goalMotion_ == nullptr) return ob::PlannerStatus::TIMEOUT;
+    if (!core_.tree.solved()) return ob::PlannerStatus::TIMEOUT;
 
     std::vector<const Motion*> chain;
-    for (const Motion* m = goalMotion_; m != nullptr; m = m->parent) chain.push_back(m);
+    for (const Motion* m = core_.tree.solution(); m != nullptr; m = m->parent) chain.push_back(m);
     auto path = std::make_shared<og::PathGeometric>(si_);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
     pdef_->addSolutionPath(path, false, 0.0, getName());
@@ -255,7 +222,7 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
     double rSample = 0.0;
     // Sample(s, h_ext)
     if (arm == kUniform) {
-        if (goalSampler_ != nullptr && p_.goalBias > 0.0 && rng_.uniform01() < p_.goalBias && goalSampler_->canSample())
+        if (goalSampler_ != nullptr && p_.goalBias > 0.0 && core_.rng.uniform01() < p_.goalBias && goalSampler_->canSample())
             goalSampler_->sampleGoal(rstate);
         else
             sampler_->sampleUniform(rstate);
@@ -263,10 +230,10 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
         const double hExt = p_.delta * core_.rStar;
         const Eigen::VectorXd offset = core_.pca->sample(arm == kPcPositive ? 1 : -1, core_.rStar, core_.rStar + hExt, &rSample);
         si_->copyState(rstate, core_.anchor->state);  // translation only; rotation etc. of the anchor
-        view_.set(rstate, core_.anchorTranslation + offset);
+        core_.view.set(rstate, core_.anchorTranslation + offset);
     }
     // Nearest, Steer
-    Motion* near = nn_->nearest(rmotion);
+    Motion* near = core_.tree.nearest(rmotion);
     ob::State* dstate = rstate;
     const double d = si_->distance(near->state, rstate);
     if (d > p_.range) {
@@ -278,25 +245,25 @@ double MabRrt::pullCoreArm(const Context& ctx, int arm, Motion* rmotion, ob::Sta
     if (arm != kUniform) {
         core_.cylinderMisses = *valid ? 0 : core_.cylinderMisses + 1;
         if (p_.rStarShrinkAfter > 0 && core_.cylinderMisses >= p_.rStarShrinkAfter) {
-            core_.rStar = std::max(baseRadius(), core_.rStar / p_.shrink);
+            core_.rStar = std::max(core_.baseRadius(), core_.rStar / p_.shrink);
             core_.cylinderMisses = 0;
         }
     }
     if (!*valid) return 0.0;
-    Motion* m = addMotion(dstate, near, arm);
+    Motion* m = core_.tree.add(dstate, near, arm);
     double reward = 0.0;
-    const double scale = sceneScaleUsed_ > 0.0 ? sceneScaleUsed_ : 1.0;
+    const double scale = core_.sceneScaleUsed > 0.0 ? core_.sceneScaleUsed : 1.0;
     if (useArms && arm == kUniform) {
-        reward = p_.rewardUniform * (view_.get(m->state) - core_.startTranslation).norm() / scale;
+        reward = p_.rewardUniform * (core_.view.get(m->state) - core_.startTranslation).norm() / scale;
     } else if (useArms) {
-        const Eigen::VectorXd offset = view_.get(m->state) - core_.anchorTranslation;
-        reward = p_.rewardPca / (std::max(offset.norm(), rmin_) / scale);
+        const Eigen::VectorXd offset = core_.view.get(m->state) - core_.anchorTranslation;
+        reward = p_.rewardPca / (std::max(offset.norm(), core_.rmin) / scale);
         core_.pca->addSample(offset);
         core_.pca->recompute();  // sign kept consistent inside
         const double reached = p_.rStarFromTree ? std::abs(offset.dot(core_.pca->axis())) : rSample;
-        core_.rStar = std::min(std::max(core_.rStar, reached), rmax_);
+        core_.rStar = std::min(std::max(core_.rStar, reached), core_.rmax);
     }
-    checkGoal(m);
+    core_.tree.checkGoal(m);
     return reward;
 }
 
@@ -306,7 +273,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
     rmotion->state = si_->allocState();
     ob::State* xstate = si_->allocState();
     goalSampler_ = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-    while (goalMotion_ == nullptr && !ctx.stop()) {
+    while (!core_.tree.solved() && !ctx.stop()) {
         ++core_.iterations;
         MabRrtTraceRow row;
         if (p_.trace && useArms) row.scores = bandit_.scores();
@@ -337,7 +304,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
 }
 
 void MabRrt::logStats() const {
-    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), motions_.size(), core_.iterations);
+    OMPL_INFORM("%s: created %zu states in %zu iterations", getName().c_str(), core_.tree.size(), core_.iterations);
     OMPL_INFORM("%s: axis probes: %zu in %.4f s (%zu motion checks; %zu slides found by %zu test motions)",
                 getName().c_str(), counters_.stats.axisProbes, counters_.stats.axisProbeSeconds, counters_.stats.axisProbeChecks, counters_.stats.slides,
                 counters_.stats.slideChecks);
@@ -353,8 +320,8 @@ void MabRrt::logStats() const {
 
 void MabRrt::getPlannerData(ob::PlannerData& data) const {
     Planner::getPlannerData(data);
-    if (goalMotion_ != nullptr) data.addGoalVertex(ob::PlannerDataVertex(goalMotion_->state, goalMotion_->tag));
-    for (const Motion* m : motions_) {
+    if (const Motion* goal = core_.tree.solution()) data.addGoalVertex(ob::PlannerDataVertex(goal->state, goal->tag));
+    for (const Motion* m : core_.tree.motions()) {
         if (m->parent == nullptr)
             data.addStartVertex(ob::PlannerDataVertex(m->state, m->tag));
         else

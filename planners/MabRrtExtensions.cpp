@@ -1,61 +1,52 @@
-// MabRrt's extensions as an explicit, ordered list (planners/mabrrt/Extension.h): which phases and arms
-// setup() plugs into the paper's core, and in what order. mabrrt-paper's parameters switch every one off, so
-// its list is empty: the core alone (Alg. 1-3).
+// MabRrt's extensions as an explicit, ordered list (planners/mabrrt/Phase.h, Arm.h): which phases and arms
+// setup() plugs into the paper's core, and in what order. Each extension is a class of its own in
+// planners/mabrrt/ext/, working on the core (mabrrt::Core) it is given. mabrrt-paper's parameters switch every one
+// off, so its list is empty: the core alone (Alg. 1-3).
 #include "planners/MabRrt.h"
 
-#include <functional>
-#include <utility>
+#include <memory>
+
+#include "planners/mabrrt/ext/ConnectArm.h"
+#include "planners/mabrrt/ext/Probes.h"
+#include "planners/mabrrt/ext/Reanchoring.h"
+#include "planners/mabrrt/ext/RotationArm.h"
+#include "planners/mabrrt/ext/ScrewWalks.h"
+#include "planners/mabrrt/ext/StartTurns.h"
+#include "planners/mabrrt/ext/TurnScan.h"
 
 namespace unbolt::planners {
 
 using mabrrt::Phase;
 
-/// A phase whose work is a MabRrt member (the axis probes, the turn scan, the screw probe and walks).
-class MabRrt::MemberPhase : public Phase {
-public:
-    MemberPhase(const char* name, When when, std::function<bool(const Context&)> run)
-        : name_(name), when_(when), run_(std::move(run)) {}
-    const char* name() const override { return name_; }
-    When when() const override { return when_; }
-    bool run(const Context& ctx) override { return run_(ctx); }
-
-private:
-    const char* name_;
-    When when_;
-    std::function<bool(const Context&)> run_;
-};
-
 void MabRrt::buildExtensions() {
     phases_.clear();
     arms_.clear();
-    connect_.fill(nullptr);
+    core_.anchorListeners.clear();
     using When = Phase::When;
-    const auto add = [this](const char* name, When when, std::function<bool(const Context&)> run) {
-        phases_.push_back(std::make_unique<MemberPhase>(name, when, std::move(run)));
-    };
+    // The probe toolkit the phases and arms share, and what the turn scan tells the axis probes.
+    auto turns = std::make_shared<mabrrt::StartTurns>();
+    auto probes = std::make_shared<mabrrt::Probes>(core_, turns);
+    auto walks = std::make_shared<mabrrt::ScrewWalks>(probes);
     if (p_.axisProbes && p_.probeFrame != MabRrtParams::kFramePca) {
         // Before Alg. 1, until one reaches the goal: the turn scan (SE(3), given directions), the axis probes
         // (with slides, turn probes, pivot slides), the rest of the scan about the tilts it left for later, then
         // the screw walks the scan found due (turn_scan_walks_last; off: the scan walks at once).
-        add("turn scan", When::BeforeScaleSearch, [this](const Context& c) { return scanStartTurns(c); });
-        add("axis probes", When::BeforeScaleSearch, [this](const Context& c) { return probeAxes(c); });
-        add("tilt scan", When::BeforeScaleSearch, [this](const Context& c) { return scanTilts(c); });
-        add("scan walks", When::BeforeScaleSearch, [this](const Context& c) {
-            runScanWalks(c);
-            return goalMotion_ != nullptr;
-        });
+        using Part = mabrrt::TurnScanPhase::Part;
+        auto scan = std::make_shared<mabrrt::TurnScan>(probes, walks, turns);
+        phases_.push_back(std::make_unique<mabrrt::TurnScanPhase>(scan, Part::StartTurns));
+        phases_.push_back(std::make_unique<mabrrt::AxisProbesPhase>(probes, When::BeforeScaleSearch));
+        phases_.push_back(std::make_unique<mabrrt::TurnScanPhase>(scan, Part::Tilts));
+        phases_.push_back(std::make_unique<mabrrt::TurnScanPhase>(scan, Part::Walks));
     }
     if (p_.axisProbes && p_.probeFrame == MabRrtParams::kFramePca)  // the principal axes need Alg. 1 first
-        add("axis probes", When::AfterScaleSearch, [this](const Context& c) { return probeAxes(c); });
+        phases_.push_back(std::make_unique<mabrrt::AxisProbesPhase>(probes, When::AfterScaleSearch));
     if (p_.axisProbes)  // SE(3): the screw axis's turn from the start, then the screw walks
-        add("screw probe and walks", When::AfterScaleSearch, [this](const Context& c) {
-            if (rotationInUse()) screwProbes(c);
-            return goalMotion_ != nullptr;
-        });
+        phases_.push_back(std::make_unique<mabrrt::ScrewProbePhase>(probes, walks));
     if (p_.connectArms) {
-        arms_.push_back(makeConnectArm(1));  // MabRrtConnect.cpp
-        arms_.push_back(makeConnectArm(-1));
-        if (rotationPossible_ && p_.rotationArm) arms_.push_back(makeRotationArm());  // MabRrtRotation.cpp
+        auto reanchoring = p_.reanchor ? std::make_shared<mabrrt::Reanchoring>(core_) : nullptr;
+        arms_.push_back(std::make_unique<mabrrt::ConnectArm>(probes, reanchoring, 1));
+        arms_.push_back(std::make_unique<mabrrt::ConnectArm>(probes, reanchoring, -1));
+        if (core_.rotationPossible && p_.rotationArm) arms_.push_back(std::make_unique<mabrrt::RotationArm>(core_));
     }
     armCount_ = 3 + arms_.size();
 }
@@ -71,7 +62,7 @@ bool MabRrt::runPhases(const Context& ctx, Phase::When when) {
     bool& ran = when == Phase::When::BeforeScaleSearch ? core_.ranBefore : core_.ranAfter;
     bool any = false;
     for (const auto& phase : phases_) any = any || phase->when() == when;
-    if (!any || ran || goalMotion_ != nullptr) return false;
+    if (!any || ran || core_.tree.solved()) return false;
     ran = true;  // once after clear(), even if interrupted
     for (const auto& phase : phases_)
         if (phase->when() == when && phase->run(ctx)) return true;

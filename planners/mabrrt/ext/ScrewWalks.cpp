@@ -1,16 +1,16 @@
-// MabRrt in SE(3): screw walks. A nut comes off its bolt along a helix whose pitch nobody gives
+// Screw walks (ScrewWalks.h). A nut comes off its bolt along a helix whose pitch nobody gives
 // the planner: about a candidate axis (the screw axis's turn, the probe directions), each step turns by
 // screw_walk_step and moves along the axis by the pitch found so far; a blocked step searches the axial
 // offset that is free (screw_walk_search offsets each way, spaced by screw_walk_resolution x r*), and the
 // pitch is the walk's rise over its turn. A free step is one motion check; lengths follow r* (scene units).
-#include "planners/MabRrt.h"
+#include "planners/mabrrt/ext/ScrewWalks.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <vector>
 
-namespace unbolt::planners {
+namespace unbolt::planners::mabrrt {
 
 namespace ob = ompl::base;
 
@@ -22,8 +22,8 @@ constexpr double kSameAxisCos = 1.0 - 1e-9;  // candidate axes closer than this 
 constexpr std::size_t kWalksProbedOn = 2;    // the longest walks (both senses of the best axis) are probed on from
 }  // namespace
 
-/// One screwWalks() call: the walks (both senses about each candidate axis), stepped in turn.
-class MabRrt::ScrewWalker {
+/// One ScrewWalks::walk() call: the walks (both senses about each candidate axis), stepped in turn.
+class ScrewWalks::Walker {
 public:
     struct Walk {
         Motion* node;
@@ -35,13 +35,12 @@ public:
     };
 
     /// `spacing`: the axial offsets' spacing (the play's scale); 0 = no offset search.
-    ScrewWalker(MabRrt& planner, const Context& ctx, double spacing)
-        : m_(planner), ctx_(ctx), s_(spacing), K_(spacing > 0.0 ? planner.p_.screwWalkSearch : 0u),
-          turn_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
-          target_(planner.si_->allocState()) {}
-    ~ScrewWalker() { m_.si_->freeState(target_); }
-    ScrewWalker(const ScrewWalker&) = delete;
-    ScrewWalker& operator=(const ScrewWalker&) = delete;
+    Walker(Core& core, const Context& ctx, double spacing)
+        : core_(core), ctx_(ctx), s_(spacing), K_(spacing > 0.0 ? core.p.screwWalkSearch : 0u),
+          turn_(core.si->getStateSpace().get(), DisplacementView::Mode::Rotation), target_(core.si->allocState()) {}
+    ~Walker() { core_.si->freeState(target_); }
+    Walker(const Walker&) = delete;
+    Walker& operator=(const Walker&) = delete;
 
     /// Walks about `a` both ways from the start, unless a walk about (nearly) that axis exists.
     void addAxis(const Eigen::Vector3d& a, double pitch) {
@@ -49,8 +48,8 @@ public:
         const Eigen::Vector3d u = a.normalized();
         for (const Walk& w : walks_)
             if (std::abs(w.axis.dot(u)) > kSameAxisCos) return;
-        walks_.push_back({m_.root_, u, pitch});
-        walks_.push_back({m_.root_, -u, -pitch});
+        walks_.push_back({core_.tree.root(), u, pitch});
+        walks_.push_back({core_.tree.root(), -u, -pitch});
     }
     bool empty() const { return walks_.empty(); }
     std::size_t size() const { return walks_.size(); }
@@ -58,12 +57,12 @@ public:
     /// Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the walk
     /// that unscrews does not wait for one that screws in to the bottom first.
     void walk() {
-        const auto& p = m_.p_;
+        const auto& p = core_.p;
         bool alive = true;
-        while (alive && m_.goalMotion_ == nullptr && !ctx_.stop()) {
+        while (alive && !core_.tree.solved() && !ctx_.stop()) {
             alive = false;
             for (Walk& w : walks_) {
-                if (w.dead || m_.goalMotion_ != nullptr || ctx_.stop()) continue;
+                if (w.dead || core_.tree.solved() || ctx_.stop()) continue;
                 step(w);
                 // A screw advances: a full turn that did not rise (a free spin) is not one.
                 if (w.turned >= p.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s_, 1e-12)))
@@ -85,19 +84,19 @@ public:
 private:
     /// target = from turned by dtheta about u (about the part's rotation centre) and moved dz along u.
     void place(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
-        m_.si_->copyState(target_, from->state);
+        core_.si->copyState(target_, from->state);
         turn_.setReference(from->state);
         turn_.set(target_, Eigen::VectorXd(dtheta * u));
-        m_.probeView_.set(target_, m_.probeView_.get(from->state) + dz * Eigen::VectorXd(u));
+        core_.probeView.set(target_, core_.probeView.get(from->state) + dz * Eigen::VectorXd(u));
     }
     bool free(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
         place(from, u, dtheta, dz);
-        return m_.si_->satisfiesBounds(target_) && ctx_.checkMotion(from->state, target_);
+        return core_.si->satisfiesBounds(target_) && ctx_.checkMotion(from->state, target_);
     }
     /// The state alone (the free interval's ends: the middle is then checked as a motion).
     bool clear(const Motion* from, const Eigen::Vector3d& u, double dtheta, double dz) {
         place(from, u, dtheta, dz);
-        if (m_.si_->satisfiesBounds(target_)) return ctx_.isValid(target_);
+        if (core_.si->satisfiesBounds(target_)) return ctx_.isValid(target_);
         ++ctx_.stats().scanStates;  // (counted as tested: out of bounds is not clear)
         return false;
     }
@@ -117,7 +116,7 @@ private:
     /// middle of the free offsets (clear both ways), if that is free.
     double centred(const Walk& w, double dth, double base, double off) {
         const bool centre =
-            m_.p_.screwWalkCentre &&
+            core_.p.screwWalkCentre &&
             (off != 0.0 || (K_ > 0 && !(clear(w.node, w.axis, dth, base + s_) && clear(w.node, w.axis, dth, base - s_))));
         if (!centre) return off;
         double lo = off, hi = off;
@@ -129,18 +128,18 @@ private:
     /// One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
     bool turnStep(Walk& w, int halvings) {
         for (int h = 0; h <= halvings; ++h) {
-            const double dth = m_.p_.screwWalkStep / static_cast<double>(1 << h);
+            const double dth = core_.p.screwWalkStep / static_cast<double>(1 << h);
             const double base = w.pitch * dth;
             double off = 0.0;
             if (!freeOffset(w, dth, base, &off)) continue;
             off = centred(w, dth, base, off);
             place(w.node, w.axis, dth, base + off);
-            w.node = m_.addMotion(target_, w.node, kTagAxisProbe);
+            w.node = core_.tree.add(target_, w.node, kTagAxisProbe);
             w.turned += dth;
             w.rise += base + off;
             w.pitch = w.rise / w.turned;
             ++ctx_.stats().screwSteps;
-            m_.checkGoal(w.node);
+            core_.tree.checkGoal(w.node);
             return true;
         }
         return false;
@@ -154,22 +153,22 @@ private:
         const double mid = 0.5 * (lo + hi);
         if (!(std::abs(mid) >= 0.5 * s_)) return false;
         place(w.node, w.axis, 0.0, mid);  // inside the free interval just checked
-        w.node = m_.addMotion(target_, w.node, kTagAxisProbe);
+        w.node = core_.tree.add(target_, w.node, kTagAxisProbe);
         w.rise += mid;
-        m_.checkGoal(w.node);
+        core_.tree.checkGoal(w.node);
         return true;
     }
     /// A wrong axis is blocked at the first step: it gets one try, without halvings or recentring.
     void step(Walk& w) {
         const bool started = w.turned > 0.0;
         if (turnStep(w, started ? kStepHalvings : 0)) return;
-        if (started && recentre(w) && (m_.goalMotion_ != nullptr || turnStep(w, kStepHalvings))) return;
+        if (started && recentre(w) && (core_.tree.solved() || turnStep(w, kStepHalvings))) return;
         w.dead = true;
         OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g rad, rise %g (offset spacing %g)",
-                   m_.getName().c_str(), w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s_);
+                   core_.name.c_str(), w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s_);
     }
 
-    MabRrt& m_;
+    Core& core_;
     const Context ctx_;
     double s_;
     unsigned int K_;
@@ -178,43 +177,47 @@ private:
     std::vector<Walk> walks_;
 };
 
-void MabRrt::screwWalks(const Context& ctx, const std::vector<Eigen::Vector3d>& axes, double spacing) {
-    if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || goalMotion_ != nullptr || !rotationPossible_ ||
-        probeView_.dimension() != 3)
+ScrewWalks::ScrewWalks(std::shared_ptr<Probes> probes) : probes_(std::move(probes)), core_(probes_->core()) {}
+
+void ScrewWalks::walk(const Context& ctx, const std::vector<Eigen::Vector3d>& axes, double spacing) {
+    if (!core_.p.screwWalk || !(core_.p.screwWalkStep > 0.0) || core_.tree.solved() || !core_.rotationPossible ||
+        core_.probeView.dimension() != 3)
         return;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = counters_.motionChecks;
+    const std::size_t checks0 = ctx.counters().motionChecks;
     // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
-    ScrewWalker walker(*this, ctx, axes.empty() ? p_.screwWalkResolution * core_.scaleResult.radius : spacing);
+    Walker walker(core_, ctx, axes.empty() ? core_.p.screwWalkResolution * core_.scaleResult.radius : spacing);
     // Candidate axes: the caller's, else the probe frame's first start_turn_axes directions (the scene's
     // face-normal axes: a bolt's axis is one of them, exactly), then the turn of the screw axis (a few dozen
     // samples' estimate: a walk about it drifts off a tilted axis; its pitch is the first guess) unless it is
     // one of those.
     for (const Eigen::Vector3d& a : axes) walker.addAxis(a, 0.0);
-    if (axes.empty() && ext_.frame.size() == 0) ext_.frame = probeFrameMatrix(probeView_.dimension());
-    if (axes.empty() && ext_.frame.rows() == 3)
-        for (Eigen::Index c = 0; c < std::min<Eigen::Index>(ext_.frame.cols(), p_.startTurnAxes); ++c)
-            walker.addAxis(ext_.frame.col(c), 0.0);
-    if (axes.empty() && core_.pca && core_.pca->axis().size() == 6 && view_.rotationScale() > 0.0) {
+    if (axes.empty()) {
+        const Eigen::MatrixXd& frame = core_.frame(core_.probeView.dimension());
+        if (frame.rows() == 3)
+            for (Eigen::Index c = 0; c < std::min<Eigen::Index>(frame.cols(), core_.p.startTurnAxes); ++c)
+                walker.addAxis(frame.col(c), 0.0);
+    }
+    if (axes.empty() && core_.pca && core_.pca->axis().size() == 6 && core_.view.rotationScale() > 0.0) {
         const Eigen::VectorXd ax = core_.pca->axis();
-        const Eigen::Vector3d w = ax.tail(3) / view_.rotationScale();  // radians per unit of the axis
-        if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
+        const Eigen::Vector3d w = ax.tail(3) / core_.view.rotationScale();  // radians per unit of the axis
+        if (ax.tail(3).norm() >= core_.p.screwProbeMinShare && w.norm() > 0.0)
             walker.addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());
     }
     if (walker.empty()) return;
     walker.walk();
     const auto byRise = walker.byRise();
-    counters_.stats.screwPitch = byRise.front()->pitch;
-    counters_.stats.screwChecks += counters_.motionChecks - checks0;
+    ctx.stats().screwPitch = byRise.front()->pitch;
+    ctx.stats().screwChecks += ctx.counters().motionChecks - checks0;
     OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g rad, rose %g "
                 "(pitch %g per rad)",
-                getName().c_str(), walker.size(), counters_.stats.screwSteps, counters_.motionChecks - checks0,
+                core_.name.c_str(), walker.size(), ctx.stats().screwSteps, ctx.counters().motionChecks - checks0,
                 since(t0), byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
     // Unscrewed but not out: the pull may start where the longest walks ended.
-    const double minRise = p_.axisProbeMinFraction * sceneScaleOrExtent();
+    const double minRise = core_.p.axisProbeMinFraction * core_.sceneScaleOrExtent();
     for (std::size_t i = 0; i < std::min<std::size_t>(kWalksProbedOn, byRise.size()); ++i)
-        if (goalMotion_ == nullptr && !ctx.stop() && std::abs(byRise[i]->rise) >= minRise)
-            probeFrom(ctx, byRise[i]->node, p_.connectEndProbes, kEndProbeDepth);
+        if (!core_.tree.solved() && !ctx.stop() && std::abs(byRise[i]->rise) >= minRise)
+            probes_->probeFrom(ctx, byRise[i]->node, core_.p.connectEndProbes, Probes::kEndProbeDepth);
 }
 
-}  // namespace unbolt::planners
+}  // namespace unbolt::planners::mabrrt

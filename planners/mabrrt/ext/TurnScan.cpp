@@ -1,8 +1,8 @@
-// MabRrt's turn scan (SE(3), given directions, before the axis probes): free turns from the start about the
+// The turn scan (TurnScan.h; SE(3), given directions, before the axis probes): free turns from the start about the
 // first start_turn_axes directions are scanned, by single-state tests, for the angle where the part, just past
 // its blocked pull along that axis, is valid (a keyway at any angle); there it turns and pulls. The tilt scan is
 // the rest of the scan about axes that turn one way only; the scan walks are the screw walks it found due.
-#include "planners/MabRrt.h"
+#include "planners/mabrrt/ext/TurnScan.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-namespace unbolt::planners {
+namespace unbolt::planners::mabrrt {
 
 namespace ob = ompl::base;
 
@@ -34,27 +34,37 @@ int tiltScanSpacings(const MabRrtParams& p) {
 }
 }  // namespace
 
-bool MabRrt::turnedValidAt(const Context& ctx, const DisplacementView& turnView, ob::State* scratch,
+TurnScan::TurnScan(std::shared_ptr<Probes> probes, std::shared_ptr<ScrewWalks> walks, std::shared_ptr<StartTurns> turns)
+    : probes_(std::move(probes)), walks_(std::move(walks)), turns_(std::move(turns)), core_(probes_->core()) {}
+
+void TurnScan::clear() {
+    *turns_ = StartTurns{};
+    walkAxes_.clear();
+    walkSpacing_ = 0.0;
+    pulls_.clear();
+}
+
+bool TurnScan::turnedValidAt(const Context& ctx, const DisplacementView& turnView, ob::State* scratch,
                            const Eigen::VectorXd& turn) {
-    si_->copyState(scratch, root_->state);
+    core_.si->copyState(scratch, core_.tree.root()->state);
     turnView.set(scratch, turn);
     return ctx.isValid(scratch);
 }
 
-/// How far the start turns each way about each start turn axis (ext_.scanReach), by single states, no motions (a
+/// How far the start turns each way about each start turn axis (StartTurns::reach), by single states, no motions (a
 /// long free turn is the validator's dearest motion): turned by `first` each way about each axis. Valid: a free
 /// turn (up to 0.9 pi; the turn kept is checked as a motion). Invalid: bisected to where it stops; the smallest
 /// is the angular play, the scan's spacing (a keyway's window is about that wide).
-class MabRrt::TurnReach {
+class TurnScan::TurnReach {
 public:
-    TurnReach(MabRrt& planner, const Context& ctx, Eigen::Index axes, double first)
+    TurnReach(TurnScan& planner, const Context& ctx, Eigen::Index axes, double first)
         : m_(planner), ctx_(ctx), axes_(axes), first_(first), resolution_(std::ldexp(first, -kPlayBisections)),
-          turnView_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
-          target_(planner.si_->allocState()), upper_(static_cast<std::size_t>(axes)) {
-        turnView_.setReference(m_.root_->state);
-        m_.ext_.scanReach.assign(static_cast<std::size_t>(axes), {0.0, 0.0});
+          turnView_(planner.core_.si->getStateSpace().get(), DisplacementView::Mode::Rotation),
+          target_(planner.core_.si->allocState()), upper_(static_cast<std::size_t>(axes)) {
+        turnView_.setReference(m_.core_.tree.root()->state);
+        m_.turns_->reach.assign(static_cast<std::size_t>(axes), {0.0, 0.0});
     }
-    ~TurnReach() { m_.si_->freeState(target_); }
+    ~TurnReach() { m_.core_.si->freeState(target_); }
     TurnReach(const TurnReach&) = delete;
     TurnReach& operator=(const TurnReach&) = delete;
 
@@ -87,7 +97,7 @@ public:
         for (Eigen::Index c = 0; c < axes_; ++c)
             for (int k = 0; k < 2; ++k)
                 if (reach(c, k) < first_) provisional = std::min(provisional, upper(c, k));
-        return std::isfinite(provisional) ? provisional : m_.p_.turnProbeMin;
+        return std::isfinite(provisional) ? provisional : m_.core_.p.turnProbeMin;
     }
     /// The angular play: every blocked sense bisected, one that cannot matter stopped early; then the final play
     /// refines a sense stopped early whose bracket straddles 4 x play, or whose axis another sense qualifies for
@@ -104,16 +114,16 @@ public:
         }
         for (Eigen::Index c = 0; c < axes_; ++c)
             for (int k = 0; k < 2; ++k)
-                OMPL_DEBUG("%s: turn scan: axis %ld %c: reach %g", m_.getName().c_str(), static_cast<long>(c),
+                OMPL_DEBUG("%s: turn scan: axis %ld %c: reach %g", m_.core_.name.c_str(), static_cast<long>(c),
                            k == 0 ? '+' : '-', reach(c, k));
-        return std::isfinite(play_) ? play_ : m_.p_.turnProbeMin;
+        return std::isfinite(play_) ? play_ : m_.core_.p.turnProbeMin;
     }
 
 private:
-    double& reach(Eigen::Index c, int k) { return m_.ext_.scanReach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
+    double& reach(Eigen::Index c, int k) { return m_.turns_->reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
     double& upper(Eigen::Index c, int k) { return upper_[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]; }
     bool valid(Eigen::Index c, int k, double angle) {
-        const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * m_.givenDirections_.col(c);
+        const Eigen::VectorXd dir = (k == 0 ? 1.0 : -1.0) * m_.core_.givenDirections.col(c);
         return m_.turnedValidAt(ctx_, turnView_, target_, angle * dir);
     }
     /// A blocked sense's bracket [lo, hi] of where the turn stops, bisected to first / 2^kPlayBisections; `early`:
@@ -129,7 +139,7 @@ private:
         if (lo > 0.0) play_ = std::min(play_, lo);
     }
 
-    MabRrt& m_;
+    TurnScan& m_;
     const Context ctx_;
     Eigen::Index axes_;
     double first_, resolution_;
@@ -139,19 +149,19 @@ private:
     double play_{std::numeric_limits<double>::infinity()};
 };
 
-bool MabRrt::scanStartTurns(const Context& ctx) {
-    if (!p_.turnScan || !p_.turnProbes || !rotationPossible_ || p_.probeFrame != MabRrtParams::kFrameGiven ||
-        givenDirections_.rows() != 3 || givenDirections_.cols() == 0 || goalMotion_ != nullptr)
+bool TurnScan::startTurns(const Context& ctx) {
+    if (!core_.p.turnScan || !core_.p.turnProbes || !core_.rotationPossible || core_.p.probeFrame != MabRrtParams::kFrameGiven ||
+        core_.givenDirections.rows() != 3 || core_.givenDirections.cols() == 0 || core_.tree.solved())
         return false;
     const auto t0 = Clock::now();
-    const std::size_t checks0 = counters_.motionChecks;
-    const auto axes = std::min<Eigen::Index>(givenDirections_.cols(), p_.startTurnAxes);
-    const double first = p_.turnProbeStop > 0.0 ? p_.turnProbeStop : kFirstTurn;
+    const std::size_t checks0 = ctx.counters().motionChecks;
+    const auto axes = std::min<Eigen::Index>(core_.givenDirections.cols(), core_.p.startTurnAxes);
+    const double first = core_.p.turnProbeStop > 0.0 ? core_.p.turnProbeStop : kFirstTurn;
     const auto report = [&](bool solved, const char* outcome) {
-        counters_.stats.axisProbeSeconds += since(t0);
-        counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
-        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", getName().c_str(),
-                    counters_.motionChecks - checks0, counters_.stats.scanStates, ext_.scanPlay, outcome, since(t0));
+        ctx.stats().axisProbeSeconds += since(t0);
+        ctx.stats().axisProbeChecks += ctx.counters().motionChecks - checks0;
+        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", core_.name.c_str(),
+                    ctx.counters().motionChecks - checks0, ctx.stats().scanStates, turns_->play, outcome, since(t0));
         return solved;
     };
     double play = 0.0;
@@ -160,74 +170,74 @@ bool MabRrt::scanStartTurns(const Context& ctx) {
         reach.test();
         // turn_scan_round: the axes free both ways try their round angles before any bisection.
         const std::vector<Eigen::Index> freeBoth = reach.freeBothWays();
-        ext_.scanPlay = reach.provisionalPlay();
+        turns_->play = reach.provisionalPlay();
         if (scanPulls(ctx, freeBoth, ScanPass::Round)) return report(true, "solved at a round angle (the play not bisected)");
         play = reach.play();
     }
-    ext_.scanPlay = play;
+    turns_->play = play;
     // The axes that turn (4 spacings or more) are scanned. One that does not turn freely both ways (a tilt, or a
     // key to its stop) is scanned turn_scan_tilt_first spacings far, and on after the axis probes if they fail.
     std::vector<Eigen::Index> scanned;
-    ext_.scanTilts.clear();
+    turns_->tilts.clear();
     for (Eigen::Index c = 0; c < axes; ++c) {
-        const auto& r = ext_.scanReach[static_cast<std::size_t>(c)];
+        const auto& r = turns_->reach[static_cast<std::size_t>(c)];
         if (std::max(r[0], r[1]) < kScannedPlays * play) continue;
-        (std::min(r[0], r[1]) < first ? ext_.scanTilts : scanned).push_back(c);
+        (std::min(r[0], r[1]) < first ? turns_->tilts : scanned).push_back(c);
     }
-    const int tiltFirst = tiltScanSpacings(p_);
+    const int tiltFirst = tiltScanSpacings(core_.p);
     // (a tilt's round angles go just before its first spacings: here if turn_scan_tilt_first > 0, else later)
     const bool solved = scanPulls(ctx, scanned, ScanPass::Spacing) ||
-                        (tiltFirst > 0 && scanPulls(ctx, ext_.scanTilts, ScanPass::Round)) ||
-                        scanPulls(ctx, ext_.scanTilts, ScanPass::Spacing, 1, tiltFirst);
+                        (tiltFirst > 0 && scanPulls(ctx, turns_->tilts, ScanPass::Round)) ||
+                        scanPulls(ctx, turns_->tilts, ScanPass::Spacing, 1, tiltFirst);
     return report(solved, solved ? "solved" : "not solved");
 }
 
-bool MabRrt::scanTilts(const Context& ctx) {
-    if (ext_.scanTilts.empty() || goalMotion_ != nullptr || ctx.stop()) return goalMotion_ != nullptr;
+bool TurnScan::tilts(const Context& ctx) {
+    if (turns_->tilts.empty() || core_.tree.solved() || ctx.stop()) return core_.tree.solved();
     const auto t0 = Clock::now();
-    const std::size_t checks0 = counters_.motionChecks;
-    const std::vector<Eigen::Index> axes = std::move(ext_.scanTilts);
-    ext_.scanTilts.clear();
-    const int tiltFirst = tiltScanSpacings(p_);
+    const std::size_t checks0 = ctx.counters().motionChecks;
+    const std::vector<Eigen::Index> axes = std::move(turns_->tilts);
+    turns_->tilts.clear();
+    const int tiltFirst = tiltScanSpacings(core_.p);
     const bool solved = (tiltFirst == 0 && scanPulls(ctx, axes, ScanPass::Round)) ||
                         scanPulls(ctx, axes, ScanPass::Spacing, tiltFirst + 1);
-    counters_.stats.axisProbeSeconds += since(t0);
-    counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
-    OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", getName().c_str(), counters_.motionChecks - checks0,
+    ctx.stats().axisProbeSeconds += since(t0);
+    ctx.stats().axisProbeChecks += ctx.counters().motionChecks - checks0;
+    OMPL_INFORM("%s: tilt scan: %zu motion checks, %s in %.4f s", core_.name.c_str(), ctx.counters().motionChecks - checks0,
                 solved ? "solved" : "not solved", since(t0));
     return solved;
 }
 
-/// One scanPulls() call: about each axis, the pulls along it from the start (probed once per solve, shared by
+/// One TurnScan::scanPulls() call: about each axis, the pulls along it from the start (probed once per solve, shared by
 /// the passes); where one is blocked, the part just past that contact is valid only at the angle that lets it
 /// through: the scan looks for that angle, turns there and pulls.
-class MabRrt::ScanPullRun {
+class TurnScan::ScanPullRun {
 public:
     using Pull = ScanPulls::Pull;
 
-    ScanPullRun(MabRrt& planner, const Context& ctx, bool round)
-        : m_(planner), ctx_(ctx), probes_(ctx.withView(planner.probeView_)), round_(round), play_(planner.ext_.scanPlay),
-          turnView_(planner.si_->getStateSpace().get(), DisplacementView::Mode::Rotation),
-          target_(planner.si_->allocState()), reached_(planner.si_->allocState()) {
-        turnView_.setReference(m_.root_->state);
+    ScanPullRun(TurnScan& planner, const Context& ctx, bool round)
+        : m_(planner), ctx_(ctx), probes_(ctx.withView(planner.core_.probeView)), round_(round), play_(planner.turns_->play),
+          turnView_(planner.core_.si->getStateSpace().get(), DisplacementView::Mode::Rotation),
+          target_(planner.core_.si->allocState()), reached_(planner.core_.si->allocState()) {
+        turnView_.setReference(m_.core_.tree.root()->state);
     }
     ~ScanPullRun() {
-        m_.si_->freeState(target_);
-        m_.si_->freeState(reached_);
+        m_.core_.si->freeState(target_);
+        m_.core_.si->freeState(reached_);
     }
     ScanPullRun(const ScanPullRun&) = delete;
     ScanPullRun& operator=(const ScanPullRun&) = delete;
 
     /// Scans about start turn axis c (spacings from..to in the spacing pass); true if that reached the goal.
     bool scan(Eigen::Index c, int from, int to) {
-        const Eigen::VectorXd a = m_.givenDirections_.col(c);
+        const Eigen::VectorXd a = m_.core_.givenDirections.col(c);
         ScanPulls& cached = pullsAbout(c, a);
         if (solved_ || cached.open) return solved_;
         if (round_) {
             roundAngles(c, a, cached);
             return solved_;  // (no walks: the spacing pass decides those)
         }
-        for (const Pull& pull : cached.pulls) axialPlay_ = std::min(axialPlay_, pull.depth - m_.probeBackoff());
+        for (const Pull& pull : cached.pulls) axialPlay_ = std::min(axialPlay_, pull.depth - m_.core_.probeBackoff());
         walkAxes_.push_back(a);
         spacings(c, a, cached, from, to);
         return solved_;
@@ -236,32 +246,32 @@ public:
     /// A free turn whose pulls are blocked at every angle: a thread? Screw walks about those axes, the axial
     /// offsets spaced by screw_walk_resolution x the axial play found by the pulls.
     bool walks() {
-        const auto& p = m_.p_;
+        const auto& p = m_.core_.p;
         if (solved_ || walkAxes_.empty() || ctx_.stop() || !std::isfinite(axialPlay_) || !(axialPlay_ > 0.0))
             return solved_;
         const double spacing = p.screwWalkResolution * axialPlay_;
         if (p.walksAfterProbes) {  // (a tilt scan's join those still due: the finer spacing)
-            m_.ext_.scanWalkSpacing = m_.ext_.scanWalkAxes.empty() ? spacing : std::min(m_.ext_.scanWalkSpacing, spacing);
-            m_.ext_.scanWalkAxes.insert(m_.ext_.scanWalkAxes.end(), walkAxes_.begin(), walkAxes_.end());
+            m_.walkSpacing_ = m_.walkAxes_.empty() ? spacing : std::min(m_.walkSpacing_, spacing);
+            m_.walkAxes_.insert(m_.walkAxes_.end(), walkAxes_.begin(), walkAxes_.end());
             return false;
         }
-        m_.screwWalks(ctx_, walkAxes_, spacing);  // at once (its time and checks count in this scan's)
-        return m_.goalMotion_ != nullptr;
+        m_.walks_->walk(ctx_, walkAxes_, spacing);  // at once (its time and checks count in this scan's)
+        return m_.core_.tree.solved();
     }
 
 private:
     /// The pulls from the start along +-a, probed once per solve; a clear one is taken (the axis is open).
     ScanPulls& pullsAbout(Eigen::Index c, const Eigen::VectorXd& a) {
-        auto& cache = m_.ext_.scanPulls;
+        auto& cache = m_.pulls_;
         if (cache.size() <= static_cast<std::size_t>(c)) cache.resize(static_cast<std::size_t>(c) + 1);
         ScanPulls& cached = cache[static_cast<std::size_t>(c)];
         if (cached.probed) return cached;
         cached.probed = true;
         for (const double sgn : {1.0, -1.0}) {
             bool clear = false;
-            const double t = m_.probe(probes_, m_.root_, sgn * a, target_, reached_, 0.0, 0.0, nullptr, &clear);
-            if (!clear) cached.pulls.push_back({sgn * a, t + m_.probeBackoff()});
-            if (clear && !cached.open) solved_ = m_.checkGoal(m_.addMotion(reached_, m_.root_, kTagAxisProbe));
+            const double t = m_.probes_->probe(probes_, m_.core_.tree.root(), sgn * a, target_, reached_, 0.0, 0.0, nullptr, &clear);
+            if (!clear) cached.pulls.push_back({sgn * a, t + m_.core_.probeBackoff()});
+            if (clear && !cached.open) solved_ = m_.core_.tree.checkGoal(m_.core_.tree.add(reached_, m_.core_.tree.root(), kTagAxisProbe));
             cached.open = cached.open || clear;
         }
         return cached;
@@ -269,8 +279,8 @@ private:
 
     /// turn_scan_round: the multiples of that angle (nearest first, both senses).
     void roundAngles(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached) {
-        auto& r = m_.ext_.scanReach[static_cast<std::size_t>(c)];
-        const double limit = std::max(r[0], r[1]), step = m_.p_.scanRoundAngle;
+        auto& r = m_.turns_->reach[static_cast<std::size_t>(c)];
+        const double limit = std::max(r[0], r[1]), step = m_.core_.p.scanRoundAngle;
         for (int i = 1; i * step < limit && !solved_ && cached.attempts < kScanAttempts && !ctx_.stop(); ++i)
             for (int k = 0; k < 2 && !solved_; ++k) {
                 const double angle = (k == 0 ? 1.0 : -1.0) * i * step;
@@ -281,7 +291,7 @@ private:
 
     /// Spacings from..to of the angular play, both senses.
     void spacings(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached, int from, int to) {
-        auto& r = m_.ext_.scanReach[static_cast<std::size_t>(c)];
+        auto& r = m_.turns_->reach[static_cast<std::size_t>(c)];
         const double limit = std::max(r[0], r[1]);
         for (int i = from; i <= to && i * play_ < limit && !solved_ && cached.attempts < kScanAttempts && !ctx_.stop();
              ++i)
@@ -300,9 +310,9 @@ private:
 
     /// The start turned by `angle` about a and moved just past `pull`'s contact is valid.
     bool posed(const Eigen::VectorXd& a, double angle, const Pull& pull) {
-        m_.si_->copyState(target_, m_.root_->state);
+        m_.core_.si->copyState(target_, m_.core_.tree.root()->state);
         turnView_.set(target_, angle * a);
-        m_.probeView_.set(target_, m_.probeView_.get(m_.root_->state) + pull.depth * pull.dir);
+        m_.core_.probeView.set(target_, m_.core_.probeView.get(m_.core_.tree.root()->state) + pull.depth * pull.dir);
         return ctx_.isValid(target_, &ctx_.stats().turnScanPulls);
     }
 
@@ -321,7 +331,7 @@ private:
                 if (posed(a, edge + step, pull)) edge += step;
             }
         }
-        OMPL_DEBUG("%s: turn scan: pull window [%g, %g] rad", m_.getName().c_str(), lo, hi);
+        OMPL_DEBUG("%s: turn scan: pull window [%g, %g] rad", m_.core_.name.c_str(), lo, hi);
         return 0.5 * (lo + hi);
     }
 
@@ -329,32 +339,32 @@ private:
     void tryPull(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached, double angle, const Pull& pull) {
         if (solved_ || cached.attempts >= kScanAttempts || !posed(a, angle, pull)) return;
         const double mid = windowMiddle(a, angle, pull);
-        m_.si_->copyState(target_, m_.root_->state);
+        m_.core_.si->copyState(target_, m_.core_.tree.root()->state);
         turnView_.set(target_, mid * a);
-        double& turnEnd = m_.ext_.scanReach[static_cast<std::size_t>(c)][static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
+        double& turnEnd = m_.turns_->reach[static_cast<std::size_t>(c)][static_cast<std::size_t>(mid > 0.0 ? 0 : 1)];
         if (!(std::abs(mid) < turnEnd)) return;
         std::pair<ob::State*, double> last{reached_, 0.0};
-        if (!ctx_.checkMotion(m_.root_->state, target_, last)) {  // the turn stops short: no angle past it
+        if (!ctx_.checkMotion(m_.core_.tree.root()->state, target_, last)) {  // the turn stops short: no angle past it
             turnEnd = std::min(turnEnd, last.second * std::abs(mid));
             return;
         }
-        Motion* turned = m_.addMotion(target_, m_.root_, kTagAxisProbe);
+        Motion* turned = m_.core_.tree.add(target_, m_.core_.tree.root(), kTagAxisProbe);
         ++ctx_.stats().turnProbes;
-        if (m_.checkGoal(turned)) {
+        if (m_.core_.tree.checkGoal(turned)) {
             solved_ = true;
             return;
         }
         double travel = 0.0;
         ++ctx_.stats().axisProbes;
-        Motion* end = m_.slideProbe(probes_, turned, pull.dir, kTagAxisProbe, m_.p_.probeSlides, m_.probeBackoff(),
+        Motion* end = m_.probes_->slideProbe(probes_, turned, pull.dir, kTagAxisProbe, m_.core_.p.probeSlides, m_.core_.probeBackoff(),
                                     0.0, &travel);
-        if (m_.goalMotion_ == nullptr && travel >= m_.p_.axisProbeMinFraction * m_.sceneScaleOrExtent())
-            m_.probeFrom(ctx_, end, m_.p_.connectEndProbes, kEndProbeDepth);
-        solved_ = m_.goalMotion_ != nullptr;
+        if (!m_.core_.tree.solved() && travel >= m_.core_.p.axisProbeMinFraction * m_.core_.sceneScaleOrExtent())
+            m_.probes_->probeFrom(ctx_, end, m_.core_.p.connectEndProbes, Probes::kEndProbeDepth);
+        solved_ = m_.core_.tree.solved();
         ++cached.attempts;  // a thread has hits at every angle: a helix, not a keyway
     }
 
-    MabRrt& m_;
+    TurnScan& m_;
     const Context ctx_;
     const Context probes_;  // the pulls: translation only
     bool round_;
@@ -367,24 +377,43 @@ private:
     double axialPlay_{std::numeric_limits<double>::infinity()};
 };
 
-bool MabRrt::scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes, ScanPass pass, int from, int to) {
+bool TurnScan::scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes, ScanPass pass, int from, int to) {
     const bool round = pass == ScanPass::Round;
-    if (axes.empty() || (round ? !(p_.scanRoundAngle > 0.0) : from > to)) return false;
+    if (axes.empty() || (round ? !(core_.p.scanRoundAngle > 0.0) : from > to)) return false;
     ScanPullRun run(*this, ctx, round);
     bool solved = false;
     for (std::size_t ai = 0; ai < axes.size() && !solved && !ctx.stop(); ++ai) solved = run.scan(axes[ai], from, to);
     return run.walks() || solved;
 }
 
-void MabRrt::runScanWalks(const Context& ctx) {
-    if (ext_.scanWalkAxes.empty() || goalMotion_ != nullptr || ctx.stop()) return;
+bool TurnScan::scanWalks(const Context& ctx) {
+    if (walkAxes_.empty() || core_.tree.solved() || ctx.stop()) return core_.tree.solved();
     const auto t0 = Clock::now();
-    const std::size_t checks0 = counters_.motionChecks;
-    const std::vector<Eigen::Vector3d> axes = std::move(ext_.scanWalkAxes);
-    ext_.scanWalkAxes.clear();
-    screwWalks(ctx, axes, ext_.scanWalkSpacing);
-    counters_.stats.axisProbeSeconds += since(t0);
-    counters_.stats.axisProbeChecks += counters_.motionChecks - checks0;
+    const std::size_t checks0 = ctx.counters().motionChecks;
+    const std::vector<Eigen::Vector3d> axes = std::move(walkAxes_);
+    walkAxes_.clear();
+    walks_->walk(ctx, axes, walkSpacing_);
+    ctx.stats().axisProbeSeconds += since(t0);
+    ctx.stats().axisProbeChecks += ctx.counters().motionChecks - checks0;
+    return core_.tree.solved();
 }
 
-}  // namespace unbolt::planners
+const char* TurnScanPhase::name() const {
+    switch (part_) {
+        case Part::StartTurns: return "turn scan";
+        case Part::Tilts: return "tilt scan";
+        case Part::Walks: return "scan walks";
+    }
+    return "turn scan";
+}
+
+bool TurnScanPhase::run(const Context& ctx) {
+    switch (part_) {
+        case Part::StartTurns: return scan_->startTurns(ctx);
+        case Part::Tilts: return scan_->tilts(ctx);
+        case Part::Walks: return scan_->scanWalks(ctx);
+    }
+    return false;
+}
+
+}  // namespace unbolt::planners::mabrrt
