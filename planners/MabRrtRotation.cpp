@@ -40,9 +40,9 @@ bool MabRrt::searchRotation(const Context& ctx) {
     if (joint.interrupted) return false;
     core_.jointRadius = joint.radius;
     core_.jointPoints = std::move(joint.validPoints);
-    OMPL_DEBUG("%s: angular search w* = %g deg (%s), rho = %g per rad, joint r* %g, %zu joint samples valid",
+    OMPL_DEBUG("%s: angular search w* = %g deg (%s), rho = %g per deg, joint r* %g, %zu joint samples valid",
                getName().c_str(), core_.angularResult.radius * mabrrt::kDegrees, core_.angularResult.converged ? "converged" : "not converged",
-               core_.view.rotationScale(), core_.jointRadius, core_.jointPoints.size());
+               core_.view.rotationScale() / mabrrt::kDegrees, core_.jointRadius, core_.jointPoints.size());
     return true;
 }
 

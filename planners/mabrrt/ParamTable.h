@@ -1,7 +1,8 @@
 #pragma once
 // The one table of MabRrt's parameters. Each row describes a parameter once:
 //   X(type, "ompl_name", Accessor, field, mabrrt default, mabrrt-paper value, range, group, "one line of doc")
-// and everything else is generated from it: the fields of MabRrtParams and their defaults, MabRrtParams::paper()
+// and everything else is generated from it: each block's parameter struct (mabrrt::CoreParams,
+// mabrrt::ConnectParams, ...) and their defaults, MabRrtParams composed of them, MabRrtParams::paper()
 // (every value of the paper's column, a whitelist: nothing is inherited from mabrrt's), the planner's
 // setAccessor / getAccessor pairs, the declareParam calls (OMPL's name and range suggestion), the range check
 // of setup() and docs/parameters.md (planners/mabrrt/Params.cpp).
@@ -37,7 +38,7 @@ constexpr double kPi = 3.14159265358979323846;
 }  // namespace unbolt::planners
 
 // clang-format off
-#define UNBOLT_MABRRT_PARAMS(X)                                                                                          \
+#define UNBOLT_MABRRT_CORE_PARAMS(X)                                                                                     \
     /* --- the paper: Alg. 1, the scale search --- */                                                                   \
     X(double, "fibo_jitter", FiboJitter, fiboJitter, ScaleSearchParams{}.fiboJitter, ScaleSearchParams{}.fiboJitter,  \
       ParamRange::closed(0.0, mabrrt::kPi), "scale search", "jitter of the batches' Fibonacci lattice (radians)")            \
@@ -92,7 +93,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(double, "scene_scale", SceneScale, sceneScale, 0.0, 0.0, ParamRange::atLeast(0.0), "rrt",                            \
       "L (absolute); 0 = the largest side of the translation bounds")                                                  \
     X(bool, "trace", Trace, trace, false, false, ParamRange::flag(), "rrt",                                                \
-      "record every iteration (arm, validity, reward, UCB scores, r*, axis) for the bandit-dynamics figure")          \
+      "record every iteration (arm, validity, reward, UCB scores, r*, axis) for the bandit-dynamics figure")
+
+#define UNBOLT_MABRRT_CONNECT_PARAMS(X)                                                                                 \
     /* --- extension: connect arms --- */                                                                               \
     X(bool, "connect_arms", ConnectArms, connectArms, true, false, ParamRange::flag(), "connect arms",                      \
       "two arms probing in one straight motion along +axis / -axis from their head until blocked")                    \
@@ -105,14 +108,18 @@ constexpr double kPi = 3.14159265358979323846;
     X(bool, "connect_slides", ConnectSlides, connectSlides, true, false, ParamRange::flag(), "connect arms",               \
       "connect probes slide along contacts as the axis probes do (translation only)")                                 \
     X(unsigned int, "connect_end_probes", ConnectEndProbes, connectEndProbes, 12, 0, ParamRange::atLeast(0),               \
-      "connect arms", "in SE(3), probes (turn, then pull) from the end of a connect probe that moved; 0 = none")       \
+      "connect arms", "in SE(3), probes (turn, then pull) from the end of a connect probe that moved; 0 = none")
+
+#define UNBOLT_MABRRT_REANCHOR_PARAMS(X)                                                                                \
     /* --- extension: re-anchoring --- */                                                                               \
     X(bool, "reanchor", Reanchor, reanchor, false, false, ParamRange::flag(), "re-anchoring",                              \
       "a connect probe blocked at once after its head moved re-anchors axis and cylinders there")                      \
     X(double, "reanchor_backward_cos", ReanchorBackwardCos, backwardCos, -0.5, -0.5, ParamRange::closed(-1.0, 1.0),       \
       "re-anchoring", "re-anchoring drops samples whose cosine with the incoming probe is below this")                \
     X(unsigned int, "reanchor_batches", ReanchorBatches, reanchorBatches, 2, 2, ParamRange::atLeast(1), "re-anchoring",    \
-      "sphere batches at r* drawn per re-anchoring, at most")                                                          \
+      "sphere batches at r* drawn per re-anchoring, at most")
+
+#define UNBOLT_MABRRT_PROBE_PARAMS(X)                                                                                   \
     /* --- extension: axis probes (before Alg. 1) --- */                                                                \
     X(bool, "axis_probes", AxisProbes, axisProbes, true, false, ParamRange::flag(), "axis probes",                         \
       "straight probes along the probe frame from the start and, breadth first, from where each stopped")             \
@@ -143,7 +150,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(unsigned int, "probe_slides", ProbeSlides, probeSlides, 16, 0, ParamRange::atLeast(0), "slides",                     \
       "a blocked probe slides on along the contact's tangent up to this many times (0 = stop where blocked)")         \
     X(unsigned int, "slide_bisections", SlideBisections, slideBisections, 8, 8, ParamRange::atLeast(0), "slides",          \
-      "bisection steps for the tangent's angle")                                                                        \
+      "bisection steps for the tangent's angle")
+
+#define UNBOLT_MABRRT_ROTATION_PARAMS(X)                                                                                \
     /* --- extension: rotation (a space with SO(3)) --- */                                                              \
     X(bool, "rotation", Rotation, rotation, true, false, ParamRange::flag(), "rotation",                                   \
       "Alg. 1 also finds an angular radius w*; the PCA runs over (translation, rho x rotation vector), rho = r* / w*") \
@@ -156,7 +165,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(bool, "rotation_arm", RotationArm, rotationArm, true, false, ParamRange::flag(), "rotation",                         \
       "a sixth arm (with connect_arms) turning a random tree node by a rotation vector of norm <= w*")                \
     X(double, "turn_radius", TurnRadius, turnRadius, 0.0, 0.0, ParamRange::atLeast(0.0), "rotation",                      \
-      "how far a turn of 1 rad moves the part (absolute; the registry: the moving part's radius); 0 = rho, L / 4")    \
+      "how far a turn of 1 rad moves the part (absolute; the registry: the moving part's radius); 0 = rho, L / 4")
+
+#define UNBOLT_MABRRT_TURN_PROBE_PARAMS(X)                                                                              \
     /* --- extension: turn probes and pivot slides (inside the axis probes, SE(3)) --- */                               \
     X(bool, "turn_probes", TurnProbes, turnProbes, true, false, ParamRange::flag(), "turn probes",                         \
       "the axis probes also turn about each translation leg's direction, both ways (push, turn, pull)")              \
@@ -171,7 +182,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(bool, "tilt_turns_first", TiltTurnsFirst, tiltTurnsFirst, true, true, ParamRange::flag(), "turn probes",             \
       "from the start, the turns about the axes the turn scan left for later run before the translation probes")     \
     X(double, "se3_probe_clearance", Se3ProbeClearance, se3ProbeClearance, 3.0, 3.0, ParamRange::atLeast(0.0),             \
-      "turn probes", "in SE(3), a blocked leg's node backs off at least this x contact_length")                      \
+      "turn probes", "in SE(3), a blocked leg's node backs off at least this x contact_length")
+
+#define UNBOLT_MABRRT_SCREW_PARAMS(X)                                                                                   \
     /* --- extension: screw probe and screw walks (SE(3), after Alg. 1) --- */                                          \
     X(double, "screw_probe_min_share", ScrewProbeMinShare, screwProbeMinShare, 0.5, 0.5, ParamRange::atLeast(0.0),         \
       "screw walks", "a screw axis whose rotation part has at least this norm is probed as a turn from the start (> 1 = never)") \
@@ -186,7 +199,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(double, "screw_walk_resolution", ScrewWalkResolution, screwWalkResolution, 0.25, 0.25, ParamRange::atLeast(0.0),     \
       "screw walks", "the offsets' spacing, x r* of the translation scale search (or x the turn scan's axial play)") \
     X(bool, "screw_walk_centre", ScrewWalkCentre, screwWalkCentre, true, true, ParamRange::flag(), "screw walks",          \
-      "a corrected or grazing step goes to the middle of its free offsets (clearance for the replay)")               \
+      "a corrected or grazing step goes to the middle of its free offsets (clearance for the replay)")
+
+#define UNBOLT_MABRRT_TURN_SCAN_PARAMS(X)                                                                               \
     /* --- extension: the turn scan (SE(3), given directions, before the axis probes) --- */                            \
     X(bool, "turn_scan", TurnScan, turnScan, true, false, ParamRange::flag(), "turn scan",                                 \
       "scan the free turns from the start for the angle where a pull along their axis gets past its contact")        \
@@ -196,4 +211,10 @@ constexpr double kPi = 3.14159265358979323846;
       "about an axis turning one way only (a tilt), this many spacings are scanned before the axis probes")         \
     X(double, "turn_scan_round", ScanRoundAngle, scanRoundAngle, mabrrt::kTwelfthTurn, 0.0, ParamRange::atLeast(0.0),      \
       "turn scan", "the scan first tries the multiples of this angle (radians), then every spacing; 0 = off")
+
+// The whole table, in this order (docs/parameters.md, declareParam): the core's rows, then each extension's.
+#define UNBOLT_MABRRT_PARAMS(X)                                                                                 \
+    UNBOLT_MABRRT_CORE_PARAMS(X) UNBOLT_MABRRT_CONNECT_PARAMS(X) UNBOLT_MABRRT_REANCHOR_PARAMS(X)                 \
+    UNBOLT_MABRRT_PROBE_PARAMS(X) UNBOLT_MABRRT_ROTATION_PARAMS(X) UNBOLT_MABRRT_TURN_PROBE_PARAMS(X)             \
+    UNBOLT_MABRRT_SCREW_PARAMS(X) UNBOLT_MABRRT_TURN_SCAN_PARAMS(X)
 // clang-format on

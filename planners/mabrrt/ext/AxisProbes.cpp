@@ -187,7 +187,7 @@ private:
         Motion* m = probes_.slideProbe(ctx_.withView(turnView), node.motion, about, kTagAxisProbe, p.probeSlides,
                                   core_.probeBackoff() / core_.turnRadius(), 0.0, &angle);
         Motion* pivoted = pivotSlides(node, m, angle, about, turnView);
-        OMPL_DEBUG("%s: turn probe: depth %u, angle %g", core_.name.c_str(), node.depth, sgn * angle);
+        OMPL_DEBUG("%s: turn probe: depth %u, angle %g deg", core_.name.c_str(), node.depth, sgn * angle * kDegrees);
         if (core_.tree.solved()) return false;
         if (angle >= minTurn_) queue_.push_back({m, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
         if (pivoted != nullptr) queue_.push_back({pivoted, -1, node.depth + 1, Eigen::VectorXd(), Eigen::VectorXd()});
@@ -216,7 +216,7 @@ private:
         Motion* end = probes_.slideProbe(ctx_.withView(pivotView), from, d, kTagAxisProbe, p.turnPivotSlides,
                                     core_.probeBackoff(), 0.0, &travel, nullptr, 0.0, nullptr, gains);
         const double pivotAngle = turnView.get(end->state).norm();
-        OMPL_DEBUG("%s: turn probe: pivot slides on to %g", core_.name.c_str(), pivotAngle);
+        OMPL_DEBUG("%s: turn probe: pivot slides on to %g deg", core_.name.c_str(), pivotAngle * kDegrees);
         if (pivotAngle >= (from == m ? angle : 0.0) + p.turnProbeMin && pivotAngle >= minTurn_ &&
             pivotAngle >= kPivotPlays * scan_.play)
             return end;

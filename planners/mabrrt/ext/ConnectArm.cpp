@@ -16,7 +16,8 @@ constexpr std::size_t kReviveSamples = 8;
 }  // namespace
 
 ConnectArm::ConnectArm(std::shared_ptr<Probes> probes, std::shared_ptr<Reanchoring> reanchoring, int direction)
-    : probes_(std::move(probes)), reanchoring_(std::move(reanchoring)), core_(probes_->core()), direction_(direction) {
+    : probes_(std::move(probes)), reanchoring_(std::move(reanchoring)), core_(probes_->core()), p_(core_.p),
+      direction_(direction) {
     core_.anchorListeners.emplace_back([this](Motion* node) { restartAt(node); });
 }
 
@@ -43,15 +44,14 @@ bool ConnectArm::available() {
 double ConnectArm::pull(const Context& ctx, ob::State* target, ob::State* reached, bool* valid) {
     *valid = false;
     if (!available()) return 0.0;
-    const auto& p = core_.p;
     const int tag = direction_ > 0 ? kConnectPositive : kConnectNegative;
     Motion* from = head_;
     const Eigen::VectorXd a = (direction_ > 0 ? 1.0 : -1.0) * core_.pca->axis();
-    const double minProgress = p.minProgressFraction * core_.rStar;
+    const double minProgress = p_.minProgressFraction * core_.rStar;
     Motion* end = nullptr;
     double travel = 0.0;
-    if (p.connectSlides && p.probeSlides > 0 && !core_.rotationInUse())  // slides: translation only
-        end = probes_->slideProbe(ctx, from, a, tag, p.probeSlides, core_.probeBackoff(), 0.0, &travel);
+    if (p_.connectSlides && core_.p.probeSlides > 0 && !core_.rotationInUse())  // slides: translation only
+        end = probes_->slideProbe(ctx, from, a, tag, core_.p.probeSlides, core_.probeBackoff(), 0.0, &travel);
     else if (core_.rotationInUse()) {
         DisplacementView local = core_.view;  // rotation vectors about the head's own orientation (> pi in all)
         local.setReference(from->state);
@@ -71,11 +71,11 @@ double ConnectArm::pull(const Context& ctx, ob::State* target, ob::State* reache
         core_.tree.checkGoal(end);
     }
     head_ = end;
-    if (core_.rotationInUse() && p.connectEndProbes > 0 && !core_.tree.solved()) {
+    if (core_.rotationInUse() && p_.connectEndProbes > 0 && !core_.tree.solved()) {
         ++ctx.stats().endProbes;  // turned (or moved) along the screw: the pull may start here
-        probes_->probeFrom(ctx, end, p.connectEndProbes, Probes::kEndProbeDepth);
+        probes_->probeFrom(ctx, end, p_.connectEndProbes, Probes::kEndProbeDepth);
     }
-    return p.rewardConnect * travel / core_.sceneScaleUsed;
+    return p_.rewardConnect * travel / core_.sceneScaleUsed;
 }
 
 }  // namespace unbolt::planners::mabrrt

@@ -21,7 +21,7 @@ public:
     /// `direction` +1 / -1: along +axis / -axis. `reanchoring` null: no re-anchoring.
     ConnectArm(std::shared_ptr<Probes> probes, std::shared_ptr<Reanchoring> reanchoring, int direction);
     const char* name() const override { return direction_ > 0 ? "connect +axis" : "connect -axis"; }
-    bool pullFirst() const override { return core_.p.connectFirst; }
+    bool pullFirst() const override { return p_.connectFirst; }
     void clear() override;
     /// A dead probe would repeat the same blocked motion; it comes back (at the anchor) once the axis rests on
     /// twice the data.
@@ -34,6 +34,7 @@ private:
     std::shared_ptr<Probes> probes_;
     std::shared_ptr<Reanchoring> reanchoring_;
     Core& core_;
+    const ConnectParams& p_;
     int direction_;
     Motion* head_{nullptr};  // where the next probe starts
     bool dead_{false};       // blocked: no probe until re-anchored or the axis is re-estimated

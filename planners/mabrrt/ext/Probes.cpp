@@ -30,7 +30,8 @@ double roomToBounds(const Eigen::VectorXd& x, const Eigen::VectorXd& dir, const 
     return reach;
 }
 
-Probes::Probes(Core& core, std::shared_ptr<const StartTurns> turns) : core_(core), turns_(std::move(turns)) {}
+Probes::Probes(Core& core, std::shared_ptr<const StartTurns> turns)
+    : core_(core), p_(core.p), turns_(std::move(turns)) {}
 
 Probes::~Probes() {
     if (slideTest_ != nullptr) core_.si->freeState(slideTest_);
@@ -68,7 +69,7 @@ double Probes::probe(const Context& ctx, const Motion* from, const Eigen::Vector
     }
     double travel = last.second * reach;
     // Refine resolution: probe_refine x L, or probe_refine radians for a rotation-only probe.
-    const double res = core_.p.probeRefine * core_.sceneScaleOrExtent() /
+    const double res = p_.probeRefine * core_.sceneScaleOrExtent() /
                        (pv->mode() == DisplacementView::Mode::Rotation ? core_.turnRadius() : 1.0);
     const auto tryStep = [&](double step) {  // reached -> reached + step dir; moves reached if free
         core_.si->copyState(target, reached);
@@ -98,7 +99,7 @@ double Probes::probe(const Context& ctx, const Motion* from, const Eigen::Vector
         }
         // Then bisect the last blocked step (probe_refine_bisections): the contact within res / 2^k.
         double b = res;
-        for (unsigned int k = 0; blockedAtRes && k < core_.p.refineBisections; ++k) {
+        for (unsigned int k = 0; blockedAtRes && k < p_.refineBisections; ++k) {
             b *= 0.5;
             tryStep(b);
         }
@@ -154,7 +155,7 @@ Eigen::VectorXd Probes::sideOfWall(const Context& ctx, const ob::State* contact,
         } else {
             double fa = up * step, ba = (up + 1) * step;  // free, blocked
             double bb = down * step, fb = (down + 1) * step;  // blocked, free
-            for (unsigned int i = 0; i < core_.p.slideBisections / 2 + 1; ++i) {
+            for (unsigned int i = 0; i < p_.slideBisections / 2 + 1; ++i) {
                 const double m1 = 0.5 * (fa + ba);
                 (shortMotionFree(ctx, contact, side(m1), eps) ? fa : ba) = m1;
                 const double m2 = 0.5 * (bb + fb);
@@ -188,7 +189,7 @@ bool Probes::slideDirection(const Context& ctx, const ob::State* contact, const 
         hi *= 0.5;
         if (hi < 1e-3) return false;
     }
-    for (unsigned int k = 0; k < core_.p.slideBisections; ++k) {
+    for (unsigned int k = 0; k < p_.slideBisections; ++k) {
         const double mid = 0.5 * (lo + hi);
         if (shortMotionFree(ctx, contact, v(mid), eps))
             hi = mid;

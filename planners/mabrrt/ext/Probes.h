@@ -79,6 +79,7 @@ private:
                                double eps);
 
     Core& core_;
+    const ProbeParams& p_;
     std::shared_ptr<const StartTurns> turns_;
     ompl::base::State* slideTest_{nullptr};  // scratch state of shortMotionFree
 };

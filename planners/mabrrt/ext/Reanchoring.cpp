@@ -23,13 +23,13 @@ bool Reanchoring::at(const Context& ctx, Motion* node, const Eigen::VectorXd& in
     const std::size_t wanted = kReanchorSamplesPerDimension * core_.view.dimension();
     std::vector<Eigen::VectorXd> valid, ahead;
     std::size_t checks = 0;
-    for (unsigned int b = 0; b < core_.p.reanchorBatches && ahead.size() < wanted; ++b) {
+    for (unsigned int b = 0; b < p_.reanchorBatches && ahead.size() < wanted; ++b) {
         valid.clear();
         core_.search->validityRate(node->state, core_.baseRadius(), &valid, &checks);
         for (const auto& q : valid) {
             const Eigen::VectorXd o = q - centre;
             const double n = o.norm();
-            if (n > 0.0 && o.dot(incoming) >= core_.p.backwardCos * n * incoming.norm()) ahead.push_back(q);
+            if (n > 0.0 && o.dot(incoming) >= p_.backwardCos * n * incoming.norm()) ahead.push_back(q);
         }
     }
     ctx.counters().motionChecks += checks;

@@ -13,13 +13,14 @@ namespace unbolt::planners::mabrrt {
 
 class Reanchoring {
 public:
-    explicit Reanchoring(Core& core) : core_(core) {}
+    explicit Reanchoring(Core& core) : core_(core), p_(core.p) {}
     /// Re-anchors axis and cylinders at `node`, reached moving along `incoming`; false if no sample ahead is
     /// valid (the anchor is kept).
     bool at(const Context& ctx, Motion* node, const Eigen::VectorXd& incoming);
 
 private:
     Core& core_;
+    const ReanchorParams& p_;
 };
 
 }  // namespace unbolt::planners::mabrrt

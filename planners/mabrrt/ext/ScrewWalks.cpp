@@ -36,7 +36,7 @@ public:
 
     /// `spacing`: the axial offsets' spacing (the play's scale); 0 = no offset search.
     Walker(Core& core, const Context& ctx, double spacing)
-        : core_(core), ctx_(ctx), s_(spacing), K_(spacing > 0.0 ? core.p.screwWalkSearch : 0u),
+        : core_(core), p_(core.p), ctx_(ctx), s_(spacing), K_(spacing > 0.0 ? p_.screwWalkSearch : 0u),
           turn_(core.si->getStateSpace().get(), DisplacementView::Mode::Rotation), target_(core.si->allocState()) {}
     ~Walker() { core_.si->freeState(target_); }
     Walker(const Walker&) = delete;
@@ -57,7 +57,6 @@ public:
     /// Interleaved, one step each in turn: a wrong axis or sense dies at once or after the play, and the walk
     /// that unscrews does not wait for one that screws in to the bottom first.
     void walk() {
-        const auto& p = core_.p;
         bool alive = true;
         while (alive && !core_.tree.solved() && !ctx_.stop()) {
             alive = false;
@@ -65,7 +64,7 @@ public:
                 if (w.dead || core_.tree.solved() || ctx_.stop()) continue;
                 step(w);
                 // A screw advances: a full turn that did not rise (a free spin) is not one.
-                if (w.turned >= p.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s_, 1e-12)))
+                if (w.turned >= p_.screwWalkMaxTurn || (w.turned >= 2.0 * M_PI && std::abs(w.rise) < std::max(s_, 1e-12)))
                     w.dead = true;
                 alive = alive || !w.dead;
             }
@@ -116,7 +115,7 @@ private:
     /// middle of the free offsets (clear both ways), if that is free.
     double centred(const Walk& w, double dth, double base, double off) {
         const bool centre =
-            core_.p.screwWalkCentre &&
+            p_.screwWalkCentre &&
             (off != 0.0 || (K_ > 0 && !(clear(w.node, w.axis, dth, base + s_) && clear(w.node, w.axis, dth, base - s_))));
         if (!centre) return off;
         double lo = off, hi = off;
@@ -128,7 +127,7 @@ private:
     /// One turn step (halved up to `halvings` times) with the offset search; true if the walk moved on.
     bool turnStep(Walk& w, int halvings) {
         for (int h = 0; h <= halvings; ++h) {
-            const double dth = core_.p.screwWalkStep / static_cast<double>(1 << h);
+            const double dth = p_.screwWalkStep / static_cast<double>(1 << h);
             const double base = w.pitch * dth;
             double off = 0.0;
             if (!freeOffset(w, dth, base, &off)) continue;
@@ -164,11 +163,12 @@ private:
         if (turnStep(w, started ? kStepHalvings : 0)) return;
         if (started && recentre(w) && (core_.tree.solved() || turnStep(w, kStepHalvings))) return;
         w.dead = true;
-        OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g rad, rise %g (offset spacing %g)",
-                   core_.name.c_str(), w.axis[0], w.axis[1], w.axis[2], w.turned, w.rise, s_);
+        OMPL_DEBUG("%s: screw walk about (%g %g %g) blocked after %g deg, rise %g (offset spacing %g)",
+                   core_.name.c_str(), w.axis[0], w.axis[1], w.axis[2], w.turned * kDegrees, w.rise, s_);
     }
 
     Core& core_;
+    const ScrewParams& p_;
     const Context ctx_;
     double s_;
     unsigned int K_;
@@ -177,16 +177,17 @@ private:
     std::vector<Walk> walks_;
 };
 
-ScrewWalks::ScrewWalks(std::shared_ptr<Probes> probes) : probes_(std::move(probes)), core_(probes_->core()) {}
+ScrewWalks::ScrewWalks(std::shared_ptr<Probes> probes)
+    : probes_(std::move(probes)), core_(probes_->core()), p_(core_.p) {}
 
 void ScrewWalks::walk(const Context& ctx, const std::vector<Eigen::Vector3d>& axes, double spacing) {
-    if (!core_.p.screwWalk || !(core_.p.screwWalkStep > 0.0) || core_.tree.solved() || !core_.rotationPossible ||
+    if (!p_.screwWalk || !(p_.screwWalkStep > 0.0) || core_.tree.solved() || !core_.rotationPossible ||
         core_.probeView.dimension() != 3)
         return;
     const auto t0 = Clock::now();
     const std::size_t checks0 = ctx.counters().motionChecks;
     // Axial offset spacing, the play's scale: x r* of the translation scale search, or the caller's.
-    Walker walker(core_, ctx, axes.empty() ? core_.p.screwWalkResolution * core_.scaleResult.radius : spacing);
+    Walker walker(core_, ctx, axes.empty() ? p_.screwWalkResolution * core_.scaleResult.radius : spacing);
     // Candidate axes: the caller's, else the probe frame's first start_turn_axes directions (the scene's
     // face-normal axes: a bolt's axis is one of them, exactly), then the turn of the screw axis (a few dozen
     // samples' estimate: a walk about it drifts off a tilted axis; its pitch is the first guess) unless it is
@@ -201,7 +202,7 @@ void ScrewWalks::walk(const Context& ctx, const std::vector<Eigen::Vector3d>& ax
     if (axes.empty() && core_.pca && core_.pca->axis().size() == 6 && core_.view.rotationScale() > 0.0) {
         const Eigen::VectorXd ax = core_.pca->axis();
         const Eigen::Vector3d w = ax.tail(3) / core_.view.rotationScale();  // radians per unit of the axis
-        if (ax.tail(3).norm() >= core_.p.screwProbeMinShare && w.norm() > 0.0)
+        if (ax.tail(3).norm() >= p_.screwProbeMinShare && w.norm() > 0.0)
             walker.addAxis(w, ax.head(3).dot(w.normalized()) / w.norm());
     }
     if (walker.empty()) return;
@@ -209,10 +210,10 @@ void ScrewWalks::walk(const Context& ctx, const std::vector<Eigen::Vector3d>& ax
     const auto byRise = walker.byRise();
     ctx.stats().screwPitch = byRise.front()->pitch;
     ctx.stats().screwChecks += ctx.counters().motionChecks - checks0;
-    OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g rad, rose %g "
-                "(pitch %g per rad)",
+    OMPL_INFORM("%s: screw walks: %zu walks, %zu steps, %zu motion checks in %.4f s; longest turned %g deg, rose %g "
+                "(pitch %g per deg)",
                 core_.name.c_str(), walker.size(), ctx.stats().screwSteps, ctx.counters().motionChecks - checks0,
-                since(t0), byRise.front()->turned, byRise.front()->rise, byRise.front()->pitch);
+                since(t0), byRise.front()->turned * kDegrees, byRise.front()->rise, byRise.front()->pitch / kDegrees);
     // Unscrewed but not out: the pull may start where the longest walks ended.
     const double minRise = core_.p.axisProbeMinFraction * core_.sceneScaleOrExtent();
     for (std::size_t i = 0; i < std::min<std::size_t>(kWalksProbedOn, byRise.size()); ++i)

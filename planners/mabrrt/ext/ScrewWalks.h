@@ -29,6 +29,7 @@ private:
     class Walker;  // one walk() call's walks
     std::shared_ptr<Probes> probes_;
     Core& core_;
+    const ScrewParams& p_;
 };
 
 /// After Alg. 1 in SE(3): turns from the start about the rotation part of the screw axis (sliding), probes on

@@ -35,7 +35,8 @@ int tiltScanSpacings(const MabRrtParams& p) {
 }  // namespace
 
 TurnScan::TurnScan(std::shared_ptr<Probes> probes, std::shared_ptr<ScrewWalks> walks, std::shared_ptr<StartTurns> turns)
-    : probes_(std::move(probes)), walks_(std::move(walks)), turns_(std::move(turns)), core_(probes_->core()) {}
+    : probes_(std::move(probes)), walks_(std::move(walks)), turns_(std::move(turns)), core_(probes_->core()),
+      p_(core_.p) {}
 
 void TurnScan::clear() {
     *turns_ = StartTurns{};
@@ -114,8 +115,8 @@ public:
         }
         for (Eigen::Index c = 0; c < axes_; ++c)
             for (int k = 0; k < 2; ++k)
-                OMPL_DEBUG("%s: turn scan: axis %ld %c: reach %g", m_.core_.name.c_str(), static_cast<long>(c),
-                           k == 0 ? '+' : '-', reach(c, k));
+                OMPL_DEBUG("%s: turn scan: axis %ld %c: reach %g deg", m_.core_.name.c_str(), static_cast<long>(c),
+                           k == 0 ? '+' : '-', reach(c, k) * kDegrees);
         return std::isfinite(play_) ? play_ : m_.core_.p.turnProbeMin;
     }
 
@@ -150,7 +151,7 @@ private:
 };
 
 bool TurnScan::startTurns(const Context& ctx) {
-    if (!core_.p.turnScan || !core_.p.turnProbes || !core_.rotationPossible || core_.p.probeFrame != MabRrtParams::kFrameGiven ||
+    if (!p_.turnScan || !core_.p.turnProbes || !core_.rotationPossible || core_.p.probeFrame != MabRrtParams::kFrameGiven ||
         core_.givenDirections.rows() != 3 || core_.givenDirections.cols() == 0 || core_.tree.solved())
         return false;
     const auto t0 = Clock::now();
@@ -160,8 +161,9 @@ bool TurnScan::startTurns(const Context& ctx) {
     const auto report = [&](bool solved, const char* outcome) {
         ctx.stats().axisProbeSeconds += since(t0);
         ctx.stats().axisProbeChecks += ctx.counters().motionChecks - checks0;
-        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g rad, %s in %.4f s", core_.name.c_str(),
-                    ctx.counters().motionChecks - checks0, ctx.stats().scanStates, turns_->play, outcome, since(t0));
+        OMPL_INFORM("%s: turn scan: %zu motion checks, %zu states tested, play %g deg, %s in %.4f s", core_.name.c_str(),
+                    ctx.counters().motionChecks - checks0, ctx.stats().scanStates, turns_->play * kDegrees, outcome,
+                    since(t0));
         return solved;
     };
     double play = 0.0;
@@ -280,7 +282,7 @@ private:
     /// turn_scan_round: the multiples of that angle (nearest first, both senses).
     void roundAngles(Eigen::Index c, const Eigen::VectorXd& a, ScanPulls& cached) {
         auto& r = m_.turns_->reach[static_cast<std::size_t>(c)];
-        const double limit = std::max(r[0], r[1]), step = m_.core_.p.scanRoundAngle;
+        const double limit = std::max(r[0], r[1]), step = m_.p_.scanRoundAngle;
         for (int i = 1; i * step < limit && !solved_ && cached.attempts < kScanAttempts && !ctx_.stop(); ++i)
             for (int k = 0; k < 2 && !solved_; ++k) {
                 const double angle = (k == 0 ? 1.0 : -1.0) * i * step;
@@ -331,7 +333,7 @@ private:
                 if (posed(a, edge + step, pull)) edge += step;
             }
         }
-        OMPL_DEBUG("%s: turn scan: pull window [%g, %g] rad", m_.core_.name.c_str(), lo, hi);
+        OMPL_DEBUG("%s: turn scan: pull window [%g, %g] deg", m_.core_.name.c_str(), lo * kDegrees, hi * kDegrees);
         return 0.5 * (lo + hi);
     }
 
@@ -379,7 +381,7 @@ private:
 
 bool TurnScan::scanPulls(const Context& ctx, const std::vector<Eigen::Index>& axes, ScanPass pass, int from, int to) {
     const bool round = pass == ScanPass::Round;
-    if (axes.empty() || (round ? !(core_.p.scanRoundAngle > 0.0) : from > to)) return false;
+    if (axes.empty() || (round ? !(p_.scanRoundAngle > 0.0) : from > to)) return false;
     ScanPullRun run(*this, ctx, round);
     bool solved = false;
     for (std::size_t ai = 0; ai < axes.size() && !solved && !ctx.stop(); ++ai) solved = run.scan(axes[ai], from, to);

@@ -67,6 +67,7 @@ private:
     std::shared_ptr<ScrewWalks> walks_;
     std::shared_ptr<StartTurns> turns_;
     Core& core_;
+    const TurnScanParams& p_;
     std::vector<Eigen::Vector3d> walkAxes_;  // turn_scan_walks_last: the scan's screw walks, still due
     double walkSpacing_{0.0};
     std::vector<ScanPulls> pulls_;  // by start turn axis
