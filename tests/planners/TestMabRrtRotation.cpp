@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 
 #include "AnalyticProblems.h"
 #include "AnalyticScrew.h"
@@ -160,6 +162,46 @@ TEST(MabRrt, ScrewWalkFindsThePitchAndUnscrewsTheNut) {
                         static_cast<unsigned>(seed), planner->stats().screwSteps, planner->stats().screwChecks,
                         planner->motionChecks(), std::abs(planner->stats().screwPitch), pitch);
         }
+}
+
+/// Keeps the planner's info lines (the log a user reads with --log-level info).
+class LogLines : public ompl::msg::OutputHandler {
+public:
+    void log(const std::string& text, ompl::msg::LogLevel, const char*, int) override { lines.push_back(text); }
+    std::vector<std::string> lines;
+};
+
+TEST(MabRrt, TheLogPrintsTheScrewWalksTurnInDegrees) {
+    // The log speaks degrees, as the summaries do: the screw walks' longest turn in degrees and its pitch per
+    // degree, the same quantities as the stats' radians.
+    test::seed(1301);
+    auto p = test::makeScrew();
+    auto planner = makePlanner(p, MabRrtParams());
+    planner->setProbeDirections(frameOf(test::identityRotation()));
+    LogLines log;
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::useOutputHandler(&log);
+    ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+    planner->solve(20.0);
+    ompl::msg::setLogLevel(level);
+    ompl::msg::restorePreviousOutputHandler();
+    ASSERT_TRUE(p.pdef->hasExactSolution());
+    const std::string* walks = nullptr;
+    for (const std::string& line : log.lines)
+        if (line.find("screw walks:") != std::string::npos) walks = &line;
+    ASSERT_NE(walks, nullptr);
+    EXPECT_EQ(walks->find(" rad"), std::string::npos) << *walks;
+    double turned = 0.0, rise = 0.0, pitch = 0.0;
+    const std::size_t at = walks->find("longest turned ");
+    ASSERT_NE(at, std::string::npos) << *walks;
+    ASSERT_EQ(std::sscanf(walks->c_str() + at, "longest turned %lf deg, rose %lf (pitch %lf per deg)", &turned, &rise,
+                          &pitch),
+              3)
+        << *walks;
+    const double radiansPerDegree = M_PI / 180.0;
+    EXPECT_NEAR(pitch, planner->stats().screwPitch * radiansPerDegree, 1e-5 * std::abs(pitch)) << *walks;
+    EXPECT_NEAR(rise / turned, pitch, 0.2 * std::abs(pitch)) << *walks;  // rise per degree of the same walk
+    EXPECT_GT(turned, 360.0 * (test::ScrewSpec{}.turns - 0.5)) << *walks;  // up the thread's turns, in degrees
 }
 
 TEST(MabRrt, WithoutTheScrewWalkTheNutStaysOn) {
