@@ -11,6 +11,7 @@ add_library(unbolt_core
     LoadProgress.cpp
     DisassembledGoal.cpp
     OmplAppConfig.cpp
+    OmplAppMesh.cpp
     OmplAppProblem.cpp
     PoseGoal.cpp
     ReversedPlanner.cpp

@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "core/AtomicFile.h"
 #include "core/CollisionChecker.h"
 #include "core/Errors.h"
+#include "core/OmplAppMesh.h"
 #include "core/Problem.h"
 
 namespace unbolt {
@@ -88,6 +90,21 @@ void placePart(Part& part, const Eigen::Vector3d& c, const Eigen::Quaterniond& q
     for (auto& o : part.objects) move(o);
 }
 
+/// A volume coordinate v for a translation bound b and start coordinate s, such that the loader's v - s is b again
+/// (b + s rounds; its neighbours within a few ulps are tried), else b + s.
+double volumeCoordinate(double b, double s) {
+    const double v0 = b + s;
+    if (v0 - s == b) return v0;
+    double up = v0, down = v0;
+    for (int i = 0; i < 8; ++i) {
+        up = std::nextafter(up, std::numeric_limits<double>::infinity());
+        down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+        if (up - s == b) return up;
+        if (down - s == b) return down;
+    }
+    return v0;
+}
+
 double sceneTolerance(const Scene& scene, const LoadOptions& options) {
     return options.penetrationTolerance.value_or(
         scene.penetrationTolerance.value_or(scene.derivedTolerance.value_or(1e-3 * scene.scale())));
@@ -134,6 +151,7 @@ std::shared_ptr<Scene> loadOmplAppProblem(const fs::path& file, const LoadOption
     const bool placed = frame.startPosition == frame.robotCenter && frame.startRotation.coeffs() ==
                                                                         Eigen::Quaterniond::Identity().coeffs();
     loadParts(*scene, meshes, options, cacheFolderFor(folder, options.cacheNextToMesh), [&](std::size_t i, Part& part) {
+        restoreWrittenCoordinates(part, meshes[i]);  // the file's decimals, not assimp's single precision
         if (i == 0 && !placed) placePart(part, frame.robotCenter, frame.startRotation, frame.startPosition);
     });
     const Eigen::Vector3d c = scene->rotationCenter();
@@ -262,8 +280,10 @@ fs::path exportOmplApp(const Scene& scene, const std::optional<Pose>& goal, cons
     for (int i = 0; i < 3; ++i) cfg << "goal.axis." << xyz[i] << " = " << num(aa.axis()[i]) << "\n";
     cfg << "goal.theta = " << num(aa.angle()) << "\n";
     if (scene.goal) cfg << "threshold = " << num(scene.goal->tolerance) << "\n";
-    for (int i = 0; i < 3; ++i) cfg << "volume.min." << xyz[i] << " = " << num(bounds.min[i] + frame.startPosition[i]) << "\n";
-    for (int i = 0; i < 3; ++i) cfg << "volume.max." << xyz[i] << " = " << num(bounds.max[i] + frame.startPosition[i]) << "\n";
+    for (int i = 0; i < 3; ++i)
+        cfg << "volume.min." << xyz[i] << " = " << num(volumeCoordinate(bounds.min[i], frame.startPosition[i])) << "\n";
+    for (int i = 0; i < 3; ++i)
+        cfg << "volume.max." << xyz[i] << " = " << num(volumeCoordinate(bounds.max[i], frame.startPosition[i])) << "\n";
     cfg << "\n[benchmark]\ntime_limit = " << num(timeLimit) << "\nrun_count = " << runCount
         << "\n\n[planner]\nrrtconnect =\nkpiece =\n\n"
         << "# unbolt's own settings (OMPL.app does not read them)\n[unbolt]\n"

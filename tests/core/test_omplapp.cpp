@@ -6,10 +6,13 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "core/Errors.h"
 #include "core/MeshIO.h"
+#include "core/OmplAppMesh.h"
 #include "core/OmplAppProblem.h"
 #include "core/PathCheck.h"
 #include "core/PoseGoal.h"
@@ -255,4 +258,51 @@ TEST(AssemblyGoalPose, ScenarioJsonGoalIsAGoalPose) {
     }
     writeText(dir / "scenario.json", R"({"goal": {"position": [0, 0]}})");
     EXPECT_THROW(loadAssembly(dir), InputError);
+}
+
+// The loader's coordinates are the file's decimals, not assimp's single-precision reading of them; two objects whose
+// values differ below single precision keep their own (each from its own group), in Collada and in OBJ.
+TEST(OmplAppMesh, RestoresTheWrittenCoordinatesObjectByObject) {
+    const fs::path dir = fs::temp_directory_path() / "unbolt-omplapp-mesh";
+    fs::create_directories(dir);
+    Mesh a = tetra({0.1, 0.2, 0.3});
+    Mesh b = tetra({0.1, 0.2, 0.3});
+    b.vertices[1].x() += 1e-12;  // the same float as a's, another double
+    ASSERT_EQ(static_cast<float>(a.vertices[1].x()), static_cast<float>(b.vertices[1].x()));
+    const fs::path dae = dir / "two.dae", obj = dir / "two.obj";
+    {
+        std::ofstream(dae) << colladaText({a, b});
+    }
+    writeObj({a, b}, obj);
+    for (const fs::path& file : {dae, obj}) {
+        SCOPED_TRACE(file.string());
+        Part part;
+        for (const Mesh& m : loadMeshObjects(file)) {
+            part.objects.push_back(m);
+            part.mesh.append(m);
+        }
+        ASSERT_EQ(part.objects.size(), 2u);
+        EXPECT_NE(part.objects[0].vertices[0].x(), 0.1);  // assimp's reading: a float
+        EXPECT_EQ(restoreWrittenCoordinates(part, file), 8u);
+        for (std::size_t k = 0; k < 2; ++k) {
+            const Mesh& written = k == 0 ? a : b;
+            for (const auto& v : part.objects[k].vertices) {
+                const bool found = std::find(written.vertices.begin(), written.vertices.end(), v) != written.vertices.end();
+                EXPECT_TRUE(found) << k << ": " << v.transpose();
+            }
+        }
+        ASSERT_EQ(part.mesh.vertices.size(), 8u);
+        EXPECT_EQ(part.mesh.vertices[4], part.objects[1].vertices[0]);
+    }
+    // A vertex no written value reads as (moved after reading) stays as it is; other formats are left alone.
+    const fs::path one = dir / "one.dae";
+    {
+        std::ofstream(one) << colladaText({a});
+    }
+    Part moved;
+    moved.objects = loadMeshObjects(one);
+    moved.objects[0].vertices[0].x() += 0.5;
+    EXPECT_EQ(restoreWrittenCoordinates(moved, one), 3u);
+    EXPECT_EQ(moved.mesh.vertices.size(), 4u);
+    EXPECT_EQ(restoreWrittenCoordinates(moved, dir / "two.stl"), 0u);
 }

@@ -66,5 +66,5 @@ add_dependencies(test_fcl_reference unbolt)
 # OMPL.app problem files end to end: export --omplapp, --problem, --insert, --export-omplapp, bad files.
 unbolt_add_test(test_omplapp_cli
     SOURCES test_omplapp_cli.cpp
-    LIBS unbolt::core nlohmann_json::nlohmann_json)
+    LIBS unbolt::assets unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_omplapp_cli unbolt)

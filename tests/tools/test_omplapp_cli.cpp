@@ -8,6 +8,7 @@
 #include <map>
 #include <regex>
 
+#include "assets/Scenarios.h"
 #include "tests/tools/CliTestUtil.h"
 
 namespace fs = std::filesystem;
@@ -43,8 +44,8 @@ double pathDistance(const nlohmann::json& a, const nlohmann::json& b) {
 class OmplAppRoundTrip : public ::testing::TestWithParam<std::string> {};
 
 // A built-in written as OMPL.app's .cfg + Collada and planned with --problem plans as the built-in does: the same
-// start validity, tolerance and, for one seed, the same path (to rounding: Collada's coordinates are read in
-// single precision).
+// start validity, tolerance and, for one seed, the same path, to the last bit (the loader reads the coordinates
+// as the file writes them, not in assimp's single precision).
 TEST_P(OmplAppRoundTrip, PlansTheSameAsTheBuiltIn) {
     const std::string name = GetParam();
     const fs::path dir = tempDir("omplapp-rt-" + paramName(name));
@@ -61,7 +62,8 @@ TEST_P(OmplAppRoundTrip, PlansTheSameAsTheBuiltIn) {
     EXPECT_EQ(ra["status"], rb["status"]);
     EXPECT_EQ(ra["state_space"], rb["state_space"]);
     EXPECT_DOUBLE_EQ(ra["penetration_tolerance"].get<double>(), rb["penetration_tolerance"].get<double>());
-    EXPECT_LT(pathDistance(ra["path"], rb["path"]), 1e-5) << ra["path"].dump() << "\n" << rb["path"].dump();
+    EXPECT_EQ(pathDistance(ra["path"], rb["path"]), 0.0) << ra["path"].dump() << "\n" << rb["path"].dump();
+    EXPECT_EQ(ra["tree"]["fingerprint"], rb["tree"]["fingerprint"]);
     // The .path has one OMPL.app state per path state, and replay reads it back as the same path.
     std::istringstream lines(readText(dir / "b.path"));
     std::string line;
@@ -76,6 +78,35 @@ TEST_P(OmplAppRoundTrip, PlansTheSameAsTheBuiltIn) {
 
 INSTANTIATE_TEST_SUITE_P(BuiltIns, OmplAppRoundTrip, ::testing::Values("socket", "key-lock"),
                          [](const auto& info) { return paramName(info.param); });
+
+// Every built-in and its export plan the same tree, vertex for vertex, for one seed and a check budget (so the
+// comparison does not depend on the machine's speed): the same scene, to the last bit, in both.
+TEST(OmplAppRoundTrip, EveryBuiltInGrowsTheSameTree) {
+    const fs::path dir = tempDir("omplapp-rt-all");
+    const std::string common = " --planner mabrrt --seed 5 --time-limit 600 --max-checks 1500 --no-simplify";
+    std::size_t compared = 0;
+    for (const auto& info : unbolt::assets::builtinScenarios()) {
+        const std::string name = info.name;
+        SCOPED_TRACE(name);
+        const fs::path out = dir / paramName(name);
+        ASSERT_EQ(runUnbolt("export --scenario " + name + " --omplapp " + (out / "cfg").string()).code, 0);
+        const CliRun a = runUnbolt("plan --scenario " + name + common + " --out " + (out / "a").string());
+        const CliRun b = runUnbolt("plan --problem " + (out / "cfg" / (name + ".cfg")).string() + common + " --out " +
+                                   (out / "b").string());
+        EXPECT_EQ(a.code, b.code) << a.output << b.output;
+        const auto ra = readJson(out / "a" / "result.json"), rb = readJson(out / "b" / "result.json");
+        EXPECT_EQ(ra["status"], rb["status"]);
+        EXPECT_EQ(ra["start_depth"], rb["start_depth"]);
+        EXPECT_EQ(ra["penetration_tolerance"], rb["penetration_tolerance"]);
+        EXPECT_EQ(ra["rotation_center"], rb["rotation_center"]);
+        EXPECT_EQ(ra["collision_checks"], rb["collision_checks"]);
+        EXPECT_EQ(ra["tree"], rb["tree"]);  // vertices, edges and the fingerprint of every state
+        EXPECT_EQ(ra["path"], rb["path"]);
+        EXPECT_GT(ra["tree"]["vertices"].get<int>(), 1);
+        ++compared;
+    }
+    EXPECT_GE(compared, 16u);
+}
 
 // plan --insert: from the end of the reference path into the assembled pose, the path ending on it.
 TEST(OmplAppCli, InsertEndsOnTheAssembledPose) {
