@@ -1,5 +1,6 @@
 #include "core/OmplAppConfig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -114,6 +115,35 @@ bool parseBool(const std::string& v, bool* out) {
     return false;
 }
 
+/// A [planner] line: an instance (`rrt =`), an option of the last instance of its name (`rrt.range = 5`, making one
+/// when there is none), or a problem setting of the last instance (`problem.longest_valid_segment_fraction`: read,
+/// not used).
+void readPlannerKey(const std::string& key, const std::string& value, long line, const std::string& at,
+                    OmplAppConfig& cfg) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+        cfg.planners.push_back({key, line, {}});
+        return;
+    }
+    const std::string planner = key.substr(0, dot), option = key.substr(dot + 1);
+    if (planner == "problem") {
+        cfg.ignored.push_back("[planner] " + key);
+        return;
+    }
+    if (planner.empty() || option.empty() || option.find('.') != std::string::npos)
+        throw InputError(at, "[planner] " + key + " is neither a planner (rrt =) nor a planner's option (rrt.range = 5)",
+                         "write PLANNER = to add a planner and PLANNER.OPTION = VALUE to set one of its options");
+    if (value.empty())
+        throw InputError(at, "[planner] " + key + " has no value", "write " + key + " = VALUE");
+    auto last = std::find_if(cfg.planners.rbegin(), cfg.planners.rend(),
+                             [&](const OmplAppPlanner& p) { return p.name == planner; });
+    if (last == cfg.planners.rend()) {
+        cfg.planners.push_back({planner, line, {}});
+        last = cfg.planners.rbegin();
+    }
+    last->options.push_back({option, value, line});
+}
+
 /// The key = value lines of the file by section (with their line numbers), the [planner] names and the keys read
 /// and not used into `cfg`; InputError for a line that is none of those.
 std::map<std::string, std::map<std::string, Entry>> readKeys(const std::string& text, const std::string& where,
@@ -149,10 +179,7 @@ std::map<std::string, std::map<std::string, Entry>> readKeys(const std::string& 
         if (section.empty())
             throw InputError(at, "key " + key + " comes before any section", "put it under [problem] or [benchmark]");
         if (section == "planner") {
-            if (key.find('.') == std::string::npos)
-                cfg.planners.push_back(key);
-            else
-                cfg.ignored.push_back("[planner] " + key);
+            readPlannerKey(key, value, lineNo, at, cfg);
             continue;
         }
         const bool used = (section == "problem" && known.count(key)) ||
@@ -163,6 +190,11 @@ std::map<std::string, std::map<std::string, Entry>> readKeys(const std::string& 
             cfg.ignored.push_back("[" + section + "] " + key);
             continue;
         }
+        if (!used && section == "problem" && key == "control")
+            throw InputError(at + ": [problem] control",
+                             "\"" + value + "\": OMPL.app's control-based problem (a robot with dynamics, planned "
+                             "with controls); unbolt plans geometric rigid-body motions",
+                             "plan it with OMPL.app's control planners, or remove the key for the geometric problem");
         if (!used) {
             std::string todo = "known keys of [" + section + "]: ";
             if (section == "problem")
@@ -251,6 +283,25 @@ void readUnboltSection(const Reader& r, OmplAppConfig& cfg) {
     if (const Entry* e = r.find("unbolt", "units")) cfg.units = e->value;
 }
 
+/// OMPL.app's 2-D problems (SE(2): start.x/y and start.theta, no start.z and no axis) are refused by name.
+void refuse2d(const Reader& r, const std::string& where) {
+    for (const char* which : {"start", "goal"}) {
+        const std::string w = which;
+        const bool planar = r.find("problem", w + ".theta") && !r.find("problem", w + ".z") &&
+                            !r.find("problem", w + ".axis.x") && !r.find("problem", w + ".axis.y") &&
+                            !r.find("problem", w + ".axis.z");
+        if (!planar) continue;
+        throw InputError(where + ": [problem] " + w + ".z",
+                         "missing: " + w + ".x/y/theta without " + w + ".z and " + w +
+                             ".axis.* is OMPL.app's 2-D problem (a rigid body in the plane, SE(2)); unbolt plans "
+                             "rigid bodies in 3-D (R^3, SE(3)), and its 2-D planning is of point robots on its own "
+                             "maps, not of a turning body in a plane",
+                         "plan it with OMPL.app (its SE(2) rigid-body setup); adding " + w + ".z and " + w +
+                             ".axis.x/y/z (and the same for the other pose) makes an SE(3) problem, in which the robot "
+                             "may leave the plane");
+    }
+}
+
 }  // namespace
 
 OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& where) {
@@ -262,6 +313,7 @@ OmplAppConfig parseOmplAppConfig(const std::string& text, const std::string& whe
     cfg.robot = r.text("problem", "robot", meshTodo);
     cfg.world = r.text("problem", "world", meshTodo);
     if (const Entry* e = r.find("problem", "name")) cfg.name = e->value;
+    refuse2d(r, where);
     cfg.start = r.pose("start");
     cfg.goal = r.pose("goal");
     cfg.threshold = r.optionalNumber("problem", "threshold", "give the goal tolerance as a number >= 0");

@@ -17,6 +17,18 @@ struct OmplAppPose {
     Eigen::Quaterniond rotation() const;
 };
 
+/// One [planner] instance: `name =` makes one, `name.option = value` sets an option of the last instance of that
+/// name (making one when there is none), as OMPL.app's ompl_benchmark reads them.
+struct OmplAppPlanner {
+    struct Option {
+        std::string name, value;
+        long line = 0;
+    };
+    std::string name;
+    long line = 0;
+    std::vector<Option> options;  ///< in file order; a repeated option: the last one counts (as in OMPL.app)
+};
+
 struct OmplAppConfig {
     std::string where;  ///< the file, for messages
     // [problem]
@@ -29,15 +41,15 @@ struct OmplAppConfig {
     // [benchmark]
     std::optional<double> timeLimit;  ///< "time_limit", seconds
     std::optional<long> runCount;     ///< "run_count"
-    // [planner]: each key without a dot is one planner instance ("rrt=", "kpiece="), in order
-    std::vector<std::string> planners;
+    // [planner]: the planner instances in order
+    std::vector<OmplAppPlanner> planners;
     // [unbolt]
     bool disassembledGoal = false;               ///< "goal = disassembled": plan to "disassembled", not goal.*
     std::optional<bool> rotation;                ///< "rotation = 0|1": R^3 or SE(3) (default SE(3), as OMPL.app)
     std::optional<double> penetrationTolerance;  ///< "penetration_tolerance", scene units
     std::optional<std::string> units;            ///< "units", a label
-    /// Keys OMPL.app knows that unbolt reads but does not use (mem_limit, objective, rrt.range, ...), as
-    /// "[section] key", for `info` to report.
+    /// Keys OMPL.app knows that unbolt reads but does not use (mem_limit, objective, a planner instance's
+    /// problem.* settings, ...), as "[section] key", for `info` to report.
     std::vector<std::string> ignored;
 };
 

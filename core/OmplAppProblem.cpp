@@ -135,8 +135,8 @@ std::shared_ptr<Scene> loadOmplAppProblem(const fs::path& file, const LoadOption
         meshes.push_back(mesh);
     }
     for (const auto& p : cfg.planners) {
-        const std::string ours = mapOmplAppPlanner(p, registered);
-        (ours.empty() ? source->unmappedPlanners : source->planners).push_back(ours.empty() ? p : ours);
+        const std::string ours = mapOmplAppPlanner(p.name, registered);
+        (ours.empty() ? source->unmappedPlanners : source->planners).push_back(ours.empty() ? p.name : ours);
     }
 
     auto scene = std::make_shared<Scene>();

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const unbolt::OmplAppConfig cfg = unbolt::parseOmplAppConfig(text, "fuzz/problem.cfg");
         (void)cfg.start.rotation();
-        (void)unbolt::mapOmplAppPlanner(cfg.planners.empty() ? std::string() : cfg.planners.front(), {"rrt", "mabrrt"});
+        (void)unbolt::mapOmplAppPlanner(cfg.planners.empty() ? std::string() : cfg.planners.front().name, {"rrt", "mabrrt"});
     } catch (const unbolt::InputError&) {
     }
     return 0;

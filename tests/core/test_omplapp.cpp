@@ -77,7 +77,8 @@ TEST(OmplAppConfig, ReadsEveryKeyAndReportsWhatItDoesNotUse) {
     const OmplAppConfig cfg = parseOmplAppConfig(
         cfgText("threshold = 0.01\nvolume.min.x = -50\nvolume.min.y = -50\nvolume.min.z = -50\nvolume.max.x = 50\n"
                 "volume.max.y = 50\nvolume.max.z = 50\nobjective = length\n[benchmark]\ntime_limit = 2.5\n"
-                "run_count = 7\nmem_limit = 100\n[planner]\nrrtconnect =\nrrtconnect.range = 3\nsbl =\n"),
+                "run_count = 7\nmem_limit = 100\n[planner]\nkpiece.range = 2\nrrtconnect =\nrrtconnect.range = 3\n"
+                "sbl =\nrrtconnect =\nrrtconnect.range = 4\nproblem.longest_valid_segment_fraction = 0.2\n"),
         "p.cfg");
     EXPECT_EQ(cfg.name, "tetra-box");
     EXPECT_EQ(cfg.robot, "robot.dae");
@@ -87,8 +88,21 @@ TEST(OmplAppConfig, ReadsEveryKeyAndReportsWhatItDoesNotUse) {
     EXPECT_DOUBLE_EQ(cfg.volumeMax->z(), 50);
     EXPECT_DOUBLE_EQ(*cfg.timeLimit, 2.5);
     EXPECT_EQ(*cfg.runCount, 7);
-    EXPECT_EQ(cfg.planners, (std::vector<std::string>{"rrtconnect", "sbl"}));
-    EXPECT_EQ(cfg.ignored.size(), 3u);  // objective, mem_limit, rrtconnect.range
+    // OMPL.app's instances: an option makes one where its planner has none (kpiece), else goes to the last one.
+    std::vector<std::string> names;
+    for (const auto& p : cfg.planners) names.push_back(p.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"kpiece", "rrtconnect", "sbl", "rrtconnect"}));
+    ASSERT_EQ(cfg.planners[0].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[0].options[0].name, "range");
+    EXPECT_EQ(cfg.planners[0].options[0].value, "2");
+    ASSERT_EQ(cfg.planners[1].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[1].options[0].value, "3");
+    EXPECT_TRUE(cfg.planners[2].options.empty());
+    ASSERT_EQ(cfg.planners[3].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[3].options[0].value, "4");
+    EXPECT_EQ(cfg.ignored.size(), 3u);  // objective, mem_limit, problem.longest_valid_segment_fraction
+    EXPECT_THROW(parseOmplAppConfig(cfgText("[planner]\nrrt.range =\n"), "p.cfg"), InputError);
+    EXPECT_THROW(parseOmplAppConfig(cfgText("[planner]\n.range = 1\n"), "p.cfg"), InputError);
     EXPECT_EQ(mapOmplAppPlanner("rrtconnect", {"mabrrt", "rrtconnect"}), "rrtconnect");
     EXPECT_EQ(mapOmplAppPlanner("sbl", {"mabrrt", "rrtconnect"}), "");
     // setAxisAngle normalises the axis: 0.7 rad about (1, 1, 0)/sqrt(2).

@@ -156,6 +156,14 @@ TEST(OmplAppCli, BadProblemFilesNameTheFileAndTheKey) {
         {"goal-collides",
          replaceLine(replaceLine(good, "goal", "goal = pose"), "goal.z", "goal.z = 8"), "[problem] goal",
          "penetrates"},
+        // OMPL.app's 2-D problems (as its resources/2D/*.cfg write them) and its control problems.
+        {"planar",
+         "[problem]\nname = Maze\nrobot = socket_robot.dae\nworld = socket_env.dae\nstart.x = 0.01\nstart.y = -0.15\n"
+         "start.theta = 0.0\ngoal.x = 41.01\ngoal.y = -0.15\ngoal.theta = 0.8\nvolume.min.x = -55.0\n"
+         "volume.min.y = -55.0\nvolume.max.x = 55.0\nvolume.max.y = 55.0\n[planner]\nrrt=\n",
+         "[problem] start.z", "2-D problem"},
+        {"control", replaceLine(good, "robot", "robot = socket_robot.dae\ncontrol = kinematic_car"),
+         "[problem] control", "control-based"},
     };
     for (const auto& c : cases) {
         const fs::path file = dir / (c.name + ".cfg");
@@ -167,6 +175,45 @@ TEST(OmplAppCli, BadProblemFilesNameTheFileAndTheKey) {
         EXPECT_NE(r.output.find(c.what), std::string::npos) << c.name << ": " << r.output;
         EXPECT_NE(r.output.find(';'), std::string::npos) << c.name << " says what to do: " << r.output;
     }
+}
+
+// [planner] options are the planner's parameters when it plans (the first instance of it), under --param; an option
+// the planner does not declare names the line and the key.
+TEST(OmplAppCli, PlannerOptionsAreThePlannersParameters) {
+    const fs::path dir = tempDir("omplapp-options");
+    ASSERT_EQ(runUnbolt("export --scenario socket --omplapp " + dir.string()).code, 0);
+    const std::string good = readText(dir / "socket.cfg");
+    const std::string common = " --planner rrtconnect --seed 4 --max-checks 3000 --no-simplify";
+    const auto plan = [&](const std::string& text, const std::string& extra, const std::string& out) {
+        writeFile(dir / (out + ".cfg"), text);
+        return runUnbolt("plan --problem " + (dir / (out + ".cfg")).string() + common + extra + " --out " +
+                         (dir / out).string());
+    };
+    const auto withOption = [&](const std::string& option) {  // after the exported "rrtconnect =" instance
+        const std::string instance = "\nrrtconnect =\n";
+        std::string text = good;
+        EXPECT_NE(text.find(instance), std::string::npos) << text;
+        return text.replace(text.find(instance), instance.size(), instance + option + "\n");
+    };
+    ASSERT_EQ(plan(good, "", "plain").code, 1);  // the budget stops it: the trees are compared
+    const std::string ranged = withOption("rrtconnect.range = 0.5");
+    ASSERT_EQ(plan(ranged, "", "ranged").code, 1);
+    const auto plain = readJson(dir / "plain" / "result.json"), withRange = readJson(dir / "ranged" / "result.json");
+    EXPECT_EQ(withRange["params"]["range"], "0.5");
+    EXPECT_TRUE(plain["params"].empty());
+    EXPECT_NE(withRange["tree"]["fingerprint"], plain["tree"]["fingerprint"]);  // applied, not only recorded
+    // The command line wins; kpiece's option does not reach rrtconnect.
+    const CliRun over = plan(withOption("rrtconnect.range = 0.5\nkpiece.range = 7"), " --param range=2", "over");
+    EXPECT_NE(over.output.find("command line wins"), std::string::npos) << over.output;
+    EXPECT_EQ(readJson(dir / "over" / "result.json")["params"]["range"], "2");
+    const CliRun typo = plan(withOption("rrtconnect.rnage = 0.5"), "", "typo");
+    EXPECT_EQ(typo.code, 2) << typo.output;
+    EXPECT_NE(typo.output.find("typo.cfg:"), std::string::npos) << typo.output;
+    EXPECT_NE(typo.output.find("[planner] rrtconnect.rnage"), std::string::npos) << typo.output;
+    EXPECT_NE(typo.output.find("range"), std::string::npos) << typo.output;  // the planner's parameters
+    const CliRun value = plan(withOption("rrtconnect.intermediate_states = x"), "", "value");
+    EXPECT_EQ(value.code, 2) << value.output;
+    EXPECT_NE(value.output.find("[planner] rrtconnect.intermediate_states"), std::string::npos) << value.output;
 }
 
 // bench --problems DIR: each .cfg a scenario under its [problem] name, with its own time limit and run count.

@@ -155,6 +155,7 @@ int runPlan(const std::vector<std::string>& argv) {
     LoadedScene loaded = loadScene(args);
     if (args.flag("insert")) loaded.scene = insertionScene(args, loaded.scene);  // from extracted to assembled
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    request.params = problemPlannerParams(problem, request);  // a .cfg's [planner] options, under --param
     if (args.flag("insert"))
         request.wrapPlanner = [&](const ompl::base::PlannerPtr& p) { return insertionPlanner(args, p, problem); };
     const double tiny = std::numeric_limits<double>::min();

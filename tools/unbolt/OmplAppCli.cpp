@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "assets/Scenarios.h"
+#include "registry/PlannerParams.h"
 #include "registry/PlannerRegistry.h"
 #include "core/AtomicFile.h"
 #include "core/DisassembledGoal.h"
@@ -28,6 +29,45 @@ std::shared_ptr<Scene> loadProblemFile(const std::string& file, const LoadOption
         std::fprintf(stderr, "%s: [planner] %s: unbolt has no such planner (skipped; `unbolt scenarios --planners`)\n",
                      file.c_str(), p.c_str());
     return scene;
+}
+
+PlannerParams problemPlannerParams(const ExtractionProblem& problem, const PlanRequest& request) {
+    if (!problem.scene || !problem.scene->omplApp) return request.params;
+    const OmplAppSource& source = *problem.scene->omplApp;
+    const auto names = plannerRegistry().names();
+    const OmplAppPlanner* instance = nullptr;
+    for (const auto& p : source.config.planners) {
+        if (mapOmplAppPlanner(p.name, names) != request.planner) continue;
+        if (!instance) {
+            instance = &p;
+            continue;
+        }
+        std::fprintf(stderr, "%s:%ld: [planner] %s: another instance of %s; unbolt plans the first (line %ld)\n",
+                     source.file.c_str(), p.line, p.name.c_str(), request.planner.c_str(), instance->line);
+    }
+    if (!instance || instance->options.empty()) return request.params;
+    const PlannerContext context{problem.si, problem.scale, &problem};
+    const ompl::base::PlannerPtr probe = plannerRegistry().create(request.planner, context);
+    PlannerParams params;
+    for (const auto& option : instance->options) {
+        const std::string at = source.file + ":" + std::to_string(option.line) + ": [planner] " + instance->name +
+                               "." + option.name;
+        try {
+            setPlannerParams(*probe, request.planner, {{option.name, option.value}});
+        } catch (const InputError& e) {
+            const std::string what = std::string(e.what()).substr(e.where().size() + 2);
+            throw InputError(at, what, "fix or remove the option");
+        }
+        params[option.name] = option.value;  // a repeated option: the last one counts, as in OMPL.app
+    }
+    for (const auto& [name, value] : request.params) {
+        if (params.count(name) && params[name] != value)
+            std::fprintf(stderr, "%s: [planner] %s.%s = %s: --param %s=%s given on the command line wins\n",
+                         source.file.c_str(), instance->name.c_str(), name.c_str(), params[name].c_str(), name.c_str(),
+                         value.c_str());
+        params[name] = value;
+    }
+    return params;
 }
 
 std::shared_ptr<const Scene> insertionScene(const Args& args, const std::shared_ptr<const Scene>& scene) {
@@ -85,6 +125,12 @@ std::string describeOmplApp(const Scene& scene) {
     out << "robot centre " << s.frame.robotCenter.transpose() << " (OMPL.app's: mean vertex of " << s.config.robot
         << ")\n";
     out << "planners     " << list(s.planners) << " (unmapped: " << list(s.unmappedPlanners) << ")\n";
+    for (const auto& p : s.config.planners)
+        if (!p.options.empty()) {
+            std::vector<std::string> options;
+            for (const auto& o : p.options) options.push_back(o.name + "=" + o.value);
+            out << "options      " << p.name << " (line " << p.line << "): " << list(options) << "\n";
+        }
     if (s.config.timeLimit || s.config.runCount)
         out << "benchmark    time_limit " << s.config.timeLimit.value_or(0) << " s, run_count "
             << s.config.runCount.value_or(0) << "\n";

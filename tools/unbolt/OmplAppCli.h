@@ -13,6 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <ompl/base/Planner.h>
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/PlanPipeline.h"
 
 namespace unbolt::cli {
 
@@ -21,6 +22,14 @@ class Args;
 /// Loads an OMPL.app .cfg, its [planner] names mapped to the registry's planners; warns (stderr) of the names
 /// unbolt has no planner for.
 std::shared_ptr<Scene> loadProblemFile(const std::string& file, const LoadOptions& options);
+
+/// plan --problem: the parameters `request.planner` plans with. The [planner] options of the .cfg's first instance
+/// of that planner (OMPL.app writes OMPL's parameter names: range, goal_bias, border_fraction, ..., which unbolt's
+/// OMPL planners declare as they are, and MAB-RRT for range and goal_bias, beside its own --param names), under
+/// the command line's --param, which win. InputError naming FILE:LINE: [planner] NAME.OPTION for an option the
+/// planner does not declare or a value it refuses. Warns (stderr) of the later instances of the same planner (one
+/// instance is planned) and of an option the command line overrides. Without a .cfg: request.params.
+PlannerParams problemPlannerParams(const ExtractionProblem& problem, const PlanRequest& request);
 
 /// plan --insert on a built-in: the scene with the start at the extracted pose (the end of the scenario's
 /// reference path) and the goal the assembled pose. InputError without --scenario.
