@@ -244,3 +244,39 @@ TEST(OmplAppCli, BenchTakesEachProblemsTimeLimitAndRunCount) {
     ASSERT_EQ(one.code, 0) << one.output;
     EXPECT_EQ(dataLines(dir / "out1" / "runs.csv").size(), 2u);
 }
+
+// bench --problems DIR --slurm: the array task's and the merge job's commands read the same .cfg files, so each
+// problem keeps its own time limit and run count there too (no --runs or --time-limit in the scripts).
+TEST(OmplAppCli, BenchSlurmKeepsEachProblemsTimeLimitAndRunCount) {
+    const fs::path dir = tempDir("omplapp-bench-slurm"), problems = dir / "problems", out = dir / "out";
+    ASSERT_EQ(runUnbolt("export --scenario socket --omplapp " + problems.string() + " --time-limit 7 --runs 2").code, 0);
+    ASSERT_EQ(runUnbolt("export --scenario slide-lift --omplapp " + problems.string() + " --time-limit 9 --runs 3").code,
+              0);
+    const std::string grid = "--problems " + problems.string() + " --planners mabrrt --max-checks 3000";
+    const CliRun dry = runUnbolt("bench " + grid + " --out " + out.string() + " --slurm --shards 1 --dry-run");
+    ASSERT_EQ(dry.code, 0) << dry.output;
+    for (const char* script : {"shard.sbatch", "merge.sbatch"}) {
+        const std::string text = readText(out / "slurm" / script);
+        EXPECT_NE(text.find("--problems '" + fs::absolute(problems).string() + "'"), std::string::npos) << text;
+        EXPECT_EQ(text.find("--runs"), std::string::npos) << text;
+        EXPECT_EQ(text.find("--time-limit"), std::string::npos) << text;
+    }
+    // The array task's command, run here, then the merge job's.
+    const CliRun task = runUnbolt("bench " + grid + " --jobs 1 --shard 1/1 --out " + (out / "shards" / "1").string());
+    ASSERT_EQ(task.code, 0) << task.output;
+    const CliRun merge = runUnbolt("bench " + grid + " --out " + out.string() + " --slurm --shards 1 --merge");
+    ASSERT_EQ(merge.code, 0) << merge.output;
+    std::map<std::string, int> rows;
+    for (const auto& line : dataLines(out / "runs.csv")) ++rows[line.substr(0, line.find(','))];
+    EXPECT_EQ(rows["socket"], 2);
+    EXPECT_EQ(rows["slide-lift"], 3);
+    const std::string log = readText(out / "slide-lift.log");
+    EXPECT_NE(log.find("\n9 seconds per run"), std::string::npos) << log.substr(0, 400);
+    EXPECT_NE(log.find("\n3 runs per planner"), std::string::npos) << log.substr(0, 400);
+    EXPECT_NE(readText(out / "socket.log").find("\n7 seconds per run"), std::string::npos);
+    // Given on the command line, --runs goes into the scripts and applies to every problem.
+    const CliRun given = runUnbolt("bench " + grid + " --runs 1 --out " + (dir / "given").string() +
+                                   " --slurm --shards 1 --dry-run");
+    ASSERT_EQ(given.code, 0) << given.output;
+    EXPECT_NE(readText(dir / "given" / "slurm" / "shard.sbatch").find("--runs 1 "), std::string::npos);
+}

@@ -275,7 +275,7 @@ std::vector<ShardState> shardStates(const BenchGrid& g, int shards, const fs::pa
         s.index = i;
         std::set<RunKey> have;
         for (const auto& r : readRunsCsv(shardDir(out, i) / "runs.csv")) have.insert(r.key);
-        for (const auto& k : runList(g.cells, g.planners, g.runs, i, shards)) {
+        for (const auto& k : g.problems.keep(runList(g.cells, g.planners, g.runs, i, shards))) {
             ++s.expected;
             s.done += have.count(k);
         }
@@ -313,7 +313,7 @@ void checkSweep(const fs::path& file, const nlohmann::json& now, const fs::path&
                                                           {"runs", "--runs"},           {"time_limit", "--time-limit"},
                                                           {"max_checks", "--max-checks"}, {"shards", "--shards"},
                                                           {"clearances", "--clearances"}, {"assemblies", "--assemblies"},
-                                                          {"params", "--param"}};
+                                                          {"problems", "--problems"}, {"params", "--param"}};
     for (const auto& [key, option] : fields)
         if (before.value(key, nlohmann::json()) != now.value(key, nlohmann::json()))
             throw InputError(option, "differs from the sweep already in " + out.string() + " (" +
@@ -334,9 +334,8 @@ std::string gridArgs(const BenchGrid& g) {
     return (g.scenarios.empty() ? std::string() : "--scenarios " + shQuote(join(g.scenarios, ",")) + " ") +
            (clearances.empty() ? std::string() : "--clearances " + join(clearances, ",") + " ") +
            (g.assemblies.empty() ? std::string() : "--assemblies " + shQuote(g.assemblies) + " ") +
-           "--planners " + shQuote(join(g.planners, ",")) + " --runs " + std::to_string(g.runs) + " --time-limit " +
-           exact(g.timeLimit) + (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string()) +
-           paramArgs(g.params);
+           g.problems.benchArgs(shQuote, g.runs, exact(g.timeLimit)) + "--planners " + shQuote(join(g.planners, ",")) +
+           (g.maxChecks > 0 ? " --max-checks " + std::to_string(g.maxChecks) : std::string()) + paramArgs(g.params);
 }
 
 std::string sbatchHeader(const std::string& name, const fs::path& log, int cpus, const std::string& time,
@@ -530,11 +529,16 @@ int runBenchSlurm(const Args& args, const BenchGrid& grid, const fs::path& outAr
                             {"time_limit", grid.timeLimit}, {"max_checks", grid.maxChecks}, {"shards", o.shards}};
     if (!grid.clearances.empty()) sweep["clearances"] = grid.clearances;
     if (!grid.assemblies.empty()) sweep["assemblies"] = grid.assemblies;
+    if (!grid.problems.folder.empty()) sweep["problems"] = grid.problems.folder.string();
     if (!grid.params.empty()) sweep["params"] = grid.params;
     const fs::path sweepJson = slurmDir / "sweep.json";
     checkSweep(sweepJson, sweep, out);
     const auto states = shardStates(grid, o.shards, out);
-    if (o.merge) return mergeShards(states, out);
+    if (o.merge) {
+        const int merged = mergeShards(states, out);
+        if (merged == 0) grid.problems.rewriteMergedLogs(out);  // a .cfg's log: its own time limit and run count
+        return merged;
+    }
 
     std::vector<int> missing;
     std::vector<ShardState> incomplete;

@@ -167,6 +167,25 @@ void ProblemBench::describe(const std::string& cell, nlohmann::json& entry) cons
     if (runs.count(cell)) entry["runs"] = runs.at(cell);
 }
 
+std::string ProblemBench::benchArgs(const std::function<std::string(const std::string&)>& quote, int gridRuns,
+                                    const std::string& gridTimeLimit) const {
+    std::string out;
+    if (!folder.empty()) out += "--problems " + quote(folder.string()) + " ";
+    if (folder.empty() || runsGiven) out += "--runs " + std::to_string(gridRuns) + " ";
+    if (folder.empty() || timeLimitGiven) out += "--time-limit " + gridTimeLimit + " ";
+    return out;
+}
+
+void ProblemBench::rewriteMergedLogs(const fs::path& out) const {
+    if (folder.empty()) return;
+    std::ifstream in(out / "bench.json");
+    const nlohmann::json merged = nlohmann::json::parse(in, nullptr, false);
+    if (merged.is_discarded()) throw InputError((out / "bench.json").string(), "is not valid JSON", "merge again");
+    const bench::LogMeta meta{merged.value("host", std::string()), merged.value("started", std::string()),
+                              merged.value("time_limit", 0.0), merged.value("runs", 0)};
+    writeLogs(out, bench::readRunsCsv(out / "runs.csv"), bench::readSettings(out / "settings.json"), meta);
+}
+
 void ProblemBench::writeLogs(const fs::path& dir, const std::vector<bench::RunRow>& rows,
                              const bench::Settings& settings, const bench::LogMeta& meta) const {
     std::set<std::string> cells;
@@ -196,6 +215,9 @@ ProblemBench addProblemScenarios(const std::string& folder, bool timeLimitGiven,
     if (files.empty())
         throw InputError("--problems " + folder, "holds no .cfg file", "put OMPL.app problem files (.cfg) there");
     ProblemBench own;
+    own.folder = fs::absolute(folder).lexically_normal();
+    own.timeLimitGiven = timeLimitGiven;
+    own.runsGiven = runsGiven;
     for (const auto& f : files) {
         const OmplAppConfig cfg = readOmplAppConfig(f.string());
         bench::BenchScenario c;

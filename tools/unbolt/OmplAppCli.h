@@ -2,6 +2,7 @@
 // The command line's OMPL.app parts: --problem FILE.cfg, plan --insert, plan --export-omplapp, export --omplapp,
 // reading .path files, bench --problems DIR.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -56,8 +57,18 @@ bool isProblemFile(const std::filesystem::path& source);
 
 /// bench --problems: the .cfg scenarios' own time limits and run counts, by cell name.
 struct ProblemBench {
+    std::filesystem::path folder;  ///< --problems DIR, absolute (empty: none)
+    bool timeLimitGiven = false, runsGiven = false;  ///< --time-limit / --runs given: they apply to every problem
     std::map<std::string, double> timeLimits;
     std::map<std::string, int> runs;
+    /// The options that give a bench command (a Slurm array task, the merge) the same problems: "--problems DIR",
+    /// and --time-limit / --runs only where the command line gave them (else each .cfg's own apply there too).
+    /// `quote` shell-quotes a word; `timeLimit` is the grid's, as text.
+    std::string benchArgs(const std::function<std::string(const std::string&)>& quote, int gridRuns,
+                          const std::string& gridTimeLimit) const;
+    /// After `bench --slurm --merge` into `out` (runs.csv, settings.json, bench.json written): the logs of the .cfg
+    /// scenarios rewritten with their own time limit and run count, as a local bench writes them.
+    void rewriteMergedLogs(const std::filesystem::path& out) const;
     /// The largest own time limit and run count (0 when none): the bench's when --time-limit / --runs are not given.
     std::pair<double, int> defaults() const;
     double timeLimit(const std::string& cell, double fallback) const;
