@@ -62,9 +62,10 @@ PlannerParams problemPlannerParams(const ExtractionProblem& problem, const PlanR
     }
     for (const auto& [name, value] : request.params) {
         if (params.count(name) && params[name] != value)
-            std::fprintf(stderr, "%s: [planner] %s.%s = %s: --param %s=%s given on the command line wins\n",
-                         source.file.c_str(), instance->name.c_str(), name.c_str(), params[name].c_str(), name.c_str(),
-                         value.c_str());
+            std::fprintf(stderr, "%s: [planner] %s.%s = %s (instance of line %ld): --param %s=%s given on the command "
+                         "line wins\n",
+                         source.file.c_str(), instance->name.c_str(), name.c_str(), params[name].c_str(), instance->line,
+                         name.c_str(), value.c_str());
         params[name] = value;
     }
     return params;
