@@ -6,10 +6,13 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "core/Errors.h"
 #include "core/MeshIO.h"
+#include "core/OmplAppMesh.h"
 #include "core/OmplAppProblem.h"
 #include "core/PathCheck.h"
 #include "core/PoseGoal.h"
@@ -74,7 +77,8 @@ TEST(OmplAppConfig, ReadsEveryKeyAndReportsWhatItDoesNotUse) {
     const OmplAppConfig cfg = parseOmplAppConfig(
         cfgText("threshold = 0.01\nvolume.min.x = -50\nvolume.min.y = -50\nvolume.min.z = -50\nvolume.max.x = 50\n"
                 "volume.max.y = 50\nvolume.max.z = 50\nobjective = length\n[benchmark]\ntime_limit = 2.5\n"
-                "run_count = 7\nmem_limit = 100\n[planner]\nrrtconnect =\nrrtconnect.range = 3\nsbl =\n"),
+                "run_count = 7\nmem_limit = 100\n[planner]\nkpiece.range = 2\nrrtconnect =\nrrtconnect.range = 3\n"
+                "sbl =\nrrtconnect =\nrrtconnect.range = 4\nproblem.longest_valid_segment_fraction = 0.2\n"),
         "p.cfg");
     EXPECT_EQ(cfg.name, "tetra-box");
     EXPECT_EQ(cfg.robot, "robot.dae");
@@ -84,8 +88,21 @@ TEST(OmplAppConfig, ReadsEveryKeyAndReportsWhatItDoesNotUse) {
     EXPECT_DOUBLE_EQ(cfg.volumeMax->z(), 50);
     EXPECT_DOUBLE_EQ(*cfg.timeLimit, 2.5);
     EXPECT_EQ(*cfg.runCount, 7);
-    EXPECT_EQ(cfg.planners, (std::vector<std::string>{"rrtconnect", "sbl"}));
-    EXPECT_EQ(cfg.ignored.size(), 3u);  // objective, mem_limit, rrtconnect.range
+    // OMPL.app's instances: an option makes one where its planner has none (kpiece), else goes to the last one.
+    std::vector<std::string> names;
+    for (const auto& p : cfg.planners) names.push_back(p.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"kpiece", "rrtconnect", "sbl", "rrtconnect"}));
+    ASSERT_EQ(cfg.planners[0].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[0].options[0].name, "range");
+    EXPECT_EQ(cfg.planners[0].options[0].value, "2");
+    ASSERT_EQ(cfg.planners[1].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[1].options[0].value, "3");
+    EXPECT_TRUE(cfg.planners[2].options.empty());
+    ASSERT_EQ(cfg.planners[3].options.size(), 1u);
+    EXPECT_EQ(cfg.planners[3].options[0].value, "4");
+    EXPECT_EQ(cfg.ignored.size(), 3u);  // objective, mem_limit, problem.longest_valid_segment_fraction
+    EXPECT_THROW(parseOmplAppConfig(cfgText("[planner]\nrrt.range =\n"), "p.cfg"), InputError);
+    EXPECT_THROW(parseOmplAppConfig(cfgText("[planner]\n.range = 1\n"), "p.cfg"), InputError);
     EXPECT_EQ(mapOmplAppPlanner("rrtconnect", {"mabrrt", "rrtconnect"}), "rrtconnect");
     EXPECT_EQ(mapOmplAppPlanner("sbl", {"mabrrt", "rrtconnect"}), "");
     // setAxisAngle normalises the axis: 0.7 rad about (1, 1, 0)/sqrt(2).
@@ -255,4 +272,51 @@ TEST(AssemblyGoalPose, ScenarioJsonGoalIsAGoalPose) {
     }
     writeText(dir / "scenario.json", R"({"goal": {"position": [0, 0]}})");
     EXPECT_THROW(loadAssembly(dir), InputError);
+}
+
+// The loader's coordinates are the file's decimals, not assimp's single-precision reading of them; two objects whose
+// values differ below single precision keep their own (each from its own group), in Collada and in OBJ.
+TEST(OmplAppMesh, RestoresTheWrittenCoordinatesObjectByObject) {
+    const fs::path dir = fs::temp_directory_path() / "unbolt-omplapp-mesh";
+    fs::create_directories(dir);
+    Mesh a = tetra({0.1, 0.2, 0.3});
+    Mesh b = tetra({0.1, 0.2, 0.3});
+    b.vertices[1].x() += 1e-12;  // the same float as a's, another double
+    ASSERT_EQ(static_cast<float>(a.vertices[1].x()), static_cast<float>(b.vertices[1].x()));
+    const fs::path dae = dir / "two.dae", obj = dir / "two.obj";
+    {
+        std::ofstream(dae) << colladaText({a, b});
+    }
+    writeObj({a, b}, obj);
+    for (const fs::path& file : {dae, obj}) {
+        SCOPED_TRACE(file.string());
+        Part part;
+        for (const Mesh& m : loadMeshObjects(file)) {
+            part.objects.push_back(m);
+            part.mesh.append(m);
+        }
+        ASSERT_EQ(part.objects.size(), 2u);
+        EXPECT_NE(part.objects[0].vertices[0].x(), 0.1);  // assimp's reading: a float
+        EXPECT_EQ(restoreWrittenCoordinates(part, file), 8u);
+        for (std::size_t k = 0; k < 2; ++k) {
+            const Mesh& written = k == 0 ? a : b;
+            for (const auto& v : part.objects[k].vertices) {
+                const bool found = std::find(written.vertices.begin(), written.vertices.end(), v) != written.vertices.end();
+                EXPECT_TRUE(found) << k << ": " << v.transpose();
+            }
+        }
+        ASSERT_EQ(part.mesh.vertices.size(), 8u);
+        EXPECT_EQ(part.mesh.vertices[4], part.objects[1].vertices[0]);
+    }
+    // A vertex no written value reads as (moved after reading) stays as it is; other formats are left alone.
+    const fs::path one = dir / "one.dae";
+    {
+        std::ofstream(one) << colladaText({a});
+    }
+    Part moved;
+    moved.objects = loadMeshObjects(one);
+    moved.objects[0].vertices[0].x() += 0.5;
+    EXPECT_EQ(restoreWrittenCoordinates(moved, one), 3u);
+    EXPECT_EQ(moved.mesh.vertices.size(), 4u);
+    EXPECT_EQ(restoreWrittenCoordinates(moved, dir / "two.stl"), 0u);
 }

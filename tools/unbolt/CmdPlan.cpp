@@ -35,7 +35,8 @@ const char* kPlanHelp =
     "  --seed N                     random seed (default 1); the same seed reproduces the run\n"
     "  --param NAME=VALUE           set a parameter of the planner (an OMPL parameter it declares; repeatable;\n"
     "                               an unknown NAME is an error listing the planner's); result.json's \"params\"\n"
-    "                               records them\n"
+    "                               records them. With --problem, the .cfg's [planner] options of the planner's\n"
+    "                               first instance (rrt.range = 5) are set too; --param wins over them\n"
     "  --trace                      mabrrt only: write DIR/trace.csv (arm, reward, UCB scores per iteration)\n"
     "  --render                     also write DIR/start.png and DIR/end.png (headless OSMesa renders;\n"
     "                               --animate implies it), with these options of `unbolt render`:\n"
@@ -155,6 +156,7 @@ int runPlan(const std::vector<std::string>& argv) {
     LoadedScene loaded = loadScene(args);
     if (args.flag("insert")) loaded.scene = insertionScene(args, loaded.scene);  // from extracted to assembled
     const ExtractionProblem problem = makeProblem(loaded.scene, problemOptions(args, *loaded.scene));
+    request.params = problemPlannerParams(problem, request);  // a .cfg's [planner] options, under --param
     if (args.flag("insert"))
         request.wrapPlanner = [&](const ompl::base::PlannerPtr& p) { return insertionPlanner(args, p, problem); };
     const double tiny = std::numeric_limits<double>::min();

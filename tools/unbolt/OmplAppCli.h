@@ -2,6 +2,7 @@
 // The command line's OMPL.app parts: --problem FILE.cfg, plan --insert, plan --export-omplapp, export --omplapp,
 // reading .path files, bench --problems DIR.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <ompl/base/Planner.h>
 #include "tools/unbolt/BenchData.h"
+#include "tools/unbolt/PlanPipeline.h"
 
 namespace unbolt::cli {
 
@@ -21,6 +23,14 @@ class Args;
 /// Loads an OMPL.app .cfg, its [planner] names mapped to the registry's planners; warns (stderr) of the names
 /// unbolt has no planner for.
 std::shared_ptr<Scene> loadProblemFile(const std::string& file, const LoadOptions& options);
+
+/// plan --problem: the parameters `request.planner` plans with. The [planner] options of the .cfg's first instance
+/// of that planner (OMPL.app writes OMPL's parameter names: range, goal_bias, border_fraction, ..., which unbolt's
+/// OMPL planners declare as they are, and MAB-RRT for range and goal_bias, beside its own --param names), under
+/// the command line's --param, which win. InputError naming FILE:LINE: [planner] NAME.OPTION for an option the
+/// planner does not declare or a value it refuses. Warns (stderr) of the later instances of the same planner (one
+/// instance is planned) and of an option the command line overrides. Without a .cfg: request.params.
+PlannerParams problemPlannerParams(const ExtractionProblem& problem, const PlanRequest& request);
 
 /// plan --insert on a built-in: the scene with the start at the extracted pose (the end of the scenario's
 /// reference path) and the goal the assembled pose. InputError without --scenario.
@@ -47,8 +57,18 @@ bool isProblemFile(const std::filesystem::path& source);
 
 /// bench --problems: the .cfg scenarios' own time limits and run counts, by cell name.
 struct ProblemBench {
+    std::filesystem::path folder;  ///< --problems DIR, absolute (empty: none)
+    bool timeLimitGiven = false, runsGiven = false;  ///< --time-limit / --runs given: they apply to every problem
     std::map<std::string, double> timeLimits;
     std::map<std::string, int> runs;
+    /// The options that give a bench command (a Slurm array task, the merge) the same problems: "--problems DIR",
+    /// and --time-limit / --runs only where the command line gave them (else each .cfg's own apply there too).
+    /// `quote` shell-quotes a word; `timeLimit` is the grid's, as text.
+    std::string benchArgs(const std::function<std::string(const std::string&)>& quote, int gridRuns,
+                          const std::string& gridTimeLimit) const;
+    /// After `bench --slurm --merge` into `out` (runs.csv, settings.json, bench.json written): the logs of the .cfg
+    /// scenarios rewritten with their own time limit and run count, as a local bench writes them.
+    void rewriteMergedLogs(const std::filesystem::path& out) const;
     /// The largest own time limit and run count (0 when none): the bench's when --time-limit / --runs are not given.
     std::pair<double, int> defaults() const;
     double timeLimit(const std::string& cell, double fallback) const;
