@@ -44,6 +44,14 @@ MultiPartAssembly prepareAssembly(std::shared_ptr<const Scene> scene, std::optio
         tol = *tolerance;
     }
     a.tolerance = tol;
+    for (const Part& part : scene->parts) {
+        Scene alone;
+        alone.parts = {part};
+        a.boxes.push_back(part.bounds());
+        a.centers.push_back(alone.rotationCenter());
+        a.radii.push_back(alone.movingRadius());
+        a.thinnest.push_back(alone.thinnestPiece());
+    }
     return a;
 }
 

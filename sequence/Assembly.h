@@ -19,6 +19,11 @@ struct MultiPartAssembly {
     double scale = 1.0;                  ///< L of the whole assembly
     bool rotation = false;               ///< steps planned in SE(3)
     std::string label;                   ///< folder or built-in name
+    /// Per part, computed once: its box (mesh and pieces), its rotation centre and the largest distance of its
+    /// points from it (as the part's own extraction scene gives them), its thinnest solid piece (infinity: none).
+    std::vector<Aabb> boxes;
+    std::vector<Eigen::Vector3d> centers;
+    std::vector<double> radii, thinnest;
 
     std::size_t size() const { return scene->parts.size(); }
     const std::string& name(std::size_t part) const { return scene->parts.at(part).name; }

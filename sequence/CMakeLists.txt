@@ -3,6 +3,7 @@ add_library(unbolt_sequence
     Assembly.cpp
     Blocking.cpp
     Candidate.cpp
+    StepCheck.cpp
     SequencePlanner.cpp
     Strategies.cpp
     SequenceJson.cpp

@@ -16,6 +16,7 @@
 
 #include "registry/PlannerRegistry.h"
 #include "core/Errors.h"
+#include "sequence/StepCheck.h"
 
 namespace unbolt::sequence {
 
@@ -29,10 +30,15 @@ bool passes(const CandidateResult& r) {
     return r.pieces.valid && r.pieces.endsInGoal && r.triangles.valid && r.triangles.endsInGoal;
 }
 
-/// The final check of a path in `problem` (pieces, then triangles); sets solved and, on failure, the status.
-void finalCheck(const ExtractionProblem& problem, const std::vector<Pose>& path, CandidateResult& r) {
-    r.pieces = checkPath(problem, path);
-    r.triangles = checkPathOnTriangles(problem, path);
+/// The final check of `path` (pieces, then triangles, over the parts near it); sets solved and, on failure, the
+/// status; adds the check's collision queries.
+void finalCheck(const MultiPartAssembly& assembly, std::size_t part, const std::vector<std::size_t>& others,
+                const std::vector<Pose>& path, CandidateResult& r) {
+    const StepVerdict v = checkStepPath(assembly, part, others, path);
+    r.pieces = v.pieces;
+    r.triangles = v.triangles;
+    r.rotationCenter = v.rotationCenter;
+    r.checks += v.checks;
     r.solved = passes(r);
     if (r.solved) return;
     const bool pieces = r.pieces.valid && r.pieces.endsInGoal;
@@ -58,18 +64,16 @@ CandidateResult checkStep(const MultiPartAssembly& assembly, std::size_t part, c
                           const std::vector<Pose>& path) {
     CandidateResult r;
     r.part = part;
-    const ExtractionProblem problem = stepProblem(assembly, part, others);
-    r.rotationCenter = problem.scene->rotationCenter();
     r.path = path;
-    finalCheck(problem, path, r);
+    finalCheck(assembly, part, others, path, r);
     return r;
 }
 
-CandidateResult planCandidate(const MultiPartAssembly& assembly, const CandidateTask& task) {
-    const auto t0 = Clock::now();
-    CandidateResult r;
-    r.part = task.part;
-    ompl::RNG::setSeed(task.seed);  // before any RNG of this candidate exists: the seed reproduces it
+namespace {
+
+/// The part planner on the problem over every present part (it may search the whole of the assembly's bounds).
+void planWithPlanner(const MultiPartAssembly& assembly, const CandidateTask& task, CandidateResult& r) {
+    r.method = task.planner;
     const ExtractionProblem problem = stepProblem(assembly, task.part, task.others);
     r.rotationCenter = problem.scene->rotationCenter();
     const std::uint64_t before = problem.checker->queryCount();
@@ -79,43 +83,57 @@ CandidateResult planCandidate(const MultiPartAssembly& assembly, const Candidate
         r.method = "none";
         r.status = "already-separated";
         r.path = {Pose{}};
-        finalCheck(problem, r.path, r);
     } else {
-        for (const FreePull& pull : task.straight) {
-            Pose end;
-            end.translation = pull.length * pull.direction;
-            CandidateResult tried = r;
-            tried.path = {Pose{}, end};
-            finalCheck(problem, tried.path, tried);
-            if (tried.solved) {
-                r = tried;
-                r.method = "straight-pull";
-                r.status = "straight-pull";
-                break;
-            }
-        }
-        if (!r.solved && !task.usePlanner) {
+        PlannerContext context{problem.si, problem.scale, &problem};
+        ompl::base::PlannerPtr planner = plannerRegistry().create(task.planner, context);
+        planner->setProblemDefinition(problem.pdef);
+        planner->setup();
+        const ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(task.seconds);
+        problem.setStop([&ptc] { return ptc(); });
+        const ompl::base::PlannerStatus status = planner->solve(ptc);
+        problem.setStop({});
+        r.status = status.asString();
+        if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            r.path = posesOf(problem, problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates());
+    }
+    r.checks += problem.checker->queryCount() - before;
+}
+
+}  // namespace
+
+CandidateResult planCandidate(const MultiPartAssembly& assembly, const CandidateTask& task) {
+    const auto t0 = Clock::now();
+    CandidateResult r;
+    r.part = task.part;
+    ompl::RNG::setSeed(task.seed);  // before any RNG of this candidate exists: the seed reproduces it
+    r.rotationCenter = assembly.centers.at(task.part);
+    // The straight pulls first: each is decided by the final check alone (over the parts near it), so a part
+    // that comes out by one never builds the problem over every present part.
+    for (const FreePull& pull : task.straight) {
+        Pose end;
+        end.translation = pull.length * pull.direction;
+        CandidateResult tried = r;
+        tried.path = {Pose{}, end};
+        finalCheck(assembly, task.part, task.others, tried.path, tried);
+        r.checks = tried.checks;
+        if (tried.solved) {
+            r = tried;
             r.method = "straight-pull";
-            r.status = "straight-pulls-failed";
-        } else if (!r.solved) {
-            r.method = task.planner;
-            PlannerContext context{problem.si, problem.scale, &problem};
-            ompl::base::PlannerPtr planner = plannerRegistry().create(task.planner, context);
-            planner->setProblemDefinition(problem.pdef);
-            planner->setup();
-            const ompl::base::PlannerTerminationCondition ptc =
-                ompl::base::timedPlannerTerminationCondition(task.seconds);
-            problem.setStop([&ptc] { return ptc(); });
-            const ompl::base::PlannerStatus status = planner->solve(ptc);
-            problem.setStop({});
-            r.status = status.asString();
-            if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
-                r.path = posesOf(problem, problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates());
-                finalCheck(problem, r.path, r);
-            }
+            r.status = "straight-pull";
+            break;
         }
     }
-    r.checks = problem.checker->queryCount() - before;
+    if (!r.solved && !task.usePlanner) {
+        r.method = "straight-pull";
+        r.status = "straight-pulls-failed";
+    } else if (!r.solved) {
+        planWithPlanner(assembly, task, r);
+        if (!r.path.empty()) {
+            const std::string status = r.status;
+            finalCheck(assembly, task.part, task.others, r.path, r);
+            if (r.solved) r.status = status;
+        }
+    }
     r.seconds = since(t0);
     return r;
 }
