@@ -28,10 +28,12 @@ struct StepVerdict {
     bool local = false;            ///< built over the parts near the path (false: over every present part)
 };
 
-/// Checks `path` of `part` among `others` (the parts present) on the pieces and on the original triangles of
-/// the parts near its swept box; it ends disassembled when the last pose passes that check's goal test and the
-/// part's posed box is clear of the box of every present part (which implies Assemble-Them-All's test on all of
-/// them). Where that box test fails, or no present part is near, the check runs over every present part.
+/// Checks `path` of `part` among `others` (the parts present) on the pieces and on the original triangles.
+/// When the part's last posed box is clear of the box of every present part (the hulls are then apart and no
+/// box holds the other: Assemble-Them-All's "disassembled" on all of them), the path ends disassembled, the
+/// check is built over the parts whose boxes its swept box meets, and the walk stops where the part, translating,
+/// leaves the last box it meets for good (the tail beyond comes within the tolerance of no part). Otherwise
+/// (or when no part is near) the whole path is checked over every present part.
 StepVerdict checkStepPath(const MultiPartAssembly& assembly, std::size_t part, const std::vector<std::size_t>& others,
                           const std::vector<Pose>& path);
 

@@ -63,6 +63,20 @@ TEST(StepCheck, APullThatEndsInsideTheBoxOfThePartsIsJudgedOverEveryPart) {
     EXPECT_FALSE(v.pieces.endsInGoal);
 }
 
+TEST(StepCheck, TheWalkEndsWhereThePartLeavesTheLastBoxItMeets) {
+    const Tower t = tower(6);
+    std::vector<Pose> longer = t.pull;
+    longer.back().translation *= 10;  // far on past every part: nothing more to prove there
+    const sequence::StepVerdict plain = sequence::checkStepPath(t.assembly, t.top, t.others, t.pull);
+    const sequence::StepVerdict far = sequence::checkStepPath(t.assembly, t.top, t.others, longer);
+    ASSERT_TRUE(plain.triangles.valid && far.triangles.valid && far.triangles.endsInGoal && far.pieces.endsInGoal);
+    EXPECT_EQ(plain.triangles.posesChecked, far.triangles.posesChecked);
+    EXPECT_EQ(plain.pieces.posesChecked, far.pieces.posesChecked);
+    // The whole of it over every part walks the tail too.
+    const ExtractionProblem all = sequence::stepProblem(t.assembly, t.top, t.others);
+    EXPECT_GT(checkPathOnTriangles(all, longer).posesChecked, far.triangles.posesChecked);
+}
+
 TEST(StepCheck, TheSweptBoxHoldsThePartAlongATurningPath) {
     const Tower t = tower(3);
     Pose turned;
