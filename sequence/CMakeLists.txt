@@ -7,6 +7,7 @@ add_library(unbolt_sequence
     SequencePlanner.cpp
     Strategies.cpp
     SequenceJson.cpp
+    SequenceFile.cpp
 )
 add_library(unbolt::sequence ALIAS unbolt_sequence)
 target_include_directories(unbolt_sequence PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -19,6 +19,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdRender.cpp
     unbolt/ImageOptions.cpp
     unbolt/CmdReplay.cpp
+    unbolt/CmdReplaySequence.cpp
     unbolt/CmdView.cpp unbolt/CmdReport.cpp
     unbolt/CmdDisassemble.cpp
 )

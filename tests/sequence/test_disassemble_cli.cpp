@@ -69,6 +69,64 @@ TEST(DisassembleCli, TheViewerOpensTheOutputOfABuiltIn) {
     fs::remove_all(out);
 }
 
+nlohmann::json readJson(const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+void writeJson(const fs::path& file, const nlohmann::json& doc) { std::ofstream(file) << doc.dump(2); }
+
+TEST(ReplaySequenceCli, ReplaysEveryStepOfASequenceFileOnItsFolder) {
+    const fs::path folder = scratch("replay-folder"), out = scratch("replay-out"), rep = scratch("replay-rep");
+    ASSERT_EQ(0, unbolt("disassemble --builtin stack-4 --export " + folder.string()).code);
+    ASSERT_EQ(0, unbolt("disassemble --assembly " + folder.string() + " --out " + out.string()).code);
+    const CliRun r = unbolt("replay --sequence " + out.string() + " --out " + rep.string());  // the folder it names
+    ASSERT_EQ(0, r.code) << r.output;
+    EXPECT_NE(std::string::npos, r.output.find("every step PHYSICAL")) << r.output;
+    const nlohmann::json doc = readJson(rep / "replay.json");
+    EXPECT_TRUE(doc["replay_physical"].get<bool>());
+    EXPECT_EQ(3u, doc["steps"].size());
+    // The first step's part pulled down through the parts under it instead: not physical.
+    nlohmann::json seq = readJson(out / "sequence.json");
+    auto& last = seq["steps"][0]["path"].back();
+    last = {last[0], last[1], -last[2].get<double>()};
+    writeJson(out / "sequence.json", seq);
+    const CliRun down = unbolt("replay --sequence " + (out / "sequence.json").string());
+    EXPECT_EQ(1, down.code) << down.output;
+    EXPECT_NE(std::string::npos, down.output.find("step 1       3.obj            NOT PHYSICAL")) << down.output;
+    fs::remove_all(folder);
+    fs::remove_all(out);
+    fs::remove_all(rep);
+}
+
+TEST(ReplaySequenceCli, ABadSequenceFileIsAClearError) {
+    const fs::path dir = scratch("replay-bad");
+    fs::create_directories(dir);
+    const CliRun missing = unbolt("replay --sequence " + (dir / "none.json").string());
+    EXPECT_EQ(2, missing.code);
+    EXPECT_NE(std::string::npos, missing.output.find("does not exist")) << missing.output;
+    std::ofstream(dir / "text.json") << "not json";
+    EXPECT_NE(std::string::npos, unbolt("replay --sequence " + (dir / "text.json").string()).output.find("is not JSON"));
+    const nlohmann::json good = {{"assembly", "stack-3"},
+                                 {"state_space", "R3"},
+                                 {"steps", {{{"part", "plate-1"}, {"present", {"plate-0", "bolt-1"}}, {"path", {{0, 0, 0}}}}}}};
+    nlohmann::json shortPose = good, unknownPart = good, noSteps = good;
+    shortPose["steps"][0]["path"] = {{0, 0}};
+    unknownPart["steps"][0]["part"] = "plate-9";
+    noSteps["steps"] = nlohmann::json::array();
+    const std::vector<std::pair<nlohmann::json, std::string>> cases = {
+        {shortPose, "steps[0].path[0]: must be [x, y, z]"},
+        {unknownPart, "names plate-9, which is not a part of stack-3"},
+        {noSteps, "steps: is empty"}};
+    for (const auto& [doc, message] : cases) {
+        writeJson(dir / "bad.json", doc);
+        const CliRun r = unbolt("replay --sequence " + (dir / "bad.json").string());
+        EXPECT_EQ(2, r.code) << r.output;
+        EXPECT_NE(std::string::npos, r.output.find(message)) << r.output;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(DisassembleCli, HelpAndErrors) {
     EXPECT_EQ(0, unbolt("disassemble --help").code);
     EXPECT_NE(std::string::npos, unbolt("disassemble --list").output.find("prog-queue"));

@@ -17,7 +17,9 @@ namespace unbolt::cli {
 
 namespace {
 const char* kReplayHelp =
-    "usage: unbolt replay (--scenario NAME | --assembly DIR) [--path FILE] [options]\n\n"
+    "usage: unbolt replay (--scenario NAME | --assembly DIR) [--path FILE] [options]\n"
+    "       unbolt replay --sequence FILE [options]    every step of a whole disassembly (sequence.json);\n"
+    "                                                  its options: `unbolt replay --sequence FILE --help`\n\n"
     "Drives the moving part along a saved path (path.csv of `unbolt plan`, any planner) in the Bullet\n"
     "simulation with a stiff tracking force, and reports whether it followed, the deepest penetration, the\n"
     "contact impulses and whether it ended physically separated. Exit 0 physical (followed, within the\n"
@@ -96,6 +98,8 @@ std::string replaySummary(const sim::ReplayResult& r, const std::string& units) 
 }
 
 int runReplay(const std::vector<std::string>& argv) {
+    for (const std::string& a : argv)
+        if (a == "--sequence" || a.rfind("--sequence=", 0) == 0) return runReplaySequence(argv);
     std::set<std::string> valued = kSceneOptions;
     valued.insert({"path", "follow-factor", "speed-fraction", "out"});
     Args args(argv, valued, kSceneFlags);

@@ -15,6 +15,8 @@ int runBench(const std::vector<std::string>& args);
 int runBenchMerge(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
+/// `replay --sequence FILE`: every step of a sequence.json (CmdReplaySequence.cpp).
+int runReplaySequence(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
 int runReport(const std::vector<std::string>& args);
 /// Removes and returns a leading argument that is not an option (the DIR of `view DIR`, `report BENCH_DIR`).
