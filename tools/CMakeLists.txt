@@ -14,6 +14,7 @@ add_library(unbolt_cli STATIC
     unbolt/BenchData.cpp
     unbolt/BenchRuns.cpp
     unbolt/CmdBench.cpp
+    unbolt/BenchSequence.cpp
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdBenchSlurm.cpp
     unbolt/CmdRender.cpp

@@ -127,6 +127,39 @@ TEST(ReplaySequenceCli, ABadSequenceFileIsAClearError) {
     fs::remove_all(dir);
 }
 
+std::vector<std::string> lines(const fs::path& file) {
+    std::vector<std::string> out;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+}
+
+TEST(BenchSequenceCli, OneRowPerRunResumedAfterALineCutShort) {
+    const fs::path out = scratch("bench-sequence");
+    const std::string cmd = "bench --sequence batch --assemblies stack-3 --planners bfs --runs 2 --time-limit 60 --out " +
+                            out.string();
+    const CliRun first = unbolt(cmd);
+    ASSERT_EQ(0, first.code) << first.output;
+    std::vector<std::string> rows = lines(out / "sequences.csv");
+    ASSERT_EQ(3u, rows.size());  // header and two runs
+    EXPECT_EQ(0u, rows[1].rfind("stack-3,batch,bfs,0,", 0)) << rows[1];
+    EXPECT_NE(std::string::npos, rows[1].find(",1,success,")) << rows[1];
+    EXPECT_TRUE(fs::exists(out / "stack-3.sequence.log"));
+    // A kill mid-line: that run is run again, the other is not.
+    const std::string cut = rows[0] + "\n" + rows[1] + "\n" + rows[2].substr(0, rows[2].size() / 2);
+    std::ofstream(out / "sequences.csv") << cut;
+    const CliRun again = unbolt(cmd);
+    ASSERT_EQ(0, again.code) << again.output;
+    EXPECT_NE(std::string::npos, again.output.find("1 done before, 1 to run")) << again.output;
+    rows = lines(out / "sequences.csv");
+    ASSERT_EQ(3u, rows.size());
+    EXPECT_EQ(0u, rows[2].rfind("stack-3,batch,bfs,1,", 0)) << rows[2];
+    const CliRun unknown = unbolt("bench --sequence nope --assemblies stack-3 --planners bfs --out " + out.string());
+    EXPECT_EQ(2, unknown.code);
+    EXPECT_NE(std::string::npos, unknown.output.find("known: batch")) << unknown.output;
+    fs::remove_all(out);
+}
+
 TEST(DisassembleCli, HelpAndErrors) {
     EXPECT_EQ(0, unbolt("disassemble --help").code);
     EXPECT_NE(std::string::npos, unbolt("disassemble --list").output.find("prog-queue"));

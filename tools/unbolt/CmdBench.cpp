@@ -36,6 +36,8 @@ const char* kBenchHelp =
     "usage: unbolt bench --scenarios a,b|all|puzzles [--clearances C1,C2,...] [--assemblies DIR] [--problems DIR]\n"
     "                    --planners x,y|all --runs N --time-limit S --out DIR\n"
     "                    [--jobs J] [--shard I/N] [--max-checks N] [--param NAME=VALUE ...]\n"
+    "       unbolt bench --sequence LIST --assemblies DIR|NAMES --planners LIST ...   whole disassemblies\n"
+    "                    (`unbolt bench --sequence all --help`)\n"
     "       unbolt bench ... --out DIR --slurm [--shards N] [--cpus-per-task C] [--slurm-time T]\n"
     "                    [--partition P] [--sbatch-args=\"A B\"] [--merge] [--dry-run]\n\n"
     "Runs every scenario x planner x run (the paper: its 8 scenarios x 7 planners x 10 x 100 s), each run an\n"
@@ -266,6 +268,8 @@ Resume resume(const fs::path& runsCsv, const BenchGrid& grid, int shardIndex, in
 }  // namespace
 
 int runBench(const std::vector<std::string>& argv) {
+    for (const std::string& a : argv)
+        if (a == "--sequence" || a.rfind("--sequence=", 0) == 0) return runBenchSequence(argv);
     std::set<std::string> valued = {"scenarios", "clearances", "assemblies", "problems", "planners", "runs", "time-limit",
                                     "max-checks", "out", "jobs", "shard"};
     valued.insert(slurmValuedOptions().begin(), slurmValuedOptions().end());

@@ -12,6 +12,8 @@ int runInfo(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+/// `bench --sequence LIST`: whole disassemblies (BenchSequence.cpp).
+int runBenchSequence(const std::vector<std::string>& args);
 int runBenchMerge(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
