@@ -40,6 +40,7 @@ unbolt_install_library(assets TARGETS unbolt_assets)
 unbolt_install_library(sim TARGETS unbolt_sim)
 unbolt_install_library(baselines TARGETS unbolt_baselines)
 unbolt_install_library(registry TARGETS unbolt_registry)
+unbolt_install_library(sequence TARGETS unbolt_sequence)
 install(FILES ${PROJECT_BINARY_DIR}/include/unbolt/Version.h DESTINATION ${UNBOLT_INSTALL_INCLUDEDIR} COMPONENT dev)
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/unbolt-config.cmake.in

@@ -6,7 +6,7 @@
 # 2. examples/ (a client of unbolt::planners alone) configured against that prefix with Bullet, assimp,
 #    spdlog, nlohmann-json, libpng and pkg-config hidden from find_package, built (its compile and link lines
 #    must name neither Bullet nor assimp, nor must its binary load them) and run: it must solve.
-# 3. tests/install (a client of every component) configured, built and run against the same prefix.
+# 3. tests/install (a client of every component, unbolt::sequence included) configured, built and run against the same prefix.
 # --deb: cpack -G DEB in DIR; every shared library the unbolt binary links must come from a Debian package
 #    that unbolt_*.deb declares in Depends (dpkg-deb -I), and the package holds /usr/bin/unbolt and the plots.
 # --apt-install (root; implies --deb): apt-get install both packages, run /usr/bin/unbolt --version, plan a
@@ -38,10 +38,12 @@ cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
 for f in bin/unbolt bin/unbolt-figure-data share/unbolt/plots/success_rate.py lib/cmake/unbolt/unbolt-config.cmake \
          lib/cmake/unbolt/unbolt-config-version.cmake lib/libunbolt_planners.a include/unbolt/planners/MabRrt.h \
          lib/libunbolt_registry.a include/unbolt/registry/ConfigurePlanner.h \
+         lib/libunbolt_sequence.a include/unbolt/sequence/SequencePlanner.h \
          include/unbolt/core/Problem.h include/unbolt/Version.h; do
     [ -e "$prefix/$f" ] || fail "cmake --install did not install $f"
 done
 [ ! -e "$prefix/include/unbolt/core/BulletShapes.h" ] || fail "the private core/BulletShapes.h was installed"
+[ ! -e "$prefix/include/unbolt/sequence/detail/Engine.h" ] || fail "the private sequence/detail/Engine.h was installed"
 [ -x "$prefix/share/unbolt/plots/success_rate.py" ] || fail "the plot scripts are not executable"
 got=$("$prefix/bin/unbolt" --version)
 [ "$got" = "unbolt $version" ] || fail "installed unbolt --version printed \"$got\", expected \"unbolt $version\""
@@ -67,7 +69,7 @@ if ldd "$tmp/example/slot_escape" | grep -i "bullet\|assimp\|HACD"; then
 fi
 "$tmp/example/slot_escape" || fail "examples/slot_escape did not solve"
 
-echo "-- tests/install: every component (planners core assets sim baselines registry)"
+echo "-- tests/install: every component (planners core assets sim baselines registry sequence)"
 cmake -S tests/install -B "$tmp/all" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
     > "$tmp/all-configure.log" || { cat "$tmp/all-configure.log"; fail "tests/install does not configure"; }
 cmake --build "$tmp/all" -j2 > "$tmp/all-build.log" || { cat "$tmp/all-build.log"; fail "tests/install does not build"; }
