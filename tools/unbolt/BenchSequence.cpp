@@ -104,10 +104,8 @@ std::optional<Row> parseLine(const std::string& line) {
         r.success = f[5] == "1";
         r.status = f[6];
         r.timeS = std::stod(f[7]);
-        r.steps = std::stoll(f[8]);
-        r.tries = std::stoll(f[9]);
-        r.rounds = std::stoll(f[10]);
-        r.checks = std::stoll(f[11]);
+        long long* counts[] = {&r.steps, &r.tries, &r.rounds, &r.checks};  // columns 8..11
+        for (std::size_t i = 0; i < std::size(counts); ++i) *counts[i] = std::stoll(f[8 + i]);
         r.exitCode = std::stoi(f[12]);
         r.rssKb = std::stoll(f[13]);
         r.wallS = std::stod(f[14]);
