@@ -3,9 +3,11 @@ add_library(unbolt_sequence
     Assembly.cpp
     Blocking.cpp
     Candidate.cpp
+    StepCheck.cpp
     SequencePlanner.cpp
     Strategies.cpp
     SequenceJson.cpp
+    SequenceFile.cpp
 )
 add_library(unbolt::sequence ALIAS unbolt_sequence)
 target_include_directories(unbolt_sequence PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

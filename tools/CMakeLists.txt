@@ -14,11 +14,13 @@ add_library(unbolt_cli STATIC
     unbolt/BenchData.cpp
     unbolt/BenchRuns.cpp
     unbolt/CmdBench.cpp
+    unbolt/BenchSequence.cpp
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdBenchSlurm.cpp
     unbolt/CmdRender.cpp
     unbolt/ImageOptions.cpp
     unbolt/CmdReplay.cpp
+    unbolt/CmdReplaySequence.cpp
     unbolt/CmdView.cpp unbolt/CmdReport.cpp
     unbolt/CmdDisassemble.cpp
 )
