@@ -185,6 +185,7 @@ Part loadPartMesh(const fs::path& file) {
         const bool repeated = std::find(seen.begin(), seen.end(), faces) != seen.end();
         if (repeated) {
             repair.duplicateFaces += object.triangles.size();
+            repair.closedComponents = repair.openComponents = repair.openEdges = 0;  // dropped: not in the part
             part.report.repair.add(repair);
             continue;
         }
@@ -215,16 +216,11 @@ void buildPieces(Part& part, const LoadOptions& options, const fs::path& cacheDi
         part.report.rejectedDecompositions += set.rejected;
         part.report.skippedDecompositions += set.skippedHacd;
         for (auto& note : set.notes) part.report.notes.push_back(std::move(note));
-        if (set.openComponents > 0)
-            part.report.notes.push_back(std::to_string(set.openComponents) +
-                                        " open component(s) kept as surface pieces (an open shell: its surface "
-                                        "is what another part must not cross)");
     }
     if (hacd > 0) stages.push_back({"hacd " + part.name, hacd, part.mesh.triangles.size()});
     if (check > 0) stages.push_back({"verify " + part.name, check, part.mesh.triangles.size()});
-    if (part.report.repair.openComponents > 0)
-        spdlog::warn("{}: {} open component(s) after repair ({} open edges): represented by their surface",
-                     part.source, part.report.repair.openComponents, part.report.repair.openEdges);
+    if (part.report.repair.openComponents > 0)  // the same count as `info`'s repair line
+        spdlog::warn("{}: {}", part.source, part.report.repair.openComponentsText());
     for (const auto& note : part.report.notes)
         if (note.find("failed the check") != std::string::npos) spdlog::warn("{}: {}", part.source, note);
 }

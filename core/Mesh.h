@@ -88,14 +88,20 @@ struct MeshRepair {
     std::size_t degenerateFaces = 0;   ///< faces with a repeated vertex or no area, dropped
     std::size_t duplicateFaces = 0;    ///< faces repeating another's vertices (either winding), dropped
     std::size_t flippedFaces = 0;      ///< faces re-wound so each closed component is consistent and outward
-    std::size_t closedComponents = 0;  ///< edge-manifold, watertight components after repair
-    std::size_t openComponents = 0;    ///< components still open after repair (represented by their surface)
-    std::size_t openEdges = 0;         ///< edges of the open components not shared by exactly two faces
+    /// Components after repair as the convex pieces take them (faces joined through shared vertices,
+    /// connectedComponents): closed (every edge shared by exactly two faces) or open (represented by their surface).
+    std::size_t closedComponents = 0;
+    std::size_t openComponents = 0;
+    std::size_t openEdges = 0;         ///< edges not shared by exactly two faces (all in open components)
     double weldTolerance = 0.0;
 
     bool changedAnything() const { return weldedVertices + degenerateFaces + duplicateFaces + flippedFaces > 0; }
-    /// One line, e.g. "welded 120 vertices, dropped 4 degenerate and 384 duplicated faces, re-wound 12".
+    /// One line, e.g. "welded vertices 120, duplicated faces dropped 384, 2 open components left (12 open edges):
+    /// their surface is what another part must not cross"; "nothing to repair".
     std::string summary() const;
+    /// Its part on the open components, e.g. "2 open components left (12 open edges): their surface is what
+    /// another part must not cross" (the load's warning says the same).
+    std::string openComponentsText() const;
     void add(const MeshRepair& other);
 };
 

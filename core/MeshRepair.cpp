@@ -79,7 +79,7 @@ namespace {
 
 /// Makes the faces of each edge-connected closed component consistently wound (breadth-first over shared
 /// edges), then outward (positive signed volume). Returns the number of faces re-wound.
-std::size_t orientClosedComponents(Mesh& mesh, MeshRepair* report) {
+std::size_t orientClosedComponents(Mesh& mesh) {
     const std::size_t n = mesh.triangles.size();
     std::unordered_map<std::uint64_t, std::vector<int>> facesOfEdge;
     facesOfEdge.reserve(3 * n);
@@ -136,13 +136,28 @@ std::size_t orientClosedComponents(Mesh& mesh, MeshRepair* report) {
                 for (int f : faces) std::swap(mesh.triangles[f][1], mesh.triangles[f][2]);
                 flipped += faces.size();
             }
-            if (report) ++report->closedComponents;
-        } else if (report) {
-            ++report->openComponents;
         }
         ++next;
     }
     return flipped;
+}
+
+/// Counts the components as the convex pieces see them (connectedComponents: faces joined through shared
+/// vertices), closed or open (an edge not shared by exactly two faces), and the open edges.
+void countComponents(const Mesh& mesh, MeshRepair& r) {
+    const std::vector<int> component = componentOfTriangles(mesh);
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++uses[edgeKey(t[k], t[(k + 1) % 3])];
+    const int n = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+    std::vector<char> open(static_cast<std::size_t>(n), 0);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k)
+            if (uses[edgeKey(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3])] != 2) open[component[f]] = 1;
+    const auto opened = static_cast<std::size_t>(std::count(open.begin(), open.end(), 1));
+    r.openComponents += opened;
+    r.closedComponents += open.size() - opened;
+    for (const auto& [key, count] : uses) r.openEdges += count != 2;
 }
 
 }  // namespace
@@ -182,14 +197,14 @@ Mesh repairMesh(const Mesh& raw, MeshRepair* report) {
         }
         out.triangles.push_back(t);
     }
-    r.flippedFaces += orientClosedComponents(out, &r);
-    if (r.openComponents > 0) r.openEdges += countOpenEdges(out);
+    r.flippedFaces += orientClosedComponents(out);
+    countComponents(out, r);
     return out;
 }
 
 Mesh orientOutward(const Mesh& mesh) {
     Mesh out = mesh;
-    orientClosedComponents(out, nullptr);
+    orientClosedComponents(out);
     return out;
 }
 
@@ -215,9 +230,17 @@ std::string MeshRepair::summary() const {
     item(degenerateFaces, "degenerate faces dropped");
     item(duplicateFaces, "duplicated faces dropped");
     item(flippedFaces, "faces re-wound");
-    item(openComponents, "open components (surface pieces)");
+    if (openComponents > 0) out << sep << openComponentsText();
     const std::string s = out.str();
     return s.empty() ? "nothing to repair" : s;
+}
+
+std::string MeshRepair::openComponentsText() const {
+    const bool one = openComponents == 1;
+    std::ostringstream out;
+    out << openComponents << (one ? " open component" : " open components") << " left (" << openEdges
+        << " open edges): " << (one ? "its" : "their") << " surface is what another part must not cross";
+    return out.str();
 }
 
 void MeshRepair::add(const MeshRepair& o) {

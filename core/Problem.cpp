@@ -241,6 +241,21 @@ ExtractionProblem makeProblem(std::shared_ptr<const Scene> scene, const ProblemO
     return problem;
 }
 
+namespace {
+/// A part's collision model in words: its convex solids and its flat surface pieces (triangles) apart.
+std::string collisionPieces(const Part& part) {
+    std::size_t surface = 0;
+    for (const auto& piece : part.pieces) surface += piece.flat() ? 1 : 0;
+    const std::size_t solid = part.pieces.size() - surface;
+    std::ostringstream out;
+    if (solid > 0 || surface == 0)
+        out << solid << (solid == 1 ? " convex piece" : " convex pieces") << (part.decomposed ? " (some from HACD)" : "");
+    if (solid > 0 && surface > 0) out << " + ";
+    if (surface > 0) out << surface << (surface == 1 ? " surface triangle" : " surface triangles") << " as pieces";
+    return out.str();
+}
+}  // namespace
+
 std::string describe(const ExtractionProblem& problem) {
     const Scene& scene = *problem.scene;
     std::ostringstream out;
@@ -250,8 +265,7 @@ std::string describe(const ExtractionProblem& problem) {
         const Part& p = scene.parts[i];
         const Eigen::Vector3d s = p.bounds().size();
         out << (i == 0 ? "moving       " : "fixed        ") << p.name << ": " << p.mesh.triangles.size()
-            << " triangles, " << p.pieces.size() << " convex pieces" << (p.decomposed ? " (some from HACD)" : "")
-            << ", size " << s.x() << " x " << s.y() << " x " << s.z() << "\n";
+            << " triangles, " << collisionPieces(p) << ", size " << s.x() << " x " << s.y() << " x " << s.z() << "\n";
     }
     out << "scale L      " << problem.scale << "\n";
     out << "state space  " << (problem.rotation ? "SE(3)" : "R^3 (translation)") << "\n";
@@ -263,9 +277,9 @@ std::string describe(const ExtractionProblem& problem) {
         const Part& p = scene.parts[i];
         const PartReport& r = p.report;
         if (r.exactPieces + r.hacdPieces + r.surfacePieces == 0) continue;  // built-in: exact by construction
+        out << "repair       " << p.name << ": " << r.repair.summary() << "\n";
         out << "pieces       " << p.name << ": " << r.exactPieces << " exact, " << r.hacdPieces
             << " from verified HACD, " << r.surfacePieces << " surface (one per triangle)\n";
-        out << "repair       " << p.name << ": " << r.repair.summary() << "\n";
         for (const auto& note : r.notes) out << "note         " << p.name << ": " << note << "\n";
     }
     out << "start        " << toString(problem.startStatus) << ", depth " << problem.startDepth << "\n";

@@ -261,3 +261,36 @@ TEST(Trust, TrianglePairDepthMeasuresHowFarTheTrianglesReachIntoEachOther) {
     // An open wall: either side counts, the smaller reach (0.3 below, 2 above).
     EXPECT_NEAR(trianglePairDepth(poke, true, wall, false), 0.3, 1e-12);
 }
+
+TEST(Trust, OpenComponentsAreCountedOnceTheWayThePiecesTakeThem) {
+    // Two open-top cups touching at one corner: two components across edges, one through the shared vertex (as
+    // connectedComponents and so the pieces take them). The repair line, the load's warning and the pieces must
+    // give the same count.
+    Mesh cups = test::boxMesh({0, 0, 0}, {1, 1, 1});
+    cups.triangles.erase(cups.triangles.begin() + 2, cups.triangles.begin() + 4);  // one face (two triangles)
+    const Mesh one = cups;
+    for (const auto& v : one.vertices) cups.vertices.push_back(v + Eigen::Vector3d(1, 1, 1));
+    for (const auto& t : one.triangles) {
+        std::array<int, 3> u = t;
+        for (int& i : u) i += static_cast<int>(one.vertices.size());
+        cups.triangles.push_back(u);
+    }
+    MeshRepair report;
+    const Mesh repaired = repairMesh(cups, &report);  // welds the shared corner
+    ASSERT_EQ(connectedComponents(repaired).size(), 1u);
+    const PieceSet set = convexPieces(repaired, DecompositionSettings{});
+    EXPECT_EQ(set.openComponents, 1u);
+    EXPECT_EQ(report.openComponents, set.openComponents);
+    EXPECT_EQ(report.closedComponents, 0u);
+    EXPECT_EQ(report.openEdges, countOpenEdges(repaired));
+    EXPECT_NE(report.summary().find("1 open component left (8 open edges)"), std::string::npos) << report.summary();
+    EXPECT_NE(report.summary().find(report.openComponentsText()), std::string::npos);
+    // A closed box beside them is counted closed.
+    Mesh both = repaired;
+    const Mesh box = test::boxMesh({5, 5, 5}, {6, 6, 6});
+    both.append(box);
+    MeshRepair two;
+    repairMesh(both, &two);
+    EXPECT_EQ(two.openComponents, 1u);
+    EXPECT_EQ(two.closedComponents, 1u);
+}
