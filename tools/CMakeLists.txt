@@ -11,6 +11,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdExport.cpp
     unbolt/CmdPlan.cpp
     unbolt/PlanPipeline.cpp
+    unbolt/PlanPipelineWarnings.cpp
     unbolt/BenchData.cpp
     unbolt/BenchRuns.cpp
     unbolt/CmdBench.cpp

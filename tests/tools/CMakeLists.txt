@@ -68,3 +68,9 @@ unbolt_add_test(test_omplapp_cli
     SOURCES test_omplapp_cli.cpp
     LIBS unbolt::core nlohmann_json::nlohmann_json)
 add_dependencies(test_omplapp_cli unbolt)
+
+# plan's warning for a path deep in the fixed parts along its length; info's intake report (order, counts, words).
+unbolt_add_test(test_verdict_messages
+    SOURCES test_verdict_messages.cpp
+    LIBS unbolt::core nlohmann_json::nlohmann_json)
+add_dependencies(test_verdict_messages unbolt)

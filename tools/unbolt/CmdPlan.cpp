@@ -131,6 +131,8 @@ void printSummary(const ExtractionProblem& problem, const PlanOutcome& out, cons
                     c->bounded ? "at least " : "", c->minimum, units.c_str(), c->segment, c->t,
                     c->pose.translation.x(), c->pose.translation.y(), c->pose.translation.z());
     if (out.replay) std::printf("%s", replaySummary(*out.replay, units).c_str());
+    for (const auto& w : result.value("warnings", nlohmann::json::array()))
+        std::printf("warning      %s\n", w.get<std::string>().c_str());
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "planners/MabRrt.h"
 #include "planners/TreeFingerprint.h"
 #include "registry/PlannerRegistry.h"
+#include "tools/unbolt/PlanPipelineWarnings.h"
 #include "tools/unbolt/ReplayReport.h"
 #include "tools/view/PlannerFile.h"
 #include "unbolt/Version.h"
@@ -256,7 +257,8 @@ std::pair<std::vector<Pose>, FinalCheck> simplifyChecked(const ExtractionProblem
 }
 
 /// Re-validates the planner's path (a solved run whose path fails is not solved), simplifies it and measures the
-/// clearance of the path kept: result's path_check, triangle_check, simplification, validate_s, min_clearance.
+/// clearance of the path kept: result's path_check, triangle_check, simplification, validate_s, min_clearance,
+/// penetration (and its warning in warnings).
 void validateAndSimplify(const ExtractionProblem& problem, const PlanRequest& request, const Planned& planned,
                          std::string& status, PlanOutcome& out) {
     nlohmann::json& result = out.result;
@@ -285,6 +287,7 @@ void validateAndSimplify(const ExtractionProblem& problem, const PlanRequest& re
     result["min_clearance"] = {{"distance", c.minimum},  {"segment", c.segment},
                                {"t", c.t},               {"pose", poseJson(c.pose, problem.rotation)},
                                {"poses_sampled", c.posesSampled}, {"at_least", c.bounded}};
+    writePenetration(problem, out.path, result);
 }
 
 /// result.json's description of the problem and the request.
