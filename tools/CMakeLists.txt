@@ -18,6 +18,7 @@ add_library(unbolt_cli STATIC
     unbolt/CmdBenchMerge.cpp
     unbolt/CmdBenchSlurm.cpp
     unbolt/CmdRender.cpp
+    unbolt/CmdRenderCaption.cpp
     unbolt/ImageOptions.cpp
     unbolt/CmdReplay.cpp
     unbolt/CmdView.cpp unbolt/CmdReport.cpp

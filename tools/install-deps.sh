@@ -25,6 +25,7 @@ packages=(
     libspdlog-dev libfmt-dev
     nlohmann-json3-dev
     libpng-dev libgif-dev
+    libfreetype-dev fonts-dejavu-core  # render captions (the font is read at run time)
     libgtest-dev libgmock-dev googletest
     libbenchmark-dev
     clang libclang-rt-14-dev

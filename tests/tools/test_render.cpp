@@ -364,3 +364,136 @@ TEST(Render, BadArgumentsExitTwoNamingTheArgument) {
     EXPECT_NE(still.output.find("no path moves the part"), std::string::npos) << still.output;
     fs::remove_all(dir);
 }
+
+namespace {
+
+// Pixels of the `rows` bottom rows that are caption ink (dark grey: every channel below 70; no part's colour
+// or edge of t-bolt's is that dark).
+std::size_t inkPixels(const unbolt::render::Image& img, int rows) {
+    std::size_t n = 0;
+    for (int y = img.height - rows; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const auto* p = img.pixel(x, y);
+            n += p[0] < 70 && p[1] < 70 && p[2] < 70 ? 1 : 0;
+        }
+    return n;
+}
+
+std::size_t pathLinePixels(const unbolt::render::Image& img) {
+    std::size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const auto* p = img.pixel(x, y);
+            n += p[0] > 150 && p[2] > 150 && p[1] < 90 ? 1 : 0;
+        }
+    return n;
+}
+
+unbolt::Part part(const std::string& name, const unbolt::Mesh& mesh) {
+    unbolt::Part p;
+    p.name = name;
+    p.mesh = mesh;
+    return p;
+}
+
+// Pixel (column, row from the top) where `camera` sees the world point p in a width x height image.
+std::pair<int, int> projected(const unbolt::render::Camera& camera, const Eigen::Vector3d& p, int width, int height) {
+    const Eigen::Vector4d clip = camera.projection(double(width) / height) * camera.view() * p.homogeneous();
+    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+    return {int((ndc.x() + 1) / 2 * width), int((1 - ndc.y()) / 2 * height)};
+}
+
+}  // namespace
+
+TEST(Render, CaptionAndPathLineAreDrawnAndCanBeLeftOut) {
+    const fs::path out = tempDir("render-caption");
+    const std::string base = "render --scenario t-bolt --width 160 --height 120 --out ";
+    ASSERT_EQ(runUnbolt(base + (out / "plain").string() + " --no-caption").code, 0);
+    const CliRun r = runUnbolt(base + (out / "captioned").string() + " --path-line");
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const char* f : {"start.png", "end.png"}) {
+        SCOPED_TRACE(f);
+        const auto plain = unbolt::render::readPng(out / "plain" / f);
+        const auto captioned = unbolt::render::readPng(out / "captioned" / f);
+        EXPECT_LT(inkPixels(plain, 30), 5u);
+        EXPECT_GT(inkPixels(captioned, 30), 40u);  // letters along the bottom
+        EXPECT_EQ(pathLinePixels(plain), 0u);
+        EXPECT_GT(pathLinePixels(captioned), 40u);  // the slide along the rail, 50 mm of 100
+    }
+    fs::remove_all(out);
+}
+
+TEST(Render, CutawayCutsTheMovingPartToo) {
+    // The moving part is a hollow box (outer and inner shell) around a fixed cube: seen whole it hides the cube;
+    // cut open, the cube shows in the middle.
+    unbolt::Scene scene;
+    unbolt::Mesh shell = unbolt::boxMesh({-2, -2, -2}, {2, 2, 2});
+    shell.append(unbolt::boxMesh({-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}));
+    scene.parts = {part("shell", shell), part("cube", unbolt::boxMesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}))};
+    unbolt::render::Renderer renderer(64, 64, 1);
+    const auto camera = unbolt::render::Camera::framing(scene.parts[0].bounds(), Eigen::Vector3d::UnitZ(), 1.0);
+    unbolt::render::RenderStyle style;
+    const auto whole = renderer.render(scene, unbolt::Pose{}, camera, style);
+    style.cutaway = true;
+    const auto cut = renderer.render(scene, unbolt::Pose{}, camera, style);
+    const auto [cx, cy] = projected(camera, Eigen::Vector3d::Zero(), 64, 64);
+    EXPECT_TRUE(looksLike(whole.pixel(cx, cy), unbolt::render::partColor(0)));
+    EXPECT_TRUE(looksLike(cut.pixel(cx, cy), unbolt::render::partColor(1)));
+}
+
+TEST(Render, EdgesBehindATranslucentFaceShow) {
+    // The far corner of a translucent fixed cube lies inside its front faces' outline: its edges show there.
+    unbolt::Scene scene;
+    scene.parts = {part("far", unbolt::boxMesh({20, 20, 20}, {21, 21, 21})),
+                   part("cube", unbolt::boxMesh({-1, -1, -1}, {1, 1, 1}))};
+    unbolt::render::Renderer renderer(96, 96, 1);
+    const auto camera = unbolt::render::Camera::framing(scene.parts[1].bounds(), Eigen::Vector3d::UnitZ(), 1.0);
+    Eigen::Vector3d farCorner;
+    double farthest = -1;
+    for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d c((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
+        if ((c - camera.eye).norm() > farthest) farthest = (c - camera.eye).norm(), farCorner = c;
+    }
+    unbolt::render::RenderStyle style;
+    style.edges = false;
+    const auto without = renderer.render(scene, unbolt::Pose{}, camera, style);
+    style.edges = true;
+    const auto with = renderer.render(scene, unbolt::Pose{}, camera, style);
+    const auto [x, y] = projected(camera, farCorner, 96, 96);
+    int darkest = 255 * 3, plain = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const auto* p = with.pixel(x + dx, y + dy);
+            darkest = std::min(darkest, p[0] + p[1] + p[2]);
+        }
+    const auto* q = without.pixel(x, y);
+    plain = q[0] + q[1] + q[2];
+    EXPECT_TRUE(looksLike(q, unbolt::render::partColor(1)));  // inside the cube's outline
+    EXPECT_LT(darkest, plain - 60) << "no edge at the hidden corner";
+}
+
+TEST(Render, EndPoseMovesOnAlongTheExitUntilClear) {
+    unbolt::Scene scene;
+    scene.parts = {part("block", unbolt::boxMesh({4, 4, 4}, {6, 6, 6})),
+                   part("housing", unbolt::boxMesh({0, 0, 0}, {10, 10, 10}))};
+    const double margin = unbolt::render::kRunOutMargin * scene.scale();  // 1
+    auto at = [](double x, double y, double z) {
+        unbolt::Pose p;
+        p.translation = Eigen::Vector3d(x, y, z);
+        return p;
+    };
+    double runOut = -1;
+    // Up 6: the block's top at 12, its bottom at 10, within the margin of the housing's top: on to 10 + 1.
+    unbolt::Pose end = unbolt::render::runOutPose(scene, {at(0, 0, 0), at(0, 0, 6)}, &runOut);
+    EXPECT_NEAR(end.translation.z(), 6 + margin, 1e-12);
+    EXPECT_NEAR(runOut, margin, 1e-12);
+    // The last segment sets the direction: sideways after the lift.
+    end = unbolt::render::runOutPose(scene, {at(0, 0, 0), at(0, 0, 5), at(1, 0, 5)}, &runOut);
+    EXPECT_NEAR(end.translation.x(), 10 + margin - 4, 1e-12);
+    EXPECT_NEAR(end.translation.z(), 5, 1e-12);
+    EXPECT_NEAR(runOut, 10 + margin - 5, 1e-12);
+    // Clear already: the last pose itself.
+    end = unbolt::render::runOutPose(scene, {at(0, 0, 0), at(0, 0, 9)}, &runOut);
+    EXPECT_EQ(end.translation.z(), 9);
+    EXPECT_EQ(runOut, 0.0);
+}

@@ -11,6 +11,7 @@
 #include "sim/PathFile.h"
 #include "tools/render/SceneImages.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/CmdRenderCaption.h"
 #include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/PlanPipeline.h"
@@ -180,6 +181,7 @@ int runPlan(const std::vector<std::string>& argv) {
     if (trajectoryFile && out.solved) std::printf("wrote        %s\n", trajectoryFile->c_str());
     if (!out.solved || out.path.size() < 2) images.animation.clear();  // nothing moves: no animation
     std::vector<std::filesystem::path> rendered;
+    if (!args.flag("no-caption")) images.caption = renderCaption(args, loaded, &out.result);
     if (args.flag("render") || args.has("animate"))
         rendered = render::renderPathImages(*loaded.scene, out.solved ? out.path : std::vector<Pose>{}, *outDir, images);
     for (const auto& f : rendered) std::printf("wrote        %s\n", f.c_str());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "tools/render/SceneImages.h"
 #include "tools/unbolt/Args.h"
 #include "tools/unbolt/Commands.h"
+#include "tools/unbolt/CmdRenderCaption.h"
 #include "tools/unbolt/ImageOptions.h"
 #include "tools/unbolt/OmplAppCli.h"
 #include "tools/unbolt/SceneSource.h"
@@ -23,9 +25,12 @@ namespace {
 const char* kRenderHelp =
     "usage: unbolt render (--scenario NAME | --assembly DIR) [--path FILE] --out DIR [options]\n\n"
     "Renders the assembly headlessly (OSMesa: no display, no GPU) to DIR/start.png and, when a path moves\n"
-    "the part, DIR/end.png (its last pose): moving part orange, fixed parts translucent blue/green/...,\n"
+    "the part, DIR/end.png (its last pose, moved on along its exit until clear of the fixed parts' box; the\n"
+    "caption says how far): moving part orange, fixed parts translucent blue/green/... with their edges,\n"
     "seen across the extraction direction. A built-in scenario without --path uses its reference path.\n"
-    "One fixed camera frames the parts over the whole path, so every image shows the fixed parts alike.\n\n"
+    "One fixed camera frames the parts over the whole path, so every image shows the fixed parts alike.\n"
+    "The caption names the scene, and the planner, time and path clearance of the plan the path comes from\n"
+    "(a result.json, or the one beside a path.csv).\n\n"
     "  --scenario NAME              a built-in scenario (see `unbolt scenarios`)\n"
     "  --clearance MM               its clearance (default: the scenario's)\n"
     "  --assembly DIR               an Assemble-Them-All folder (0.obj moves, 1.obj ... fixed)\n"
@@ -111,6 +116,20 @@ PathFile readPath(const std::string& file) {
     return readPathCsv("--path " + file, in);
 }
 
+/// The result.json of the plan a path file comes from: the file itself (.json), or result.json beside a
+/// path.csv with as many states; null when there is none.
+nlohmann::json planResultOf(const std::string& file, std::size_t states) {
+    namespace fs = std::filesystem;
+    const fs::path path(file);
+    const fs::path json = path.extension() == ".json" ? path : path.parent_path() / "result.json";
+    std::ifstream in(json);
+    if (!in) return nullptr;
+    const nlohmann::json result = nlohmann::json::parse(in, nullptr, false);
+    if (result.is_discarded() || !result.is_object() || result.value("path_states", std::size_t{0}) != states)
+        return nullptr;
+    return result;
+}
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv) {
@@ -125,7 +144,7 @@ int runRender(const std::vector<std::string>& argv) {
     }
     const auto outDir = args.get("out");
     if (!outDir) throw InputError("--out", "missing", "name the folder for the PNG files");
-    const render::ImageSettings settings = imageSettings(args);
+    render::ImageSettings settings = imageSettings(args);
     const LoadedScene loaded = loadScene(args);
     PathFile given;
     if (const auto file = args.get("path")) {
@@ -139,7 +158,13 @@ int runRender(const std::vector<std::string>& argv) {
         throw InputError("--path " + *args.get("path"),
                          "holds SE(3) states (x,y,z,qx,qy,qz,qw), the scene is translation-only (R^3, x,y,z)",
                          "render an R^3 path, or pass --rotation for an SE(3) one");
+    nlohmann::json result;  // the plan the path comes from, for the caption
+    if (const auto file = args.get("path")) result = planResultOf(*file, path.size());
     if (!args.has("path") && args.has("scenario")) path = referencePoses(args);
+    if (!args.flag("no-caption")) {
+        settings.caption = renderCaption(args, loaded, result.is_null() ? nullptr : &result);
+        if (!args.has("path") && args.has("scenario")) settings.caption.back() += ", its reference path";
+    }
     const auto files = render::renderPathImages(*loaded.scene, path, *outDir, settings);
     for (const auto& f : files) std::printf("wrote        %s\n", f.c_str());
     removeStaleImages(*outDir, files);

@@ -8,11 +8,14 @@
 namespace unbolt::cli {
 
 const std::set<std::string> kImageOptions = {"width", "height", "frames", "animate", "animate-frames", "fps"};
-const std::set<std::string> kImageFlags = {"cutaway"};
+const std::set<std::string> kImageFlags = {"cutaway", "path-line", "no-caption"};
 const char* kImageHelp =
     "  --width W                    image width in pixels (default 1024)\n"
     "  --height H                   image height in pixels (default 768)\n"
-    "  --cutaway                    section view: cut the fixed parts open along the passage instead of translucency\n"
+    "  --cutaway                    section view: cut every part open along the passage (the moving part too: a\n"
+    "                               nut's thread shows) instead of translucent fixed parts\n"
+    "  --path-line                  also draw the path (of the moving part's centre) as a magenta line\n"
+    "  --no-caption                 no caption (by default: the scene, planner, time and clearance, which image)\n"
     "  --frames K                   also K frames along the path: DIR/frame_000.png ... (default 0)\n"
     "  --animate FILE               also the extraction as an animation: FILE.gif (256 colours) or FILE.mp4 (H.264,\n"
     "                               needs the ffmpeg binary: apt-get install ffmpeg); first and last frame held 0.5 s\n"
@@ -25,6 +28,7 @@ render::ImageSettings imageSettings(const Args& args) {
     settings.height = static_cast<int>(args.integer("height", 768, 16, 4096));
     settings.frames = static_cast<int>(args.integer("frames", 0, 0, 10000));
     settings.cutaway = args.flag("cutaway");
+    settings.pathLine = args.flag("path-line");
     if (const auto file = args.get("animate")) {
         settings.animation = *file;
         render::checkAnimationFile(settings.animation);

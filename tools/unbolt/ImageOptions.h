@@ -10,7 +10,8 @@
 
 namespace unbolt::cli {
 
-/// --width, --height, --frames, --animate, --animate-frames, --fps (valued) and --cutaway (flag).
+/// --width, --height, --frames, --animate, --animate-frames, --fps (valued) and --cutaway, --path-line,
+/// --no-caption (flags; the caller sets the caption's lines unless --no-caption).
 extern const std::set<std::string> kImageOptions;
 extern const std::set<std::string> kImageFlags;
 /// Their --help lines.
