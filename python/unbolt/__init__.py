@@ -252,7 +252,8 @@ def replay(scenario=None, *, assembly=None, path, clearance=None, rotation=None,
 
 
 def render(scenario=None, *, assembly=None, out=None, path=None, clearance=None, quiet=False, **options):
-    """Renders the start and end states (`unbolt render`: frames=K, width=, height=, cutaway=True ...) into
+    """Renders the start and end states (`unbolt render`: frames=K, width=, height=, cutaway=True,
+    path_line=True, no_caption=True ...) into
     `out`; returns the files it wrote, sorted. out=None: a new temporary folder, which is kept (the images are
     the result). path: as for replay(); a built-in scenario without a path uses its reference path."""
     out = tempfile.mkdtemp(prefix="unbolt-render-") if out is None else os.fspath(out)

@@ -12,8 +12,9 @@ int runInfo(const std::vector<std::string>& argv) {
     Args args(argv, kSceneOptions, kSceneFlags);
     if (args.help()) {
         std::printf(
-            "usage: unbolt info (--scenario NAME | --assembly DIR) [options]\n\n"
-            "Loads the assembly, checks the start (assembled) state and prints the scene summary.\n"
+            "usage: unbolt info (--scenario NAME | --assembly DIR | --problem FILE.cfg) [options]\n\n"
+            "Loads the assembly, checks the start (assembled) state and prints the scene summary; for meshes\n"
+            "read from files, each part's repair and then its collision pieces, and each load stage's time.\n"
             "Exit code 0 when the start is valid, 1 when it penetrates or is already separated.\n\n%s",
             kSceneHelp);
         return 0;

@@ -23,7 +23,7 @@ namespace unbolt::cli {
 namespace {
 
 const char* kRenderHelp =
-    "usage: unbolt render (--scenario NAME | --assembly DIR) [--path FILE] --out DIR [options]\n\n"
+    "usage: unbolt render (--scenario NAME | --assembly DIR | --problem FILE.cfg) [--path FILE] --out DIR [options]\n\n"
     "Renders the assembly headlessly (OSMesa: no display, no GPU) to DIR/start.png and, when a path moves\n"
     "the part, DIR/end.png (its last pose, moved on along its exit until clear of the fixed parts' box; the\n"
     "caption says how far): moving part orange, fixed parts translucent blue/green/... with their edges,\n"

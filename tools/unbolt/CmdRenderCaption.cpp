@@ -10,7 +10,11 @@ std::vector<std::string> renderCaption(const Args& args, const LoadedScene& load
     const std::string& units = loaded.scene->units;
     std::ostringstream scene;
     scene.precision(4);
-    scene << loaded.label;
+    const std::string& name = loaded.scene->name;
+    if (!args.has("scenario") && !name.empty() && name != loaded.label)
+        scene << name << " (" << loaded.label << ")";  // a folder's scenario.json name, then the folder
+    else
+        scene << loaded.label;
     if (const auto name = args.get("scenario")) {
         const assets::ScenarioInfo* info = assets::findScenario(*name);
         const double clearance = args.has("clearance") ? args.number("clearance", 0.0, -1e300, 1e300)
