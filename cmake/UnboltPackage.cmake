@@ -25,7 +25,8 @@ benchmarks (also as a Slurm job array), and the plot scripts in /usr/share/unbol
 # The plot scripts and the Slurm merge job's plot run /usr/bin/python3 with matplotlib; `bench --slurm` needs
 # Slurm's sbatch; bench's OMPL logs turn into Planner Arena's database with ompl-demos' ompl_benchmark_statistics;
 # `unbolt view` inlines libjs-three's three.js into its pages.
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib, libjs-three")
+# Render captions are set in DejaVu Sans (fonts-dejavu-core), read at run time; without it renders have none.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib, libjs-three, fonts-dejavu-core")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "slurm-client, ompl-demos")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME unbolt-dev)
