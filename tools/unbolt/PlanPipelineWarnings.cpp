@@ -1,6 +1,7 @@
 #include "tools/unbolt/PlanPipelineWarnings.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -47,11 +48,13 @@ std::string penetrationWarning(const ExtractionProblem& problem, const Penetrati
 }
 
 void writePenetration(const ExtractionProblem& problem, const std::vector<Pose>& path, nlohmann::json& result) {
+    const auto t0 = std::chrono::steady_clock::now();
     const PenetrationProfile profile = penetrationProfile(problem, path);
     result["penetration"] = {{"max_depth", profile.maxDepth},
                              {"deep_threshold", profile.threshold},
                              {"deep_share", profile.deepShare},
-                             {"poses_sampled", profile.posesSampled}};
+                             {"poses_sampled", profile.posesSampled},
+                             {"time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     const std::string warning = penetrationWarning(problem, profile);
     if (!warning.empty()) result["warnings"].push_back(warning);
 }
