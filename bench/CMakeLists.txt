@@ -14,7 +14,7 @@ target_link_libraries(bench_sim PRIVATE unbolt::sim unbolt::assets unbolt::core 
 
 # core: the geometry checks of issue 13 (surface pieces, the triangle verdict, tori motions vs FCL discrete)
 add_executable(bench_geometry bench_geometry.cpp)
-target_link_libraries(bench_geometry PRIVATE unbolt::assets unbolt::core fcl benchmark::benchmark)
+target_link_libraries(bench_geometry PRIVATE unbolt::assets unbolt::baselines unbolt::core benchmark::benchmark)
 # core/PathQuality on the 8 scenarios: final path length vs the reference path, simplification vs planning time
 add_executable(bench_simplify bench_simplify.cpp)
 target_link_libraries(bench_simplify PRIVATE unbolt::registry unbolt::assets unbolt::core)

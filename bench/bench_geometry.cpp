@@ -3,20 +3,24 @@
 //                     loads as one flat piece per triangle; random poses near the wall
 //   TriangleCheckPath checkPathOnTriangles on each built-in scenario's reference path (the verdict's cost)
 //   ToriMotion        two interlocked tori (48 x 24 facets each, 0.5 mm play) through the assembly-folder
-//                     pipeline, SE(3): 1,000 random straight motions of 1 % of L near contact, checked by
-//                     unbolt's sound validator (conservative advancement), and
-//   ToriFclDiscrete   the same motions checked the way OMPL.app does: FCL mesh-mesh collision at states spaced
-//                     by 1 % of the space's extent (unsound: it can step over thin walls; the speed users expect)
+//                     pipeline, SE(3): 1,000 random straight motions of 1 % of L from starts near contact, checked
+//                     by unbolt's sound validator (conservative advancement), and
+//   ToriFclDiscrete   the same motions checked the way OMPL.app (and bkpiece-fcl, rrtconnect-fcl) does: OMPL's
+//                     DiscreteMotionValidator at OMPL's default resolution on FCL mesh-mesh collision of the
+//                     triangles (unsound: it can step over thin walls; the speed users expect).
+//                     Every start is valid for both checks (no triangle touches), as a tree node of either planner
+//                     is; both report the share of motions each check accepts and where their verdicts differ.
 // Run: build/bench/bench_geometry --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <cmath>
 #include <random>
 
 #include "assets/Scenarios.h"
+#include "baselines/FclReference.h"
 #include "core/AssemblyFolder.h"
 #include "core/CollisionChecker.h"
 #include "core/MeshIO.h"
@@ -103,11 +107,32 @@ void TriangleCheckPath(benchmark::State& state) {
 }
 BENCHMARK(TriangleCheckPath)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 
+/// OMPL.app's motion check as bkpiece-fcl and rrtconnect-fcl run it: a fresh SE(3) space of the problem's bounds
+/// at OMPL's default resolution (1 % of its maximum extent), FCL mesh-mesh validity of the original triangles
+/// (baselines::FclMeshChecker), OMPL's DiscreteMotionValidator (s1 assumed valid, s2 first, then the states
+/// between by bisection). Counts the states it checks.
+class FclValidity : public ompl::base::StateValidityChecker {
+public:
+    FclValidity(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Scene> scene)
+        : ompl::base::StateValidityChecker(si), checker_(std::move(scene)) {}
+    bool isValid(const ompl::base::State* state) const override {
+        ++states;
+        return si_->satisfiesBounds(state) && !checker_.collides(poseFromState(state, true));
+    }
+    bool collides(const Pose& pose) const { return checker_.collides(pose); }
+    mutable std::uint64_t states = 0;
+
+private:
+    baselines::FclMeshChecker checker_;
+};
+
 struct Tori {
     std::shared_ptr<Scene> scene;
     ExtractionProblem problem;
+    ompl::base::SpaceInformationPtr fclSi;
+    std::shared_ptr<FclValidity> fcl;
     std::vector<std::pair<Pose, Pose>> motions;
-    std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> a, b;
+    std::vector<char> unboltValid, fclValid;  // each motion's verdict by each check (the cross-tab counters)
     Tori() {
         // Tube radius 2, ring radius 8: interlocked rings with 0.5 mm play between the tubes at the start.
         const Mesh t0 = torus(8, 2, 48, 24, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
@@ -117,13 +142,21 @@ struct Tori {
         ProblemOptions options;
         options.rotation = true;
         problem = makeProblem(scene, options);
+        auto space = std::make_shared<ompl::base::SE3StateSpace>();
+        space->setBounds(problem.si->getStateSpace()->as<ompl::base::SE3StateSpace>()->getBounds());
+        fclSi = std::make_shared<ompl::base::SpaceInformation>(space);
+        fcl = std::make_shared<FclValidity>(fclSi, scene);
+        fclSi->setStateValidityChecker(fcl);
+        fclSi->setup();  // OMPL's defaults: resolution 0.01, DiscreteMotionValidator
         std::mt19937 rng(11);
         std::normal_distribution<double> g(0.0, 1.0);
         const double L = problem.scale, step = 0.01 * L, radius = scene->movingRadius();
         while (motions.size() < 1000) {
             Pose from;
             from.translation = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 0.15;
-            if (!problem.checker->isValid(from)) continue;
+            // A start both checks accept, as a tree node of either planner would be: no triangle touches (FCL),
+            // hence no piece pair penetrates either.
+            if (fcl->collides(from) || !problem.checker->isValid(from)) continue;
             Eigen::Vector3d axis(g(rng), g(rng), g(rng));
             Eigen::Vector3d dir(g(rng), g(rng), g(rng));
             Pose to = from;
@@ -132,18 +165,35 @@ struct Tori {
             to.translation = from.translation + 0.5 * step * dir.normalized();
             motions.emplace_back(from, to);
         }
-        auto model = [](const Mesh& m) {
-            auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-            std::vector<fcl::Vector3d> pts(m.vertices.begin(), m.vertices.end());
-            std::vector<fcl::Triangle> tris;
-            for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
-            bvh->beginModel();
-            bvh->addSubModel(pts, tris);
-            bvh->endModel();
-            return bvh;
-        };
-        a = model(scene->parts[0].mesh);
-        b = model(scene->parts[1].mesh);
+        ompl::base::ScopedState<> s1(problem.si), s2(problem.si), f1(fclSi), f2(fclSi);
+        for (const auto& [a, b] : motions) {
+            problem.setState(s1.get(), a);
+            problem.setState(s2.get(), b);
+            unboltValid.push_back(problem.si->checkMotion(s1.get(), s2.get()));
+            setFclState(f1.get(), a);
+            setFclState(f2.get(), b);
+            fclValid.push_back(fclSi->checkMotion(f1.get(), f2.get()));
+        }
+    }
+    void setFclState(ompl::base::State* state, const Pose& pose) const {
+        auto* s = state->as<ompl::base::SE3StateSpace::StateType>();
+        s->setXYZ(pose.translation.x(), pose.translation.y(), pose.translation.z());
+        s->rotation().x = pose.rotation.x();
+        s->rotation().y = pose.rotation.y();
+        s->rotation().z = pose.rotation.z();
+        s->rotation().w = pose.rotation.w();
+    }
+    /// The share of motions with the verdicts (unbolt, fcl).
+    double share(bool u, bool f) const {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < motions.size(); ++i) n += (unboltValid[i] != 0) == u && (fclValid[i] != 0) == f;
+        return static_cast<double>(n) / static_cast<double>(motions.size());
+    }
+    /// The counters both benchmarks report: how the two checks' verdicts on these motions compare.
+    void crossTab(benchmark::State& state) const {
+        state.counters["both_valid"] = share(true, true);
+        state.counters["only_unbolt_valid"] = share(true, false);
+        state.counters["only_fcl_valid"] = share(false, true);
     }
 };
 const Tori& tori() {
@@ -167,36 +217,25 @@ void ToriMotion(benchmark::State& state) {
     state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
     state.counters["pieces"] = static_cast<double>(t.scene->pieceCount());
     state.counters["triangles"] = static_cast<double>(t.scene->parts[0].mesh.triangles.size());
+    t.crossTab(state);
 }
 BENCHMARK(ToriMotion)->Unit(benchmark::kMicrosecond);
 
 void ToriFclDiscrete(benchmark::State& state) {
     const Tori& t = tori();
-    const double resolution = 0.01 * t.problem.si->getStateSpace()->getMaximumExtent();
-    const Eigen::Vector3d c = t.scene->rotationCenter();
-    const double radius = t.scene->movingRadius();
-    std::size_t i = 0, valid = 0, states = 0;
+    ompl::base::ScopedState<> s1(t.fclSi), s2(t.fclSi);
+    std::size_t i = 0, valid = 0;
+    const auto q0 = t.fcl->states;
     for (auto _ : state) {
         const auto& [a, b] = t.motions[i++ % t.motions.size()];
-        const double d = (b.translation - a.translation).norm() + a.rotation.angularDistance(b.rotation) * radius;
-        const int n = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-        bool ok = true;
-        for (int k = 0; k <= n && ok; ++k) {
-            const double s = static_cast<double>(k) / n;
-            const Eigen::Quaterniond q = a.rotation.slerp(s, b.rotation);
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.linear() = q.toRotationMatrix();
-            tf.translation() = c + (1 - s) * a.translation + s * b.translation - q * c;
-            fcl::CollisionRequestd request;
-            fcl::CollisionResultd result;
-            fcl::collide(t.a.get(), tf, t.b.get(), fcl::Transform3d::Identity(), request, result);
-            ok = !result.isCollision();
-            ++states;
-        }
-        valid += ok;
+        t.setFclState(s1.get(), a);
+        t.setFclState(s2.get(), b);
+        valid += t.fclSi->checkMotion(s1.get(), s2.get());
     }
-    state.counters["states_per_motion"] = static_cast<double>(states) / static_cast<double>(state.iterations());
+    state.counters["states_per_motion"] =
+        static_cast<double>(t.fcl->states - q0) / static_cast<double>(state.iterations());
     state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+    t.crossTab(state);
 }
 BENCHMARK(ToriFclDiscrete)->Unit(benchmark::kMicrosecond);
 

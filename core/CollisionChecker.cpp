@@ -10,6 +10,7 @@
 #include "core/detail/PairMemo.h"
 #include "core/detail/PieceAxes.h"
 #include "core/detail/PieceTree.h"
+#include "core/detail/VertexTravel.h"
 
 namespace unbolt {
 
@@ -33,6 +34,7 @@ struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
     std::vector<PieceAxes> movingAxes, fixedAxes;  // each piece's face normals (pieceAxes)
+    std::vector<btVector3> movingNormal, fixedNormal;  // a flat piece's unit normal (its own frame), else zero
     std::vector<double> movingRadius;  // per moving piece: largest distance of its points from `center`
     std::vector<double> movingNodeRadius;  // per movingTree node: the largest of its pieces'
     double radius = 0.0;               // over all moving pieces
@@ -307,6 +309,7 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
     for (const auto& piece : scene_->moving().pieces) {
         impl->moving.push_back(makeHullShape(piece.points));
         impl->movingAxes.push_back(pieceAxes(piece));
+        impl->movingNormal.push_back(detail::flatNormal(*impl->moving.back()));
         double r = 0.0;
         for (const auto& p : piece.points) r = std::max(r, (p - impl->center).norm());
         impl->movingRadius.push_back(r);
@@ -316,6 +319,7 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
         for (const auto& piece : scene_->parts[i].pieces) {
             impl->fixed.push_back(makeHullShape(piece.points));
             impl->fixedAxes.push_back(pieceAxes(piece));
+            impl->fixedNormal.push_back(detail::flatNormal(*impl->fixed.back()));
         }
     impl->fixedTree.build(impl->fixed);
     impl->movingTree.build(impl->moving);
@@ -532,6 +536,24 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         }
         return false;
     };
+    // A pair with a flat (surface) piece: also the bound from each moving vertex's own motion along the pair's
+    // normal and the flat pieces' planes (vertexTravel), which needs the turn's axis; -1 for other pairs (convex
+    // pieces keep the per-pair rate alone).
+    const detail::WorldMotion world{v, worldAxis, toBt(impl.center + pose.translation), spin};
+    const bool vertexBound = spin == 0.0 || bodyAxis;
+    auto surfaceTravel = [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi,
+                             const btVector3* pairNormal) {
+        const btVector3& mn = impl.movingNormal[m];
+        const btVector3& fn = impl.fixedNormal[fi];
+        if (!vertexBound || (mn.isZero() && fn.isZero())) return -1.0;
+        btVector3 axes[3];
+        int count = 0;
+        if (pairNormal) axes[count++] = *pairNormal;
+        if (!fn.isZero()) axes[count++] = fn;
+        if (!mn.isZero()) axes[count++] = tf.getBasis() * mn;
+        return detail::vertexTravel(static_cast<const btConvexHullShape&>(ms), tf,
+                                    static_cast<const btConvexHullShape&>(f), world, axes, count, depthLimit);
+    };
     impl.forEachCandidate(
         tf, searchRadius,
         [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi) {
@@ -542,19 +564,25 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
             btGjkEpaSolver2::sResults result;
             const double rm = pieceRadius(ms, m);
             double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
+            bool normal = false;  // result.normal holds the pair's (GJK's or EPA's)
             thread_local detail::PairMemo memo;  // test motions from one contact state all start there
             if (memo.distance(impl.id, tf, m, fi, result, [&](btGjkEpaSolver2::sResults& r) {
                     return detail::pairDistance(ms, tf, f, impl.identity, r);
                 })) {
                 sd = result.distance;
+                normal = true;
                 // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
                 // down at the rounding of the coordinates (then the pair closes at most at the top speed).
                 if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, rm);
             } else if (const SatTravel sat =
                            satTravel(impl, ms, tf, f, m, fi, tolerance_, depthLimit, negligible, closing, rm);
                        sat.known) {  // a resting contact, or a deep one, between two small polyhedra: no EPA
-                travel = std::min(travel, sat.travel);
-                return sat.travel >= 0.0;
+                if (sat.travel < 0.0) {
+                    travel = sat.travel;
+                    return false;
+                }
+                travel = std::min(travel, std::max(sat.travel, surfaceTravel(ms, f, m, fi, nullptr)));
+                return true;
             } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity),
                                                     result, false)) {
                 sd = std::min(0.0, static_cast<double>(result.distance));
@@ -562,9 +590,15 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
                     travel = sd;
                     return false;
                 }
+                normal = true;
                 rate = closing(tf.getBasis() * result.normal, rm);
             }
-            if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
+            double bound = rate > negligible ? std::max(0.0, (sd + depthLimit) / rate) : std::numeric_limits<double>::infinity();
+            if (bound < travel) {
+                const btVector3 n = tf.getBasis() * result.normal;
+                bound = std::max(bound, surfaceTravel(ms, f, m, fi, normal ? &n : nullptr));
+            }
+            travel = std::min(travel, bound);
             return true;
         },
         beyondReach, spinAxis);
