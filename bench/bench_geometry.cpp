@@ -133,6 +133,7 @@ struct Tori {
     std::shared_ptr<FclValidity> fcl;
     std::vector<std::pair<Pose, Pose>> motions;
     std::vector<char> unboltValid, fclValid;  // each motion's verdict by each check (the cross-tab counters)
+    double queriesPerMotion = 0, statesPerMotion = 0;  // over one pass of the 1,000 motions
     Tori() {
         // Tube radius 2, ring radius 8: interlocked rings with 0.5 mm play between the tubes at the start.
         const Mesh t0 = torus(8, 2, 48, 24, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
@@ -166,6 +167,8 @@ struct Tori {
             motions.emplace_back(from, to);
         }
         ompl::base::ScopedState<> s1(problem.si), s2(problem.si), f1(fclSi), f2(fclSi);
+        const auto q0 = problem.checker->queryCount();
+        const auto n0 = fcl->states;
         for (const auto& [a, b] : motions) {
             problem.setState(s1.get(), a);
             problem.setState(s2.get(), b);
@@ -174,6 +177,8 @@ struct Tori {
             setFclState(f2.get(), b);
             fclValid.push_back(fclSi->checkMotion(f1.get(), f2.get()));
         }
+        queriesPerMotion = static_cast<double>(problem.checker->queryCount() - q0) / static_cast<double>(motions.size());
+        statesPerMotion = static_cast<double>(fcl->states - n0) / static_cast<double>(motions.size());
     }
     void setFclState(ompl::base::State* state, const Pose& pose) const {
         auto* s = state->as<ompl::base::SE3StateSpace::StateType>();
@@ -189,7 +194,8 @@ struct Tori {
         for (std::size_t i = 0; i < motions.size(); ++i) n += (unboltValid[i] != 0) == u && (fclValid[i] != 0) == f;
         return static_cast<double>(n) / static_cast<double>(motions.size());
     }
-    /// The counters both benchmarks report: how the two checks' verdicts on these motions compare.
+    /// The counters both benchmarks report: how the two checks' verdicts on these motions compare (queries and states
+    /// per motion are counted over one pass of all 1,000, the valid share over the timed ones).
     void crossTab(benchmark::State& state) const {
         state.counters["both_valid"] = share(true, true);
         state.counters["only_unbolt_valid"] = share(true, false);
@@ -205,15 +211,13 @@ void ToriMotion(benchmark::State& state) {
     const Tori& t = tori();
     ompl::base::ScopedState<> s1(t.problem.si), s2(t.problem.si);
     std::size_t i = 0, valid = 0;
-    const auto q0 = t.problem.checker->queryCount();
     for (auto _ : state) {
         const auto& [a, b] = t.motions[i++ % t.motions.size()];
         t.problem.setState(s1.get(), a);
         t.problem.setState(s2.get(), b);
         valid += t.problem.si->checkMotion(s1.get(), s2.get());
     }
-    state.counters["queries_per_motion"] =
-        static_cast<double>(t.problem.checker->queryCount() - q0) / static_cast<double>(state.iterations());
+    state.counters["queries_per_motion"] = t.queriesPerMotion;
     state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
     state.counters["pieces"] = static_cast<double>(t.scene->pieceCount());
     state.counters["triangles"] = static_cast<double>(t.scene->parts[0].mesh.triangles.size());
@@ -225,15 +229,13 @@ void ToriFclDiscrete(benchmark::State& state) {
     const Tori& t = tori();
     ompl::base::ScopedState<> s1(t.fclSi), s2(t.fclSi);
     std::size_t i = 0, valid = 0;
-    const auto q0 = t.fcl->states;
     for (auto _ : state) {
         const auto& [a, b] = t.motions[i++ % t.motions.size()];
         t.setFclState(s1.get(), a);
         t.setFclState(s2.get(), b);
         valid += t.fclSi->checkMotion(s1.get(), s2.get());
     }
-    state.counters["states_per_motion"] =
-        static_cast<double>(t.fcl->states - q0) / static_cast<double>(state.iterations());
+    state.counters["states_per_motion"] = t.statesPerMotion;
     state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
     t.crossTab(state);
 }
