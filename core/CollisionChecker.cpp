@@ -56,6 +56,38 @@ struct CollisionChecker::Impl {
         return forEachCandidate(tf, grow, visit, [](const PieceTree::Slab&, double, double, double) { return false; });
     }
 
+    /// The part's largest distance from the line through `center` along the unit `axis` (its root box's corners),
+    /// at most `radius`.
+    double partAxisRadius(const btVector3& axis) const {
+        if (movingTree.empty()) return radius;
+        return std::min(radius, boxAxisRadius(movingTree.node(0).min, movingTree.node(0).max, axis));
+    }
+
+    /// Moving piece m's distance from that line along `spinAxis` (its points': a hull's farthest is a vertex), at
+    /// most from the centre; from the centre when `spinAxis` is null.
+    double pieceRadius(const btConvexShape& shape, std::size_t m, const btVector3* spinAxis) const {
+        if (!spinAxis) return movingRadius[m];
+        const auto& hull = static_cast<const btConvexHullShape&>(shape);
+        return std::min(movingRadius[m], axisRadius(hull.getUnscaledPoints(), hull.getNumPoints(), *spinAxis));
+    }
+
+    /// contactTravel's bound for a pair with a flat (surface) piece: vertexTravel along the pair's normal (world; null
+    /// when none) and the flat pieces' planes. -1 for a pair of solid pieces (they keep the per-pair rate alone).
+    double surfaceTravel(const btConvexShape& ms, const btTransform& tf, const btConvexShape& f, std::size_t m,
+                         std::size_t fi, const btVector3* pairNormal, const detail::WorldMotion& world,
+                         double depthLimit) const {
+        const btVector3& mn = movingNormal[m];
+        const btVector3& fn = fixedNormal[fi];
+        if (mn.isZero() && fn.isZero()) return -1.0;
+        btVector3 axes[3];
+        int count = 0;
+        if (pairNormal) axes[count++] = *pairNormal;
+        if (!fn.isZero()) axes[count++] = fn;
+        if (!mn.isZero()) axes[count++] = tf.getBasis() * mn;
+        return detail::vertexTravel(static_cast<const btConvexHullShape&>(ms), tf,
+                                    static_cast<const btConvexHullShape&>(f), world, axes, count, depthLimit);
+    }
+
     /// Largest distance of `points` (the moving part's frame) from the line through `center` along the unit `axis`.
     double axisRadius(const btVector3* points, int count, const btVector3& axis) const {
         double r2 = 0.0;
@@ -299,18 +331,8 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
     // The axis bounds are used only when they bound the whole part tighter than its distance from the centre
     // (its box's corners about the axis): else the pairs' bounds would outrun the tree nodes' (a nut about its
     // own axis: 11% longer steps for 4x the pairs visited per query).
-    const double partRadius =
-        bodyAxis && spin > 0 && !impl.movingTree.empty()
-            ? std::min(impl.radius, impl.boxAxisRadius(impl.movingTree.node(0).min, impl.movingTree.node(0).max, axis))
-            : impl.radius;
+    const double partRadius = bodyAxis && spin > 0 ? impl.partAxisRadius(axis) : impl.radius;
     const btVector3* spinAxis = partRadius < kAxisRadiusShare * impl.radius ? &axis : nullptr;
-    // A piece's distance from the turn's axis (its points': a hull's farthest is a vertex), at most from the centre.
-    const auto pieceRadius = [&](const btConvexShape& shape, std::size_t m) {
-        double r = impl.movingRadius[m];
-        if (!spinAxis) return r;
-        const auto& hull = static_cast<const btConvexHullShape&>(shape);
-        return std::min(r, impl.axisRadius(hull.getUnscaledPoints(), hull.getNumPoints(), axis));
-    };
     const double speed = velocity.norm() + spin * partRadius;  // no point of the moving part moves faster
     if (!(speed > 0)) return isValid(pose) ? std::numeric_limits<double>::infinity() : -penetrationDepth(pose);
     const double negligible = 1e-12 * speed;
@@ -340,23 +362,13 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         }
         return false;
     };
-    // A pair with a flat (surface) piece: also the bound from each moving vertex's own motion along the pair's
-    // normal and the flat pieces' planes (vertexTravel), which needs the turn's axis; -1 for other pairs (convex
-    // pieces keep the per-pair rate alone).
+    // A pair with a flat (surface) piece: also the bound from each moving vertex's own motion (Impl::surfaceTravel),
+    // which needs the turn's axis.
     const detail::WorldMotion world{v, worldAxis, toBt(impl.center + pose.translation), spin};
     const bool vertexBound = spin == 0.0 || bodyAxis;
     auto surfaceTravel = [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi,
                              const btVector3* pairNormal) {
-        const btVector3& mn = impl.movingNormal[m];
-        const btVector3& fn = impl.fixedNormal[fi];
-        if (!vertexBound || (mn.isZero() && fn.isZero())) return -1.0;
-        btVector3 axes[3];
-        int count = 0;
-        if (pairNormal) axes[count++] = *pairNormal;
-        if (!fn.isZero()) axes[count++] = fn;
-        if (!mn.isZero()) axes[count++] = tf.getBasis() * mn;
-        return detail::vertexTravel(static_cast<const btConvexHullShape&>(ms), tf,
-                                    static_cast<const btConvexHullShape&>(f), world, axes, count, depthLimit);
+        return vertexBound ? impl.surfaceTravel(ms, tf, f, m, fi, pairNormal, world, depthLimit) : -1.0;
     };
     impl.forEachCandidate(
         tf, searchRadius,
@@ -366,7 +378,7 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
             // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
             // within depthLimit until (sd + depthLimit) / rate.
             btGjkEpaSolver2::sResults result;
-            const double rm = pieceRadius(ms, m);
+            const double rm = impl.pieceRadius(ms, m, spinAxis);
             double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
             bool normal = false;  // result.normal holds the pair's (GJK's or EPA's)
             thread_local detail::PairMemo memo;  // test motions from one contact state all start there
