@@ -279,7 +279,7 @@ TEST(CollisionTree, ManyPieceMovingPartMatchesBruteForce) {
     // Surface pieces on both sides: the vertex bound proves a turn near contact longer than the per-pair rate.
     int longer = 0;
     compareWithBruteForce(scene, 0.005, 0.5, 0.03, 5, 7, &longer);
-    EXPECT_GT(longer, 4);  // 9 of the 45 poses (1 with the per-pair rate alone)
+    EXPECT_GT(longer, 4);  // 9 (1 with the per-pair rate alone)
 }
 
 TEST(CollisionTree, ManyPieceMovingPartAgainstSolidPieces) {
