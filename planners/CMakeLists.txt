@@ -15,6 +15,8 @@ add_library(unbolt_planners
     MabRrtTurnScan.cpp
     MabRrtExtensions.cpp
     mabrrt/Context.cpp
+    mabrrt/PhaseBudget.cpp
+    mabrrt/BudgetedPhases.cpp
     mabrrt/Params.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

@@ -64,6 +64,7 @@ void MabRrt::clear() {
     ext_ = ExtensionState{};
     for (const auto& arm : arms_) arm->clear();
     counters_ = mabrrt::Counters{};
+    budgetStats_ = mabrrt::PhaseBudgetStats{};
 }
 
 void MabRrt::setup() {
@@ -123,10 +124,12 @@ bool MabRrt::initialise(const Context& ctx) {
     sp.rmin = rmin_;
     sp.rmax = rmax_;
     core_.search = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = core_.search->run(root_->state, &ctx.ptc());
+    const ompl::base::PlannerTerminationCondition stop = ctx.searchStop();
+    ScaleSearchResult result = core_.search->run(root_->state, &stop);
     counters_.motionChecks += result.motionChecks;
     counters_.stats.scaleSearchChecks += result.motionChecks;
-    if (result.interrupted) {  // discarded; the next solve() searches again
+    if (result.interrupted && ctx.runStopped()) {  // discarded; the next solve() searches again (cut by its share of
+                                                   // the phase budget: kept, as after max_steps)
         counters_.stats.scaleSearchSeconds += since(t0);
         return false;
     }
@@ -205,12 +208,10 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
     const Context ctx(*si_, counters_, view_, ptc);
     const bool useArms = view_.supported();
-    if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
-    if (useArms && !core_.initialised && goalMotion_ == nullptr && !initialise(ctx)) {
+    if (useArms && !runPhasesInBudget(ctx)) {  // the phases and Alg. 1, in their share (planners/mabrrt/PhaseBudget.cpp)
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
-    if (useArms && core_.initialised) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), motions_.size());
     grow(ctx, useArms);
     logStats();

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,6 +27,7 @@
 #include "planners/TranslationView.h"
 #include "planners/mabrrt/Context.h"
 #include "planners/mabrrt/Extension.h"
+#include "planners/mabrrt/PhaseBudget.h"
 #include "planners/mabrrt/Stats.h"
 
 namespace unbolt::planners {
@@ -128,6 +130,10 @@ public:
     /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
     /// mabrrt-paper.
     std::vector<std::string> extensionNames() const;
+    /// Where the phases before the RRT loop ended (since clear()): time and checks, slots cut by their share.
+    const mabrrt::PhaseBudgetStats& phaseBudgetStats() const { return budgetStats_; }
+    /// The clock the phase budget reads (seconds; default the steady clock): tests give a clock of their own.
+    void setPhaseClock(mabrrt::PhaseBudget::Clock clock) { phaseClock_ = std::move(clock); }
     const std::array<std::size_t, kArms>& armPulls() const { return core_.armPulls; }
     const std::array<std::size_t, kArms>& armValid() const { return core_.armValid; }
 
@@ -154,8 +160,14 @@ private:
 
     /// The ordered list of phases and arms from the parameters (MabRrtExtensions.cpp).
     void buildExtensions();
-    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did.
-    bool runPhases(const Context& ctx, mabrrt::Phase::When when);
+    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did. Each
+    /// phase is one slot of `budget` (`slotsLeft` counts the slots still to run and is decremented).
+    bool runPhases(const Context& ctx, mabrrt::Phase::When when, mabrrt::PhaseBudget& budget, std::size_t& slotsLeft);
+    /// The phases before Alg. 1, Alg. 1, the phases after it, each in its share of the phase budget
+    /// (planners/mabrrt/BudgetedPhases.cpp); false if the run's termination condition stopped the scale search.
+    bool runPhasesInBudget(const Context& ctx);
+    /// The phase budget's limits from time_limit, phase_share and phase_checks.
+    mabrrt::PhaseBudget::Limits phaseLimits() const;
     static std::size_t extensionIndex(int arm) { return static_cast<std::size_t>(arm - kFirstExtensionArm); }
     /// The bandit's arm, or the best available other one; an arm pulled first goes first.
     int selectArm();
@@ -328,6 +340,8 @@ private:
     CoreState core_;
     ExtensionState ext_;
     mabrrt::Counters counters_;
+    mabrrt::PhaseBudgetStats budgetStats_;
+    mabrrt::PhaseBudget::Clock phaseClock_;
     /// r* of the scale search the arms use: the joint one in SE(3), else Alg. 1's.
     double baseRadius() const { return rotationInUse() ? core_.jointRadius : core_.scaleResult.radius; }
 };

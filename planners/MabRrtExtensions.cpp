@@ -67,14 +67,19 @@ std::vector<std::string> MabRrt::extensionNames() const {
     return names;
 }
 
-bool MabRrt::runPhases(const Context& ctx, Phase::When when) {
+bool MabRrt::runPhases(const Context& ctx, Phase::When when, mabrrt::PhaseBudget& budget, std::size_t& slotsLeft) {
     bool& ran = when == Phase::When::BeforeScaleSearch ? core_.ranBefore : core_.ranAfter;
     bool any = false;
     for (const auto& phase : phases_) any = any || phase->when() == when;
     if (!any || ran || goalMotion_ != nullptr) return false;
     ran = true;  // once after clear(), even if interrupted
-    for (const auto& phase : phases_)
-        if (phase->when() == when && phase->run(ctx)) return true;
+    for (const auto& phase : phases_) {
+        if (phase->when() != when) continue;
+        budget.beginSlot(slotsLeft > 0 ? slotsLeft-- : 1);  // each phase in its share (planners/mabrrt/PhaseBudget.h)
+        const bool solved = phase->run(ctx.withBudget(budget));
+        budget.endSlot();
+        if (solved) return true;
+    }
     return false;
 }
 

@@ -19,10 +19,11 @@ bool MabRrt::searchRotation(const Context& ctx) {
     ap.rmax = p_.angularRmax;
     ap.minValidSamples = 0;
     ScaleSearch angular(si_, ap, turns);
-    ScaleSearchResult a = angular.run(root_->state, &ctx.ptc());
+    const ompl::base::PlannerTerminationCondition angularStop = ctx.searchStop();
+    ScaleSearchResult a = angular.run(root_->state, &angularStop);
     counters_.motionChecks += a.motionChecks;
     counters_.stats.scaleSearchChecks += a.motionChecks;
-    if (a.interrupted) return false;
+    if (a.interrupted && ctx.runStopped()) return false;  // (cut by its share: kept)
     core_.angularResult = std::move(a);
     // rho: r* of translation over w* of rotation, so a displacement of norm r* is on the band either way.
     view_.setRotationScale(core_.scaleResult.radius / core_.angularResult.radius);
@@ -34,10 +35,11 @@ bool MabRrt::searchRotation(const Context& ctx) {
     jp.rmax = rmax_;
     jp.minValidSamples = std::max<unsigned int>(p_.burnInMinSamples, 2 * view_.dimension());
     core_.search = std::make_unique<ScaleSearch>(si_, jp, view_);
-    ScaleSearchResult joint = core_.search->run(root_->state, &ctx.ptc());
+    const ompl::base::PlannerTerminationCondition jointStop = ctx.searchStop();
+    ScaleSearchResult joint = core_.search->run(root_->state, &jointStop);
     counters_.motionChecks += joint.motionChecks;
     counters_.stats.scaleSearchChecks += joint.motionChecks;
-    if (joint.interrupted) return false;
+    if (joint.interrupted && ctx.runStopped()) return false;
     core_.jointRadius = joint.radius;
     core_.jointPoints = std::move(joint.validPoints);
     OMPL_DEBUG("%s: angular search w* = %g rad (%s), rho = %g, joint r* %g, %zu joint samples valid",

@@ -57,6 +57,7 @@ PlannerRegistry makeRegistry() {
                    configurePlanner(*p, *c.problem);
                else
                    p->setSceneScale(c.sceneScale);
+               if (c.timeLimit > 0.0) p->setTimeLimit(c.timeLimit);  // the phases' share is of it (phase_share)
                return ompl::base::PlannerPtr(p);
            }});
     r.add({"mabrrt-paper", "scale-invariant MAB-RRT exactly as published (Alg. 1-3, the paper's parameters)",

@@ -18,6 +18,7 @@ struct PlannerContext {
     ompl::base::SpaceInformationPtr si;
     double sceneScale = 1.0;  ///< L: every default length of a planner is a fraction of it
     const ExtractionProblem* problem = nullptr;
+    double timeLimit = 0.0;  ///< the run's time limit (s), 0 = not known; mabrrt's phase budget is a share of it
 };
 
 using PlannerFactory = std::function<ompl::base::PlannerPtr(const PlannerContext&)>;

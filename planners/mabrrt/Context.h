@@ -9,6 +9,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "planners/TranslationView.h"
+#include "planners/mabrrt/PhaseBudget.h"
 #include "planners/mabrrt/Stats.h"
 
 namespace unbolt::planners::mabrrt {
@@ -23,7 +24,7 @@ class Context {
 public:
     Context(const ompl::base::SpaceInformation& si, Counters& counters, const DisplacementView& view,
             const ompl::base::PlannerTerminationCondition& ptc)
-        : si_(&si), counters_(&counters), view_(&view), ptc_(&ptc) {}
+        : si_(&si), counters_(&counters), view_(&view), ptc_(&ptc), run_(&ptc) {}
 
     /// The same checks and termination condition, displacements read and written in `view`.
     Context withView(const DisplacementView& view) const {
@@ -31,10 +32,25 @@ public:
         c.view_ = &view;
         return c;
     }
+    /// The same, stopping also at the end of the budget's current slot (a phase's share, PhaseBudget.h);
+    /// runStopped() still asks the run's own condition.
+    Context withBudget(const PhaseBudget& budget) const {
+        Context c(*this);
+        c.ptc_ = &budget.stop();
+        c.budget_ = &budget;
+        return c;
+    }
+    /// What a scale search polls: stop(), except that with a budget its first poll ignores the slot's end (a
+    /// search cut by its share still draws one batch).
+    ompl::base::PlannerTerminationCondition searchStop() const {
+        return budget_ != nullptr ? budget_->stopAfterFirstPoll() : *ptc_;
+    }
     const DisplacementView& view() const { return *view_; }
     const ompl::base::PlannerTerminationCondition& ptc() const { return *ptc_; }
     /// The termination condition holds: stop.
     bool stop() const { return (*ptc_)(); }
+    /// The run's termination condition holds (the one solve() was given, not a phase's share).
+    bool runStopped() const { return (*run_)(); }
     const ompl::base::SpaceInformation& si() const { return *si_; }
     Counters& counters() const { return *counters_; }
     Stats& stats() const { return counters_->stats; }
@@ -55,6 +71,8 @@ private:
     Counters* counters_;
     const DisplacementView* view_;
     const ompl::base::PlannerTerminationCondition* ptc_;
+    const ompl::base::PlannerTerminationCondition* run_;
+    const PhaseBudget* budget_{nullptr};
 };
 
 }  // namespace unbolt::planners::mabrrt

@@ -93,6 +93,13 @@ constexpr double kPi = 3.14159265358979323846;
       "L (absolute); 0 = the largest side of the translation bounds")                                                  \
     X(bool, "trace", Trace, trace, false, false, ParamRange::flag(), "rrt",                                                \
       "record every iteration (arm, validity, reward, UCB scores, r*, axis) for the bandit-dynamics figure")          \
+    /* --- the phase budget: the phases before the RRT loop in a share of the run (planners/mabrrt/PhaseBudget.h) --- */ \
+    X(double, "time_limit", TimeLimit, timeLimit, 0.0, 0.0, ParamRange::atLeast(0.0), "phase budget",                     \
+      "the run's time limit (s) phase_share is of; the registry sets it from the run's; 0 = not known (phase_checks)") \
+    X(double, "phase_share", PhaseShare, phaseShare, 0.1, 0.0, ParamRange::closed(0.0, 1.0), "phase budget",               \
+      "the phases and the scale search before the loop use at most this share of time_limit, one slot each; 0 = no budget") \
+    X(unsigned int, "phase_checks", PhaseChecks, phaseChecks, 20000, 0, ParamRange::atLeast(0), "phase budget",            \
+      "without time_limit: the phases before the loop make at most this many motion checks and state tests; 0 = no limit") \
     /* --- extension: connect arms --- */                                                                               \
     X(bool, "connect_arms", ConnectArms, connectArms, true, false, ParamRange::flag(), "connect arms",                      \
       "two arms probing in one straight motion along +axis / -axis from their head until blocked")                    \

@@ -111,7 +111,7 @@ void writeChecks(const FinalCheck& check, nlohmann::json& j) {
 
 /// The planner as the registry builds it for `problem`, with the request's parameters set on it.
 ompl::base::PlannerPtr makePlanner(const ExtractionProblem& problem, const PlanRequest& request) {
-    PlannerContext context{problem.si, problem.scale, &problem};
+    PlannerContext context{problem.si, problem.scale, &problem, request.timeLimit};
     ompl::base::PlannerPtr planner = plannerRegistry().create(request.planner, context);
     setPlannerParams(*planner, request.planner, request.params);
     return request.wrapPlanner ? request.wrapPlanner(planner) : planner;
