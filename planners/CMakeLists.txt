@@ -17,6 +17,7 @@ add_library(unbolt_planners
     mabrrt/Context.cpp
     mabrrt/PhaseBudget.cpp
     mabrrt/BudgetedPhases.cpp
+    mabrrt/LocalScale.cpp
     mabrrt/Params.cpp)
 add_library(unbolt::planners ALIAS unbolt_planners)
 target_include_directories(unbolt_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

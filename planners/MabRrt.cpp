@@ -236,6 +236,8 @@ int MabRrt::selectArm() {
         for (int b = 1; b < static_cast<int>(armCount_); ++b)
             if (available(b) && scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)]) arm = b;
     }
+    for (std::size_t e = 0; e < arms_.size(); ++e)  // an arm that must be pulled now (a new local anchor's)
+        if (arms_[e]->pullNow()) return static_cast<int>(e) + kFirstExtensionArm;
     // First pulls: while the arms that want one have fewer pulls than there are of them, the first of them not
     // pulled yet, in the list's order.
     std::size_t first = 0, pulled = 0;
@@ -320,6 +322,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
             bandit_.update(static_cast<std::size_t>(arm), reward);
             ++core_.armPulls[static_cast<std::size_t>(arm)];
             if (valid) ++core_.armValid[static_cast<std::size_t>(arm)];
+            observeLocal(ctx);  // a local scale search where the frontier stalls
         }
         if (p_.trace) {
             row.iteration = core_.iterations;

@@ -27,6 +27,7 @@
 #include "planners/TranslationView.h"
 #include "planners/mabrrt/Context.h"
 #include "planners/mabrrt/Extension.h"
+#include "planners/mabrrt/LocalScale.h"
 #include "planners/mabrrt/PhaseBudget.h"
 #include "planners/mabrrt/Stats.h"
 
@@ -68,8 +69,8 @@ public:
         kConnectNegative = 4,
         kRotate = 5  ///< the rotation-only arm (its vertices are tagged kTagRotate)
     };
-    /// Arms at most: the core's 3, the two connect arms and the rotation arm.
-    static constexpr std::size_t kArms = 6;
+    /// Arms at most: the core's 3, the two connect arms, the rotation arm and the two local arms.
+    static constexpr std::size_t kArms = 8;
     /// The first arm index of an extension arm (the core's are 0, 1, 2).
     static constexpr int kFirstExtensionArm = 3;
     /// PlannerData vertex tags: the arm that added the vertex, or these.
@@ -78,6 +79,7 @@ public:
     static constexpr int kTagAxisProbe = 7;  ///< a probe's leg, a turn, a scan's pull or a screw step (phases, end probes)
     static constexpr int kTagReanchor = 8;   ///< sample of a re-anchoring batch (a child of the new anchor)
     static constexpr int kTagRotate = 9;     ///< added by the rotation arm
+    static constexpr int kTagLocal = 10;     ///< a local scale search's sample or a local arm's node
 
     using Stats = mabrrt::Stats;
 
@@ -130,6 +132,8 @@ public:
     /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
     /// mabrrt-paper.
     std::vector<std::string> extensionNames() const;
+    /// The local scale searches and arms (local_stall; planners/mabrrt/LocalScale.cpp).
+    mabrrt::LocalScaleStats localScaleStats() const;
     /// Where the phases before the RRT loop ended (since clear()): time and checks, slots cut by their share.
     const mabrrt::PhaseBudgetStats& phaseBudgetStats() const { return budgetStats_; }
     /// The clock the phase budget reads (seconds; default the steady clock): tests give a clock of their own.
@@ -152,6 +156,12 @@ private:
     std::unique_ptr<mabrrt::Arm> makeRotationArm();
     /// The connect arms' probes start at `node` again (the anchor: after Alg. 1, after re-anchoring).
     void restartConnectArms(Motion* node);
+    class LocalScale;    // stall detection, local scale searches and axes (planners/mabrrt/LocalScale.cpp)
+    class LocalAxisArm;  // the two local arms
+    /// Appends the two local arms (local_stall).
+    void addLocalArms();
+    /// After each loop iteration: where the frontier stalls, a local scale search.
+    void observeLocal(const Context& ctx);
     class ScrewWalker;  // one screwWalks() call's walks (MabRrtScrew.cpp)
     class TurnReach;    // the turn scan's reach and angular play (MabRrtTurnScan.cpp)
     class ScanPullRun;  // one scanPulls() call (MabRrtTurnScan.cpp)
@@ -279,6 +289,7 @@ private:
     std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
     std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
     std::array<ConnectArm*, 2> connect_{};                 // of them, the connect arms (+, -), if any
+    std::shared_ptr<LocalScale> local_;                    // the local arms' search state, if any
     std::size_t armCount_{3};
     SlidingWindowUcb bandit_;
     ompl::RNG rng_;

@@ -57,6 +57,8 @@ void MabRrt::buildExtensions() {
         arms_.push_back(makeConnectArm(-1));
         if (rotationPossible_ && p_.rotationArm) arms_.push_back(makeRotationArm());  // MabRrtRotation.cpp
     }
+    local_.reset();
+    if (p_.localStall > 0 && view_.supported()) addLocalArms();  // planners/mabrrt/LocalScale.cpp
     armCount_ = 3 + arms_.size();
 }
 

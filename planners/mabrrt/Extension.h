@@ -27,6 +27,8 @@ public:
     virtual bool available() { return true; }
     /// Pulled once before the bandit decides (UCB's first pulls), in the list's order.
     virtual bool pullFirst() const { return false; }
+    /// Pulled at once, before the bandit and the first pulls (a local arm's first pull at a new anchor).
+    virtual bool pullNow() const { return false; }
     /// Forgets what the arm learnt (MabRrt::clear()).
     virtual void clear() {}
     /// One pull; `a` and `b` are scratch states. Sets *valid when the pull added to the tree; returns the reward.

@@ -100,6 +100,15 @@ constexpr double kPi = 3.14159265358979323846;
       "the phases and the scale search before the loop use at most this share of time_limit, one slot each; 0 = no budget") \
     X(unsigned int, "phase_checks", PhaseChecks, phaseChecks, 20000, 0, ParamRange::atLeast(0), "phase budget",            \
       "without time_limit: the phases before the loop make at most this many motion checks and state tests; 0 = no limit") \
+    /* --- extension: local scale and direction along the tree (planners/mabrrt/LocalScale.cpp) --- */                 \
+    X(unsigned int, "local_stall", LocalStall, localStall, 1000, 0, ParamRange::atLeast(0), "local scale",                  \
+      "loop iterations without the tree's reach growing by r*/2 before Alg. 1 and the PCA rerun at the frontier; 0 = off") \
+    X(unsigned int, "local_searches", LocalSearches, localSearches, 64, 0, ParamRange::atLeast(0), "local scale",          \
+      "local scale searches per clear() at most")                                                                      \
+    X(double, "local_share", LocalShare, localShare, 0.5, 0.0, ParamRange::atLeast(0.0), "local scale",                   \
+      "a local search starts only while the searches' motion checks are at most this x the rest of the loop's")       \
+    X(double, "local_backward_cos", LocalBackwardCos, localBackwardCos, -0.5, -0.5, ParamRange::closed(-1.0, 1.0),        \
+      "local scale", "the local PCA leaves out samples whose cosine with the way the tree came is below this")      \
     /* --- extension: connect arms --- */                                                                               \
     X(bool, "connect_arms", ConnectArms, connectArms, true, false, ParamRange::flag(), "connect arms",                      \
       "two arms probing in one straight motion along +axis / -axis from their head until blocked")                    \

@@ -10,6 +10,7 @@ unbolt_add_test(test_planners_pca_cylinder SOURCES TestPcaCylinderSampler.cpp LI
 unbolt_add_test(test_planners_sw_ucb SOURCES TestSlidingWindowUcb.cpp LIBS unbolt_planners_test_problems)
 unbolt_add_test(test_planners_mabrrt SOURCES TestMabRrt.cpp TestMabRrtRotation.cpp TestMabRrtProbes.cpp LIBS unbolt_planners_test_problems)
 unbolt_add_test(test_planners_mabrrt_budget SOURCES TestMabRrtPhaseBudget.cpp LIBS unbolt_planners_test_problems)
+unbolt_add_test(test_planners_mabrrt_local SOURCES TestMabRrtLocalScale.cpp LIBS unbolt_planners_test_problems)
 unbolt_add_test(test_planners_mabrrt_params SOURCES TestMabRrtParams.cpp LIBS unbolt_planners_test_problems)
 target_compile_definitions(test_planners_mabrrt_params PRIVATE UNBOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -80,16 +80,18 @@ TEST(MabRrtExtensions, ThePaperVariantIsTheCoreAloneAndMabRrtAnOrderedList) {
     best.setProblemDefinition(p.pdef);
     best.setup();
     const std::vector<std::string> order{"turn scan",   "axis probes",         "tilt scan",     "scan walks",
-                                         "screw probe and walks", "arm: connect +axis", "arm: connect -axis"};
+                                         "screw probe and walks", "arm: connect +axis", "arm: connect -axis",
+                                         "arm: local +axis",      "arm: local -axis"};
     EXPECT_EQ(best.extensionNames(), order);  // R^3: no rotation arm
-    EXPECT_EQ(best.armCount(), 5u);
+    EXPECT_EQ(best.armCount(), 7u);
     MabRrtParams pcaFrame;
     pcaFrame.probeFrame = MabRrtParams::kFramePca;  // the principal axes need Alg. 1 first: the probes go after it
     pcaFrame.connectArms = false;
     MabRrt after(p.si, pcaFrame);
     after.setProblemDefinition(p.pdef);
     after.setup();
-    EXPECT_EQ(after.extensionNames(), (std::vector<std::string>{"axis probes", "screw probe and walks"}));
+    EXPECT_EQ(after.extensionNames(),
+              (std::vector<std::string>{"axis probes", "screw probe and walks", "arm: local +axis", "arm: local -axis"}));
 }
 
 }  // namespace
