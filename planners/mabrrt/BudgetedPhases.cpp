@@ -32,7 +32,7 @@ bool MabRrt::runPhasesInBudget(const Context& ctx) {
 
     bool stopped = false;
     runPhases(ctx, When::BeforeScaleSearch, budget, slots);
-    if (!core_.initialised && goalMotion_ == nullptr) {
+    if (!core_.initialised && !core_.tree.solved()) {
         budget.beginSlot(slots > 0 ? slots-- : 1);
         stopped = !initialise(ctx.withBudget(budget));
         budget.endSlot();

@@ -19,17 +19,22 @@ PhaseBudget::PhaseBudget(const Limits& limits, Clock clock, CheckCount checks,
     c0_ = checks_();
 }
 
-void PhaseBudget::beginSlot(std::size_t slotsLeft) {
+double PhaseBudget::slotShare(std::size_t slotsLeft) {
     const double n = static_cast<double>(std::max<std::size_t>(slotsLeft, 1));
+    return (n + 1.0) / (2.0 * n);
+}
+
+void PhaseBudget::beginSlot(std::size_t slotsLeft) {
+    const double share = slotShare(slotsLeft);
     if (limits_.seconds > 0.0) {
         const double now = clock_();
         const double left = std::max(0.0, t0_ + limits_.seconds - now);
-        slotEndSeconds_ = now + left / n;
+        slotEndSeconds_ = now + left * share;
     } else if (limits_.checks > 0) {
         const std::size_t now = checks_();
         const std::size_t end = c0_ + limits_.checks;
         const std::size_t left = end > now ? end - now : 0;
-        slotEndChecks_ = now + static_cast<std::size_t>(static_cast<double>(left) / n);
+        slotEndChecks_ = now + static_cast<std::size_t>(static_cast<double>(left) * share);
     }
     inSlot_ = true;
 }

@@ -3,8 +3,9 @@
 // so that none of them starves the loop. OMPL's termination condition says only "stop now", never how much
 // time is left, so the budget is given: `time_limit` (the registry sets it from the run's time limit) times
 // `phase_share`; without a time limit, `phase_checks` motion checks and state tests. The phases run in
-// slots, one after the other; a slot's share is what the slots before it left, divided equally among the
-// slots still to run, so time a quick phase leaves passes on to the next.
+// slots, one after the other. A slot may use what the slots before it left, except half an equal share for
+// each slot after it: of n slots still to run (it included), (n + 1) / 2n of what is left. So no slot is cut
+// while the phases together fit in the budget, and each later slot keeps at least half an equal share.
 #include <cstddef>
 #include <functional>
 
@@ -31,9 +32,11 @@ public:
 
     /// True when a limit is set.
     bool limited() const { return limits_.seconds > 0.0 || limits_.checks > 0; }
-    /// Begins the next slot, `slotsLeft` of them still to run with this one: its end is now plus what is left of
-    /// the budget over `slotsLeft`.
+    /// Begins the next slot, `slotsLeft` of them still to run with this one: its end is now plus slotShare() of
+    /// what is left of the budget.
     void beginSlot(std::size_t slotsLeft);
+    /// The share of what is left a slot may use, of `slotsLeft` still to run: (n + 1) / 2n (1 for the last).
+    static double slotShare(std::size_t slotsLeft);
     /// The current slot's share is used.
     bool slotUsed() const;
     /// The whole budget is used.

@@ -95,32 +95,41 @@ TEST(MabRrtPhaseBudget, ThePaperVariantHasNoBudget) {
     EXPECT_TRUE(planner.params().hasParam("phase_checks"));
 }
 
-TEST(PhaseBudget, ASlotGetsWhatTheSlotsBeforeItLeftOverTheSlotsStillToRun) {
+TEST(PhaseBudget, ASlotMayUseWhatIsLeftButHalfAShareForEachSlotAfterIt) {
+    EXPECT_DOUBLE_EQ(PhaseBudget::slotShare(1), 1.0);
+    EXPECT_DOUBLE_EQ(PhaseBudget::slotShare(4), 5.0 / 8.0);
     double now = 0.0;
     std::size_t checks = 0;
     const ob::PlannerTerminationCondition never([] { return false; });
-    PhaseBudget budget({10.0, 0}, [&] { return now; }, [&] { return checks; }, never);
-    budget.beginSlot(4);  // 10 / 4
-    now = 2.4;
+    PhaseBudget budget({8.0, 0}, [&] { return now; }, [&] { return checks; }, never);
+    budget.beginSlot(4);  // 8 x 5/8
+    now = 4.9;
     EXPECT_FALSE(budget.stop()());
-    now = 2.5;
+    now = 5.0;
     EXPECT_TRUE(budget.stop()());
     budget.endSlot();
     EXPECT_EQ(budget.slotsCut(), 1u);
-    now = 3.0;            // the first slot overran a little
-    budget.beginSlot(3);  // (10 - 3) / 3
-    now = 5.2;
+    now = 5.5;            // the first slot overran a little
+    budget.beginSlot(3);  // 5.5 + 2.5 x 4/6
+    now = 6.0;
     EXPECT_FALSE(budget.stop()());
-    budget.endSlot();  // done early: its rest passes on
+    budget.endSlot();  // done early: the rest passes on
     EXPECT_EQ(budget.slotsCut(), 1u);
-    budget.beginSlot(2);  // (10 - 5.2) / 2 = 2.4
-    now = 7.5;
+    budget.beginSlot(2);  // 6 + 2 x 3/4 = 7.5
+    now = 7.4;
     EXPECT_FALSE(budget.stop()());
-    now = 7.7;
+    now = 7.6;
     EXPECT_TRUE(budget.stop()());
     const auto search = budget.stopAfterFirstPoll();
     EXPECT_FALSE(search());  // one batch even past the share
     EXPECT_TRUE(search());
+    budget.endSlot();
+    budget.beginSlot(1);  // the last slot: all that is left
+    now = 7.9;
+    EXPECT_FALSE(budget.stop()());
+    now = 8.0;
+    EXPECT_TRUE(budget.stop()());
+    EXPECT_TRUE(budget.used());
 }
 
 TEST(PhaseBudget, ChecksWhenNoTimeIsGivenAndTheRunsStopAlways) {
@@ -129,11 +138,11 @@ TEST(PhaseBudget, ChecksWhenNoTimeIsGivenAndTheRunsStopAlways) {
     bool runOver = false;
     const ob::PlannerTerminationCondition outer([&] { return runOver; });
     PhaseBudget budget({0.0, 40}, [&] { return now; }, [&] { return checks; }, outer);
-    budget.beginSlot(2);
-    checks = 119;
+    budget.beginSlot(2);  // 40 x 3/4
+    checks = 129;
     now = 1e9;  // the clock does not count without a time limit
     EXPECT_FALSE(budget.stop()());
-    checks = 120;
+    checks = 130;
     EXPECT_TRUE(budget.stop()());
     checks = 100;
     runOver = true;
