@@ -9,9 +9,10 @@ namespace unbolt::planners {
 mabrrt::PhaseBudget::Limits MabRrt::phaseLimits() const {
     mabrrt::PhaseBudget::Limits limits;
     if (!(p_.phaseShare > 0.0)) return limits;  // no budget: only the run's termination condition
-    if (p_.timeLimit > 0.0)
+    if (p_.timeLimit > 0.0) {
         limits.seconds = p_.phaseShare * p_.timeLimit;
-    else
+        limits.minChecks = p_.phaseMinChecks;
+    } else
         limits.checks = p_.phaseChecks;
     return limits;
 }

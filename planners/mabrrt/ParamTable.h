@@ -220,7 +220,9 @@ constexpr double kPi = 3.14159265358979323846;
     X(double, "phase_share", PhaseShare, phaseShare, 0.1, 0.0, ParamRange::closed(0.0, 1.0), "phase budget",               \
       "the phases and the scale search before the loop use at most this share of time_limit, one slot each; 0 = no budget") \
     X(unsigned int, "phase_checks", PhaseChecks, phaseChecks, 20000, 0, ParamRange::atLeast(0), "phase budget",            \
-      "without time_limit: the phases before the loop make at most this many motion checks and state tests; 0 = no limit")
+      "without time_limit: the phases before the loop make at most this many motion checks and state tests; 0 = no limit") \
+    X(unsigned int, "phase_min_checks", PhaseMinChecks, phaseMinChecks, 5000, 0, ParamRange::atLeast(0), "phase budget",  \
+      "with time_limit: the phases' share is never cut before they made this many motion checks and state tests")
 #define UNBOLT_MABRRT_LOCAL_PARAMS(X)                                                                                   \
     /* --- extension: local scale and direction along the tree (planners/mabrrt/ext/LocalScale.h) --- */                   \
     X(unsigned int, "local_stall", LocalStall, localStall, 1000, 0, ParamRange::atLeast(0), "local scale",                 \

@@ -30,24 +30,29 @@ void PhaseBudget::beginSlot(std::size_t slotsLeft) {
         const double now = clock_();
         const double left = std::max(0.0, t0_ + limits_.seconds - now);
         slotEndSeconds_ = now + left * share;
+        slotEndChecks_ = slotEnd(limits_.minChecks, slotsLeft);
     } else if (limits_.checks > 0) {
-        const std::size_t now = checks_();
-        const std::size_t end = c0_ + limits_.checks;
-        const std::size_t left = end > now ? end - now : 0;
-        slotEndChecks_ = now + static_cast<std::size_t>(static_cast<double>(left) * share);
+        slotEndChecks_ = slotEnd(limits_.checks, slotsLeft);
     }
     inSlot_ = true;
 }
 
+std::size_t PhaseBudget::slotEnd(std::size_t limit, std::size_t slotsLeft) const {
+    const std::size_t now = checks_();
+    const std::size_t end = c0_ + limit;
+    const std::size_t left = end > now ? end - now : 0;
+    return now + static_cast<std::size_t>(static_cast<double>(left) * slotShare(slotsLeft));
+}
+
 bool PhaseBudget::slotUsed() const {
     if (!inSlot_) return used();
-    if (limits_.seconds > 0.0) return clock_() >= slotEndSeconds_;
+    if (limits_.seconds > 0.0) return clock_() >= slotEndSeconds_ && checks_() >= slotEndChecks_;
     if (limits_.checks > 0) return checks_() >= slotEndChecks_;
     return false;
 }
 
 bool PhaseBudget::used() const {
-    if (limits_.seconds > 0.0) return clock_() >= t0_ + limits_.seconds;
+    if (limits_.seconds > 0.0) return clock_() >= t0_ + limits_.seconds && checks_() >= c0_ + limits_.minChecks;
     if (limits_.checks > 0) return checks_() >= c0_ + limits_.checks;
     return false;
 }

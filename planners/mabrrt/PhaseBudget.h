@@ -19,10 +19,12 @@ public:
     using Clock = std::function<double()>;
     /// Checks made so far (motion checks and single-state tests).
     using CheckCount = std::function<std::size_t()>;
-    /// The phases' budget: `seconds` > 0 on the clock, else `checks` > 0, else none (only `outer` stops them).
+    /// The phases' budget: `seconds` > 0 on the clock (but never before `minChecks` checks), else `checks` > 0,
+    /// else none (only `outer` stops them).
     struct Limits {
         double seconds{0.0};
         std::size_t checks{0};
+        std::size_t minChecks{0};
     };
 
     PhaseBudget(const Limits& limits, Clock clock, CheckCount checks,
@@ -65,6 +67,8 @@ private:
     ompl::base::PlannerTerminationCondition stop_;
     double t0_{0.0};
     std::size_t c0_{0};
+    /// The check count a slot of `slotsLeft` ends at, of a budget of `limit` checks.
+    std::size_t slotEnd(std::size_t limit, std::size_t slotsLeft) const;
     double slotEndSeconds_{0.0};   // on the clock
     std::size_t slotEndChecks_{0}; // on the check count
     bool inSlot_{false};

@@ -69,11 +69,22 @@ TEST(MabRrtPhaseBudget, WithoutABudgetThePhasesUseTheWholeRun) {
 TEST(MabRrtPhaseBudget, TheLoopStartsWithinTheShareOfTheTimeLimit) {
     MabRrtParams params;
     params.timeLimit = kLimit;  // phase_share 0.1: 150 checks
+    params.phaseMinChecks = 0;
     const Outcome run = plan(params, kLimit);
     EXPECT_GT(run.iterations, 0u);
     EXPECT_GT(run.slotsCut, 0u);
     // A slot ends at the first poll past its share: one probe or one batch (64 samples) later at most.
     EXPECT_LE(run.checksBeforeLoop, static_cast<std::size_t>(0.1 * kLimit) + 3 * 64);
+}
+
+TEST(MabRrtPhaseBudget, ThePhasesAreNotCutBeforePhaseMinChecks) {
+    MabRrtParams params;
+    params.timeLimit = kLimit;  // 150 checks of time, but at least 600 checks
+    params.phaseMinChecks = 600;
+    const Outcome run = plan(params, kLimit);
+    EXPECT_GT(run.iterations, 0u);
+    EXPECT_GE(run.checksBeforeLoop, 600u);
+    EXPECT_LE(run.checksBeforeLoop, 600u + 3 * 64);
 }
 
 TEST(MabRrtPhaseBudget, WithoutATimeLimitThePhasesStopAtPhaseChecks) {
@@ -89,6 +100,7 @@ TEST(MabRrtPhaseBudget, ThePaperVariantHasNoBudget) {
     const MabRrtParams paper = MabRrtParams::paper();
     EXPECT_EQ(paper.phaseShare, 0.0);
     EXPECT_EQ(paper.phaseChecks, 0u);
+    EXPECT_EQ(paper.phaseMinChecks, 0u);
     MabRrt planner(expensivePhases().si, paper);
     EXPECT_TRUE(planner.params().hasParam("time_limit"));
     EXPECT_TRUE(planner.params().hasParam("phase_share"));
