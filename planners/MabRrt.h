@@ -132,7 +132,8 @@ public:
     std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return core_.tree.size(); }
     const Stats& stats() const { return counters_.stats; }
-    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6.
+    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6, and the two local
+    /// arms (local_stall) after those.
     std::size_t armCount() const { return armCount_; }
     /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
     /// mabrrt-paper.
