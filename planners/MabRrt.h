@@ -48,7 +48,8 @@ namespace unbolt::planners {
 /// default is a fraction of the scene scale L. Where the paper is open, a parameter decides (docs/parameters.md):
 /// scene_scale, range, delta, the cylinder radius, burn_in_min_samples, pca_isotropy_ratio, rstar_from_tree,
 /// rstar_shrink_after, goal_bias. No approximate solutions: a run that does not reach the goal returns TIMEOUT.
-/// A scale search cut short by the termination condition is discarded; the next solve() starts it again.
+/// A scale search cut short by the run's termination condition is discarded; the next solve() starts it again
+/// (one cut by its share of the phase budget keeps what it found: planners/mabrrt/PhaseBudget.h).
 /// Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 ///
 /// The extensions, in the order they run (the list: MabRrtExtensions.cpp; each in planners/mabrrt/ext/):
