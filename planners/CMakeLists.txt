@@ -10,12 +10,15 @@ add_library(unbolt_planners
     MabRrt.cpp
     MabRrtRotation.cpp
     MabRrtExtensions.cpp
+    mabrrt/BudgetedPhases.cpp
     mabrrt/Context.cpp
     mabrrt/Core.cpp
     mabrrt/Params.cpp
+    mabrrt/PhaseBudget.cpp
     mabrrt/Tree.cpp
     mabrrt/ext/AxisProbes.cpp
     mabrrt/ext/ConnectArm.cpp
+    mabrrt/ext/LocalScale.cpp
     mabrrt/ext/Probes.cpp
     mabrrt/ext/Reanchoring.cpp
     mabrrt/ext/RotationArm.cpp

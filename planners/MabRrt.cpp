@@ -49,6 +49,7 @@ void MabRrt::clear() {
     for (const auto& phase : phases_) phase->clear();
     for (const auto& arm : arms_) arm->clear();
     counters_ = mabrrt::Counters{};
+    budgetStats_ = mabrrt::PhaseBudgetStats{};
 }
 
 void MabRrt::setup() {
@@ -87,10 +88,12 @@ bool MabRrt::initialise(const Context& ctx) {
     sp.rmin = core_.rmin;
     sp.rmax = core_.rmax;
     core_.search = std::make_unique<ScaleSearch>(si_, sp);
-    ScaleSearchResult result = core_.search->run(core_.tree.root()->state, &ctx.ptc());
+    const ompl::base::PlannerTerminationCondition stop = ctx.searchStop();
+    ScaleSearchResult result = core_.search->run(core_.tree.root()->state, &stop);
     counters_.motionChecks += result.motionChecks;
     counters_.stats.scaleSearchChecks += result.motionChecks;
-    if (result.interrupted) {  // discarded; the next solve() searches again
+    if (result.interrupted && ctx.runStopped()) {  // discarded; the next solve() searches again (cut by its share of
+                                                   // the phase budget: kept, as after max_steps)
         counters_.stats.scaleSearchSeconds += since(t0);
         return false;
     }
@@ -172,12 +175,10 @@ ob::PlannerStatus MabRrt::solve(const ob::PlannerTerminationCondition& ptc) {
 
     const Context ctx(*si_, counters_, core_.view, ptc);
     const bool useArms = core_.view.supported();
-    if (useArms) runPhases(ctx, mabrrt::Phase::When::BeforeScaleSearch);
-    if (useArms && !core_.initialised && !core_.tree.solved() && !initialise(ctx)) {
+    if (useArms && !runPhasesInBudget(ctx)) {  // the phases and Alg. 1, in their share (planners/mabrrt/PhaseBudget.h)
         OMPL_INFORM("%s: stopped during the scale search", getName().c_str());
         return ob::PlannerStatus::TIMEOUT;
     }
-    if (useArms && core_.initialised) runPhases(ctx, mabrrt::Phase::When::AfterScaleSearch);
     OMPL_INFORM("%s: starting planning with %zu states already in the tree", getName().c_str(), core_.tree.size());
     grow(ctx, useArms);
     logStats();
@@ -202,6 +203,8 @@ int MabRrt::selectArm() {
         for (int b = 1; b < static_cast<int>(armCount_); ++b)
             if (available(b) && scores[static_cast<std::size_t>(b)] > scores[static_cast<std::size_t>(arm)]) arm = b;
     }
+    for (std::size_t e = 0; e < arms_.size(); ++e)  // an arm that must be pulled now (a new local anchor's)
+        if (arms_[e]->pullNow()) return static_cast<int>(e) + kFirstExtensionArm;
     // First pulls: while the arms that want one have fewer pulls than there are of them, the first of them not
     // pulled yet, in the list's order.
     std::size_t first = 0, pulled = 0;
@@ -286,6 +289,7 @@ void MabRrt::grow(const Context& ctx, bool useArms) {
             bandit_.update(static_cast<std::size_t>(arm), reward);
             ++core_.armPulls[static_cast<std::size_t>(arm)];
             if (valid) ++core_.armValid[static_cast<std::size_t>(arm)];
+            for (const auto& a : arms_) a->afterIteration(ctx);  // the local arms watch the frontier
         }
         if (p_.trace) {
             row.iteration = core_.iterations;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,8 @@
 #include "planners/mabrrt/Context.h"
 #include "planners/mabrrt/Arm.h"
 #include "planners/mabrrt/Core.h"
+#include "planners/mabrrt/ext/LocalScale.h"
+#include "planners/mabrrt/PhaseBudget.h"
 #include "planners/mabrrt/Phase.h"
 #include "planners/mabrrt/Stats.h"
 #include "planners/mabrrt/Tree.h"
@@ -45,7 +48,8 @@ namespace unbolt::planners {
 /// default is a fraction of the scene scale L. Where the paper is open, a parameter decides (docs/parameters.md):
 /// scene_scale, range, delta, the cylinder radius, burn_in_min_samples, pca_isotropy_ratio, rstar_from_tree,
 /// rstar_shrink_after, goal_bias. No approximate solutions: a run that does not reach the goal returns TIMEOUT.
-/// A scale search cut short by the termination condition is discarded; the next solve() starts it again.
+/// A scale search cut short by the run's termination condition is discarded; the next solve() starts it again
+/// (one cut by its share of the phase budget keeps what it found: planners/mabrrt/PhaseBudget.h).
 /// Spaces without an R^N translation subspace: only the uniform arm (plain RRT).
 ///
 /// The extensions, in the order they run (the list: MabRrtExtensions.cpp; each in planners/mabrrt/ext/):
@@ -81,6 +85,7 @@ public:
     static constexpr int kTagAxisProbe = mabrrt::kTagAxisProbe;
     static constexpr int kTagReanchor = mabrrt::kTagReanchor;
     static constexpr int kTagRotate = mabrrt::kTagRotate;
+    static constexpr int kTagLocal = mabrrt::kTagLocal;
 
     using Stats = mabrrt::Stats;
 
@@ -128,19 +133,32 @@ public:
     std::size_t motionChecks() const { return counters_.motionChecks; }
     std::size_t treeSize() const { return core_.tree.size(); }
     const Stats& stats() const { return counters_.stats; }
-    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6.
+    /// Arms in use: the core's 3, with connect_arms 5, with the rotation arm too (SE(3)) 6, and the two local
+    /// arms (local_stall) after those.
     std::size_t armCount() const { return armCount_; }
     /// The extensions setup() plugged in, in order: the phases, then "arm: ..." for the extension arms. Empty for
     /// mabrrt-paper.
     std::vector<std::string> extensionNames() const;
+    /// The local scale searches and arms (local_stall; planners/mabrrt/ext/LocalScale.h).
+    mabrrt::LocalScaleStats localScaleStats() const { return local_ ? local_->stats() : mabrrt::LocalScaleStats{}; }
+    /// Where the phases before the RRT loop ended (since clear()): time and checks, slots cut by their share.
+    const mabrrt::PhaseBudgetStats& phaseBudgetStats() const { return budgetStats_; }
+    /// The clock the phase budget reads (seconds; default the steady clock): tests give a clock of their own.
+    void setPhaseClock(mabrrt::PhaseBudget::Clock clock) { phaseClock_ = std::move(clock); }
     const std::array<std::size_t, kArms>& armPulls() const { return core_.armPulls; }
     const std::array<std::size_t, kArms>& armValid() const { return core_.armValid; }
 
 private:
     /// The ordered list of phases and arms from the parameters (MabRrtExtensions.cpp).
     void buildExtensions();
-    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did.
-    bool runPhases(const Context& ctx, mabrrt::Phase::When when);
+    /// Runs the phases of `when` once after clear(), in order, until one reaches the goal; true if one did. Each
+    /// phase is one slot of `budget` (`slotsLeft` counts the slots still to run and is decremented).
+    bool runPhases(const Context& ctx, mabrrt::Phase::When when, mabrrt::PhaseBudget& budget, std::size_t& slotsLeft);
+    /// The phases before Alg. 1, Alg. 1, the phases after it, each in its share of the phase budget
+    /// (planners/mabrrt/BudgetedPhases.cpp); false if the run's termination condition stopped the scale search.
+    bool runPhasesInBudget(const Context& ctx);
+    /// The phase budget's limits from time_limit, phase_share and phase_checks.
+    mabrrt::PhaseBudget::Limits phaseLimits() const;
     static std::size_t extensionIndex(int arm) { return static_cast<std::size_t>(arm - kFirstExtensionArm); }
     /// The bandit's arm, or the best available other one; an arm pulled first goes first.
     int selectArm();
@@ -164,6 +182,9 @@ private:
     std::vector<std::unique_ptr<mabrrt::Phase>> phases_;  // in the order they run
     std::vector<std::unique_ptr<mabrrt::Arm>> arms_;      // bandit arms kFirstExtensionArm, ...
     std::size_t armCount_{3};
+    std::shared_ptr<mabrrt::LocalScale> local_;  // the local arms' search (local_stall), if any
+    mabrrt::PhaseBudgetStats budgetStats_;
+    mabrrt::PhaseBudget::Clock phaseClock_;
     SlidingWindowUcb bandit_;
     ompl::base::StateSamplerPtr sampler_;
     ompl::base::GoalSampleableRegion* goalSampler_{nullptr};  // the goal, if it samples (goal_bias)

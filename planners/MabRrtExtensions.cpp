@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "planners/mabrrt/ext/LocalScale.h"
 #include "planners/mabrrt/ext/ConnectArm.h"
 #include "planners/mabrrt/ext/Probes.h"
 #include "planners/mabrrt/ext/Reanchoring.h"
@@ -48,6 +49,12 @@ void MabRrt::buildExtensions() {
         arms_.push_back(std::make_unique<mabrrt::ConnectArm>(probes, reanchoring, -1));
         if (core_.rotationPossible && p_.rotationArm) arms_.push_back(std::make_unique<mabrrt::RotationArm>(core_));
     }
+    local_.reset();
+    if (p_.localStall > 0 && core_.view.supported()) {  // planners/mabrrt/ext/LocalScale.h
+        local_ = std::make_shared<mabrrt::LocalScale>(core_);
+        arms_.push_back(std::make_unique<mabrrt::LocalAxisArm>(local_, 1));
+        arms_.push_back(std::make_unique<mabrrt::LocalAxisArm>(local_, -1));
+    }
     armCount_ = 3 + arms_.size();
 }
 
@@ -58,14 +65,19 @@ std::vector<std::string> MabRrt::extensionNames() const {
     return names;
 }
 
-bool MabRrt::runPhases(const Context& ctx, Phase::When when) {
+bool MabRrt::runPhases(const Context& ctx, Phase::When when, mabrrt::PhaseBudget& budget, std::size_t& slotsLeft) {
     bool& ran = when == Phase::When::BeforeScaleSearch ? core_.ranBefore : core_.ranAfter;
     bool any = false;
     for (const auto& phase : phases_) any = any || phase->when() == when;
     if (!any || ran || core_.tree.solved()) return false;
     ran = true;  // once after clear(), even if interrupted
-    for (const auto& phase : phases_)
-        if (phase->when() == when && phase->run(ctx)) return true;
+    for (const auto& phase : phases_) {
+        if (phase->when() != when) continue;
+        budget.beginSlot(slotsLeft > 0 ? slotsLeft-- : 1);  // each phase in its share (planners/mabrrt/PhaseBudget.h)
+        const bool solved = phase->run(ctx.withBudget(budget));
+        budget.endSlot();
+        if (solved) return true;
+    }
     return false;
 }
 

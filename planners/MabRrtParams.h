@@ -48,6 +48,14 @@ struct ScrewParams {
 struct TurnScanParams {
     UNBOLT_MABRRT_TURN_SCAN_PARAMS(UNBOLT_MABRRT_FIELD)
 };
+/// The phase budget: the phases before the RRT loop in a share of the run (mabrrt/PhaseBudget.h).
+struct BudgetParams {
+    UNBOLT_MABRRT_BUDGET_PARAMS(UNBOLT_MABRRT_FIELD)
+};
+/// Local scale and direction along the tree (mabrrt/ext/LocalScale.h).
+struct LocalScaleParams {
+    UNBOLT_MABRRT_LOCAL_PARAMS(UNBOLT_MABRRT_FIELD)
+};
 #undef UNBOLT_MABRRT_FIELD
 }  // namespace mabrrt
 
@@ -62,7 +70,9 @@ struct MabRrtParams : mabrrt::CoreParams,
                       mabrrt::RotationParams,
                       mabrrt::TurnProbeParams,
                       mabrrt::ScrewParams,
-                      mabrrt::TurnScanParams {
+                      mabrrt::TurnScanParams,
+                      mabrrt::BudgetParams,
+                      mabrrt::LocalScaleParams {
     static constexpr unsigned int kFrameWorld = 0;
     static constexpr unsigned int kFrameRandom = 1;
     static constexpr unsigned int kFramePca = 2;

@@ -24,8 +24,8 @@
 
 namespace unbolt::planners::mabrrt {
 
-/// Arms at most: the core's 3, the two connect arms and the rotation arm.
-constexpr std::size_t kArms = 6;
+/// Arms at most: the core's 3, the two connect arms, the rotation arm and the two local arms.
+constexpr std::size_t kArms = 8;
 /// The first arm index of an extension arm (the core's are 0, 1, 2).
 constexpr int kFirstExtensionArm = 3;
 /// Degrees per radian: the log prints angles in degrees (as the summaries do).

@@ -213,8 +213,29 @@ constexpr double kPi = 3.14159265358979323846;
       "turn scan", "the scan first tries the multiples of this angle (radians), then every spacing; 0 = off")
 
 // The whole table, in this order (docs/parameters.md, declareParam): the core's rows, then each extension's.
+#define UNBOLT_MABRRT_BUDGET_PARAMS(X)                                                                                  \
+    /* --- the phase budget: the phases before the RRT loop in a share of the run (planners/mabrrt/PhaseBudget.h) --- */ \
+    X(double, "time_limit", TimeLimit, timeLimit, 0.0, 0.0, ParamRange::atLeast(0.0), "phase budget",                     \
+      "the run's time limit (s) phase_share is of; the registry sets it from the run's; 0 = not known (phase_checks)") \
+    X(double, "phase_share", PhaseShare, phaseShare, 0.1, 0.0, ParamRange::closed(0.0, 1.0), "phase budget",               \
+      "the phases and the scale search before the loop use at most this share of time_limit, one slot each; 0 = no budget") \
+    X(unsigned int, "phase_checks", PhaseChecks, phaseChecks, 20000, 0, ParamRange::atLeast(0), "phase budget",            \
+      "without time_limit: the phases before the loop make at most this many motion checks and state tests; 0 = no limit") \
+    X(unsigned int, "phase_min_checks", PhaseMinChecks, phaseMinChecks, 5000, 0, ParamRange::atLeast(0), "phase budget",  \
+      "with time_limit: the phases' share is never cut before they made this many motion checks and state tests")
+#define UNBOLT_MABRRT_LOCAL_PARAMS(X)                                                                                   \
+    /* --- extension: local scale and direction along the tree (planners/mabrrt/ext/LocalScale.h) --- */                   \
+    X(unsigned int, "local_stall", LocalStall, localStall, 1000, 0, ParamRange::atLeast(0), "local scale",                 \
+      "loop iterations without the tree's reach growing by r*/2 before Alg. 1 and the PCA rerun at the frontier; 0 = off") \
+    X(unsigned int, "local_searches", LocalSearches, localSearches, 64, 0, ParamRange::atLeast(0), "local scale",          \
+      "local scale searches per clear() at most")                                                                      \
+    X(double, "local_share", LocalShare, localShare, 0.5, 0.0, ParamRange::atLeast(0.0), "local scale",                   \
+      "a local search starts only while the searches' motion checks are at most this x the rest of the loop's")       \
+    X(double, "local_backward_cos", LocalBackwardCos, localBackwardCos, -0.5, -0.5, ParamRange::closed(-1.0, 1.0),        \
+      "local scale", "the local PCA leaves out samples whose cosine with the way the tree came is below this")
 #define UNBOLT_MABRRT_PARAMS(X)                                                                                 \
-    UNBOLT_MABRRT_CORE_PARAMS(X) UNBOLT_MABRRT_CONNECT_PARAMS(X) UNBOLT_MABRRT_REANCHOR_PARAMS(X)                 \
-    UNBOLT_MABRRT_PROBE_PARAMS(X) UNBOLT_MABRRT_ROTATION_PARAMS(X) UNBOLT_MABRRT_TURN_PROBE_PARAMS(X)             \
-    UNBOLT_MABRRT_SCREW_PARAMS(X) UNBOLT_MABRRT_TURN_SCAN_PARAMS(X)
+    UNBOLT_MABRRT_CORE_PARAMS(X) UNBOLT_MABRRT_BUDGET_PARAMS(X) UNBOLT_MABRRT_CONNECT_PARAMS(X)                   \
+    UNBOLT_MABRRT_REANCHOR_PARAMS(X) UNBOLT_MABRRT_PROBE_PARAMS(X) UNBOLT_MABRRT_ROTATION_PARAMS(X)               \
+    UNBOLT_MABRRT_TURN_PROBE_PARAMS(X) UNBOLT_MABRRT_SCREW_PARAMS(X) UNBOLT_MABRRT_TURN_SCAN_PARAMS(X)            \
+    UNBOLT_MABRRT_LOCAL_PARAMS(X)
 // clang-format on
