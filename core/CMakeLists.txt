@@ -6,7 +6,6 @@ add_library(unbolt_core
     CollisionChecker.cpp
     PieceTree.cpp
     PieceAxes.cpp
-    VertexTravel.cpp
     ConvexPiece.cpp
     Decomposition.cpp
     LoadProgress.cpp

@@ -4,15 +4,12 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "core/BulletShapes.h"
 #include "core/Errors.h"
-#include "core/detail/CandidateWalk.h"
 #include "core/detail/PairMemo.h"
 #include "core/detail/PieceAxes.h"
 #include "core/detail/PieceTree.h"
-#include "core/detail/VertexTravel.h"
 
 namespace unbolt {
 
@@ -20,9 +17,13 @@ using detail::makeHullShape;
 using detail::toBt;
 
 using detail::PieceAxes;
+using detail::PieceAxis;
 using detail::PieceTree;
+using detail::hullExtent;
+using detail::outsideAnEdge;
 using detail::pieceAxes;
 using detail::vertexDeeper;
+using detail::kNodePieceAxes;
 
 /// Below this fraction of the tolerance a GJK gap's normal (witness difference / distance) is not trusted.
 constexpr double kTrustedGap = 1e-6;
@@ -32,7 +33,6 @@ struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<btConvexHullShape>> moving;  // pieces in assembled coordinates
     std::vector<std::unique_ptr<btConvexHullShape>> fixed;   // pieces in world coordinates
     std::vector<PieceAxes> movingAxes, fixedAxes;  // each piece's face normals (pieceAxes)
-    std::vector<btVector3> movingNormal, fixedNormal;  // a flat piece's unit normal (its own frame), else zero
     std::vector<double> movingRadius;  // per moving piece: largest distance of its points from `center`
     std::vector<double> movingNodeRadius;  // per movingTree node: the largest of its pieces'
     double radius = 0.0;               // over all moving pieces
@@ -56,37 +56,12 @@ struct CollisionChecker::Impl {
         return forEachCandidate(tf, grow, visit, [](const PieceTree::Slab&, double, double, double) { return false; });
     }
 
-    /// The part's largest distance from the line through `center` along the unit `axis` (its root box's corners),
-    /// at most `radius`.
-    double partAxisRadius(const btVector3& axis) const {
-        if (movingTree.empty()) return radius;
-        return std::min(radius, boxAxisRadius(movingTree.node(0).min, movingTree.node(0).max, axis));
-    }
-
-    /// Moving piece m's distance from that line along `spinAxis` (its points': a hull's farthest is a vertex), at
-    /// most from the centre; from the centre when `spinAxis` is null.
-    double pieceRadius(const btConvexShape& shape, std::size_t m, const btVector3* spinAxis) const {
-        if (!spinAxis) return movingRadius[m];
-        const auto& hull = static_cast<const btConvexHullShape&>(shape);
-        return std::min(movingRadius[m], axisRadius(hull.getUnscaledPoints(), hull.getNumPoints(), *spinAxis));
-    }
-
-    /// contactTravel's bound for a pair with a flat (surface) piece: vertexTravel along the pair's normal (world; null
-    /// when none) and the flat pieces' planes. -1 for a pair of solid pieces (they keep the per-pair rate alone).
-    double surfaceTravel(const btConvexShape& ms, const btTransform& tf, const btConvexShape& f, std::size_t m,
-                         std::size_t fi, const btVector3* pairNormal, const detail::WorldMotion& world,
-                         double depthLimit) const {
-        const btVector3& mn = movingNormal[m];
-        const btVector3& fn = fixedNormal[fi];
-        if (mn.isZero() && fn.isZero()) return -1.0;
-        btVector3 axes[3];
-        int count = 0;
-        if (pairNormal) axes[count++] = *pairNormal;
-        if (!fn.isZero()) axes[count++] = fn;
-        if (!mn.isZero()) axes[count++] = tf.getBasis() * mn;
-        return detail::vertexTravel(static_cast<const btConvexHullShape&>(ms), tf,
-                                    static_cast<const btConvexHullShape&>(f), world, axes, count, depthLimit);
-    }
+    /// The moving tree node's box placed at the query's pose: an oriented box (world centre, local half sizes)
+    /// and its world AABB.
+    struct Placed {
+        btVector3 center, half, lo, hi;
+        double radius;  // largest distance of the node's points from the centre (or the spin axis)
+    };
 
     /// Largest distance of `points` (the moving part's frame) from the line through `center` along the unit `axis`.
     double axisRadius(const btVector3* points, int count, const btVector3& axis) const {
@@ -109,10 +84,10 @@ struct CollisionChecker::Impl {
     /// The same, and a node pair is also skipped when `skip(slab, down, up, radius)` says so for a slab that bounds
     /// every point of the fixed node, given the moving node's extent [down, up] along the slab normal and the
     /// largest distance `radius` of a moving node's point from the rotation centre. The walk descends both trees
-    /// (node pairs, the larger node split first, detail::CandidateWalk); a pair is skipped when one of these proves
-    /// it further apart than `grow`: the boxes, the fixed node's slabs against the moving node's oriented box (at a
-    /// moving leaf its support points along the mean-normal slab), the moving node's box axes and slabs against the
-    /// fixed node's box, and at two leaves the triangle's edges and both pieces' face normals.
+    /// (node pairs, the larger node split first); a pair is skipped when one of these proves it further apart
+    /// than `grow`: the boxes, the fixed node's slabs against the moving node's oriented box (at a moving leaf
+    /// its support points along the mean-normal slab), the moving node's box axes and slabs against the fixed
+    /// node's box, and at two leaves the triangle's edges and both pieces' face normals.
     /// `spinAxis` (a unit vector in the moving part's frame, or null): the radius passed to `skip` is then the
     /// node's largest distance from the line through the rotation centre along it (a turn about that line moves
     /// no point faster than spin x that), at most the distance from the centre.
@@ -120,8 +95,195 @@ struct CollisionChecker::Impl {
     bool forEachCandidate(const btTransform& tf, double grow, Visit&& visit, Skip&& skip,
                           const btVector3* spinAxis = nullptr) const {
         if (fixedTree.empty() || movingTree.empty()) return true;
-        detail::CandidateWalk<Impl, std::remove_reference_t<Skip>> walk(*this, tf, grow, skip, spinAxis);
-        return walk.run(visit);
+        thread_local std::vector<std::pair<int, int>> stack;
+        thread_local std::vector<Placed> placed;
+        thread_local std::vector<std::uint64_t> stamp;
+        thread_local std::uint64_t round = 0;
+        ++round;
+        if (static_cast<int>(placed.size()) < movingTree.size()) {
+            placed.resize(static_cast<std::size_t>(movingTree.size()));
+            stamp.resize(placed.size(), 0);
+        }
+        const btMatrix3x3& basis = tf.getBasis();
+        const btVector3& origin = tf.getOrigin();
+        auto place = [&](int mi) -> const Placed& {
+            Placed& p = placed[static_cast<std::size_t>(mi)];
+            if (stamp[static_cast<std::size_t>(mi)] == round) return p;
+            stamp[static_cast<std::size_t>(mi)] = round;
+            const PieceTree::Node& m = movingTree.node(mi);
+            p.center = tf(0.5 * (m.min + m.max));
+            p.half = 0.5 * (m.max - m.min);
+            const btVector3 ext(basis[0].absolute().dot(p.half), basis[1].absolute().dot(p.half),
+                                basis[2].absolute().dot(p.half));
+            p.lo = p.center - ext;
+            p.hi = p.center + ext;
+            p.radius = movingNodeRadius[static_cast<std::size_t>(mi)];
+            if (spinAxis) p.radius = std::min(p.radius, boxAxisRadius(m.min, m.max, *spinAxis));
+            return p;
+        };
+        // A node's extent along a direction n: the projection of its box, narrowed by its mean-normal slab (s, [lo, hi])
+        // when it has one: with n = a s + w, n.x = a (s.x) + w.x, the first term within a [lo, hi], the second
+        // within the box's projection on w (two patches of a curved wall facing each other: both thin that way).
+        auto narrow = [](const btVector3& n, const btVector3& s, double slo, double shi, const btVector3& c,
+                         const btVector3& half, const btMatrix3x3* rot, double& lo, double& hi) {
+            const double a = n.dot(s);
+            const btVector3 w = n - a * s;
+            const btVector3 wl = rot ? w * *rot : w;  // w in the box's frame
+            const double r = std::abs(wl.x()) * half.x() + std::abs(wl.y()) * half.y() + std::abs(wl.z()) * half.z();
+            const double wc = w.dot(c);
+            lo = std::max(lo, wc - r + std::min(a * slo, a * shi));
+            hi = std::min(hi, wc + r + std::max(a * slo, a * shi));
+        };
+        // The placed moving node (its oriented box and mean-normal slab) on a world direction.
+        auto movingExtent = [&](const PieceTree::Node& m, const Placed& p, const btVector3& n, bool narrowed, double& down,
+                                double& up) {
+            const btVector3 local = n * basis;  // = basis^T n
+            const double c = n.dot(p.center);
+            const double h = std::abs(local.x()) * p.half.x() + std::abs(local.y()) * p.half.y() +
+                             std::abs(local.z()) * p.half.z();
+            down = c - h;
+            up = c + h;
+            if (narrowed && m.exactSlabs > 0) {
+                const PieceTree::Slab& s = m.slabs[0];
+                const btVector3 sw = basis * s.normal;
+                const double offset = sw.dot(origin);
+                narrow(n, sw, s.lo + offset, s.hi + offset, p.center, p.half, &basis, down, up);
+            }
+        };
+        // The fixed node (its box and mean-normal slab) on a world direction.
+        auto fixedExtent = [&](const PieceTree::Node& f, const btVector3& n, bool narrowed, double& lo, double& hi) {
+            const btVector3 c = 0.5 * (f.min + f.max), h = 0.5 * (f.max - f.min);
+            const double r = std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z();
+            lo = n.dot(c) - r;
+            hi = n.dot(c) + r;
+            if (narrowed && f.exactSlabs > 0) narrow(n, f.slabs[0].normal, f.slabs[0].lo, f.slabs[0].hi, c, h, nullptr, lo, hi);
+        };
+        auto apart = [&](const PieceTree::Slab& slab, double down, double up, double r) {
+            return down > slab.hi + grow || up < slab.lo - grow || skip(slab, down, up, r);
+        };
+        // True when the node pair can be skipped.
+        auto prune = [&](const PieceTree::Node& f, int mi) {
+            const PieceTree::Node& m = movingTree.node(mi);
+            const Placed& p = place(mi);
+            const double r = p.radius;
+            if (f.min.x() > p.hi.x() + grow || f.max.x() < p.lo.x() - grow || f.min.y() > p.hi.y() + grow ||
+                f.max.y() < p.lo.y() - grow || f.min.z() > p.hi.z() + grow || f.max.z() < p.lo.z() - grow)
+                return true;
+            const btConvexHullShape* shape = m.piece >= 0 ? moving[static_cast<std::size_t>(m.piece)].get() : nullptr;
+            // The fixed node's slabs (the mean normal's first) against the moving node.
+            auto fixedSlab = [&](int k) {
+                const PieceTree::Slab& slab = f.slabs[static_cast<std::size_t>(k)];
+                double down, up;
+                if (shape && k < f.exactSlabs) {
+                    // The moving piece's extent along the slab normal (support points, in its own frame).
+                    const btVector3 local = slab.normal * basis;
+                    up = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(local)));
+                    down = slab.normal.dot(tf(shape->localGetSupportingVertexWithoutMargin(-local)));
+                } else {
+                    movingExtent(m, p, slab.normal, k < f.exactSlabs, down, up);  // its oriented box's (wider, so still sound)
+                }
+                return apart(slab, down, up, r);
+            };
+            // The moving node's own bounds (its box's axes and its slabs, placed) against the fixed node.
+            auto movingBound = [&](const btVector3& localNormal, double lo, double hi, bool narrowed) {
+                const btVector3 n = basis * localNormal;
+                const double offset = n.dot(origin);
+                PieceTree::Slab slab{n, 0, 0};
+                fixedExtent(f, n, narrowed, slab.lo, slab.hi);
+                return apart(slab, lo + offset, hi + offset, r);
+            };
+            for (int k = 0; k < f.exactSlabs; ++k)
+                if (fixedSlab(k)) return true;
+            for (int k = 0; k < m.exactSlabs; ++k)
+                if (movingBound(m.slabs[static_cast<std::size_t>(k)].normal, m.slabs[static_cast<std::size_t>(k)].lo,
+                                m.slabs[static_cast<std::size_t>(k)].hi, true))
+                    return true;
+            for (int a = 0; a < 3; ++a) {
+                btVector3 axis(0, 0, 0);
+                axis[a] = 1;
+                if (skip(PieceTree::Slab{axis, f.min[a], f.max[a]}, p.lo[a], p.hi[a], r)) return true;
+            }
+            for (int k = f.exactSlabs; k < f.slabCount; ++k)
+                if (fixedSlab(k)) return true;
+            // A fixed piece against an inner moving node: also the piece's face normals (a triangle's plane and
+            // in-plane edge normals), its exact extents against the moving node's (narrowed) oriented box.
+            if (f.piece >= 0 && !shape)
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(f.piece)].axes) {
+                    double down, up;
+                    movingExtent(m, p, a.n, true, down, up);
+                    if (apart(PieceTree::Slab{a.n, a.lo, a.hi}, down, up, r)) return true;
+                }
+            // A moving piece against an inner fixed node: the fixed node's bounds only (its own box axes and face
+            // normals there cost more than the nodes they cut: gear 1k 3.9 -> 5.4 us); they are tested at the leaves.
+            if (shape && f.piece < 0) return false;
+            for (int a = 0; a < 3; ++a) {
+                btVector3 axis(0, 0, 0);
+                axis[a] = 1;
+                if (movingBound(axis, m.min[a], m.max[a], false)) return true;
+            }
+            for (int k = m.exactSlabs; k < m.slabCount; ++k) {
+                const PieceTree::Slab& slab = m.slabs[static_cast<std::size_t>(k)];
+                if (movingBound(slab.normal, slab.lo, slab.hi, false)) return true;
+            }
+            if (shape) {
+                const auto& axes = movingAxes[static_cast<std::size_t>(m.piece)].axes;
+                if (axes.size() <= kNodePieceAxes)
+                    for (const PieceAxis& a : axes)
+                        if (movingBound(a.n, a.lo, a.hi, false)) return true;
+            }
+            return false;
+        };
+        // Two leaves: the triangle's edges, then both pieces' face normals (exact extents of both).
+        auto pruneLeaves = [&](int fp, int mp, double r) {
+            const btConvexHullShape& fs = *fixed[static_cast<std::size_t>(fp)];
+            const btConvexHullShape& ms = *moving[static_cast<std::size_t>(mp)];
+            if (outsideAnEdge(ms, tf, fs, grow)) return true;
+            for (const PieceAxis& a : movingAxes[static_cast<std::size_t>(mp)].axes) {
+                PieceTree::Slab slab{basis * a.n, 0, 0};
+                hullExtent(fs, slab.normal, slab.lo, slab.hi);
+                const double offset = slab.normal.dot(origin);
+                if (apart(slab, a.lo + offset, a.hi + offset, r)) return true;
+            }
+            if (fs.getNumPoints() > 3)  // a flat fixed piece's axes were tested: its plane and outsideAnEdge
+                for (const PieceAxis& a : fixedAxes[static_cast<std::size_t>(fp)].axes) {
+                    double down, up;
+                    hullExtent(ms, a.n * basis, down, up);
+                    const double offset = a.n.dot(origin);
+                    if (apart(PieceTree::Slab{a.n, a.lo, a.hi}, down + offset, up + offset, r)) return true;
+                }
+            return false;
+        };
+        auto sizeOf = [](const PieceTree::Node& n) { return (n.max - n.min).length2(); };
+        stack.clear();
+        stack.emplace_back(0, 0);
+        while (!stack.empty()) {
+            const auto [fi, mi] = stack.back();
+            stack.pop_back();
+            const PieceTree::Node& f = fixedTree.node(fi);
+            const PieceTree::Node& m = movingTree.node(mi);
+            if (prune(f, mi)) continue;
+            if (f.piece >= 0 && m.piece >= 0) {
+                if (pruneLeaves(f.piece, m.piece, place(mi).radius)) continue;
+                if (!visit(*moving[static_cast<std::size_t>(m.piece)], *fixed[static_cast<std::size_t>(f.piece)],
+                           static_cast<std::size_t>(m.piece), static_cast<std::size_t>(f.piece)))
+                    return false;
+                continue;
+            }
+            // Two inner nodes of about one size (diagonals within 2x) are split at once, else the larger one.
+            if (f.piece < 0 && m.piece < 0 && sizeOf(f) < 4 * sizeOf(m) && sizeOf(m) < 4 * sizeOf(f)) {
+                stack.emplace_back(f.left, m.left);
+                stack.emplace_back(f.left, m.right);
+                stack.emplace_back(f.right, m.left);
+                stack.emplace_back(f.right, m.right);
+            } else if (m.piece >= 0 || (f.piece < 0 && sizeOf(f) >= sizeOf(m))) {
+                stack.emplace_back(f.left, mi);
+                stack.emplace_back(f.right, mi);
+            } else {
+                stack.emplace_back(fi, m.left);
+                stack.emplace_back(fi, m.right);
+            }
+        }
+        return true;
     }
 };
 
@@ -145,7 +307,6 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
     for (const auto& piece : scene_->moving().pieces) {
         impl->moving.push_back(makeHullShape(piece.points));
         impl->movingAxes.push_back(pieceAxes(piece));
-        impl->movingNormal.push_back(detail::flatNormal(*impl->moving.back()));
         double r = 0.0;
         for (const auto& p : piece.points) r = std::max(r, (p - impl->center).norm());
         impl->movingRadius.push_back(r);
@@ -155,7 +316,6 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene, double pe
         for (const auto& piece : scene_->parts[i].pieces) {
             impl->fixed.push_back(makeHullShape(piece.points));
             impl->fixedAxes.push_back(pieceAxes(piece));
-            impl->fixedNormal.push_back(detail::flatNormal(*impl->fixed.back()));
         }
     impl->fixedTree.build(impl->fixed);
     impl->movingTree.build(impl->moving);
@@ -331,8 +491,18 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
     // The axis bounds are used only when they bound the whole part tighter than its distance from the centre
     // (its box's corners about the axis): else the pairs' bounds would outrun the tree nodes' (a nut about its
     // own axis: 11% longer steps for 4x the pairs visited per query).
-    const double partRadius = bodyAxis && spin > 0 ? impl.partAxisRadius(axis) : impl.radius;
+    const double partRadius =
+        bodyAxis && spin > 0 && !impl.movingTree.empty()
+            ? std::min(impl.radius, impl.boxAxisRadius(impl.movingTree.node(0).min, impl.movingTree.node(0).max, axis))
+            : impl.radius;
     const btVector3* spinAxis = partRadius < kAxisRadiusShare * impl.radius ? &axis : nullptr;
+    // A piece's distance from the turn's axis (its points': a hull's farthest is a vertex), at most from the centre.
+    const auto pieceRadius = [&](const btConvexShape& shape, std::size_t m) {
+        double r = impl.movingRadius[m];
+        if (!spinAxis) return r;
+        const auto& hull = static_cast<const btConvexHullShape&>(shape);
+        return std::min(r, impl.axisRadius(hull.getUnscaledPoints(), hull.getNumPoints(), axis));
+    };
     const double speed = velocity.norm() + spin * partRadius;  // no point of the moving part moves faster
     if (!(speed > 0)) return isValid(pose) ? std::numeric_limits<double>::infinity() : -penetrationDepth(pose);
     const double negligible = 1e-12 * speed;
@@ -362,14 +532,6 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
         }
         return false;
     };
-    // A pair with a flat (surface) piece: also the bound from each moving vertex's own motion (Impl::surfaceTravel),
-    // which needs the turn's axis.
-    const detail::WorldMotion world{v, worldAxis, toBt(impl.center + pose.translation), spin};
-    const bool vertexBound = spin == 0.0 || bodyAxis;
-    auto surfaceTravel = [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi,
-                             const btVector3* pairNormal) {
-        return vertexBound ? impl.surfaceTravel(ms, tf, f, m, fi, pairNormal, world, depthLimit) : -1.0;
-    };
     impl.forEachCandidate(
         tf, searchRadius,
         [&](const btConvexShape& ms, const btConvexShape& f, std::size_t m, std::size_t fi) {
@@ -378,27 +540,21 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
             // one: GJK's when apart, EPA's when overlapping), less s spin r_m for the turn. The pair's depth stays
             // within depthLimit until (sd + depthLimit) / rate.
             btGjkEpaSolver2::sResults result;
-            const double rm = impl.pieceRadius(ms, m, spinAxis);
+            const double rm = pieceRadius(ms, m);
             double sd = 0.0, rate = velocity.norm() + spin * rm;  // EPA failed (touching): any way
-            bool normal = false;  // result.normal holds the pair's (GJK's or EPA's)
             thread_local detail::PairMemo memo;  // test motions from one contact state all start there
             if (memo.distance(impl.id, tf, m, fi, result, [&](btGjkEpaSolver2::sResults& r) {
                     return detail::pairDistance(ms, tf, f, impl.identity, r);
                 })) {
                 sd = result.distance;
-                normal = true;
                 // GJK's normal is the witnesses' difference over their distance: trusted only while that is not
                 // down at the rounding of the coordinates (then the pair closes at most at the top speed).
                 if (sd > kTrustedGap * tolerance_) rate = closing(tf.getBasis() * result.normal, rm);
             } else if (const SatTravel sat =
                            satTravel(impl, ms, tf, f, m, fi, tolerance_, depthLimit, negligible, closing, rm);
                        sat.known) {  // a resting contact, or a deep one, between two small polyhedra: no EPA
-                if (sat.travel < 0.0) {
-                    travel = sat.travel;
-                    return false;
-                }
-                travel = std::min(travel, std::max(sat.travel, surfaceTravel(ms, f, m, fi, nullptr)));
-                return true;
+                travel = std::min(travel, sat.travel);
+                return sat.travel >= 0.0;
             } else if (btGjkEpaSolver2::Penetration(&ms, tf, &f, impl.identity, detail::gjkGuess(tf, impl.identity),
                                                     result, false)) {
                 sd = std::min(0.0, static_cast<double>(result.distance));
@@ -406,15 +562,9 @@ double CollisionChecker::contactTravel(const Pose& pose, const Eigen::Vector3d& 
                     travel = sd;
                     return false;
                 }
-                normal = true;
                 rate = closing(tf.getBasis() * result.normal, rm);
             }
-            double bound = rate > negligible ? std::max(0.0, (sd + depthLimit) / rate) : std::numeric_limits<double>::infinity();
-            if (bound < travel) {
-                const btVector3 n = tf.getBasis() * result.normal;
-                bound = std::max(bound, surfaceTravel(ms, f, m, fi, normal ? &n : nullptr));
-            }
-            travel = std::min(travel, bound);
+            if (rate > negligible) travel = std::min(travel, std::max(0.0, (sd + depthLimit) / rate));
             return true;
         },
         beyondReach, spinAxis);

@@ -12,7 +12,6 @@
 
 #include "core/Errors.h"
 #include "core/MeshQueries.h"
-#include "core/detail/GapTravel.h"
 
 namespace unbolt {
 
@@ -207,6 +206,16 @@ struct Motion {
     double spin;                 ///< |w|
 };
 
+/// Largest s >= 0 with g - rate s - k s^2 >= -limit (k >= 0), infinity when it holds for every s, -1 when it
+/// fails at s = 0.
+double gapTravel(double g, double rate, double k, double limit) {
+    const double c = g + limit;
+    if (c < 0) return -1.0;
+    if (k <= 0) return rate > 0 ? c / rate : std::numeric_limits<double>::infinity();
+    const double root = std::sqrt(rate * rate + 4 * k * c);
+    return rate < 0 ? (root - rate) / (2 * k) : (root + rate > 0 ? 2 * c / (root + rate) : 0.0);
+}
+
 /// How far along `m` the pair (moving a, its vertices' offsets `off` from the moving rotation centre; fixed
 /// b) provably stays within `limit` of depth: the best of its separating axes (see contactTravel). Sets
 /// `crossing` when no axis separates the pair at s = 0.
@@ -241,7 +250,7 @@ double pairTravel(const Tri& a, const Tri& off, const Tri& b, const Motion& m, d
         }
         if (alo - bhi > 0 || blo - ahi > 0) crossing = false;
         // a above b along u: its lowest vertex comes down at most at -vlo; below: its highest goes up at vhi.
-        best = std::max({best, detail::gapTravel(alo - bhi, -vlo, k, limit), detail::gapTravel(blo - ahi, vhi, k, limit)});
+        best = std::max({best, gapTravel(alo - bhi, -vlo, k, limit), gapTravel(blo - ahi, vhi, k, limit)});
     }
     return best;
 }

@@ -170,17 +170,16 @@ std::vector<Pose> posesNearContact(const BruteForce& brute, double tolerance, do
     return poses;
 }
 
-/// Every query of the checker against brute force at each pose. `longerTurns`: how many turns contactTravel bounded
-/// more than 3x longer than the per-pair rate (spin x the piece's radius from the centre) does.
+/// Every query of the checker against brute force at each pose.
 void compareWithBruteForce(const std::shared_ptr<Scene>& scene, double tolerance, double reach, double turn, int count,
-                           std::uint64_t seed, int* longerTurns = nullptr) {
+                           std::uint64_t seed) {
     const CollisionChecker checker(scene, tolerance);
     const BruteForce brute(*scene, tolerance);
     const auto poses = posesNearContact(brute, tolerance, reach, turn, count, seed);
     std::mt19937_64 rng(seed + 1);
     std::normal_distribution<double> g(0.0, 1.0);
     const double radius = 5 * tolerance;
-    int valid = 0, invalid = 0, limited = 0, longer = 0;
+    int valid = 0, invalid = 0, limited = 0;
     for (const Pose& pose : poses) {
         const double depth = brute.depth(pose);
         ASSERT_EQ(checker.isValid(pose), depth <= tolerance) << "brute depth " << depth;
@@ -232,17 +231,6 @@ void compareWithBruteForce(const std::shared_ptr<Scene>& scene, double tolerance
             for (int k = 1; k <= 8; ++k)
                 ASSERT_LE(brute.depth(moved(pose, velocity, own, spinOwn, travelOwn * k / 8)), limit * (1 + 1e-9))
                     << "contactTravel about the part's axis " << travelOwn;
-            // A larger turn about the random axis, given as an angular velocity: pairs with a flat piece are also
-            // bounded by each vertex's own motion (first order plus its circle's curvature). Dense: no pose along
-            // the bound deeper than the limit.
-            const double spinTurn = 10 * spin;
-            const double travelTurn = checker.contactTravel(pose, velocity, (spinTurn * axis).eval(), radius, limit);
-            const double perPair = brute.contactTravel(pose, velocity, spinTurn, radius, limit);
-            ASSERT_GE(travelTurn, perPair - 1e-12);
-            for (int k = 1; k <= 32; ++k)
-                ASSERT_LE(brute.depth(moved(pose, velocity, axis, spinTurn, travelTurn * k / 32)), limit * (1 + 1e-9))
-                    << "contactTravel of a turn " << travelTurn << " (per-pair bound " << perPair << ")";
-            if (perPair < radius && travelTurn > 3 * perPair) ++longer;
         }
     }
     // The poses cover both verdicts and motions that contact limits.
@@ -250,7 +238,6 @@ void compareWithBruteForce(const std::shared_ptr<Scene>& scene, double tolerance
     EXPECT_GT(valid, count);
     EXPECT_GT(invalid, count / 2);
     EXPECT_GT(limited, count / 2);
-    if (longerTurns) *longerTurns = longer;
 }
 
 }  // namespace
@@ -276,10 +263,7 @@ TEST(CollisionTree, ManyPieceMovingPartMatchesBruteForce) {
     for (auto& v : tube.vertices) v.z() += 90.0;
     auto scene = test::twoPartScene(surfacePart("tube", tube), surfacePart("pipe", pipeMesh(4.1, 8.0, 200.0, 24, 10)));
     ASSERT_GT(scene->parts[0].pieces.size(), 200u);
-    // Surface pieces on both sides: the vertex bound proves a turn near contact longer than the per-pair rate.
-    int longer = 0;
-    compareWithBruteForce(scene, 0.005, 0.5, 0.03, 5, 7, &longer);
-    EXPECT_GT(longer, 4);  // 9 (1 with the per-pair rate alone)
+    compareWithBruteForce(scene, 0.005, 0.5, 0.03, 5, 7);
 }
 
 TEST(CollisionTree, ManyPieceMovingPartAgainstSolidPieces) {
