@@ -17,7 +17,7 @@ namespace unbolt::cli {
 
 namespace {
 const char* kReplayHelp =
-    "usage: unbolt replay (--scenario NAME | --assembly DIR) [--path FILE] [options]\n"
+    "usage: unbolt replay (--scenario NAME | --assembly DIR | --problem FILE.cfg) [--path FILE] [options]\n"
     "       unbolt replay --sequence FILE [options]    every step of a whole disassembly (sequence.json);\n"
     "                                                  its options: `unbolt replay --sequence FILE --help`\n\n"
     "Drives the moving part along a saved path (path.csv of `unbolt plan`, any planner) in the Bullet\n"
