@@ -240,7 +240,7 @@ TEST(Cli, RangesPrintAsNumbersAreWritten) {
 TEST(Cli, ReplayUsageMarksThePathOptional) {
     const CliRun r = runUnbolt("replay --help");
     EXPECT_EQ(r.code, 0);
-    EXPECT_NE(r.output.find("(--scenario NAME | --assembly DIR) [--path FILE]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(--scenario NAME | --assembly DIR | --problem FILE.cfg) [--path FILE]"), std::string::npos) << r.output;
 }
 
 // As replay does: an SE(3) path does not belong to a translation-only scene.
